@@ -2,11 +2,13 @@
 
 // Every scene distance evaluation of the template goes through sg_map so that countEvals is exact.
 float sg_evals = 0.0;
+// -1 while a camera sample starts inside a solid (sg_march): the sample then sees the complement.
+float sg_fieldSign = 1.0;
 float sg_map(vec3 p) {
 #ifdef SG_COUNT_EVALS
   sg_evals += 1.0;
 #endif
-  return sdScene(p);
+  return sg_fieldSign * sdScene(p);
 }
 
 #ifdef SG_GROUND
@@ -16,7 +18,7 @@ float sg_mapObjects(vec3 p) {
 #ifdef SG_COUNT_EVALS
   sg_evals += 1.0;
 #endif
-  return sdObjects(p);
+  return sg_fieldSign * sdObjects(p);
 }
 #endif
 

@@ -3,6 +3,7 @@
 // One camera sample at pixel position px (in pixels), lens sample lens in [0,1)^2; returns the colour
 // of the current mode (linear; gamma is applied per pixel).
 vec3 sg_sample(vec2 px, vec2 lens) {
+  sg_fieldSign = 1.0;
   // Pinhole camera from eye, target and up (paper 3.3: a ray from the camera through the pixel).
   vec3 fw = normalize(sg_target - sg_eye);
   vec3 right = normalize(cross(fw, sg_up));

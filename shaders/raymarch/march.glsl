@@ -121,6 +121,21 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     h.steps += 1.0;
     h.d = d;
     sampleT = t;
+    // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
+    // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
+    // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
+    // (f < epsilon): stepping back along the ray would march behind its start to no end.
+    if (d < 0.0 && t <= tmin) {
+      if (i == 0 && coneStart == 0.0) {
+        sg_fieldSign = -sg_fieldSign;
+        d = -d;
+        h.d = d;
+      } else {
+        h.t = t;
+        h.hit = true;
+        return h;
+      }
+    }
     float radius = sg_safeRadius(p, abs(d));
     bool inside = t >= tEnter && t <= tLeave;
     if (!inside) {
@@ -204,6 +219,11 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
       }
     }
     float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;
+    // A relaxed step that would end past the plane, the bound's exit or the far limit is taken plain:
+    // the march stops there, where no fallback could take the step back, and a plain step skips nothing.
+    float limit = min(tPlane, tmax);
+    if (tLeave >= t) limit = min(limit, tLeave);
+    if (t + radius * omega > limit) omega = 1.0;
     stepLength = (d < 0.0 ? -radius : radius) * omega;
     prevRadius = radius;
     prevD = d;
@@ -219,8 +239,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     }
     t += stepLength;
     if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-    // Once past the exit, nothing more is inside: the march with the option has stopped here, even
-    // where an over-relaxed step would be taken back (Keinert's fallback) to a point before it.
+    // Once past the exit, nothing more is inside: the march with the option has stopped here.
     if (t > tLeave) tLeave = -1.0;
   }
   // Out of steps inside the range (grazing rays): shade at the last sample; fog hides the error

@@ -122,15 +122,19 @@ float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
 // the two spheres overlap (no occluder skipped) and prove k * distance / t >= 1 all along the step
 // (the penumbra cannot have been missed); otherwise the march goes back to the plain step.
 float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
-  if (!sg_shadows) return 1.0;
+  // Seen from inside a solid (sg_fieldSign, sg_march) the walls are lit as if they let the light in:
+  // inside a closed solid every shadow ray is blocked, and the view would be ambient only.
+  if (!sg_shadows || sg_fieldSign < 0.0) return 1.0;
   float tmax = sg_shadowMaxDist;
-  // In a bounded scene the ray starts inside the bounding sphere (every surface is). Outside it, k f / t
-  // is at least k s / t, s the distance to the sphere, which only grows along a ray that started inside;
-  // so once k s / t >= res nothing further can lower res (with or without the bounds option).
-  // With a ground plane the sphere holds the objects only: the plane's share, k (side + s t) / t for a
-  // ray leaving it at slope s, only falls along the ray, to its value at tmax, which must clear res too.
+  // In a bounded scene every surface lies in the bounding sphere; grown to reach ro (lifted off the
+  // surface, so it may sit just outside), it still does. Outside that sphere k f / t is at least k s / t,
+  // s the distance to the sphere, and s / t only grows along a ray that starts inside it (s is convex in
+  // t and s(0) <= 0); so once k s / t >= res nothing further can lower res (with or without the bounds
+  // option). With a ground plane the sphere holds the objects only: the plane's share, k (side + s t) / t
+  // for a ray leaving it at slope s, only falls along the ray, to its value at tmax, which must clear res too.
   vec4 bound = sg_sceneBound;
-  bool bounded = bound.w > 0.0 && length(ro - bound.xyz) < bound.w;
+  bool bounded = bound.w > 0.0;
+  bound.w = max(bound.w, length(ro - bound.xyz));
   float groundFloor = 1e20;
 #ifdef SG_GROUND
   vec4 ground = sceneGround();

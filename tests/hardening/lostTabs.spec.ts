@@ -28,10 +28,10 @@ async function expectRecent(next: Page, killedAt: number, entries: [number, stri
   return age;
 }
 
-// Known failing at this stop (issue 6 stays open): in headless SwiftShader a frame of this one-sphere
-// scene now takes ~2.9 s (renderer stats, 2026-12-17), so after the first second of the drag the
-// document changes only once per frame and the drag never makes an uninterrupted stretch of changes.
-test.fixme('a tab killed in the middle of a slider drag reopens with the graph of at most one autosave interval before', async ({ page, context }) => {
+// The drag grows the radius past the camera: a march that starts inside a solid once took its whole
+// step cap a pixel (2.8 s frames in SwiftShader, and a stalled drag); tests/visual/marching.spec.ts
+// now holds that case to a few dozen evaluations.
+test('a tab killed in the middle of a slider drag reopens with the graph of at most one autosave interval before', async ({ page, context }) => {
   // A small scene, so that each step of the drag is handled (and drawn) faster than the autosave
   // interval: a debounced save would then never run during the drag.
   await openEditor(page);

@@ -108,3 +108,43 @@ test('supersampling smooths silhouettes and leaves flat interiors alone', async 
   expect(e.mean).toBeGreaterThan(3);
   expect(e.mean).toBeGreaterThan(10 * sphere.mean);
 });
+
+test('a camera inside a solid sees its inner walls at their true distance, in a few evaluations a pixel', async ({ harness }) => {
+  // A sphere of radius 10 around the camera (the lost-tab drag grows a sphere past the camera the same way).
+  const R = 10;
+  const eye: [number, number, number] = [0, 0, 4];
+  const room = {
+    ...doc,
+    nodes: [
+      { id: 'ball', kind: 'sdf.sphere', params: { radius: R }, position: { x: 0, y: 0 } },
+      { id: 'out', kind: 'scene.output', params: {}, position: { x: 220, y: 0 } },
+    ],
+    edges: [{ from: { node: 'ball', port: 'out' }, to: { node: 'out', port: 'shape' } }],
+    output: 'out',
+    camera: { eye, target: [0, 0, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number], fov: 45 },
+  };
+  const size: [number, number] = [81, 61];
+  const row = 30;
+  // Depth of the wall along the row through the image centre: |eye + t rd| = R (main.glsl's camera).
+  const wall = (x: number) => {
+    const u = (2 * (x + 0.5) - size[0]) / size[1];
+    const dx = Math.tan((45 * Math.PI) / 360) * u;
+    const len = Math.hypot(dx, 1);
+    const d = [dx / len, 0, -1 / len];
+    const b = eye[2] * d[2];
+    return -b + Math.sqrt(b * b - (eye[2] * eye[2] - R * R));
+  };
+  const depth = await harness.renderOnce({ doc: room, options: { mode: 'depth', depthRange: 20 }, size, time: 0 });
+  for (const x of [0, 20, 40, 60, 80]) {
+    expect(Math.abs(rgb(depth, x, row)[0] - (255 * wall(x)) / 20), `depth at column ${x}`).toBeLessThanOrEqual(1.5);
+  }
+  // Every evaluation of the shaded picture (march, normal, AO): stepping backwards from the start,
+  // as it once did, took the whole step cap (1024) in every pixel.
+  const counts = await harness.renderOnce({ doc: room, options: { countEvals: true }, size, time: 0 });
+  const evals = all.filter(([x, y]) => x < size[0] && y < size[1]).map(([x, y]) => evalCountAt(counts, x, y));
+  expect(Math.max(...evals), 'evaluations in the costliest pixel').toBeLessThan(120);
+  // And the walls are shaded, not a flat fill: lighter towards the light.
+  const colour = await harness.renderOnce({ doc: room, options: {}, size, time: 0 });
+  const lumas = [0, 40, 80].map((x) => rgb(colour, x, row)[0]);
+  expect(Math.max(...lumas) - Math.min(...lumas), `wall shades ${lumas}`).toBeGreaterThan(10);
+});

@@ -206,11 +206,13 @@ vec4 sceneGround() {
 
 // Every scene distance evaluation of the template goes through sg_map so that countEvals is exact.
 float sg_evals = 0.0;
+// -1 while a camera sample starts inside a solid (sg_march): the sample then sees the complement.
+float sg_fieldSign = 1.0;
 float sg_map(vec3 p) {
 #ifdef SG_COUNT_EVALS
   sg_evals += 1.0;
 #endif
-  return sdScene(p);
+  return sg_fieldSign * sdScene(p);
 }
 
 #ifdef SG_GROUND
@@ -220,7 +222,7 @@ float sg_mapObjects(vec3 p) {
 #ifdef SG_COUNT_EVALS
   sg_evals += 1.0;
 #endif
-  return sdObjects(p);
+  return sg_fieldSign * sdObjects(p);
 }
 #endif
 
@@ -406,6 +408,21 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     h.steps += 1.0;
     h.d = d;
     sampleT = t;
+    // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
+    // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
+    // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
+    // (f < epsilon): stepping back along the ray would march behind its start to no end.
+    if (d < 0.0 && t <= tmin) {
+      if (i == 0 && coneStart == 0.0) {
+        sg_fieldSign = -sg_fieldSign;
+        d = -d;
+        h.d = d;
+      } else {
+        h.t = t;
+        h.hit = true;
+        return h;
+      }
+    }
     float radius = sg_safeRadius(p, abs(d));
     bool inside = t >= tEnter && t <= tLeave;
     if (!inside) {
@@ -489,6 +506,11 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
       }
     }
     float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;
+    // A relaxed step that would end past the plane, the bound's exit or the far limit is taken plain:
+    // the march stops there, where no fallback could take the step back, and a plain step skips nothing.
+    float limit = min(tPlane, tmax);
+    if (tLeave >= t) limit = min(limit, tLeave);
+    if (t + radius * omega > limit) omega = 1.0;
     stepLength = (d < 0.0 ? -radius : radius) * omega;
     prevRadius = radius;
     prevD = d;
@@ -504,8 +526,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     }
     t += stepLength;
     if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-    // Once past the exit, nothing more is inside: the march with the option has stopped here, even
-    // where an over-relaxed step would be taken back (Keinert's fallback) to a point before it.
+    // Once past the exit, nothing more is inside: the march with the option has stopped here.
     if (t > tLeave) tLeave = -1.0;
   }
   // Out of steps inside the range (grazing rays): shade at the last sample; fog hides the error
@@ -641,15 +662,19 @@ float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
 // the two spheres overlap (no occluder skipped) and prove k * distance / t >= 1 all along the step
 // (the penumbra cannot have been missed); otherwise the march goes back to the plain step.
 float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
-  if (!sg_shadows) return 1.0;
+  // Seen from inside a solid (sg_fieldSign, sg_march) the walls are lit as if they let the light in:
+  // inside a closed solid every shadow ray is blocked, and the view would be ambient only.
+  if (!sg_shadows || sg_fieldSign < 0.0) return 1.0;
   float tmax = sg_shadowMaxDist;
-  // In a bounded scene the ray starts inside the bounding sphere (every surface is). Outside it, k f / t
-  // is at least k s / t, s the distance to the sphere, which only grows along a ray that started inside;
-  // so once k s / t >= res nothing further can lower res (with or without the bounds option).
-  // With a ground plane the sphere holds the objects only: the plane's share, k (side + s t) / t for a
-  // ray leaving it at slope s, only falls along the ray, to its value at tmax, which must clear res too.
+  // In a bounded scene every surface lies in the bounding sphere; grown to reach ro (lifted off the
+  // surface, so it may sit just outside), it still does. Outside that sphere k f / t is at least k s / t,
+  // s the distance to the sphere, and s / t only grows along a ray that starts inside it (s is convex in
+  // t and s(0) <= 0); so once k s / t >= res nothing further can lower res (with or without the bounds
+  // option). With a ground plane the sphere holds the objects only: the plane's share, k (side + s t) / t
+  // for a ray leaving it at slope s, only falls along the ray, to its value at tmax, which must clear res too.
   vec4 bound = sg_sceneBound;
-  bool bounded = bound.w > 0.0 && length(ro - bound.xyz) < bound.w;
+  bool bounded = bound.w > 0.0;
+  bound.w = max(bound.w, length(ro - bound.xyz));
   float groundFloor = 1e20;
 #ifdef SG_GROUND
   vec4 ground = sceneGround();
@@ -722,6 +747,7 @@ float sg_fogKeep(float x) {
 // One camera sample at pixel position px (in pixels), lens sample lens in [0,1)^2; returns the colour
 // of the current mode (linear; gamma is applied per pixel).
 vec3 sg_sample(vec2 px, vec2 lens) {
+  sg_fieldSign = 1.0;
   // Pinhole camera from eye, target and up (paper 3.3: a ray from the camera through the pixel).
   vec3 fw = normalize(sg_target - sg_eye);
   vec3 right = normalize(cross(fw, sg_up));
