@@ -34,7 +34,7 @@ vec3 sg_sample(vec2 px, vec2 lens) {
 
   if (sg_mode == 3 || sg_mode == 4) {
     if (!h.hit) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
-    vec4 ng = sg_normal(ro + rd * h.t, max(0.5 * max(eps, cone * h.t), 1e-4), h.d);
+    vec4 ng = sg_normal(ro + rd * h.t, max(0.5 * max(eps, cone * h.t), 1e-4));
     return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
   }
 
@@ -58,7 +58,7 @@ vec3 sg_sample(vec2 px, vec2 lens) {
     path += h.t;
     vec3 p = ro + rd * h.t;
     float hitEps = max(eps, cone * path);
-    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4), h.d).xyz;
+    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
     // The cone stops the march up to hitEps off the surface; shading from there would lighten AO and
     // shift shadows, so step back onto the surface along the normal (the field's safe radius, no evaluation).
     // (At most hitEps: a march that ran out of steps stays where it stopped.)

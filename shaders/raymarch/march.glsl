@@ -53,6 +53,15 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
   return h;
 }
 
+// The field a march samples: the objects alone where the ground plane is met by ray intersection
+// (split, see sg_march), else the whole scene.
+float sg_marchMap(vec3 p, bool split) {
+#ifdef SG_GROUND
+  if (split) return sg_mapObjects(p);
+#endif
+  return sg_map(p);
+}
+
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {
   SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
   bool relax = !sg_classic && sg_overRelax > 1.0;
@@ -113,11 +122,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
   for (int i = 0; i < SG_MAX_STEPS_CAP; i++) {
     if (i - outside >= sg_maxSteps) break;
     vec3 p = ro + rd * t;
-#ifdef SG_GROUND
-    float d = split ? sg_mapObjects(p) : sg_map(p);
-#else
-    float d = sg_map(p);
-#endif
+    float d = sg_marchMap(p, split);
     h.steps += 1.0;
     h.d = d;
     sampleT = t;
@@ -169,17 +174,12 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
       float jump = d * stepLength / (prevD - d);
       if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
-        // fa > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves the
-        // end that stays, so that the chord does not creep from one side).
+        // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves
+        // the end that stays, so that the chord does not creep from one side).
         float ta = t;
-        float fa = d;
         float ga = d;
         float tb = t + jump;
-#ifdef SG_GROUND
-        float fb = split ? sg_mapObjects(ro + rd * tb) : sg_map(ro + rd * tb);
-#else
-        float fb = sg_map(ro + rd * tb);
-#endif
+        float fb = sg_marchMap(ro + rd * tb, split);
         float gb = fb;
         h.steps += 1.0;
         for (int k = 0; k < 4; k++) {
@@ -191,11 +191,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
           }
           if (fb > 0.0 || k == 3) break;
           float tc = ta + (tb - ta) * ga / (ga - gb);
-#ifdef SG_GROUND
-          float fc = split ? sg_mapObjects(ro + rd * tc) : sg_map(ro + rd * tc);
-#else
-          float fc = sg_map(ro + rd * tc);
-#endif
+          float fc = sg_marchMap(ro + rd * tc, split);
           h.steps += 1.0;
           if (fc >= 0.0 && fc < max(eps, cone * (coneStart + tc))) {
             h.t = tc;
@@ -210,7 +206,6 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
             ga *= 0.5;
           } else {
             ta = tc;
-            fa = fc;
             ga = fc;
             gb *= 0.5;
           }

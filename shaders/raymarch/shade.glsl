@@ -1,12 +1,12 @@
 // ---- Shading: normals, lighting, ambient occlusion, subsurface scattering, soft shadows ------------
 
 // Surface normal from the field's gradient. xyz: unit normal; w: |grad f| estimated from the same samples.
-// Fast: forward differences from fp = f(p), which the march already has: 3 evaluations (first-order
-// differences; Quilez, "Normals for an SDF", iquilezles.org/articles/normalsSDF, on the choices). With h
-// half the hit epsilon the first-order error (h times the curvature) is far below a level of colour.
-// Classic: central differences, 6 evaluations, as ray marchers of the paper's time computed it
-// (Quilez 2008, "Rendering worlds with two triangles").
-vec4 sg_normal(vec3 p, float h, float fp) {
+// Fast: the tetrahedron technique, 4 evaluations at the corners k of a tetrahedron, sum k f(p + h k)
+// = 4 h grad f up to second-order terms (Quilez, "Normals for an SDF", iquilezles.org/articles/normalsSDF):
+// central-difference accuracy for two thirds of their cost. Classic: central differences, 6
+// evaluations, as ray marchers of the paper's time computed it (Quilez 2008, "Rendering worlds with two
+// triangles").
+vec4 sg_normal(vec3 p, float h) {
   vec3 g;
   float scale;
   if (sg_classic) {
@@ -14,8 +14,9 @@ vec4 sg_normal(vec3 p, float h, float fp) {
     g = vec3(sg_map(p + e.xyy) - sg_map(p - e.xyy), sg_map(p + e.yxy) - sg_map(p - e.yxy), sg_map(p + e.yyx) - sg_map(p - e.yyx));
     scale = 2.0 * h;
   } else {
-    g = vec3(sg_map(p + vec3(h, 0.0, 0.0)), sg_map(p + vec3(0.0, h, 0.0)), sg_map(p + vec3(0.0, 0.0, h))) - fp;
-    scale = h;
+    vec2 k = vec2(1.0, -1.0);
+    g = k.xyy * sg_map(p + k.xyy * h) + k.yyx * sg_map(p + k.yyx * h) + k.yxy * sg_map(p + k.yxy * h) + k.xxx * sg_map(p + k.xxx * h);
+    scale = 4.0 * h;
   }
   float len = length(g);
   return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / scale);

@@ -10,7 +10,7 @@ uniform float sg_fov; // 45 | vertical field of view in degrees
 uniform int sg_mode; // 0 | 0 colour, 1 depth, 2 steps, 3 normals, 4 distance quality (paper 3.3.2)
 uniform bool sg_classic; // false | the paper's march exactly: step 0.7, fixed epsilon, one bounding sphere
 uniform int sg_maxSteps; // 128 | march step limit (the loop runs to SG_MAX_STEPS_CAP and breaks here)
-uniform float sg_epsilon; // 0.001 | hit distance
+uniform float sg_epsilon; // 0.0005 | hit distance (classic mode: the paper's fixed 0.001)
 uniform float sg_maxDist; // 100 | far limit of every march
 uniform float sg_smoothing; // 1 | smoothing coefficient 0.1..1 times the scene's safe step factor (paper 3.3.1)
 uniform float sg_stepFactor; // 1 | 1 / Lipschitz bound of the scene, from packUniforms

@@ -93,3 +93,78 @@ export const documentShellSchema = documentSchema.extend({ nodes: nodeList(z.unk
 export function documentJsonSchema(): Record<string, unknown> {
   return z.toJSONSchema(documentSchema, { target: 'draft-2020-12', unrepresentable: 'any' }) as Record<string, unknown>;
 }
+
+// ---- The common case without zod ---------------------------------------------------------------
+// Every structural edit compiles the whole document, and zod's per-element parse was half the time
+// of a 500-node compile. These accept only elements that the schemas above surely accept, and return
+// what zod would (a copy holding the known keys); anything else (null) goes to zod, which alone
+// writes the diagnostics. schema.test.ts checks the agreement on generated elements.
+
+const IDENTIFIER = /^[A-Za-z0-9_-]+$/;
+const NAME = /^[a-z][A-Za-z0-9]*$/;
+const COLOUR = /^#[0-9a-fA-F]{6}$/;
+const NODE_KEYS = new Set(['id', 'kind', 'params', 'position', 'label', 'color']);
+const POSITION_KEYS = new Set(['x', 'y']);
+const EDGE_KEYS = new Set(['from', 'to']);
+const PORT_KEYS = new Set(['node', 'port']);
+
+const isRecord = (v: unknown): v is Record<string, unknown> => {
+  if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
+  const proto = Object.getPrototypeOf(v);
+  return proto === Object.prototype || proto === null;
+};
+const isFinite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= LIMITS.maxAbsNumber;
+const isIdentifier = (v: unknown): v is string => typeof v === 'string' && v.length >= 1 && v.length <= LIMITS.idLength && IDENTIFIER.test(v);
+// (A key holding undefined, which JSON cannot write, is left to zod too.)
+const hasOnly = (v: Record<string, unknown>, keys: ReadonlySet<string>) =>
+  Object.keys(v).every((k) => keys.has(k) && v[k] !== undefined) && Object.getOwnPropertySymbols(v).length === 0;
+
+function plainParamValue(v: unknown): z.infer<typeof paramValueSchema> | undefined {
+  if (typeof v === 'boolean' || isFinite(v)) return v;
+  if (typeof v === 'string') return v.length <= LIMITS.kindLength ? v : undefined;
+  if (Array.isArray(v) && v.length === 3 && isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2])) return [v[0], v[1], v[2]];
+  return undefined;
+}
+
+/** The node as nodeSchema would parse it, or null when only zod can say (it may be invalid). */
+export function plainNode(v: unknown): z.infer<typeof nodeSchema> | null {
+  if (!isRecord(v) || !hasOnly(v, NODE_KEYS)) return null;
+  const { id, kind, params, position, label, color } = v;
+  if (!isIdentifier(id) || typeof kind !== 'string' || kind.length < 1 || kind.length > LIMITS.kindLength) return null;
+  if (!isRecord(params) || !isRecord(position) || Object.getOwnPropertySymbols(params).length > 0) return null;
+  const names = Object.keys(params);
+  if (names.length > LIMITS.paramsPerNode) return null;
+  const outParams: Record<string, z.infer<typeof paramValueSchema>> = {};
+  for (const n of names) {
+    if (n.length > LIMITS.idLength || !NAME.test(n)) return null;
+    const value = plainParamValue(params[n]);
+    if (value === undefined) return null;
+    outParams[n] = value;
+  }
+  if (!hasOnly(position, POSITION_KEYS) || !isFinite(position.x) || !isFinite(position.y)) return null;
+  const out: z.infer<typeof nodeSchema> = { id, kind, params: outParams, position: { x: position.x, y: position.y } };
+  if (label !== undefined) {
+    if (typeof label !== 'string' || label.length > LIMITS.labelLength) return null;
+    out.label = label;
+  }
+  if (color !== undefined) {
+    if (typeof color !== 'string' || !COLOUR.test(color)) return null;
+    out.color = color;
+  }
+  return out;
+}
+
+function plainPort(v: unknown): { node: string; port: string } | null {
+  if (!isRecord(v) || !hasOnly(v, PORT_KEYS)) return null;
+  const { node, port } = v;
+  if (!isIdentifier(node) || typeof port !== 'string' || port.length > LIMITS.idLength || !NAME.test(port)) return null;
+  return { node, port };
+}
+
+/** The edge as edgeSchema would parse it, or null when only zod can say. */
+export function plainEdge(v: unknown): z.infer<typeof edgeSchema> | null {
+  if (!isRecord(v) || !hasOnly(v, EDGE_KEYS)) return null;
+  const from = plainPort(v.from);
+  const to = from && plainPort(v.to);
+  return from && to ? { from, to } : null;
+}

@@ -1,5 +1,5 @@
 import { LIMITS } from './limits.js';
-import { documentShellSchema, edgeSchema, nodeSchema } from './schema.js';
+import { documentShellSchema, edgeSchema, nodeSchema, plainEdge, plainNode } from './schema.js';
 import { formatPath } from './path.js';
 import { inputPorts, OUTPUT_KIND, type Catalog, type ParamSpec } from './signature.js';
 import { topoSort } from './topoSort.js';
@@ -78,7 +78,13 @@ function checkSchema(input: unknown): Result<SceneDocument> {
     const out: T[] = [];
     // A list over its limit is refused as a whole (the shell said so) without reading its elements.
     if (!Array.isArray(list) || list.length > limit) return out;
+    const plain = key === 'nodes' ? plainNode : plainEdge;
     for (let i = 0; i < list.length && !report.full; i++) {
+      const fast = plain(list[i]);
+      if (fast) {
+        out.push(fast as T);
+        continue;
+      }
       const r = schema.safeParse(list[i]);
       if (r.success) out.push(r.data as T);
       else addIssues(r.error.issues as Issue[], [key, i]);

@@ -14,7 +14,7 @@ const float sg_fov = 45.0;
 const int sg_mode = 0;
 const bool sg_classic = false;
 const int sg_maxSteps = 128;
-const float sg_epsilon = 0.001;
+const float sg_epsilon = 0.0005;
 const float sg_maxDist = 100.0;
 const float sg_smoothing = 1.0;
 const float sg_stepFactor = 0.909090909;
@@ -268,6 +268,15 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
   return h;
 }
 
+// The field a march samples: the objects alone where the ground plane is met by ray intersection
+// (split, see sg_march), else the whole scene.
+float sg_marchMap(vec3 p, bool split) {
+#ifdef SG_GROUND
+  if (split) return sg_mapObjects(p);
+#endif
+  return sg_map(p);
+}
+
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {
   SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
   bool relax = !sg_classic && sg_overRelax > 1.0;
@@ -328,11 +337,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
   for (int i = 0; i < SG_MAX_STEPS_CAP; i++) {
     if (i - outside >= sg_maxSteps) break;
     vec3 p = ro + rd * t;
-#ifdef SG_GROUND
-    float d = split ? sg_mapObjects(p) : sg_map(p);
-#else
-    float d = sg_map(p);
-#endif
+    float d = sg_marchMap(p, split);
     h.steps += 1.0;
     h.d = d;
     sampleT = t;
@@ -384,17 +389,12 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
       float jump = d * stepLength / (prevD - d);
       if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
-        // fa > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves the
-        // end that stays, so that the chord does not creep from one side).
+        // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves
+        // the end that stays, so that the chord does not creep from one side).
         float ta = t;
-        float fa = d;
         float ga = d;
         float tb = t + jump;
-#ifdef SG_GROUND
-        float fb = split ? sg_mapObjects(ro + rd * tb) : sg_map(ro + rd * tb);
-#else
-        float fb = sg_map(ro + rd * tb);
-#endif
+        float fb = sg_marchMap(ro + rd * tb, split);
         float gb = fb;
         h.steps += 1.0;
         for (int k = 0; k < 4; k++) {
@@ -406,11 +406,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
           }
           if (fb > 0.0 || k == 3) break;
           float tc = ta + (tb - ta) * ga / (ga - gb);
-#ifdef SG_GROUND
-          float fc = split ? sg_mapObjects(ro + rd * tc) : sg_map(ro + rd * tc);
-#else
-          float fc = sg_map(ro + rd * tc);
-#endif
+          float fc = sg_marchMap(ro + rd * tc, split);
           h.steps += 1.0;
           if (fc >= 0.0 && fc < max(eps, cone * (coneStart + tc))) {
             h.t = tc;
@@ -425,7 +421,6 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
             ga *= 0.5;
           } else {
             ta = tc;
-            fa = fc;
             ga = fc;
             gb *= 0.5;
           }
@@ -469,12 +464,12 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
 // ---- Shading: normals, lighting, ambient occlusion, subsurface scattering, soft shadows ------------
 
 // Surface normal from the field's gradient. xyz: unit normal; w: |grad f| estimated from the same samples.
-// Fast: forward differences from fp = f(p), which the march already has: 3 evaluations (first-order
-// differences; Quilez, "Normals for an SDF", iquilezles.org/articles/normalsSDF, on the choices). With h
-// half the hit epsilon the first-order error (h times the curvature) is far below a level of colour.
-// Classic: central differences, 6 evaluations, as ray marchers of the paper's time computed it
-// (Quilez 2008, "Rendering worlds with two triangles").
-vec4 sg_normal(vec3 p, float h, float fp) {
+// Fast: the tetrahedron technique, 4 evaluations at the corners k of a tetrahedron, sum k f(p + h k)
+// = 4 h grad f up to second-order terms (Quilez, "Normals for an SDF", iquilezles.org/articles/normalsSDF):
+// central-difference accuracy for two thirds of their cost. Classic: central differences, 6
+// evaluations, as ray marchers of the paper's time computed it (Quilez 2008, "Rendering worlds with two
+// triangles").
+vec4 sg_normal(vec3 p, float h) {
   vec3 g;
   float scale;
   if (sg_classic) {
@@ -482,8 +477,9 @@ vec4 sg_normal(vec3 p, float h, float fp) {
     g = vec3(sg_map(p + e.xyy) - sg_map(p - e.xyy), sg_map(p + e.yxy) - sg_map(p - e.yxy), sg_map(p + e.yyx) - sg_map(p - e.yyx));
     scale = 2.0 * h;
   } else {
-    g = vec3(sg_map(p + vec3(h, 0.0, 0.0)), sg_map(p + vec3(0.0, h, 0.0)), sg_map(p + vec3(0.0, 0.0, h))) - fp;
-    scale = h;
+    vec2 k = vec2(1.0, -1.0);
+    g = k.xyy * sg_map(p + k.xyy * h) + k.yyx * sg_map(p + k.yyx * h) + k.yxy * sg_map(p + k.yxy * h) + k.xxx * sg_map(p + k.xxx * h);
+    scale = 4.0 * h;
   }
   float len = length(g);
   return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / scale);
@@ -706,7 +702,7 @@ vec3 sg_sample(vec2 px, vec2 lens) {
 
   if (sg_mode == 3 || sg_mode == 4) {
     if (!h.hit) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
-    vec4 ng = sg_normal(ro + rd * h.t, max(0.5 * max(eps, cone * h.t), 1e-4), h.d);
+    vec4 ng = sg_normal(ro + rd * h.t, max(0.5 * max(eps, cone * h.t), 1e-4));
     return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
   }
 
@@ -730,7 +726,7 @@ vec3 sg_sample(vec2 px, vec2 lens) {
     path += h.t;
     vec3 p = ro + rd * h.t;
     float hitEps = max(eps, cone * path);
-    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4), h.d).xyz;
+    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
     // The cone stops the march up to hitEps off the surface; shading from there would lighten AO and
     // shift shadows, so step back onto the surface along the normal (the field's safe radius, no evaluation).
     // (At most hitEps: a march that ran out of steps stays where it stopped.)

@@ -52,10 +52,12 @@ describe('culling of the scaling scenes', () => {
   });
 });
 
+/** One-shape evaluators by scene name and shape id. */
+const singleShapes = new Map<string, (p: [number, number, number]) => number>();
+
 /** A one-shape evaluator: the document reduced to the chain above `shapeId` (material, translate, shape). */
 function scalingSceneOf(doc: ReturnType<typeof scalingScene>, shapeId: string): (p: [number, number, number]) => number {
-  const cache = (scalingSceneOf as unknown as { cache?: Map<string, (p: [number, number, number]) => number> }).cache ?? new Map();
-  (scalingSceneOf as unknown as { cache: typeof cache }).cache = cache;
+  const cache = singleShapes;
   const key = `${doc.name}/${shapeId}`;
   const hit = cache.get(key);
   if (hit) return hit;
