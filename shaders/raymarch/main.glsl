@@ -27,26 +27,23 @@ vec3 sg_sample(vec2 px, vec2 lens) {
 
   float cone = (sg_classic || !sg_coneEpsilon) ? 0.0 : pixelRadius;
   float eps = sg_classic ? SG_CLASSIC_EPSILON : sg_epsilon;
-  SgHit h = sg_march(ro, rd, 0.0, sg_maxDist, cone, 0.0);
-  // Paper 3.3.2: depth is proportional to the distance from the camera; steps is the march count.
-  if (sg_mode == 1) return vec3(h.hit ? clamp(h.t / sg_depthRange, 0.0, 1.0) : 1.0);
-  if (sg_mode == 2) return sg_heat(h.steps / max(sg_stepsRange, 1.0));
-
-  if (sg_mode == 3 || sg_mode == 4) {
-    if (!h.hit) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
-    vec4 ng = sg_normal(ro + rd * h.t, max(0.5 * max(eps, cone * h.t), 1e-4));
-    return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
-  }
 
   // Colour: shade, then follow mirror reflections (paper 3.5.2). acc gathers colour, thr is the
   // fraction of the pixel still to be filled by later segments (fog and reflectivity both take a share).
+  // The camera ray is the loop's first segment, so that the shader holds one march and one normal:
+  // every call of sg_map is a copy of the whole scene in the compiled program, and loops from SG_ZERO
+  // stay loops (a driver unrolling them copies their calls again).
   vec3 lightDir = normalize(sg_lightDir);
   vec3 acc = vec3(0.0);
   float thr = 1.0;
   float path = 0.0;
   float reflStart = 0.0;
-  for (int b = 0; b < SG_REFLECTION_BOUNCES + 1; b++) {
-    if (b > 0) h = sg_march(ro, rd, reflStart, sg_maxDist, cone, path);
+  for (int b = SG_ZERO; b < SG_REFLECTION_BOUNCES + 1; b++) {
+    SgHit h = sg_march(ro, rd, reflStart, sg_maxDist, cone, path);
+    // Paper 3.3.2: depth is proportional to the distance from the camera; steps is the march count.
+    if (b == 0 && sg_mode == 1) return vec3(h.hit ? clamp(h.t / sg_depthRange, 0.0, 1.0) : 1.0);
+    if (b == 0 && sg_mode == 2) return sg_heat(h.steps / max(sg_stepsRange, 1.0));
+    if (b == 0 && !h.hit && (sg_mode == 3 || sg_mode == 4)) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
     if (!h.hit) {
       vec3 bg = sg_background;
       // Glow from near misses of the primary ray: brighter the closer the ray passed the surface.
@@ -58,7 +55,9 @@ vec3 sg_sample(vec2 px, vec2 lens) {
     path += h.t;
     vec3 p = ro + rd * h.t;
     float hitEps = max(eps, cone * path);
-    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
+    vec4 ng = sg_normal(p, max(0.5 * hitEps, 1e-4));
+    if (sg_mode == 3 || sg_mode == 4) return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
+    vec3 n = ng.xyz;
     // The cone stops the march up to hitEps off the surface; shading from there would lighten AO and
     // shift shadows, so step back onto the surface along the normal (the field's safe radius, no evaluation).
     // (At most hitEps: a march that ran out of steps stays where it stopped.)
@@ -98,8 +97,8 @@ vec4 sg_pixel(vec2 fragCoord) {
   vec2 jitter = sg_frame > 0.0 ? sg_sequenceR(sg_frame) - 0.5 : vec2(0.0);
   vec2 rotation = sg_hashPair(fragCoord + 17.0 * fract(sg_frame * 0.618034));
   vec3 sum = vec3(0.0);
-  for (int sy = 0; sy < SG_AA_GRID; sy++) {
-    for (int sx = 0; sx < SG_AA_GRID; sx++) {
+  for (int sy = SG_ZERO; sy < SG_AA_GRID; sy++) {
+    for (int sx = SG_ZERO; sx < SG_AA_GRID; sx++) {
       float index = float(sy * SG_AA_GRID + sx);
       vec2 offset = (vec2(float(sx), float(sy)) + 0.5 + jitter) / float(SG_AA_GRID) - 0.5;
       vec2 lens = fract(sg_sequenceR(sg_frame * float(SG_AA_GRID * SG_AA_GRID) + index) + rotation);

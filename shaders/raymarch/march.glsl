@@ -119,7 +119,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
   float sampleT = t;
   // Samples before tEnter do not count against sg_maxSteps (so both ways have the same budget inside).
   int outside = 0;
-  for (int i = 0; i < SG_MAX_STEPS_CAP; i++) {
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
     if (i - outside >= sg_maxSteps) break;
     vec3 p = ro + rd * t;
     float d = sg_marchMap(p, split);
@@ -182,7 +182,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
         float fb = sg_marchMap(ro + rd * tb, split);
         float gb = fb;
         h.steps += 1.0;
-        for (int k = 0; k < 4; k++) {
+        for (int k = SG_ZERO; k < 4; k++) {
           if (fb >= 0.0 && fb < max(eps, cone * (coneStart + tb))) {
             h.t = tb;
             h.d = fb;

@@ -6,20 +6,21 @@
 // central-difference accuracy for two thirds of their cost. Classic: central differences, 6
 // evaluations, as ray marchers of the paper's time computed it (Quilez 2008, "Rendering worlds with two
 // triangles").
+// Both are one loop around one evaluation (each call of sg_map is a copy of the scene in the compiled
+// program; a loop from SG_ZERO is not unrolled): sum k f(p + h k) over the offsets k.
 vec4 sg_normal(vec3 p, float h) {
-  vec3 g;
-  float scale;
-  if (sg_classic) {
-    vec2 e = vec2(h, 0.0);
-    g = vec3(sg_map(p + e.xyy) - sg_map(p - e.xyy), sg_map(p + e.yxy) - sg_map(p - e.yxy), sg_map(p + e.yyx) - sg_map(p - e.yyx));
-    scale = 2.0 * h;
-  } else {
-    vec2 k = vec2(1.0, -1.0);
-    g = k.xyy * sg_map(p + k.xyy * h) + k.yyx * sg_map(p + k.yyx * h) + k.yxy * sg_map(p + k.yxy * h) + k.xxx * sg_map(p + k.xxx * h);
-    scale = 4.0 * h;
+  vec3 g = vec3(0.0);
+  int count = sg_classic ? 6 : 4;
+  for (int i = SG_ZERO; i < 6; i++) {
+    if (i >= count) break;
+    // Classic: +-x, +-y, +-z. Fast: the corners (1,-1,-1), (-1,-1,1), (-1,1,-1), (1,1,1).
+    vec3 axis = i < 2 ? vec3(1.0, 0.0, 0.0) : i < 4 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
+    vec3 k = sg_classic ? axis * (i == 0 || i == 2 || i == 4 ? 1.0 : -1.0)
+                        : vec3(i == 0 || i == 3 ? 1.0 : -1.0, i >= 2 ? 1.0 : -1.0, i == 1 || i == 3 ? 1.0 : -1.0);
+    g += k * sg_map(p + k * h);
   }
   float len = length(g);
-  return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / scale);
+  return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / ((sg_classic ? 2.0 : 4.0) * h));
 }
 
 // Ambient occlusion, equation (3): ao = 1 - k * sum_{i=1..5} 2^-i (i*delta - f(p + n*i*delta)) (paper 3.5.4).
@@ -29,29 +30,28 @@ vec4 sg_normal(vec3 p, float h) {
 // k times their sum is under half a level of 8-bit colour they are left out. The result is the same.
 float sg_ambientOcclusion(vec3 p, vec3 n, float outer) {
   if (sg_aoStrength <= 0.0) return 1.0;
+  // Both modes run one loop from the outermost sample in (one evaluation site, see sg_normal);
+  // fast mode has the outermost already and may stop early.
+  float lip = 1.0 / max(sg_stepFactor, 1e-3);
   float sum = 0.0;
-  if (sg_classic) {
-    float w = 0.5;
-    for (int i = 1; i <= 5; i++) {
-      float x = float(i) * sg_aoStep;
-      sum += w * (x - sg_map(p + n * x));
-      w *= 0.5;
-    }
-  } else {
-    float lip = 1.0 / max(sg_stepFactor, 1e-3);
-    float fj = outer;
-    float xj = 5.0 * sg_aoStep;
+  float fj = outer;
+  float xj = 5.0 * sg_aoStep;
+  int first = 5;
+  if (!sg_classic) {
     sum = (xj - fj) / 32.0;
-    for (int i = 4; i >= 1; i--) {
-      // Sums over the inner samples m = 1..i of 2^-m and of 2^-m x_m.
-      float wi = 1.0 - exp2(-float(i));
-      float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
-      if (sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
-      float x = float(i) * sg_aoStep;
-      fj = sg_map(p + n * x);
-      xj = x;
-      sum += exp2(-float(i)) * (x - fj);
-    }
+    first = 4;
+  }
+  for (int j = SG_ZERO; j < 5; j++) {
+    int i = first - j;
+    if (i < 1) break;
+    // Sums over the inner samples m = 1..i of 2^-m and of 2^-m x_m.
+    float wi = 1.0 - exp2(-float(i));
+    float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
+    if (!sg_classic && sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
+    float x = float(i) * sg_aoStep;
+    fj = sg_map(p + n * x);
+    xj = x;
+    sum += exp2(-float(i)) * (x - fj);
   }
   return clamp(1.0 - sg_aoStrength * sum, 0.0, 1.0);
 }
@@ -66,7 +66,7 @@ float sg_subsurface(vec3 p, vec3 rd, vec3 n, float d0) {
   float cosTheta = max(-dot(rd, n), 0.02);
   float sum = 0.0;
   float w = 0.5;
-  for (int i = 1; i <= 5; i++) {
+  for (int i = SG_ZERO + 1; i <= 5; i++) {
     float x = float(i) * sg_sssStep;
     sum += w * clamp(1.0 + (sg_map(p + rd * x) - d0) / (x * cosTheta), 0.0, 1.0);
     w *= 0.5;
@@ -152,7 +152,7 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
   float prevRadius = 0.0;
   float step = 0.0;
   bool relaxed = false;
-  for (int i = 0; i < SG_MAX_STEPS_CAP; i++) {
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
     if (i >= sg_shadowSteps) break;
     vec3 p = ro + rd * t;
     float d = sg_map(p);

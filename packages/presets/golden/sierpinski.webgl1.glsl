@@ -333,7 +333,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
   float sampleT = t;
   // Samples before tEnter do not count against sg_maxSteps (so both ways have the same budget inside).
   int outside = 0;
-  for (int i = 0; i < SG_MAX_STEPS_CAP; i++) {
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
     if (i - outside >= sg_maxSteps) break;
     vec3 p = ro + rd * t;
     float d = sg_marchMap(p, split);
@@ -396,7 +396,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
         float fb = sg_marchMap(ro + rd * tb, split);
         float gb = fb;
         h.steps += 1.0;
-        for (int k = 0; k < 4; k++) {
+        for (int k = SG_ZERO; k < 4; k++) {
           if (fb >= 0.0 && fb < max(eps, cone * (coneStart + tb))) {
             h.t = tb;
             h.d = fb;
@@ -468,20 +468,21 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
 // central-difference accuracy for two thirds of their cost. Classic: central differences, 6
 // evaluations, as ray marchers of the paper's time computed it (Quilez 2008, "Rendering worlds with two
 // triangles").
+// Both are one loop around one evaluation (each call of sg_map is a copy of the scene in the compiled
+// program; a loop from SG_ZERO is not unrolled): sum k f(p + h k) over the offsets k.
 vec4 sg_normal(vec3 p, float h) {
-  vec3 g;
-  float scale;
-  if (sg_classic) {
-    vec2 e = vec2(h, 0.0);
-    g = vec3(sg_map(p + e.xyy) - sg_map(p - e.xyy), sg_map(p + e.yxy) - sg_map(p - e.yxy), sg_map(p + e.yyx) - sg_map(p - e.yyx));
-    scale = 2.0 * h;
-  } else {
-    vec2 k = vec2(1.0, -1.0);
-    g = k.xyy * sg_map(p + k.xyy * h) + k.yyx * sg_map(p + k.yyx * h) + k.yxy * sg_map(p + k.yxy * h) + k.xxx * sg_map(p + k.xxx * h);
-    scale = 4.0 * h;
+  vec3 g = vec3(0.0);
+  int count = sg_classic ? 6 : 4;
+  for (int i = SG_ZERO; i < 6; i++) {
+    if (i >= count) break;
+    // Classic: +-x, +-y, +-z. Fast: the corners (1,-1,-1), (-1,-1,1), (-1,1,-1), (1,1,1).
+    vec3 axis = i < 2 ? vec3(1.0, 0.0, 0.0) : i < 4 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
+    vec3 k = sg_classic ? axis * (i == 0 || i == 2 || i == 4 ? 1.0 : -1.0)
+                        : vec3(i == 0 || i == 3 ? 1.0 : -1.0, i >= 2 ? 1.0 : -1.0, i == 1 || i == 3 ? 1.0 : -1.0);
+    g += k * sg_map(p + k * h);
   }
   float len = length(g);
-  return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / scale);
+  return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / ((sg_classic ? 2.0 : 4.0) * h));
 }
 
 // Ambient occlusion, equation (3): ao = 1 - k * sum_{i=1..5} 2^-i (i*delta - f(p + n*i*delta)) (paper 3.5.4).
@@ -491,29 +492,28 @@ vec4 sg_normal(vec3 p, float h) {
 // k times their sum is under half a level of 8-bit colour they are left out. The result is the same.
 float sg_ambientOcclusion(vec3 p, vec3 n, float outer) {
   if (sg_aoStrength <= 0.0) return 1.0;
+  // Both modes run one loop from the outermost sample in (one evaluation site, see sg_normal);
+  // fast mode has the outermost already and may stop early.
+  float lip = 1.0 / max(sg_stepFactor, 1e-3);
   float sum = 0.0;
-  if (sg_classic) {
-    float w = 0.5;
-    for (int i = 1; i <= 5; i++) {
-      float x = float(i) * sg_aoStep;
-      sum += w * (x - sg_map(p + n * x));
-      w *= 0.5;
-    }
-  } else {
-    float lip = 1.0 / max(sg_stepFactor, 1e-3);
-    float fj = outer;
-    float xj = 5.0 * sg_aoStep;
+  float fj = outer;
+  float xj = 5.0 * sg_aoStep;
+  int first = 5;
+  if (!sg_classic) {
     sum = (xj - fj) / 32.0;
-    for (int i = 4; i >= 1; i--) {
-      // Sums over the inner samples m = 1..i of 2^-m and of 2^-m x_m.
-      float wi = 1.0 - exp2(-float(i));
-      float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
-      if (sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
-      float x = float(i) * sg_aoStep;
-      fj = sg_map(p + n * x);
-      xj = x;
-      sum += exp2(-float(i)) * (x - fj);
-    }
+    first = 4;
+  }
+  for (int j = SG_ZERO; j < 5; j++) {
+    int i = first - j;
+    if (i < 1) break;
+    // Sums over the inner samples m = 1..i of 2^-m and of 2^-m x_m.
+    float wi = 1.0 - exp2(-float(i));
+    float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
+    if (!sg_classic && sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
+    float x = float(i) * sg_aoStep;
+    fj = sg_map(p + n * x);
+    xj = x;
+    sum += exp2(-float(i)) * (x - fj);
   }
   return clamp(1.0 - sg_aoStrength * sum, 0.0, 1.0);
 }
@@ -528,7 +528,7 @@ float sg_subsurface(vec3 p, vec3 rd, vec3 n, float d0) {
   float cosTheta = max(-dot(rd, n), 0.02);
   float sum = 0.0;
   float w = 0.5;
-  for (int i = 1; i <= 5; i++) {
+  for (int i = SG_ZERO + 1; i <= 5; i++) {
     float x = float(i) * sg_sssStep;
     sum += w * clamp(1.0 + (sg_map(p + rd * x) - d0) / (x * cosTheta), 0.0, 1.0);
     w *= 0.5;
@@ -614,7 +614,7 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
   float prevRadius = 0.0;
   float step = 0.0;
   bool relaxed = false;
-  for (int i = 0; i < SG_MAX_STEPS_CAP; i++) {
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
     if (i >= sg_shadowSteps) break;
     vec3 p = ro + rd * t;
     float d = sg_map(p);
@@ -694,26 +694,23 @@ vec3 sg_sample(vec2 px, vec2 lens) {
 
   float cone = (sg_classic || !sg_coneEpsilon) ? 0.0 : pixelRadius;
   float eps = sg_classic ? SG_CLASSIC_EPSILON : sg_epsilon;
-  SgHit h = sg_march(ro, rd, 0.0, sg_maxDist, cone, 0.0);
-  // Paper 3.3.2: depth is proportional to the distance from the camera; steps is the march count.
-  if (sg_mode == 1) return vec3(h.hit ? clamp(h.t / sg_depthRange, 0.0, 1.0) : 1.0);
-  if (sg_mode == 2) return sg_heat(h.steps / max(sg_stepsRange, 1.0));
-
-  if (sg_mode == 3 || sg_mode == 4) {
-    if (!h.hit) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
-    vec4 ng = sg_normal(ro + rd * h.t, max(0.5 * max(eps, cone * h.t), 1e-4));
-    return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
-  }
 
   // Colour: shade, then follow mirror reflections (paper 3.5.2). acc gathers colour, thr is the
   // fraction of the pixel still to be filled by later segments (fog and reflectivity both take a share).
+  // The camera ray is the loop's first segment, so that the shader holds one march and one normal:
+  // every call of sg_map is a copy of the whole scene in the compiled program, and loops from SG_ZERO
+  // stay loops (a driver unrolling them copies their calls again).
   vec3 lightDir = normalize(sg_lightDir);
   vec3 acc = vec3(0.0);
   float thr = 1.0;
   float path = 0.0;
   float reflStart = 0.0;
-  for (int b = 0; b < SG_REFLECTION_BOUNCES + 1; b++) {
-    if (b > 0) h = sg_march(ro, rd, reflStart, sg_maxDist, cone, path);
+  for (int b = SG_ZERO; b < SG_REFLECTION_BOUNCES + 1; b++) {
+    SgHit h = sg_march(ro, rd, reflStart, sg_maxDist, cone, path);
+    // Paper 3.3.2: depth is proportional to the distance from the camera; steps is the march count.
+    if (b == 0 && sg_mode == 1) return vec3(h.hit ? clamp(h.t / sg_depthRange, 0.0, 1.0) : 1.0);
+    if (b == 0 && sg_mode == 2) return sg_heat(h.steps / max(sg_stepsRange, 1.0));
+    if (b == 0 && !h.hit && (sg_mode == 3 || sg_mode == 4)) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
     if (!h.hit) {
       vec3 bg = sg_background;
       // Glow from near misses of the primary ray: brighter the closer the ray passed the surface.
@@ -725,7 +722,9 @@ vec3 sg_sample(vec2 px, vec2 lens) {
     path += h.t;
     vec3 p = ro + rd * h.t;
     float hitEps = max(eps, cone * path);
-    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
+    vec4 ng = sg_normal(p, max(0.5 * hitEps, 1e-4));
+    if (sg_mode == 3 || sg_mode == 4) return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
+    vec3 n = ng.xyz;
     // The cone stops the march up to hitEps off the surface; shading from there would lighten AO and
     // shift shadows, so step back onto the surface along the normal (the field's safe radius, no evaluation).
     // (At most hitEps: a march that ran out of steps stays where it stopped.)
@@ -765,8 +764,8 @@ vec4 sg_pixel(vec2 fragCoord) {
   vec2 jitter = sg_frame > 0.0 ? sg_sequenceR(sg_frame) - 0.5 : vec2(0.0);
   vec2 rotation = sg_hashPair(fragCoord + 17.0 * fract(sg_frame * 0.618034));
   vec3 sum = vec3(0.0);
-  for (int sy = 0; sy < SG_AA_GRID; sy++) {
-    for (int sx = 0; sx < SG_AA_GRID; sx++) {
+  for (int sy = SG_ZERO; sy < SG_AA_GRID; sy++) {
+    for (int sx = SG_ZERO; sx < SG_AA_GRID; sx++) {
       float index = float(sy * SG_AA_GRID + sx);
       vec2 offset = (vec2(float(sx), float(sy)) + 0.5 + jitter) / float(SG_AA_GRID) - 0.5;
       vec2 lens = fract(sg_sequenceR(sg_frame * float(SG_AA_GRID * SG_AA_GRID) + index) + rotation);
