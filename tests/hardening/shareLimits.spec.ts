@@ -43,15 +43,15 @@ test('a share hash too long to be a scene is refused before decoding, also when 
   await waitSaved(page);
   const before = await currentDoc(page);
 
-  // 1.5 million base64url characters: past the limit, within the browser's 2 MB URL limit.
-  const payload = 'A'.repeat(MAX_HASH_CHARS + MAX_HASH_CHARS / 2);
+  // One base64url character past the limit (the browser's URL limit is 2 MB).
+  const payload = 'A'.repeat(MAX_HASH_CHARS + 1);
   const spent = await page.evaluate((h) => {
     const t = performance.now();
     window.location.hash = h;
     return new Promise<number>((resolve) => window.addEventListener('hashchange', () => resolve(performance.now() - t), { once: true }));
   }, SHARE_PREFIX + payload);
   const dialog = page.getByRole('dialog', { name: 'Could not open the scene' });
-  await expect(dialog).toContainText('The share link is too long (1,572,864 characters; a scene link has at most 1,048,576); it was not opened.');
+  await expect(dialog).toContainText('The share link is too long (1,048,577 characters; a scene link has at most 1,048,576); it was not opened.');
   expect(spent).toBeLessThan(5_000);
   expect(await currentDoc(page)).toEqual(before);
   await dialog.getByRole('button', { name: 'Close', exact: true }).first().click();
