@@ -23,11 +23,9 @@ interface RendererLike {
   setCamera(c: object): void;
   setOptions(o: object): boolean;
   stats: { timer: 'gpu' | 'cpu'; frameTimeMs: number | null };
-  on(name: 'compile', fn: (e: { ok: boolean; ms: number }) => void): () => void;
 }
 interface BenchWindow {
   sdfgraph: { current(): RendererLike | null };
-  sgBenchCompiles?: number[];
 }
 
 /** The GPU renderer and vendor strings the page's WebGL reports (unmasked when the browser allows). */
@@ -45,22 +43,6 @@ export async function gpuStrings(page: Page): Promise<{ renderer: string; vendor
       gpuTimer: r.stats.timer === 'gpu',
     };
   });
-}
-
-/** Starts recording the renderer's shader compile + link times (its `compile` event). */
-export async function recordCompiles(page: Page): Promise<void> {
-  await page.evaluate(() => {
-    const w = globalThis as unknown as BenchWindow;
-    const r = w.sdfgraph.current();
-    if (!r) throw new Error('render something first');
-    w.sgBenchCompiles = [];
-    r.on('compile', (e) => w.sgBenchCompiles!.push(e.ms));
-  });
-}
-
-/** The compile + link time of the newest shader compiled since recordCompiles, in ms. */
-export async function lastCompileMs(page: Page): Promise<number | null> {
-  return page.evaluate(() => (globalThis as unknown as BenchWindow).sgBenchCompiles?.at(-1) ?? null);
 }
 
 export interface FrameTiming {

@@ -129,7 +129,7 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null): string {
   const sc = s.scalingEvalsRatio;
   out.push(`Scaling (fast, largest over smallest scene): ${f2(sc)}x the evaluations per pixel (goal <= 3: ${sc === null ? '–' : yes(sc <= 3)}), ${f2(s.scalingPrimitiveEvalsRatio)}x the primitive evaluations, ${f2(s.scalingMsRatio)}x the frame time.`);
   out.push(`A ${r.compile500.nodes}-node graph compiles (compileGraph, TypeScript) in ${f2(r.compile500.medianMs)} ms (median wall time of ${r.compile500.runs} runs; goal < 10 ms: ${yes(r.compile500.medianMs < 10)}); the process's CPU time is ${f2(r.compile500.cpuMedianMs)} ms per run (mean, garbage-collector threads included)${r.compile500.remeasured ? `; measured ${r.compile500.remeasured}` : ''}.`, '');
-  out.push('Frame times here come from a software rasterizer on shared CPU cores and are noisy; the evaluation counts are exact and the same on any GPU. The native GPU benchmark below has real GPU times.', '');
+  out.push('Frame times here come from a software rasterizer on shared CPU cores and are noisy; the evaluation counts are exact and the same on any GPU. The native GPU benchmark below has real GPU times. Shader compile ms is the first render of a new shader minus the same render again: the drivers do their work at the first draw (ANGLE builds the pipeline there), not in compileShader and linkProgram. Paper and fast share one shader (the mode is a uniform).', '');
   for (const size of r.settings.sizes) {
     out.push(`## Presets at ${size}`, '');
     out.push('| preset | mode | bounds | evals/px mean | p95 | max | ms/frame | shader compile ms | TS compile ms (CPU) | holes | mean abs error |');

@@ -4,7 +4,7 @@ import { DEFAULT_RENDER_OPTIONS, type RenderOptions } from '@sdfgraph/renderer';
 import type { Harness, RenderedImage, RenderRequest } from '../headless.js';
 import { bakedScene, countingScene, plainScene, withoutCullTests } from './instrument.js';
 import { boundsOption, hitMaskOptions, MODE_OPTIONS, REFERENCE_OPTIONS, type BenchMode } from './modes.js';
-import { lastCompileMs, recordCompiles, timeFrames, type FrameTiming } from './page.js';
+import { timeFrames, type FrameTiming } from './page.js';
 import { countStats, hitMask, holes, meanAbsError, median, type CountStats } from './stats.js';
 
 /** One scene at one size, in one mode, bounds off or on. */
@@ -20,7 +20,7 @@ export interface BenchRow {
   evalsPerPixelMax: number;
   msPerFrame: number;
   timer: FrameTiming['timer'];
-  /** Shader compile + link of the scene's colour shader in the browser, ms. */
+  /** Shader compile + link + pipeline of the scene's colour shader in the browser (its first render minus a second), ms. */
   compileMs: number | null;
   /** compileGraph (TypeScript) median, ms: wall time and CPU time. */
   tsCompileMs: number;
@@ -140,8 +140,17 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
         reference = { color, mask: hitMask(depth) };
       }
       for (const c of measured) {
+        const started = performance.now();
         const img = await render(h, { doc, size, options: opts(c) });
-        if (img.compiled || compileMs === null) compileMs = (await lastCompileMs(h.page)) ?? compileMs;
+        if (img.compiled) {
+          // The driver's real work (ANGLE builds the pipeline, SwiftShader its code) comes with the
+          // first draw, not with compileShader / linkProgram: the first request's time minus that of
+          // the same request again (same draw, readback and transfer, no compile).
+          const first = performance.now() - started;
+          const again = performance.now();
+          await render(h, { doc, size, options: opts(c) });
+          compileMs = Math.max(0, first - (performance.now() - again));
+        }
         const timing = await timeFrames(h.page, framesFor(s, size));
         const row: Partial<BenchRow> = { msPerFrame: timing.medianMs, timer: timing.timer, holes: null, meanAbsError: null };
         if (reference) {
@@ -221,8 +230,7 @@ async function contextLost(h: Harness): Promise<boolean> {
   return h.page.evaluate(() => (globalThis as unknown as { sdfgraph: { current(): { gl: { isContextLost(): boolean } } | null } }).sdfgraph.current()?.gl.isContextLost() ?? false);
 }
 
-/** Starts recording compile times (needs one render first so that the page's renderer exists). */
+/** One small render first, so that the page has its renderer (for the GPU strings). */
 export async function prepare(h: Harness, doc: SceneDocument): Promise<void> {
   await render(h, { doc, size: [8, 8] });
-  await recordCompiles(h.page);
 }
