@@ -45,4 +45,6 @@ if command -v nvidia-smi > /dev/null; then
   gpu="$(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader | head -n 1)"
   printf '\nnvidia-smi: %s\n' "$gpu" >> "$here/results.md"
 fi
+# Which scene files (and so which shaders) these numbers are for: compare with a fresh export.
+printf 'Scene files: sha256 %s (of bench/gpu/scenes/*.txt in name order).\n' "$(cat "${scenes[@]}" | sha256sum | cut -c1-16)" >> "$here/results.md"
 if [ -n "${OUT:-}" ]; then cp "$here/results.md" "$here/results.txt" "$OUT/"; fi
