@@ -113,16 +113,16 @@ const isRecord = (v: unknown): v is Record<string, unknown> => {
   const proto = Object.getPrototypeOf(v);
   return proto === Object.prototype || proto === null;
 };
-const isFinite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= LIMITS.maxAbsNumber;
+const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= LIMITS.maxAbsNumber;
 const isIdentifier = (v: unknown): v is string => typeof v === 'string' && v.length >= 1 && v.length <= LIMITS.idLength && IDENTIFIER.test(v);
 // (A key holding undefined, which JSON cannot write, is left to zod too.)
 const hasOnly = (v: Record<string, unknown>, keys: ReadonlySet<string>) =>
   Object.keys(v).every((k) => keys.has(k) && v[k] !== undefined) && Object.getOwnPropertySymbols(v).length === 0;
 
 function plainParamValue(v: unknown): z.infer<typeof paramValueSchema> | undefined {
-  if (typeof v === 'boolean' || isFinite(v)) return v;
+  if (typeof v === 'boolean' || isFiniteNumber(v)) return v;
   if (typeof v === 'string') return v.length <= LIMITS.kindLength ? v : undefined;
-  if (Array.isArray(v) && v.length === 3 && isFinite(v[0]) && isFinite(v[1]) && isFinite(v[2])) return [v[0], v[1], v[2]];
+  if (Array.isArray(v) && v.length === 3 && isFiniteNumber(v[0]) && isFiniteNumber(v[1]) && isFiniteNumber(v[2])) return [v[0], v[1], v[2]];
   return undefined;
 }
 
@@ -141,7 +141,7 @@ export function plainNode(v: unknown): z.infer<typeof nodeSchema> | null {
     if (value === undefined) return null;
     outParams[n] = value;
   }
-  if (!hasOnly(position, POSITION_KEYS) || !isFinite(position.x) || !isFinite(position.y)) return null;
+  if (!hasOnly(position, POSITION_KEYS) || !isFiniteNumber(position.x) || !isFiniteNumber(position.y)) return null;
   const out: z.infer<typeof nodeSchema> = { id, kind, params: outParams, position: { x: position.x, y: position.y } };
   if (label !== undefined) {
     if (typeof label !== 'string' || label.length > LIMITS.labelLength) return null;
