@@ -113,8 +113,10 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   // A sphere of radius 10 around the camera (the lost-tab drag grows a sphere past the camera the same way).
   const R = 10;
   const eye: [number, number, number] = [0, 0, 4];
-  const room = {
-    ...doc,
+  const room: typeof doc = {
+    format: 'sdfgraph',
+    version: 1,
+    name: 'Inside a sphere',
     nodes: [
       { id: 'ball', kind: 'sdf.sphere', params: { radius: R }, position: { x: 0, y: 0 } },
       { id: 'out', kind: 'scene.output', params: {}, position: { x: 220, y: 0 } },
@@ -141,10 +143,10 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   // Every evaluation of the shaded picture (march, normal, AO): stepping backwards from the start,
   // as it once did, took the whole step cap (1024) in every pixel.
   const counts = await harness.renderOnce({ doc: room, options: { countEvals: true }, size, time: 0 });
-  const evals = all.filter(([x, y]) => x < size[0] && y < size[1]).map(([x, y]) => evalCountAt(counts, x, y));
+  const evals = Array.from({ length: size[0] * size[1] }, (_, i) => evalCountAt(counts, i % size[0], Math.floor(i / size[0])));
   expect(Math.max(...evals), 'evaluations in the costliest pixel').toBeLessThan(120);
-  // And the walls are shaded, not a flat fill: lighter towards the light.
+  // And the walls are shaded, not a flat fill (the red channel across the row).
   const colour = await harness.renderOnce({ doc: room, options: {}, size, time: 0 });
-  const lumas = [0, 40, 80].map((x) => rgb(colour, x, row)[0]);
-  expect(Math.max(...lumas) - Math.min(...lumas), `wall shades ${lumas}`).toBeGreaterThan(10);
+  const reds = [0, 40, 80].map((x) => rgb(colour, x, row)[0]);
+  expect(Math.max(...reds) - Math.min(...reds), `wall shades ${reds}`).toBeGreaterThan(10);
 });

@@ -7,6 +7,11 @@ import { LIMITS } from './limits.js';
  * The JSON Schema in docs/ is generated from this same object.
  */
 
+/** Ids; names of params, ports and options; node colours (shared by the schemas and plainNode). */
+const IDENTIFIER = /^[A-Za-z0-9_-]+$/;
+const NAME = /^[a-z][A-Za-z0-9]*$/;
+const COLOUR = /^#[0-9a-fA-F]{6}$/;
+
 const finite = z
   .number({ error: (iss) => (typeof iss.input === 'number' ? 'must be a finite number (not NaN or Infinity)' : iss.input === undefined ? 'is missing' : 'must be a number') })
   .refine((n) => Math.abs(n) <= LIMITS.maxAbsNumber, { message: `must be between -${LIMITS.maxAbsNumber} and ${LIMITS.maxAbsNumber}` });
@@ -17,13 +22,13 @@ const identifier = z
   .string({ error: (iss) => (iss.input === undefined ? 'is missing' : 'must be a string') })
   .min(1, 'must not be empty')
   .max(LIMITS.idLength, `must be at most ${LIMITS.idLength} characters`)
-  .regex(/^[A-Za-z0-9_-]+$/, 'may only contain letters, digits, "_" and "-"');
+  .regex(IDENTIFIER, 'may only contain letters, digits, "_" and "-"');
 
 /** Param, port and option names: a lowercase letter, then letters and digits (messages complete "a name ..."). */
 const name = z
   .string()
   .max(LIMITS.idLength, `is at most ${LIMITS.idLength} characters long`)
-  .regex(/^[a-z][A-Za-z0-9]*$/, 'starts with a lowercase letter and holds only letters and digits');
+  .regex(NAME, 'starts with a lowercase letter and holds only letters and digits');
 
 export const paramValueSchema = z.union([finite, z.boolean(), z.string().max(LIMITS.kindLength), vec3], {
   error: (iss) =>
@@ -44,7 +49,7 @@ export const nodeSchema = z.strictObject({
   label: z.string().max(LIMITS.labelLength, `must be at most ${LIMITS.labelLength} characters`).optional(),
   color: z
     .string()
-    .regex(/^#[0-9a-fA-F]{6}$/, 'must be a colour like "#ff8800"')
+    .regex(COLOUR, 'must be a colour like "#ff8800"')
     .optional(),
 });
 
@@ -53,7 +58,7 @@ const portRef = z.strictObject({
   port: z
     .string()
     .max(LIMITS.idLength, `must be at most ${LIMITS.idLength} characters`)
-    .regex(/^[a-z][A-Za-z0-9]*$/, 'is not a valid port name (a lowercase letter, then letters and digits)'),
+    .regex(NAME, 'is not a valid port name (a lowercase letter, then letters and digits)'),
 });
 
 export const edgeSchema = z.strictObject({ from: portRef, to: portRef });
@@ -100,9 +105,6 @@ export function documentJsonSchema(): Record<string, unknown> {
 // what zod would (a copy holding the known keys); anything else (null) goes to zod, which alone
 // writes the diagnostics. schema.test.ts checks the agreement on generated elements.
 
-const IDENTIFIER = /^[A-Za-z0-9_-]+$/;
-const NAME = /^[a-z][A-Za-z0-9]*$/;
-const COLOUR = /^#[0-9a-fA-F]{6}$/;
 const NODE_KEYS = new Set(['id', 'kind', 'params', 'position', 'label', 'color']);
 const POSITION_KEYS = new Set(['x', 'y']);
 const EDGE_KEYS = new Set(['from', 'to']);

@@ -168,7 +168,7 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null): string {
   const native = r.scaling.find((x) => (x as { source?: string }).source);
   if (native) out.push(`- The scaling rows come from the ${(native as { source?: string }).source}: the browser's software renderer loses its WebGL context on the 256-shape shader (inlined at a dozen call sites). Same shaders and exact counts; p95 not measured there.`);
 
-  if (!native && r.scaling.length < 6) out.push('- Scaling rows missing above lost the WebGL context in the software renderer (the 256-shape shader, inlined at a dozen call sites, is too large for it); the native GPU table has all three sizes, with primitive evaluations in the `-primitives` rows.');
+  if (!native && r.scaling.length < 6) out.push('- Scaling rows missing above lost the WebGL context in the software renderer (the 256-shape shader is too large for it); the native GPU table has all three sizes, with primitive evaluations in the `-primitives` rows.');
   out.push('');
   out.push('## Native GPU benchmark (bench/gpu)', '');
   out.push(gpu ? gpu.trim() : 'Not run yet: `bash bench/gpu/run.sh` on a machine with a GPU (see bench/gpu/README.md).');

@@ -57,9 +57,8 @@ const singleShapes = new Map<string, (p: [number, number, number]) => number>();
 
 /** A one-shape evaluator: the document reduced to the chain above `shapeId` (material, translate, shape). */
 function scalingSceneOf(doc: ReturnType<typeof scalingScene>, shapeId: string): (p: [number, number, number]) => number {
-  const cache = singleShapes;
   const key = `${doc.name}/${shapeId}`;
-  const hit = cache.get(key);
+  const hit = singleShapes.get(key);
   if (hit) return hit;
   const translate = doc.edges.find((e) => e.from.node === shapeId)!.to.node;
   const material = doc.edges.find((e) => e.from.node === translate)!.to.node;
@@ -72,6 +71,6 @@ function scalingSceneOf(doc: ReturnType<typeof scalingScene>, shapeId: string): 
   const ev = createEvaluator(single);
   if (!ev.ok) throw new Error(`shape ${shapeId} alone does not compile`);
   const f = ev.value.distance;
-  cache.set(key, f);
+  singleShapes.set(key, f);
   return f;
 }
