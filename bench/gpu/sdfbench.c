@@ -9,7 +9,7 @@
  * C compiler: cc -O2 -o sdfbench sdfbench.c -ldl. The few EGL/GL names used are declared below with
  * their values from the Khronos registry (egl.h, gl3.h, gl2ext.h).
  *
- * usage: sdfbench [-n FRAMES] [-o TABLE.md] SCENE.txt...
+ * usage: sdfbench [-n FRAMES] [-w] [-o TABLE.md] SCENE.txt...
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -489,21 +489,23 @@ static int run_scene(const char *path, int frames, int gpu_timer, Result *r) {
 }
 
 int main(int argc, char **argv) {
-  int frames = 30;
+  int frames = 30, wall = 0;
   const char *table = NULL;
   int first = 1;
   while (first < argc && argv[first][0] == '-') {
     if (!strcmp(argv[first], "-n") && first + 1 < argc) frames = atoi(argv[first + 1]), first += 2;
     else if (!strcmp(argv[first], "-o") && first + 1 < argc) table = argv[first + 1], first += 2;
-    else die("usage: sdfbench [-n FRAMES] [-o TABLE.md] SCENE.txt...");
+    else if (!strcmp(argv[first], "-w")) wall = 1, first += 1;
+    else die("usage: sdfbench [-n FRAMES] [-w] [-o TABLE.md] SCENE.txt...");
   }
-  if (first >= argc) die("usage: sdfbench [-n FRAMES] [-o TABLE.md] SCENE.txt...");
+  if (first >= argc) die("usage: sdfbench [-n FRAMES] [-w] [-o TABLE.md] SCENE.txt...");
   if (frames < 1) frames = 1;
   load();
   const char *how = "";
   EGLDisplay dpy = open_display(&how);
   make_context(dpy);
-  int gpu_timer = glGetQueryObjectui64vEXT_ && has_extension("GL_EXT_disjoint_timer_query");
+  // -w: glFinish-timed frames even where timer queries exist (llvmpipe's measure only part of a frame).
+  int gpu_timer = !wall && glGetQueryObjectui64vEXT_ && has_extension("GL_EXT_disjoint_timer_query");
   const char *renderer = (const char *)glGetString(GL_RENDERER);
   printf("GL_RENDERER: %s\nGL_VENDOR: %s\nGL_VERSION: %s\nEGL: %s %s (%s)\ntimer: %s\n", renderer, glGetString(GL_VENDOR), glGetString(GL_VERSION), eglQueryString_(dpy, EGL_VENDOR),
          eglQueryString_(dpy, EGL_VERSION), how, gpu_timer ? "GL_EXT_disjoint_timer_query" : "glFinish, median");

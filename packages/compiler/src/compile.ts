@@ -1,5 +1,5 @@
 import { validateGraph, type Diagnostic, type SceneDocument } from '@sdfgraph/graph';
-import { planCulling, type CullingPlan } from './emit/cullPlan.js';
+import { DEFAULT_CULL_STYLE, planCulling, type CullingPlan } from './emit/cullPlan.js';
 import { emitGlsl, MAX_SCENE_LINES, SceneTooLarge, type EmittedScene, type Line } from './emit/glsl.js';
 import { collectLibrary, librarySource } from './emit/library.js';
 import { assembleShader } from './emit/assemble.js';
@@ -50,7 +50,7 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
 
   const env = envFrom(doc, 0);
   const boundMemo = new Map();
-  const culling = planCulling(ir.root, (s) => shapeBound(s, env, boundMemo) !== null);
+  const culling = planCulling(ir.root, (s) => shapeBound(s, env, boundMemo) !== null, { ...DEFAULT_CULL_STYLE, ...options.culling });
   const ground = findGround(ir.root);
   let emitted: EmittedScene;
   try {
@@ -159,5 +159,5 @@ function failed(target: CompileResult['target'], diagnostics: Diagnostic[]): Com
     assemble: () => ({ code: '', sceneLineOffset: 1 }),
     packUniforms: () => ({ params: new Float32Array(4), bounds: new Float32Array(4), sceneBound: null, stepFactor: 1 }),
   };
-  return { result, ir: { root: { op: 'empty', id: '' }, paramVec4Count: 0, slots: [], usesTime: false }, culling: { plans: new Map(), slots: [] } };
+  return { result, ir: { root: { op: 'empty', id: '' }, paramVec4Count: 0, slots: [], usesTime: false }, culling: { plans: new Map(), slots: [], style: DEFAULT_CULL_STYLE } };
 }

@@ -1,3 +1,4 @@
+import type { CullStyle } from './emit/cullPlan.js';
 import type { Diagnostic, SceneDocument } from '@sdfgraph/graph';
 
 /** What the compiler can produce. */
@@ -32,6 +33,8 @@ export interface CompileOptions {
    * template's defaults.
    */
   templateUniforms?: Record<string, number | boolean | readonly number[]>;
+  /** How unions are culled; the default is best measured (bench/RESULTS.md), the rest are for comparison. */
+  culling?: Partial<CullStyle>;
 }
 
 /** Where one param lives in the `sg_P` uniform array. */

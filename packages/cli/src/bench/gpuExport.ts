@@ -3,7 +3,7 @@ import { join } from 'node:path';
 import { compileGraph } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import { cameraFromDocument, frameUniforms, normalizeOptions, optionsFromSettings, sceneCodeResult } from '@sdfgraph/renderer';
-import { bakedScene, countingScene, withoutCullTests } from './instrument.js';
+import { bakedScene, compileScaling, countingScene } from './instrument.js';
 import { boundsOption, MODE_OPTIONS, type BenchMode } from './modes.js';
 import { scalingScene } from './scenes.js';
 
@@ -51,13 +51,12 @@ export function writeGpuScenes(dir: string, presets: readonly { id: string; docu
   // The scaling scenes, baked as in benchScaling: timing, evaluation counts and primitive counts.
   for (const n of [16, 64, 256]) {
     const doc = scalingScene(n);
-    const baked = compileGraph(doc, { bake: true });
     for (const mode of ['paper', 'fast'] as const) {
-      const transform = mode === 'paper' ? withoutCullTests : undefined;
+      const baked = compileScaling(doc, mode);
       const variants: [string, boolean, ReturnType<typeof bakedScene>][] = [
-        [`scaling-${n}`, false, bakedScene(baked, doc, transform)],
-        [`scaling-${n}`, true, bakedScene(baked, doc, transform)],
-        [`scaling-${n}-primitives`, true, countingScene(baked, doc, 0, transform)],
+        [`scaling-${n}`, false, bakedScene(baked, doc)],
+        [`scaling-${n}`, true, bakedScene(baked, doc)],
+        [`scaling-${n}-primitives`, true, countingScene(baked, doc, 0)],
       ];
       for (const [id, count, scene] of variants) {
         const name = `${id}.${mode}${count ? '.count' : ''}.txt`;

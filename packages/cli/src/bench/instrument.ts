@@ -1,4 +1,5 @@
-import { CATALOG, type CompileResult } from '@sdfgraph/compiler';
+import { CATALOG, compileGraph, type CompileResult } from '@sdfgraph/compiler';
+import type { BenchMode } from './modes.js';
 import type { SceneDocument } from '@sdfgraph/graph';
 import type { SceneCodeInput } from '@sdfgraph/renderer';
 
@@ -9,7 +10,7 @@ import type { SceneCodeInput } from '@sdfgraph/renderer';
  * of sg_map's when the scene defines SG_COUNT_PRIMITIVES (shaders/raymarch/main.glsl).
  * Every emitted line is one statement, and the line map tags each primitive's line with its node.
  */
-export function countingScene(result: CompileResult, doc: SceneDocument, time = 0, transform: (code: string) => string = (c) => c): SceneCodeInput {
+export function countingScene(result: CompileResult, doc: SceneDocument, time = 0): SceneCodeInput {
   const kindOf = new Map(doc.nodes.map((n) => [n.id, n.kind]));
   const isLeaf = (id: string | null) => {
     const def = id ? CATALOG.get(kindOf.get(id) ?? '') : undefined;
@@ -25,7 +26,7 @@ export function countingScene(result: CompileResult, doc: SceneDocument, time = 
   });
   const packed = result.packUniforms(doc, time);
   return {
-    sceneCode: transform(['#define SG_COUNT_PRIMITIVES', 'float sg_primEvals = 0.0;', ...out].join('\n')),
+    sceneCode: ['#define SG_COUNT_PRIMITIVES', 'float sg_primEvals = 0.0;', ...out].join('\n'),
     paramVec4Count: result.paramVec4Count,
     boundVec4Count: result.boundVec4Count,
     bounded: result.bounded,
@@ -53,12 +54,12 @@ export function plainScene(result: CompileResult, doc: SceneDocument, time = 0):
 
 /**
  * A baked compile (params as literals: the scaling scenes have more params than a fragment shader
- * may have uniforms) as scene code, with `transform` applied to its text.
+ * may have uniforms) as scene code.
  */
-export function bakedScene(baked: CompileResult, doc: SceneDocument, transform: (code: string) => string = (c) => c): SceneCodeInput {
+export function bakedScene(baked: CompileResult, doc: SceneDocument): SceneCodeInput {
   const packed = baked.packUniforms(doc, 0);
   return {
-    sceneCode: transform(baked.sceneCode),
+    sceneCode: baked.sceneCode,
     paramVec4Count: baked.paramVec4Count,
     boundVec4Count: baked.boundVec4Count,
     bounded: baked.bounded,
@@ -67,9 +68,9 @@ export function bakedScene(baked: CompileResult, doc: SceneDocument, transform: 
 }
 
 /**
- * Turns every culling-sphere test of baked scene code into `if (true)`: the paper's one bounding
- * sphere and no per-subtree spheres (what classic mode does to sg_B for unbaked scenes).
+ * A scaling scene compiled baked for one mode: fast culls with the compiler's spheres, paper has none
+ * (a plain union, inside the paper's one bounding sphere when bounds are on).
  */
-export function withoutCullTests(code: string): string {
-  return code.replace(/^(\s*)if \(length\(p\w* - vec3\([^;{]*\)\) - [^;{]* < sg_d\d+\) \{$/gm, '$1if (true) {');
+export function compileScaling(doc: SceneDocument, mode: BenchMode): CompileResult {
+  return compileGraph(doc, { bake: true, ...(mode === 'paper' ? { culling: { enabled: false } } : {}) });
 }

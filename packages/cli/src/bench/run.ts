@@ -2,7 +2,7 @@ import { compileGraph, type CompileResult } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import { DEFAULT_RENDER_OPTIONS, type RenderOptions } from '@sdfgraph/renderer';
 import type { Harness, RenderedImage, RenderRequest } from '../headless.js';
-import { bakedScene, countingScene, plainScene, withoutCullTests } from './instrument.js';
+import { bakedScene, compileScaling, countingScene, plainScene } from './instrument.js';
 import { boundsOption, hitMaskOptions, MODE_OPTIONS, REFERENCE_OPTIONS, type BenchMode } from './modes.js';
 import { timeFrames, type FrameTiming } from './page.js';
 import { countStats, hitMask, holes, meanAbsError, median, type CountStats } from './stats.js';
@@ -190,19 +190,19 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
 /**
  * The scaling scenes in both modes at one size (bounds on: they are bounded). They are compiled
  * baked (params as literals), since hundreds of shapes need more params than a fragment shader may
- * have uniforms; paper mode gets its culling-sphere tests removed (withoutCullTests).
+ * have uniforms; paper mode is compiled without culling spheres (a plain union inside the paper's
+ * one bounding sphere).
  */
 export async function benchScaling(h: Harness, scenes: readonly { primitives: number; document: SceneDocument }[], size: [number, number], s: RunSettings): Promise<ScalingRow[]> {
   const rows: ScalingRow[] = [];
   for (const { primitives, document: doc } of scenes) {
-    const baked = compileGraph(doc, { bake: true });
-    if (!baked.ok) throw new Error(`scaling scene ${primitives} does not compile`);
     const ts = tsCompileMedian(doc, Math.max(3, Math.round(s.tsRuns / 4)));
     for (const mode of ['paper', 'fast'] as const) {
+      const baked = compileScaling(doc, mode);
+      if (!baked.ok) throw new Error(`scaling scene ${primitives} does not compile`);
       const options = { ...MODE_OPTIONS[mode], ...boundsOption(true) };
-      const transform = mode === 'paper' ? withoutCullTests : undefined;
       const camera = doc.camera;
-      const img = await render(h, { scene: bakedScene(baked, doc, transform), camera, size, options });
+      const img = await render(h, { scene: bakedScene(baked, doc), camera, size, options });
       s.image?.(`scaling-${primitives}.${mode}`, img);
       // SwiftShader can lose the context on the largest scenes (the shader inlines the scene at a dozen
       // call sites); such a row is left out and the page's renderer replaced.
@@ -212,8 +212,8 @@ export async function benchScaling(h: Harness, scenes: readonly { primitives: nu
         continue;
       }
       const timing = await timeFrames(h.page, framesFor(s, size));
-      const evals = countStats(await render(h, { scene: bakedScene(baked, doc, transform), camera, size, options: { ...options, countEvals: true } }));
-      const prims = countStats(await render(h, { scene: countingScene(baked, doc, 0, transform), camera, size, options: { ...options, countEvals: true } }));
+      const evals = countStats(await render(h, { scene: bakedScene(baked, doc), camera, size, options: { ...options, countEvals: true } }));
+      const prims = countStats(await render(h, { scene: countingScene(baked, doc, 0), camera, size, options: { ...options, countEvals: true } }));
       if (await contextLost(h)) {
         s.log(`scaling ${primitives} ${mode}: the WebGL context was lost while counting; left out`);
         await h.page.evaluate(() => (globalThis as unknown as { sdfgraph: { reset(): void } }).sdfgraph.reset());

@@ -19,9 +19,23 @@ export interface CullSlot {
   members: IrShape[];
 }
 
-const FANOUT = 4;
-/** Children at least this costly get their own bounding-sphere test. */
-const LEAF_COST = 4;
+/** How unions are culled (the default is what sdfgraph ships; the others are for the benchmark). */
+export interface CullStyle {
+  /** No culling spheres at all: every child is evaluated (the paper's plain union). */
+  enabled: boolean;
+  /** nearest: visit children nearest sphere first; fixed: in their order, each behind its own test. */
+  order: 'nearest' | 'fixed';
+  /** Children per group sphere. */
+  fanout: number;
+  /** Children per lowest-level group sphere (then `fanout` per level above). */
+  leafGroup: number;
+  /** Children at least this costly get their own bounding-sphere test. */
+  leafCost: number;
+  /** fixed order: also skip a child farther than the nearest sphere's far side (see emitGlsl). */
+  cutoff: boolean;
+}
+
+export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, cutoff: false };
 
 /** Rough cost of one evaluation in units of a primitive, used to decide where a bound test pays. */
 export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): number {
@@ -51,20 +65,20 @@ export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): num
 }
 
 /** Builds the culling plan of one union, allocating slots from `slots`. */
-export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: CullSlot[]): UnionPlan {
+export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: CullSlot[], style: CullStyle = DEFAULT_CULL_STYLE): UnionPlan {
   const always: IrShape[] = [];
   const bounded: IrShape[] = [];
-  for (const c of node.children) (isBounded(c) ? bounded : always).push(c);
+  for (const c of node.children) (style.enabled && isBounded(c) ? bounded : always).push(c);
   const alloc = (members: IrShape[]): number => {
     slots.push({ index: slots.length, members });
     return slots.length - 1;
   };
-  let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= LEAF_COST ? alloc([shape]) : null }));
+  let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape]) : null }));
   // Group consecutive children under shared spheres, FANOUT at a time, until few enough remain.
-  while (items.length > FANOUT) {
+  for (let group = style.leafGroup; items.length > style.fanout; group = style.fanout) {
     const next: CullItem[] = [];
-    for (let i = 0; i < items.length; i += FANOUT) {
-      const chunk = items.slice(i, i + FANOUT);
+    for (let i = 0; i < items.length; i += group) {
+      const chunk = items.slice(i, i + group);
       if (chunk.length === 1) next.push(chunk[0]);
       else next.push({ kind: 'group', slot: alloc(chunk.flatMap(membersOf)), items: chunk });
     }
@@ -81,10 +95,11 @@ function membersOf(item: CullItem): IrShape[] {
 export interface CullingPlan {
   plans: Map<IrUnion, UnionPlan>;
   slots: CullSlot[];
+  style: CullStyle;
 }
 
 /** Plans culling for every union reachable from `root`, in a fixed walk order. */
-export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean): CullingPlan {
+export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean, style: CullStyle = DEFAULT_CULL_STYLE): CullingPlan {
   const plans = new Map<IrUnion, UnionPlan>();
   const slots: CullSlot[] = [];
   const seen = new Set<IrShape>();
@@ -92,7 +107,7 @@ export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean): 
     if (seen.has(s)) return;
     seen.add(s);
     if (s.op === 'union') {
-      plans.set(s, planUnion(s, isBounded, slots));
+      plans.set(s, planUnion(s, isBounded, slots, style));
       s.children.forEach(walk);
     } else if (s.op === 'domain' || s.op === 'material') walk(s.child);
     else if (s.op === 'combine') {
@@ -101,5 +116,5 @@ export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean): 
     }
   };
   walk(root);
-  return { plans, slots };
+  return { plans, slots, style };
 }

@@ -61,7 +61,7 @@ interface Result {
  */
 export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
   const library = new Set<string>();
-  const { plans, slots: cullSlots } = options.culling;
+  const { plans, slots: cullSlots, style } = options.culling;
   const irIds = new Map<IrShape, number>();
   const irId = (s: IrShape) => {
     if (!irIds.has(s)) irIds.set(s, irIds.size);
@@ -208,6 +208,21 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
         }
         return `length(${p} - sg_B[${slot}].xyz) - sg_B[${slot}].w`;
       };
+      const centreDistance = (slot: number): string => {
+        if (baked) {
+          const o = slot * 4;
+          return `length(${p} - vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])}))`;
+        }
+        return `length(${p} - sg_B[${slot}].xyz)`;
+      };
+      const radius = (slot: number): string => (baked ? glslFloat(baked[slot * 4 + 3]) : `sg_B[${slot}].w`);
+      // fixed order with cutoff: the least far side of the spheres seen so far, an upper bound on the
+      // union's distance (assumes each sphere holds some surface).
+      let cut: string | null = null;
+      if (style.order === 'fixed' && style.cutoff && plan.items.some((item) => item.slot !== null)) {
+        cut = fresh('u');
+        line(`float ${cut} = 1e10;`, u.id);
+      }
       const emitBody = (item: CullItem) => {
         scopes.push(new Map());
         if (item.kind === 'leaf') take(item.shape);
@@ -221,6 +236,24 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
       const emitItems = (items: CullItem[]) => {
         for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);
         const tested = items.filter((item): item is CullItem & { slot: number } => item.slot !== null);
+        if (style.order === 'fixed') {
+          const centre = tested.map((item) => {
+            const c = fresh('c');
+            line(`float ${c} = ${centreDistance(item.slot)};`, u.id);
+            return c;
+          });
+          if (cut && tested.length > 0) {
+            line(`${cut} = min(${cut}, ${centre.map((c, i) => `${c} + ${radius(tested[i].slot)}`).reduce((a, b) => `min(${a}, ${b})`)});`, u.id);
+          }
+          tested.forEach((item, i) => {
+            line(`if (${centre[i]} - ${radius(item.slot)} < ${cut ? `min(${d}, ${cut})` : d}) {`, u.id);
+            indent++;
+            emitBody(item);
+            indent--;
+            line('}', u.id);
+          });
+          return;
+        }
         if (tested.length === 1) {
           line(`if (${boundDistance(tested[0].slot)} < ${d}) {`, u.id);
           indent++;
