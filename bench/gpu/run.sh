@@ -32,19 +32,28 @@ elif [ ! -x "$bin" ]; then
   exit 1
 fi
 
-scenes=("$here"/scenes/*.txt)
-if [ ! -e "${scenes[0]}" ]; then
-  echo "run.sh: no scene files in bench/gpu/scenes; run: node packages/cli/bin/sdfgraph.js bench --export-gpu" >&2
-  exit 1
-fi
-{
-  command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | sed 's/^/nvidia-smi: /' || true
-  "$bin" -n "$frames" -o "$here/results.md" "${scenes[@]}"
-} 2>&1 | tee "$here/results.txt"
-if command -v nvidia-smi > /dev/null; then
-  gpu="$(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader | head -n 1)"
-  printf '\nnvidia-smi: %s\n' "$gpu" >> "$here/results.md"
-fi
-# Which scene files (and so which shaders) these numbers are for: compare with a fresh export.
-printf 'Scene files: sha256 %s (of bench/gpu/scenes/*.txt in name order).\n' "$(cat "${scenes[@]}" | sha256sum | cut -c1-16)" >> "$here/results.md"
-if [ -n "${OUT:-}" ]; then cp "$here/results.md" "$here/results.txt" "$OUT/"; fi
+# Two sets: scenes/ (every preset and the scaling scenes, both modes; `sdfgraph bench --export-gpu`)
+# and cull/ (the scaling scenes in each culling style, fast mode; `sdfgraph bench --cull-styles`),
+# in the order SETS gives (default "scenes cull"; a set with no files is skipped). Each writes
+# <set>.md-style results: scenes -> results.md / results.txt, cull -> cull.md / cull.txt.
+gpu_line() {
+  if command -v nvidia-smi > /dev/null; then
+    printf '\nnvidia-smi: %s\n' "$(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader | head -n 1)"
+  fi
+}
+for set in ${SETS:-scenes cull}; do
+  files=("$here/$set"/*.txt)
+  if [ ! -e "${files[0]}" ]; then
+    [ "$set" = scenes ] && echo "run.sh: no scene files in bench/gpu/scenes; run: node packages/cli/bin/sdfgraph.js bench --export-gpu" >&2
+    continue
+  fi
+  name=$([ "$set" = scenes ] && echo results || echo "$set")
+  {
+    command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | sed 's/^/nvidia-smi: /' || true
+    "$bin" -n "$frames" -o "$here/$name.md" "${files[@]}"
+  } 2>&1 | tee "$here/$name.txt"
+  gpu_line >> "$here/$name.md"
+  # Which scene files (and so which shaders) these numbers are for: compare with a fresh export.
+  printf 'Scene files: sha256 %s (of bench/gpu/%s/*.txt in name order).\n' "$(cat "${files[@]}" | sha256sum | cut -c1-16)" "$set" >> "$here/$name.md"
+  if [ -n "${OUT:-}" ]; then cp "$here/$name.md" "$here/$name.txt" "$OUT/"; fi
+done

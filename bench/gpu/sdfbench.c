@@ -530,14 +530,16 @@ int main(int argc, char **argv) {
             n > 0 ? results[0].height : 0, frames);
     fprintf(f, "| preset | paper ms | fast ms | fast / paper | paper evals/px | fast evals/px | shader compile+link ms |\n|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < n; i++) {
-      const Result *p = find(results, ok, n, results[i].name, "paper", 0);
-      if (p != &results[i]) continue; /* one row per preset, at its paper timing file */
-      const Result *fa = find(results, ok, n, p->name, "fast", 0);
-      const Result *pc = find(results, ok, n, p->name, "paper", 1);
-      const Result *fc = find(results, ok, n, p->name, "fast", 1);
+      const char *name = results[i].name;
+      const Result *p = find(results, ok, n, name, "paper", 0);
+      const Result *fa = find(results, ok, n, name, "fast", 0);
+      /* one row per preset, at its paper timing file (or its fast one where it has only that mode) */
+      if (p ? p != &results[i] : fa != &results[i]) continue;
+      const Result *pc = find(results, ok, n, name, "paper", 1);
+      const Result *fc = find(results, ok, n, name, "fast", 1);
       /* paper and fast share one shader (the mode is a uniform): the driver caches the second compile, so the larger is the real one. */
-      double compile_ms = fa && fa->compile_ms > p->compile_ms ? fa->compile_ms : p->compile_ms;
-      fprintf(f, "| %s | %.3f | %s | %s | %s | %s | %.0f |\n", p->name, p->ms, fa ? fmt(0, "%.3f", fa->ms) : "-", fa && p->ms > 0 ? fmt(1, "%.2f", fa->ms / p->ms) : "-",
+      double compile_ms = p && fa ? (fa->compile_ms > p->compile_ms ? fa->compile_ms : p->compile_ms) : (p ? p : fa)->compile_ms;
+      fprintf(f, "| %s | %s | %s | %s | %s | %s | %.0f |\n", name, p ? fmt(4, "%.3f", p->ms) : "-", fa ? fmt(0, "%.3f", fa->ms) : "-", p && fa && p->ms > 0 ? fmt(1, "%.2f", fa->ms / p->ms) : "-",
               pc ? fmt(2, "%.1f", pc->evals_mean) : "-", fc ? fmt(3, "%.1f", fc->evals_mean) : "-", compile_ms);
     }
   }

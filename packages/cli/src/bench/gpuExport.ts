@@ -1,6 +1,6 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { compileGraph } from '@sdfgraph/compiler';
+import { compileGraph, type CullStyle } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import { cameraFromDocument, frameUniforms, normalizeOptions, optionsFromSettings, sceneCodeResult } from '@sdfgraph/renderer';
 import { bakedScene, compileScaling, countingScene } from './instrument.js';
@@ -62,6 +62,47 @@ export function writeGpuScenes(dir: string, presets: readonly { id: string; docu
         const name = `${id}.${mode}${count ? '.count' : ''}.txt`;
         writeFileSync(join(dir, name), gpuSceneText(id, doc, mode, size, count, scene));
         files.push(name);
+      }
+    }
+  }
+  return files;
+}
+
+/**
+ * Culling styles to compare on a GPU (packages/compiler/src/emit/cullPlan.ts): the shipped one
+ * (nearest), none (the paper's plain union) and alternatives whose cost depends on how a GPU
+ * branches, which a software renderer cannot show (it runs both sides of every branch).
+ */
+export const CULL_STYLES: Record<string, Partial<CullStyle>> = {
+  none: { enabled: false },
+  nearest: {},
+  'nearest-fanout8': { fanout: 8 },
+  'nearest-leaves8': { leafGroup: 8 },
+  'nearest-leaves16': { leafGroup: 16 },
+  fixed: { order: 'fixed' },
+  'fixed-cutoff': { order: 'fixed', cutoff: true },
+  'fixed-hint': { order: 'fixed', hint: true },
+  'fixed-hint-cutoff': { order: 'fixed', hint: true, cutoff: true },
+};
+
+/**
+ * Writes `cull-<n>-<style>.fast.txt` for every culling style and scaling scene into `dir` (fast mode,
+ * baked as in benchScaling), and with `counts` the countEvals and primitive-counting builds too.
+ */
+export function writeCullStyleScenes(dir: string, size: [number, number], counts: boolean): string[] {
+  mkdirSync(dir, { recursive: true });
+  const files: string[] = [];
+  for (const n of [16, 64, 256]) {
+    const doc = scalingScene(n);
+    for (const [style, culling] of Object.entries(CULL_STYLES)) {
+      const baked = compileGraph(doc, { bake: true, culling });
+      const id = `cull-${n}-${style}`;
+      const variants: [string, boolean, ReturnType<typeof bakedScene>][] = [[id, false, bakedScene(baked, doc)]];
+      if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)]);
+      for (const [name, count, scene] of variants) {
+        const file = `${name}.fast${count ? '.count' : ''}.txt`;
+        writeFileSync(join(dir, file), gpuSceneText(name, doc, 'fast', size, count, scene));
+        files.push(file);
       }
     }
   }

@@ -1,3 +1,4 @@
+import type { BenchMode } from './modes.js';
 import type { BenchRow, ScalingRow } from './run.js';
 
 /** Everything one benchmark run measured: what bench/results.json holds. */
@@ -45,6 +46,8 @@ export interface Summary {
   scalingEvalsRatio: number | null;
   scalingPrimitiveEvalsRatio: number | null;
   scalingMsRatio: number | null;
+  /** paper's (a plain union) primitive evaluations per pixel, largest scaling scene over the smallest's. */
+  scalingPaperPrimitiveEvalsRatio: number | null;
   /** Median wall time of the 500-node compile (goal: under 10 ms). */
   compile500Ms: number;
 }
@@ -87,15 +90,18 @@ export function summarize(rows: BenchRow[], scaling: ScalingRow[], compile500Ms:
       qualityRegressions: regressions,
     };
   });
-  const fastScaling = scaling.filter((r) => r.mode === 'fast').sort((a, b) => a.primitives - b.primitives);
-  const first = fastScaling[0];
-  const last = fastScaling[fastScaling.length - 1];
-  const ratio = (f: (r: ScalingRow) => number) => (first && last && first !== last ? f(last) / f(first) : null);
+  const ratioOf = (mode: BenchMode, f: (r: ScalingRow) => number) => {
+    const rows = scaling.filter((r) => r.mode === mode).sort((a, b) => a.primitives - b.primitives);
+    const [first, last] = [rows[0], rows[rows.length - 1]];
+    return first && last && first !== last ? f(last) / f(first) : null;
+  };
+  const ratio = (f: (r: ScalingRow) => number) => ratioOf('fast', f);
   return {
     sizes,
     scalingEvalsRatio: ratio((r) => r.evalsPerPixelMean),
     scalingPrimitiveEvalsRatio: ratio((r) => r.primitiveEvalsPerPixelMean),
     scalingMsRatio: ratio((r) => r.msPerFrame),
+    scalingPaperPrimitiveEvalsRatio: ratioOf('paper', (r) => r.primitiveEvalsPerPixelMean),
     compile500Ms,
   };
 }
@@ -126,8 +132,8 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null): string {
     out.push(`| ${z.size} | ${z.bounds ? 'on' : 'off'} | ${z.presets} | ${f1(z.paperEvalsMean)} | ${f1(z.fastEvalsMean)} | ${f3(z.evalsRatio)} (${yes(z.evalsRatio <= 0.4)}) | ${f3(z.worstPresetRatio)} | ${f1(z.paperMsMean)} | ${f1(z.fastMsMean)} | ${q} | ${e} | ${z.paperHoles === null ? '–' : z.qualityRegressions.join(', ') || 'none'} |`);
   }
   out.push('');
-  const sc = s.scalingEvalsRatio;
-  out.push(`Scaling (fast, largest over smallest scene): ${f2(sc)}x the evaluations per pixel (goal <= 3: ${sc === null ? '–' : yes(sc <= 3)}), ${f2(s.scalingPrimitiveEvalsRatio)}x the primitive evaluations, ${f2(s.scalingMsRatio)}x the frame time.`);
+  const sc = s.scalingPrimitiveEvalsRatio;
+  out.push(`Scaling (fast, largest over smallest scene): ${f2(sc)}x the primitive evaluations per pixel, the work of the distance function (goal <= 3: ${sc === null ? '–' : yes(sc <= 3)}; paper's plain union: ${f2(s.scalingPaperPrimitiveEvalsRatio)}x), ${f2(s.scalingEvalsRatio)}x the evaluations per pixel, ${f2(s.scalingMsRatio)}x the frame time in this renderer (see the scaling section; the GPU table below has GPU times).`);
   out.push(`A ${r.compile500.nodes}-node graph compiles (compileGraph, TypeScript) in ${f2(r.compile500.medianMs)} ms (median wall time of ${r.compile500.runs} runs; goal < 10 ms: ${yes(r.compile500.medianMs < 10)}); the process's CPU time is ${f2(r.compile500.cpuMedianMs)} ms per run (mean, garbage-collector threads included)${r.compile500.remeasured ? `; measured ${r.compile500.remeasured}` : ''}.`, '');
   out.push('Frame times here come from a software rasterizer on shared CPU cores and are noisy; the evaluation counts are exact and the same on any GPU. The native GPU benchmark below has real GPU times. Shader compile ms is the first render of a new shader minus the same render again: the drivers do their work at the first draw (ANGLE builds the pipeline there), not in compileShader and linkProgram. Paper and fast share one shader (the mode is a uniform).', '');
   for (const size of r.settings.sizes) {
@@ -146,6 +152,11 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null): string {
   out.push('|---|---|---|---|---|---|---|---|');
   for (const row of r.scaling) out.push(`| ${row.primitives} | ${row.mode} | ${row.size} | ${f1(row.evalsPerPixelMean)} | ${row.evalsPerPixelP95} | ${f1(row.primitiveEvalsPerPixelMean)} | ${f1(row.msPerFrame)} | ${f2(row.tsCompileMs)} (${f2(row.tsCompileCpuMs)}) |`);
   out.push('');
+  const largest = Math.max(...r.scaling.map((x) => x.primitives));
+  const [paper, fast] = (['paper', 'fast'] as const).map((m) => r.scaling.find((x) => x.primitives === largest && x.mode === m));
+  if (paper && fast && paper.msPerFrame < fast.msPerFrame) {
+    out.push(`In this renderer paper's plain union draws the ${largest}-shape scene faster than fast's culling (${f1(paper.msPerFrame)} against ${f1(fast.msPerFrame)} ms) although it evaluates ${f1(paper.primitiveEvalsPerPixelMean / fast.primitiveEvalsPerPixelMean)}x the primitives: a software rasterizer runs a group of pixels in lock-step SIMD lanes and executes both sides of every branch with the lanes masked, so a skipped subtree costs as much as an evaluated one and the culling tests come on top. A GPU jumps over a branch that none of a warp's threads takes; the GPU table below has its times.`, '');
+  }
   out.push('## How the fast march saves work', '');
   out.push('Details in shaders/raymarch/README.md. Per shaded point the paper spends 6 evaluations on the normal, 5 on AO and a shadow march of small steps; fast mode:', '');
   out.push('- takes full safe steps away from the parts whose distance is only a bound (a sphere around them, `PackedUniforms.slowBound`), instead of the scene-wide 1 / Lipschitz factor or the paper\'s 0.7;');

@@ -71,13 +71,15 @@ export interface RunSettings {
 
 const sizeName = ([w, h]: [number, number]) => `${w}x${h}`;
 
+const WARM_UP_RUNS = 20;
+
 /**
- * compileGraph(doc) over `runs` runs (after two warm-ups): the median wall time, and the mean CPU time
- * of the process, which waiting for a core on a shared machine does not inflate.
+ * compileGraph(doc) over `runs` runs (after WARM_UP_RUNS, so that V8 has optimized the compiler, as it
+ * has in an editing session): the median wall time, and the mean CPU time of the process, which
+ * waiting for a core on a shared machine does not inflate.
  */
 export function tsCompileMedian(doc: unknown, runs: number): { wallMs: number; cpuMs: number } {
-  compileGraph(doc);
-  compileGraph(doc);
+  for (let i = 0; i < WARM_UP_RUNS; i++) compileGraph(doc);
   const wall: number[] = [];
   const c0 = process.cpuUsage();
   for (let i = 0; i < runs; i++) {

@@ -5,7 +5,7 @@ import type { Command } from 'commander';
 import { PRESETS } from '@sdfgraph/presets';
 import { encodePng, launchHarness } from '../headless.js';
 import { UserError } from '../io.js';
-import { writeGpuScenes } from '../bench/gpuExport.js';
+import { writeCullStyleScenes, writeGpuScenes } from '../bench/gpuExport.js';
 import { gpuStrings } from '../bench/page.js';
 import { resultsMarkdown, summarize, type BenchResults } from '../bench/report.js';
 import { benchPresets, benchScaling, prepare, tsCompileMedian, type BenchRow, type RunSettings } from '../bench/run.js';
@@ -22,6 +22,8 @@ export interface BenchCommandOptions {
   out?: string;
   images?: boolean;
   exportGpu?: string | boolean;
+  cullStyles?: string | boolean;
+  counts?: boolean;
   resume?: boolean;
 }
 
@@ -59,6 +61,13 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     const dir = typeof opts.exportGpu === 'string' ? opts.exportGpu : join('bench', 'gpu', 'scenes');
     const files = writeGpuScenes(dir, PRESETS, size);
     process.stdout.write(`wrote ${files.length} scene files for bench/gpu to ${dir}\n`);
+    return 0;
+  }
+  if (opts.cullStyles !== undefined && opts.cullStyles !== false) {
+    const size = parseSizes(opts.sizes ?? '1920x1080')[0];
+    const dir = typeof opts.cullStyles === 'string' ? opts.cullStyles : join('bench', 'gpu', 'cull');
+    const files = writeCullStyleScenes(dir, size, !!opts.counts);
+    process.stdout.write(`wrote ${files.length} culling-style scene files for bench/gpu to ${dir}\n`);
     return 0;
   }
   const sizes = parseSizes(opts.sizes ?? (quick ? '250x200' : '500x400,1920x1080'));
@@ -159,6 +168,8 @@ export function registerBench(program: Command, setCode: (code: number) => void)
     .option('--images', 'also write every compared image as PNG under bench/out/images')
     .option('--resume', 'keep the presets an interrupted run with the same settings already measured')
     .option('--export-gpu [dir]', 'only write the per-preset shader and uniform files for bench/gpu (default bench/gpu/scenes)')
+    .option('--cull-styles [dir]', 'only write the scaling scenes in every culling style for bench/gpu (default bench/gpu/cull)')
+    .option('--counts', 'with --cull-styles: also the evaluation- and primitive-counting builds')
     .description('benchmark marching: evaluations per pixel, frame and compile times, error against a reference')
     .action(async (opts: BenchCommandOptions) => {
       setCode(await benchCommand(opts));

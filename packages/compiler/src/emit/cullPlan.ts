@@ -33,9 +33,11 @@ export interface CullStyle {
   leafCost: number;
   /** fixed order: also skip a child farther than the nearest sphere's far side (see emitGlsl). */
   cutoff: boolean;
+  /** fixed order, root union: start from an upper bound given by the last evaluation (Lipschitz). */
+  hint: boolean;
 }
 
-export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, cutoff: false };
+export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, cutoff: false, hint: false };
 
 /** Rough cost of one evaluation in units of a primitive, used to decide where a bound test pays. */
 export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): number {

@@ -87,6 +87,7 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
     const scopes: Map<string, Result | string>[] = [new Map()];
     const valueVars = new Map<IrValueNode, string>();
     let indent = 1;
+    let hintUsed = false;
     const line = (text: string, node: string | null) => {
       countLine();
       body.push({ text: '  '.repeat(indent) + text, node });
@@ -219,9 +220,14 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
       // fixed order with cutoff: the least far side of the spheres seen so far, an upper bound on the
       // union's distance (assumes each sphere holds some surface).
       let cut: string | null = null;
-      if (style.order === 'fixed' && style.cutoff && plan.items.some((item) => item.slot !== null)) {
+      const hinted = style.order === 'fixed' && style.hint && u === scene.root && mode !== 'material';
+      if (style.order === 'fixed' && (style.cutoff || hinted) && plan.items.some((item) => item.slot !== null)) {
         cut = fresh('u');
-        line(`float ${cut} = 1e10;`, u.id);
+        if (hinted) {
+          hintUsed = true;
+          line(`float ${cut} = sg_hd${mode[0]} + length(p - sg_hp${mode[0]}) / max(sg_stepFactor, 1e-3);`, u.id);
+          line(`${cut} += 1e-4 * abs(${cut}) + 1e-6;`, u.id);
+        } else line(`float ${cut} = 1e10;`, u.id);
       }
       const emitBody = (item: CullItem) => {
         scopes.push(new Map());
@@ -301,6 +307,12 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
     const headers: Record<Exclude<Mode, 'ground'>, string> = { distance: 'float sdScene(vec3 p) {', material: 'vec4 sceneMaterial(vec3 p) {', objects: 'float sdObjects(vec3 p) {' };
     const header: Line = { text: headers[mode], node: null };
     const ret: Line = { text: `  return ${mode === 'material' ? result.m : result.d};`, node: null };
+    if (hintUsed) {
+      const k = mode[0];
+      const globals: Line[] = [{ text: `vec3 sg_hp${k} = vec3(0.0);`, node: null }, { text: `float sg_hd${k} = 1e10;`, node: null }];
+      const remember: Line = { text: `  sg_hp${k} = p; sg_hd${k} = ${result.d};`, node: null };
+      return [...globals, header, ...prelude, ...body, remember, ret, { text: '}', node: null }];
+    }
     return [header, ...prelude, ...body, ret, { text: '}', node: null }];
   };
 
