@@ -1,3 +1,7 @@
+import { compileGraph, type CullStyle } from '@sdfgraph/compiler';
+import { CULL_STYLES } from '../../packages/cli/src/bench/gpuExport';
+import { bakedScene, countingScene } from '../../packages/cli/src/bench/instrument';
+import { scalingScene } from '../../packages/cli/src/bench/scenes';
 import { evalCountAt } from '../../packages/cli/src/headless';
 import { channelDiff, diffStats, expect, rgb, test, type Image } from '../support/renderHarness';
 import { interior, STAGE, stageDoc, stageHits, type Hit } from './stage';
@@ -149,4 +153,31 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   const colour = await harness.renderOnce({ doc: room, options: {}, size, time: 0 });
   const reds = [0, 40, 80].map((x) => rgb(colour, x, row)[0]);
   expect(Math.max(...reds) - Math.min(...reds), `wall shades ${reds}`).toBeGreaterThan(10);
+});
+
+test('every culling style draws the 64-shape scaling scene exactly as the plain union, and nearest-first culls', async ({ harness }) => {
+  test.setTimeout(300_000);
+  const scaling = scalingScene(64);
+  const size: [number, number] = [120, 90];
+  const pixels = Array.from({ length: size[0] * size[1] }, (_, i) => [i % size[0], Math.floor(i / size[0])] as [number, number]);
+  const draw = (culling: Partial<CullStyle>, counting = false) => {
+    const baked = compileGraph(scaling, { bake: true, culling });
+    if (!baked.ok) throw new Error('the scaling scene does not compile');
+    const scene = counting ? countingScene(baked, scaling, 0) : bakedScene(baked, scaling);
+    return harness.render({ scene, camera: scaling.camera, size, time: 0, options: counting ? { countEvals: true } : {} });
+  };
+  const plain = await draw(CULL_STYLES.none);
+  // The scene is in view: most of the picture is shapes, not sky.
+  expect(new Set(pixels.map(([x, y]) => rgb(plain, x, y).join())).size).toBeGreaterThan(200);
+  for (const [name, style] of Object.entries(CULL_STYLES)) {
+    if (name === 'none') continue;
+    expect(diffStats(await draw(style), plain, pixels).max, `largest channel difference, ${name} vs the plain union`).toBe(0);
+  }
+  // Primitive evaluations a pixel (the counting build): culling skips most of the 64 shapes.
+  const primitives = async (style: Partial<CullStyle>) => {
+    const img = await draw(style, true);
+    return pixels.reduce((s, [x, y]) => s + evalCountAt(img, x, y), 0) / pixels.length;
+  };
+  const [none, nearest] = [await primitives(CULL_STYLES.none), await primitives(CULL_STYLES.nearest)];
+  expect(nearest, `primitive evaluations a pixel: nearest ${nearest}, none ${none}`).toBeLessThan(0.15 * none);
 });

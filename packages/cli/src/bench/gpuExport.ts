@@ -87,7 +87,8 @@ export const CULL_STYLES: Record<string, Partial<CullStyle>> = {
 
 /**
  * Writes `cull-<n>-<style>.fast.txt` for every culling style and scaling scene into `dir` (fast mode,
- * baked as in benchScaling), and with `counts` the countEvals and primitive-counting builds too.
+ * baked as in benchScaling), and with `counts` the countEvals build and the builds that count
+ * primitive evaluations and culling-sphere distances per pixel too.
  */
 export function writeCullStyleScenes(dir: string, size: [number, number], counts: boolean): string[] {
   mkdirSync(dir, { recursive: true });
@@ -98,7 +99,7 @@ export function writeCullStyleScenes(dir: string, size: [number, number], counts
       const baked = compileGraph(doc, { bake: true, culling });
       const id = `cull-${n}-${style}`;
       const variants: [string, boolean, ReturnType<typeof bakedScene>][] = [[id, false, bakedScene(baked, doc)]];
-      if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)]);
+      if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)], [`${id}-spheres`, true, countingScene(baked, doc, 0, 'spheres')]);
       for (const [name, count, scene] of variants) {
         const file = `${name}.fast${count ? '.count' : ''}.txt`;
         writeFileSync(join(dir, file), gpuSceneText(name, doc, 'fast', size, count, scene));

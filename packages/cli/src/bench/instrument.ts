@@ -9,8 +9,10 @@ import type { SceneCodeInput } from '@sdfgraph/renderer';
  * the scene runs, not how many evaluations a pixel needs. The template outputs this count instead
  * of sg_map's when the scene defines SG_COUNT_PRIMITIVES (shaders/raymarch/main.glsl).
  * Every emitted line is one statement, and the line map tags each primitive's line with its node.
+ * `spheres` counts the culling-sphere distances computed instead (emitGlsl writes each as
+ * `float sg_c.. = length(...` or, for a lone test, `if (length(...`).
  */
-export function countingScene(result: CompileResult, doc: SceneDocument, time = 0): SceneCodeInput {
+export function countingScene(result: CompileResult, doc: SceneDocument, time = 0, what: 'primitives' | 'spheres' = 'primitives'): SceneCodeInput {
   const kindOf = new Map(doc.nodes.map((n) => [n.id, n.kind]));
   const isLeaf = (id: string | null) => {
     const def = id ? CATALOG.get(kindOf.get(id) ?? '') : undefined;
@@ -21,7 +23,9 @@ export function countingScene(result: CompileResult, doc: SceneDocument, time = 
   const out = lines.map((line, i) => {
     if (line.startsWith('float sdScene(')) inScene = true;
     else if (inScene && line === '}') inScene = false;
-    else if (inScene && isLeaf(result.lineMap[i]) && /^\s*float sg_d\w* = .*;$/.test(line)) return `${line} sg_primEvals += 1.0;`;
+    else if (inScene && what === 'primitives' && isLeaf(result.lineMap[i]) && /^\s*float sg_d\w* = .*;$/.test(line)) return `${line} sg_primEvals += 1.0;`;
+    else if (inScene && what === 'spheres' && /^\s*float sg_c\w* = length\(/.test(line)) return `${line} sg_primEvals += 1.0;`;
+    else if (inScene && what === 'spheres' && /^\s*if \(length\(/.test(line)) return `sg_primEvals += 1.0; ${line}`;
     return line;
   });
   const packed = result.packUniforms(doc, time);

@@ -112,7 +112,7 @@ const f3 = (x: number | null) => (x === null || !Number.isFinite(x) ? '–' : x.
 const yes = (ok: boolean) => (ok ? 'yes' : '**no**');
 
 /** bench/RESULTS.md: the tables, the machine, and the paper-vs-fast summary. `gpu` is bench/gpu's own table, if any. */
-export function resultsMarkdown(r: BenchResults, gpu: string | null): string {
+export function resultsMarkdown(r: BenchResults, gpu: string | null, cull: { counts: string | null; times: string | null } = { counts: null, times: null }): string {
   const out: string[] = [];
   const s = r.summary;
   out.push('# sdfgraph benchmark results', '');
@@ -184,5 +184,40 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null): string {
   out.push('## Native GPU benchmark (bench/gpu)', '');
   out.push(gpu ? gpu.trim() : 'Not run yet: `bash bench/gpu/run.sh` on a machine with a GPU (see bench/gpu/README.md).');
   out.push('');
+  if (cull.counts || cull.times) {
+    out.push('## Culling styles (bench/gpu/cull)', '');
+    out.push('The scaling scenes in fast mode with each culling style of `CULL_STYLES` (packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ships (children visited nearest sphere first in a loop, fanout 4), `none` the plain union; `fixed` styles test each child in order with plain branches, `hint` starting from an upper bound that the last evaluation gives through the Lipschitz bound (f(p) <= f(q) + L |p - q|). Every style draws the same pixels (tests/visual/marching.spec.ts). Evaluation counts are exact and renderer-independent; frame times mean something only on a GPU.', '');
+    if (cull.counts) out.push(cullCountsTable(cull.counts), '');
+    if (cull.times) out.push('GPU frame times:', '', cull.times.trim(), '');
+  }
   return out.join('\n');
+}
+
+/**
+ * The culling-style counts (bench/gpu/cull-counts.md, sdfbench's table of the counting builds) as one
+ * row per style: primitive evaluations and culling-sphere distances per pixel for each scene size.
+ */
+export function cullCountsTable(md: string): string {
+  const counts = new Map<string, Map<string, number>>();
+  const sizes = new Set<number>();
+  for (const line of md.split('\n')) {
+    const cells = line.split('|').map((c) => c.trim());
+    const m = /^cull-(\d+)-(.+?)(-primitives|-spheres)?$/.exec(cells[1] ?? '');
+    const value = Number(cells[6]);
+    if (!m || !Number.isFinite(value)) continue;
+    sizes.add(Number(m[1]));
+    const style = counts.get(m[2]) ?? new Map<string, number>();
+    style.set(`${m[1]}${m[3] ?? ''}`, value);
+    counts.set(m[2], style);
+  }
+  const ns = [...sizes].sort((a, b) => a - b);
+  const [small, large] = [ns[0], ns[ns.length - 1]];
+  const header = ['style', ...ns.map((n) => `primitives/px ${n}`), ...ns.map((n) => `spheres/px ${n}`), `primitives ${large} / ${small}`, `primitives + spheres ${large} / ${small}`];
+  const rows = [...counts].map(([style, c]) => {
+    const at = (key: string) => c.get(key) ?? NaN;
+    const work = (n: number) => at(`${n}-primitives`) + at(`${n}-spheres`);
+    return [style, ...ns.map((n) => f1(at(`${n}-primitives`))), ...ns.map((n) => f1(at(`${n}-spheres`))), f2(at(`${large}-primitives`) / at(`${small}-primitives`)), f2(work(large) / work(small))];
+  });
+  const intro = `Exact counts from ${md.split('\n')[0].replace(/^GPU: /, '').replace(/\. .*$/, '')}, at ${/(\d+x\d+)/.exec(md)?.[1] ?? '?'}: primitive evaluations and culling-sphere distances per pixel (every scene evaluation of the pixel; ${f1(counts.get('nearest')?.get(`${large}`) ?? NaN)} evaluations per pixel at ${large} shapes in every style).`;
+  return [intro, '', `| ${header.join(' | ')} |`, `|${header.map(() => '---').join('|')}|`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 }

@@ -145,7 +145,9 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     };
     writeFileSync(join(out, 'results.json'), JSON.stringify(results, null, 1) + '\n');
     const gpuTable = join('bench', 'gpu', 'results.md');
-    writeFileSync(join(out, 'RESULTS.md'), resultsMarkdown(results, existsSync(gpuTable) ? readFileSync(gpuTable, 'utf8') : null));
+    const optional = (file: string) => (existsSync(file) ? readFileSync(file, 'utf8') : null);
+    const cull = { counts: optional(join('bench', 'gpu', 'cull-counts.md')), times: optional(join('bench', 'gpu', 'cull.md')) };
+    writeFileSync(join(out, 'RESULTS.md'), resultsMarkdown(results, optional(gpuTable), cull));
     for (const z of results.summary.sizes) log(`${z.size}, bounds ${z.bounds ? "on" : "off"}: fast/paper evaluations ${z.evalsRatio.toFixed(3)} (paper ${z.paperEvalsMean.toFixed(1)}, fast ${z.fastEvalsMean.toFixed(1)})${z.paperHoles === null ? '' : `, holes ${z.paperHoles}/${z.fastHoles}, error ${z.paperMeanAbsError?.toFixed(3)}/${z.fastMeanAbsError?.toFixed(3)}`}`);
     log(`wrote ${join(out, 'results.json')} and ${join(out, 'RESULTS.md')}`);
     return 0;

@@ -31,9 +31,17 @@ export interface CullStyle {
   leafGroup: number;
   /** Children at least this costly get their own bounding-sphere test. */
   leafCost: number;
-  /** fixed order: also skip a child farther than the nearest sphere's far side (see emitGlsl). */
+  /**
+   * fixed order: also skip a child farther than the least far side of the spheres seen (emitGlsl).
+   * Assumes every sphere holds some surface (so not for a subtree that may be empty, such as an
+   * intersection); for measuring only.
+   */
   cutoff: boolean;
-  /** fixed order, root union: start from an upper bound given by the last evaluation (Lipschitz). */
+  /**
+   * fixed order, root union: start from the upper bound f(q) + L |p - q| that the function's last
+   * evaluation (at q) gives. Reads the template's sg_stepFactor (1 / L), so it needs a full-shader
+   * target and a scene whose Lipschitz bound is not clamped (pack.ts); for measuring only.
+   */
   hint: boolean;
 }
 
