@@ -11,17 +11,6 @@ float sg_map(vec3 p) {
   return sg_fieldSign * sdScene(p);
 }
 
-#ifdef SG_GROUND
-// The scene without its ground plane (packages/compiler/src/ground.ts), for marches that meet the
-// plane by ray intersection; counted like sg_map, as one evaluation of (part of) the scene.
-float sg_mapObjects(vec3 p) {
-#ifdef SG_COUNT_EVALS
-  sg_evals += 1.0;
-#endif
-  return sg_fieldSign * sdObjects(p);
-}
-#endif
-
 // Hash without sine (Dave Hoskins, shadertoy.com/view/4djSRW): stable across GPUs, GLSL ES 1.00 safe.
 float sg_hashScalar(vec2 p) {
   vec3 p3 = fract(vec3(p.xyx) * 0.1031);

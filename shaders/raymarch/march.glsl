@@ -54,12 +54,19 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
 }
 
 // The field a march samples: the objects alone where the ground plane is met by ray intersection
-// (split, see sg_march), else the whole scene.
+// (split, see sg_march), else the whole scene, as min(objects, plane): the same value as sdScene
+// (whose union takes the same minimum), with one copy of the objects' code at each call site instead
+// of sdObjects' and sdScene's. Counted like sg_map, as one evaluation of the scene.
 float sg_marchMap(vec3 p, bool split) {
 #ifdef SG_GROUND
-  if (split) return sg_mapObjects(p);
+#ifdef SG_COUNT_EVALS
+  sg_evals += 1.0;
 #endif
+  float d = sdObjects(p);
+  return sg_fieldSign * (split ? d : min(d, sdGroundPlane(p)));
+#else
   return sg_map(p);
+#endif
 }
 
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {

@@ -121,6 +121,12 @@ describe('ground split', () => {
     const objects = r.sceneCode.slice(r.sceneCode.indexOf('float sdObjects(vec3 p) {'));
     expect(objects.slice(0, objects.indexOf('\n}'))).not.toContain('sdPlane');
     expect(r.sceneCode).toMatch(/vec4 sceneGround\(\) \{\n {2}return vec4\(normalize\(sg_P\[\d+\]\.xyz\), sg_P\[\d+\]\.\w\);\n\}/);
+    // sdGroundPlane is the plane alone, with the very expression sdScene takes its minimum over (the
+    // march samples min(sdObjects, sdGroundPlane) for sdScene: the same value).
+    const plane = /float sdGroundPlane\(vec3 p\) \{\n {2}float sg_d\d+ = (sdPlane\(p, [^;]*\));\n {2}return sg_d\d+;\n\}/.exec(r.sceneCode);
+    expect(plane).not.toBeNull();
+    const scene = r.sceneCode.slice(r.sceneCode.indexOf('float sdScene(vec3 p) {'));
+    expect(scene.slice(0, scene.indexOf('\n}'))).toContain(plane![1]);
     // The sphere bounds the objects: the plane is met by ray intersection.
     expect(r.bounded).toBe(true);
     const bound = r.packUniforms(doc, 0).sceneBound!;

@@ -199,6 +199,11 @@ float sdObjects(vec3 p) {
   return sg_d53;
 }
 
+float sdGroundPlane(vec3 p) {
+  float sg_d75 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
+  return sg_d75;
+}
+
 vec4 sceneGround() {
   return vec4(normalize(vec3(0.0, 1.0, 0.0)), 0.0);
 }

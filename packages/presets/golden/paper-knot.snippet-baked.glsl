@@ -144,6 +144,11 @@ float sdObjects(vec3 p) {
   return sg_d19;
 }
 
+float sdGroundPlane(vec3 p) {
+  float sg_d26 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
+  return sg_d26;
+}
+
 vec4 sceneGround() {
   return vec4(normalize(vec3(0.0, 1.0, 0.0)), 0.0);
 }

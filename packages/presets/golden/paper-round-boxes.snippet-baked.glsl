@@ -53,6 +53,11 @@ float sdObjects(vec3 p) {
   return sg_d13;
 }
 
+float sdGroundPlane(vec3 p) {
+  float sg_d17 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
+  return sg_d17;
+}
+
 vec4 sceneGround() {
   return vec4(normalize(vec3(0.0, 1.0, 0.0)), 0.0);
 }

@@ -115,6 +115,11 @@ float sdObjects(vec3 p) {
   return sg_d11;
 }
 
+float sdGroundPlane(vec3 p) {
+  float sg_d14 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  return sg_d14;
+}
+
 vec4 sceneGround() {
   return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
 }
@@ -130,17 +135,6 @@ float sg_map(vec3 p) {
 #endif
   return sg_fieldSign * sdScene(p);
 }
-
-#ifdef SG_GROUND
-// The scene without its ground plane (packages/compiler/src/ground.ts), for marches that meet the
-// plane by ray intersection; counted like sg_map, as one evaluation of (part of) the scene.
-float sg_mapObjects(vec3 p) {
-#ifdef SG_COUNT_EVALS
-  sg_evals += 1.0;
-#endif
-  return sg_fieldSign * sdObjects(p);
-}
-#endif
 
 // Hash without sine (Dave Hoskins, shadertoy.com/view/4djSRW): stable across GPUs, GLSL ES 1.00 safe.
 float sg_hashScalar(vec2 p) {
@@ -257,12 +251,19 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
 }
 
 // The field a march samples: the objects alone where the ground plane is met by ray intersection
-// (split, see sg_march), else the whole scene.
+// (split, see sg_march), else the whole scene, as min(objects, plane): the same value as sdScene
+// (whose union takes the same minimum), with one copy of the objects' code at each call site instead
+// of sdObjects' and sdScene's. Counted like sg_map, as one evaluation of the scene.
 float sg_marchMap(vec3 p, bool split) {
 #ifdef SG_GROUND
-  if (split) return sg_mapObjects(p);
+#ifdef SG_COUNT_EVALS
+  sg_evals += 1.0;
 #endif
+  float d = sdObjects(p);
+  return sg_fieldSign * (split ? d : min(d, sdGroundPlane(p)));
+#else
   return sg_map(p);
+#endif
 }
 
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {

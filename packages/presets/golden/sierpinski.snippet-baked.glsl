@@ -61,6 +61,11 @@ float sdObjects(vec3 p) {
   return sg_d11;
 }
 
+float sdGroundPlane(vec3 p) {
+  float sg_d14 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
+  return sg_d14;
+}
+
 vec4 sceneGround() {
   return vec4(normalize(vec3(0.0, 1.0, 0.0)), 0.0);
 }

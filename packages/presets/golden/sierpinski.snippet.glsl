@@ -64,6 +64,11 @@ float sdObjects(vec3 p) {
   return sg_d11;
 }
 
+float sdGroundPlane(vec3 p) {
+  float sg_d14 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  return sg_d14;
+}
+
 vec4 sceneGround() {
   return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
 }

@@ -5,7 +5,7 @@ import type { SceneCodeInput } from '@sdfgraph/renderer';
 
 /**
  * The scene code of `result` with a counter after every primitive (and fractal) evaluation in
- * `sdScene`, for the scaling benchmark: culling spheres change how many primitives one evaluation of
+ * `sdScene` (and, with a ground plane, in `sdObjects` and `sdGroundPlane`, which the march samples), for the scaling benchmark: culling spheres change how many primitives one evaluation of
  * the scene runs, not how many evaluations a pixel needs. The template outputs this count instead
  * of sg_map's when the scene defines SG_COUNT_PRIMITIVES (shaders/raymarch/main.glsl).
  * Every emitted line is one statement, and the line map tags each primitive's line with its node.
@@ -21,7 +21,7 @@ export function countingScene(result: CompileResult, doc: SceneDocument, time = 
   const lines = result.sceneCode.split('\n');
   let inScene = false;
   const out = lines.map((line, i) => {
-    if (line.startsWith('float sdScene(')) inScene = true;
+    if (/^float (sdScene|sdObjects|sdGroundPlane)\(/.test(line)) inScene = true;
     else if (inScene && line === '}') inScene = false;
     else if (inScene && what === 'primitives' && isLeaf(result.lineMap[i]) && /^\s*float sg_d\w* = .*;$/.test(line)) return `${line} sg_primEvals += 1.0;`;
     else if (inScene && what === 'spheres' && /^\s*float sg_c\w* = length\(/.test(line)) return `${line} sg_primEvals += 1.0;`;

@@ -15,7 +15,7 @@ export interface EmitOptions {
   culling: CullingPlan;
   /** With bake, the culling spheres to inline (centre xyz, radius w per slot). */
   bakedBounds?: (slots: CullSlot[]) => Float32Array;
-  /** The ground plane to split off (findGround): adds `sdObjects` and `sceneGround`. */
+  /** The ground plane to split off (findGround): adds `sdObjects`, `sdGroundPlane` and `sceneGround`. */
   ground?: GroundSplit | null;
 }
 
@@ -47,8 +47,11 @@ export class SceneTooLarge extends Error {
 }
 
 const SWIZZLE = ['x', 'y', 'z', 'w'];
-/** distance: sdScene; material: sceneMaterial; objects: sdObjects (sdScene without the ground); ground: sceneGround. */
-type Mode = 'distance' | 'material' | 'objects' | 'ground';
+/**
+ * distance: sdScene; material: sceneMaterial; objects: sdObjects (sdScene without the ground);
+ * plane: sdGroundPlane (the ground alone, the same expression as in sdScene); ground: sceneGround.
+ */
+type Mode = 'distance' | 'material' | 'objects' | 'plane' | 'ground';
 interface Result {
   d: string;
   m: string;
@@ -303,8 +306,13 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
       const ret = `  return vec4(normalize(${a.normal}), ${a.offset});`;
       return [{ text: 'vec4 sceneGround() {', node: null }, ...prelude, { text: ret, node: options.ground!.plane.id }, { text: '}', node: null }];
     }
-    const result = emit(scene.root, 'p');
-    const headers: Record<Exclude<Mode, 'ground'>, string> = { distance: 'float sdScene(vec3 p) {', material: 'vec4 sceneMaterial(vec3 p) {', objects: 'float sdObjects(vec3 p) {' };
+    const result = emit(mode === 'plane' ? options.ground!.plane : scene.root, 'p');
+    const headers: Record<Exclude<Mode, 'ground'>, string> = {
+      distance: 'float sdScene(vec3 p) {',
+      material: 'vec4 sceneMaterial(vec3 p) {',
+      objects: 'float sdObjects(vec3 p) {',
+      plane: 'float sdGroundPlane(vec3 p) {',
+    };
     const header: Line = { text: headers[mode], node: null };
     const ret: Line = { text: `  return ${mode === 'material' ? result.m : result.d};`, node: null };
     if (hintUsed) {
@@ -318,7 +326,7 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
 
   const lines = [...emitFunction('distance'), { text: '', node: null }, ...emitFunction('material')];
   if (options.ground) {
-    lines.push({ text: '', node: null }, ...emitFunction('objects'), { text: '', node: null }, ...emitFunction('ground'));
+    lines.push({ text: '', node: null }, ...emitFunction('objects'), { text: '', node: null }, ...emitFunction('plane'), { text: '', node: null }, ...emitFunction('ground'));
   }
   return { lines, cullSlots, library, usesCullLoop };
 }
