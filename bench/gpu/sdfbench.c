@@ -541,7 +541,9 @@ int main(int argc, char **argv) {
       const Result *pc = find(results, ok, n, name, "paper", 1);
       const Result *fc = find(results, ok, n, name, "fast", 1);
       /* paper and fast share one shader (the mode is a uniform): the driver caches the second compile, so the larger is the real one. */
-      double compile_ms = p && fa ? (fa->compile_ms > p->compile_ms ? fa->compile_ms : p->compile_ms) : p ? p->compile_ms : fa ? fa->compile_ms : results[i].compile_ms;
+      double compile_ms = results[i].compile_ms;
+      if (p && p->compile_ms > compile_ms) compile_ms = p->compile_ms;
+      if (fa && fa->compile_ms > compile_ms) compile_ms = fa->compile_ms;
       fprintf(f, "| %s | %s | %s | %s | %s | %s | %.0f |\n", name, p ? fmt(4, "%.3f", p->ms) : "-", fa ? fmt(0, "%.3f", fa->ms) : "-", p && fa && p->ms > 0 ? fmt(1, "%.2f", fa->ms / p->ms) : "-",
               pc ? fmt(2, "%.1f", pc->evals_mean) : "-", fc ? fmt(3, "%.1f", fc->evals_mean) : "-", compile_ms);
     }

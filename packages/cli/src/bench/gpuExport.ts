@@ -35,17 +35,25 @@ export function gpuSceneText(id: string, doc: SceneDocument, mode: BenchMode, si
   return lines.join('\n') + '\n' + shader.code;
 }
 
+/** A scene file to write: its name, whether it is a counting build, and its scene code (else the document's own compile). */
+type Variant = [id: string, count: boolean, scene?: ReturnType<typeof bakedScene>];
+
+/** Writes `<id>.<mode>[.count].txt` for each variant of `doc` into `dir`; returns the file names. */
+function writeVariants(dir: string, doc: SceneDocument, mode: BenchMode, size: [number, number], variants: readonly Variant[]): string[] {
+  return variants.map(([id, count, scene]) => {
+    const name = `${id}.${mode}${count ? '.count' : ''}.txt`;
+    writeFileSync(join(dir, name), gpuSceneText(id, doc, mode, size, count, scene));
+    return name;
+  });
+}
+
 /** Writes `<preset>.<mode>[.count].txt` for every preset into `dir`; returns the file names. */
 export function writeGpuScenes(dir: string, presets: readonly { id: string; document: SceneDocument }[], size: [number, number]): string[] {
   mkdirSync(dir, { recursive: true });
   const files: string[] = [];
   for (const p of presets) {
     for (const mode of ['paper', 'fast'] as const) {
-      for (const count of [false, true]) {
-        const name = `${p.id}.${mode}${count ? '.count' : ''}.txt`;
-        writeFileSync(join(dir, name), gpuSceneText(p.id, p.document, mode, size, count));
-        files.push(name);
-      }
+      files.push(...writeVariants(dir, p.document, mode, size, [[p.id, false], [p.id, true]]));
     }
   }
   // The scaling scenes, baked as in benchScaling: timing, evaluation counts and primitive counts.
@@ -53,16 +61,11 @@ export function writeGpuScenes(dir: string, presets: readonly { id: string; docu
     const doc = scalingScene(n);
     for (const mode of ['paper', 'fast'] as const) {
       const baked = compileScaling(doc, mode);
-      const variants: [string, boolean, ReturnType<typeof bakedScene>][] = [
+      files.push(...writeVariants(dir, doc, mode, size, [
         [`scaling-${n}`, false, bakedScene(baked, doc)],
         [`scaling-${n}`, true, bakedScene(baked, doc)],
         [`scaling-${n}-primitives`, true, countingScene(baked, doc, 0)],
-      ];
-      for (const [id, count, scene] of variants) {
-        const name = `${id}.${mode}${count ? '.count' : ''}.txt`;
-        writeFileSync(join(dir, name), gpuSceneText(id, doc, mode, size, count, scene));
-        files.push(name);
-      }
+      ]));
     }
   }
   return files;
@@ -80,9 +83,6 @@ export const CULL_STYLES: Record<string, Partial<CullStyle>> = {
   'nearest-leaves8': { leafGroup: 8 },
   'nearest-leaves16': { leafGroup: 16 },
   fixed: { order: 'fixed' },
-  'fixed-cutoff': { order: 'fixed', cutoff: true },
-  'fixed-hint': { order: 'fixed', hint: true },
-  'fixed-hint-cutoff': { order: 'fixed', hint: true, cutoff: true },
 };
 
 /**
@@ -98,13 +98,9 @@ export function writeCullStyleScenes(dir: string, size: [number, number], counts
     for (const [style, culling] of Object.entries(CULL_STYLES)) {
       const baked = compileGraph(doc, { bake: true, culling });
       const id = `cull-${n}-${style}`;
-      const variants: [string, boolean, ReturnType<typeof bakedScene>][] = [[id, false, bakedScene(baked, doc)]];
+      const variants: Variant[] = [[id, false, bakedScene(baked, doc)]];
       if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)], [`${id}-spheres`, true, countingScene(baked, doc, 0, 'spheres')]);
-      for (const [name, count, scene] of variants) {
-        const file = `${name}.fast${count ? '.count' : ''}.txt`;
-        writeFileSync(join(dir, file), gpuSceneText(name, doc, 'fast', size, count, scene));
-        files.push(file);
-      }
+      files.push(...writeVariants(dir, doc, 'fast', size, variants));
     }
   }
   return files;

@@ -186,7 +186,7 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null, cull: { cou
   out.push('');
   if (cull.counts || cull.times) {
     out.push('## Culling styles (bench/gpu/cull)', '');
-    out.push('The scaling scenes in fast mode with each culling style of `CULL_STYLES` (packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ships (children visited nearest sphere first in a loop, fanout 4), `none` the plain union; `fixed` styles test each child in order with plain branches, `hint` starting from an upper bound that the last evaluation gives through the Lipschitz bound (f(p) <= f(q) + L |p - q|). Every style draws the same pixels (tests/visual/marching.spec.ts). Evaluation counts are exact and renderer-independent; frame times mean something only on a GPU.', '');
+    out.push('The scaling scenes in fast mode with each culling style of `CULL_STYLES` (packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ships (children visited nearest sphere first in a loop, fanout 4), `none` the plain union; `fixed` tests each child in order with plain branches; `leaves` and `fanout` change the tree\'s shape. Every style draws the same pixels (tests/visual/marching.spec.ts). Evaluation counts are exact and renderer-independent; frame times mean something only on a GPU.', '');
     if (cull.counts) out.push(cullCountsTable(cull.counts), '');
     if (cull.times) out.push('GPU frame times:', '', cull.times.trim(), '');
   }

@@ -171,7 +171,7 @@ export function registerBench(program: Command, setCode: (code: number) => void)
     .option('--resume', 'keep the presets an interrupted run with the same settings already measured')
     .option('--export-gpu [dir]', 'only write the per-preset shader and uniform files for bench/gpu (default bench/gpu/scenes)')
     .option('--cull-styles [dir]', 'only write the scaling scenes in every culling style for bench/gpu (default bench/gpu/cull)')
-    .option('--counts', 'with --cull-styles: also the evaluation- and primitive-counting builds')
+    .option('--counts', 'with --cull-styles: also the builds that count evaluations, primitives and culling spheres')
     .description('benchmark marching: evaluations per pixel, frame and compile times, error against a reference')
     .action(async (opts: BenchCommandOptions) => {
       setCode(await benchCommand(opts));

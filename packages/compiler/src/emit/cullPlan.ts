@@ -31,21 +31,9 @@ export interface CullStyle {
   leafGroup: number;
   /** Children at least this costly get their own bounding-sphere test. */
   leafCost: number;
-  /**
-   * fixed order: also skip a child farther than the least far side of the spheres seen (emitGlsl).
-   * Assumes every sphere holds some surface (so not for a subtree that may be empty, such as an
-   * intersection); for measuring only.
-   */
-  cutoff: boolean;
-  /**
-   * fixed order, root union: start from the upper bound f(q) + L |p - q| that the function's last
-   * evaluation (at q) gives. Reads the template's sg_stepFactor (1 / L), so it needs a full-shader
-   * target and a scene whose Lipschitz bound is not clamped (pack.ts); for measuring only.
-   */
-  hint: boolean;
 }
 
-export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, cutoff: false, hint: false };
+export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4 };
 
 /** Rough cost of one evaluation in units of a primitive, used to decide where a bound test pays. */
 export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): number {
@@ -84,7 +72,7 @@ export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slo
     return slots.length - 1;
   };
   let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape]) : null }));
-  // Group consecutive children under shared spheres, FANOUT at a time, until few enough remain.
+  // Group consecutive children under shared spheres (leafGroup, then fanout at a time) until few enough remain.
   for (let group = style.leafGroup; items.length > style.fanout; group = style.fanout) {
     const next: CullItem[] = [];
     for (let i = 0; i < items.length; i += group) {

@@ -90,7 +90,6 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
     const scopes: Map<string, Result | string>[] = [new Map()];
     const valueVars = new Map<IrValueNode, string>();
     let indent = 1;
-    let hintUsed = false;
     const line = (text: string, node: string | null) => {
       countLine();
       body.push({ text: '  '.repeat(indent) + text, node });
@@ -204,34 +203,15 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
         if (mode !== 'material') line(`${d} = min(${d}, ${r.d});`, u.id);
         else line(`if (${r.d} < ${d}) { ${d} = ${r.d}; ${m} = ${r.m}; }`, u.id);
       };
-      /** Distance from p to culling sphere `slot`: a lower bound on the distance to what it encloses. */
-      const boundDistance = (slot: number): string => {
-        if (baked) {
-          const o = slot * 4;
-          return `length(${p} - vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])})) - ${glslFloat(baked[o + 3])}`;
-        }
-        return `length(${p} - sg_B[${slot}].xyz) - sg_B[${slot}].w`;
-      };
+      /** Distance from p to the centre of culling sphere `slot`, and its radius. */
       const centreDistance = (slot: number): string => {
-        if (baked) {
-          const o = slot * 4;
-          return `length(${p} - vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])}))`;
-        }
-        return `length(${p} - sg_B[${slot}].xyz)`;
+        if (!baked) return `length(${p} - sg_B[${slot}].xyz)`;
+        const o = slot * 4;
+        return `length(${p} - vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])}))`;
       };
       const radius = (slot: number): string => (baked ? glslFloat(baked[slot * 4 + 3]) : `sg_B[${slot}].w`);
-      // fixed order with cutoff: the least far side of the spheres seen so far, an upper bound on the
-      // union's distance (assumes each sphere holds some surface).
-      let cut: string | null = null;
-      const hinted = style.order === 'fixed' && style.hint && u === scene.root && mode !== 'material';
-      if (style.order === 'fixed' && (style.cutoff || hinted) && plan.items.some((item) => item.slot !== null)) {
-        cut = fresh('u');
-        if (hinted) {
-          hintUsed = true;
-          line(`float ${cut} = sg_hd${mode[0]} + length(p - sg_hp${mode[0]}) / max(sg_stepFactor, 1e-3);`, u.id);
-          line(`${cut} += 1e-4 * abs(${cut}) + 1e-6;`, u.id);
-        } else line(`float ${cut} = 1e10;`, u.id);
-      }
+      /** Distance from p to culling sphere `slot`: a lower bound on the distance to what it encloses. */
+      const boundDistance = (slot: number): string => `${centreDistance(slot)} - ${radius(slot)}`;
       const emitBody = (item: CullItem) => {
         scopes.push(new Map());
         if (item.kind === 'leaf') take(item.shape);
@@ -241,26 +221,19 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
       // Children without a sphere first, in order; then those with one, nearest sphere first, until the
       // nearest left is no closer than the best distance so far (cullOrder in eval/cpu.ts is the same).
       // A lone sphere is a plain test; two or more are visited by a loop that picks the nearest
-      // unvisited one each time, so that every child's code is written once.
+      // unvisited one each time, so that every child's code is written once. The fixed order (a culling
+      // style for comparison) tests each in turn.
       const emitItems = (items: CullItem[]) => {
         for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);
         const tested = items.filter((item): item is CullItem & { slot: number } => item.slot !== null);
         if (style.order === 'fixed') {
-          const centre = tested.map((item) => {
-            const c = fresh('c');
-            line(`float ${c} = ${centreDistance(item.slot)};`, u.id);
-            return c;
-          });
-          if (cut && tested.length > 0) {
-            line(`${cut} = min(${cut}, ${centre.map((c, i) => `${c} + ${radius(tested[i].slot)}`).reduce((a, b) => `min(${a}, ${b})`)});`, u.id);
-          }
-          tested.forEach((item, i) => {
-            line(`if (${centre[i]} - ${radius(item.slot)} < ${cut ? `min(${d}, ${cut})` : d}) {`, u.id);
+          for (const item of tested) {
+            line(`if (${boundDistance(item.slot)} < ${d}) {`, u.id);
             indent++;
             emitBody(item);
             indent--;
             line('}', u.id);
-          });
+          }
           return;
         }
         if (tested.length === 1) {
@@ -315,12 +288,6 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
     };
     const header: Line = { text: headers[mode], node: null };
     const ret: Line = { text: `  return ${mode === 'material' ? result.m : result.d};`, node: null };
-    if (hintUsed) {
-      const k = mode[0];
-      const globals: Line[] = [{ text: `vec3 sg_hp${k} = vec3(0.0);`, node: null }, { text: `float sg_hd${k} = 1e10;`, node: null }];
-      const remember: Line = { text: `  sg_hp${k} = p; sg_hd${k} = ${result.d};`, node: null };
-      return [...globals, header, ...prelude, ...body, remember, ret, { text: '}', node: null }];
-    }
     return [header, ...prelude, ...body, ret, { text: '}', node: null }];
   };
 
