@@ -1,5 +1,15 @@
 // ---- Template helpers: evaluation counter, hashing, camera, colour ramps --------------------------
 
+// Lazy culling, as the compiled scene declares it (packages/compiler/src/compile.ts), for scene code
+// written without it: a nearest-first culling loop of the scene's outer union may take a group's
+// bound for the group's distance where that bound exceeds both sg_lazyFloor and sg_lazy times the
+// group's size (a lower bound on the distance, good for a step, not for a normal). 1e20: exact.
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
+
 // Every scene distance evaluation of the template goes through sg_map so that countEvals is exact.
 float sg_evals = 0.0;
 // -1 while a camera sample starts inside a solid (sg_march): the sample then sees the complement.

@@ -57,16 +57,28 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
 // (split, see sg_march), else the whole scene, as min(objects, plane): the same value as sdScene
 // (whose union takes the same minimum), with one copy of the objects' code at each call site instead
 // of sdObjects' and sdScene's. Counted like sg_map, as one evaluation of the scene.
+// Lazy culling while marching (common.glsl): a group of shapes more than half its size away, and
+// farther than sg_marchFloor, counts as its bound's distance, a lower bound on the field there; the
+// march then steps to the group's bound instead of evaluating what it holds. sg_march sets the floor
+// to 16 hit thresholds at each step (where the secant search starts), so every value that may end
+// the march is exact; with glow on, to at least 8 glow radii too, where the glow (main.glsl,
+// exp(-closest / radius)) is under 0.04 % and a lower closest distance cannot show.
+const float SG_LAZY_MARCH = 0.5;
+float sg_marchFloor = 0.0;
 float sg_marchMap(vec3 p, bool split) {
+  sg_lazy = SG_LAZY_MARCH;
+  sg_lazyFloor = sg_marchFloor;
 #ifdef SG_GROUND
 #ifdef SG_COUNT_EVALS
   sg_evals += 1.0;
 #endif
   float d = sdObjects(p);
-  return sg_fieldSign * (split ? d : min(d, sdGroundPlane(p)));
+  d = sg_fieldSign * (split ? d : min(d, sdGroundPlane(p)));
 #else
-  return sg_map(p);
+  float d = sg_map(p);
 #endif
+  sg_lazy = 1e20;
+  return d;
 }
 
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {
@@ -119,6 +131,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     }
   }
 
+  float glowFloor = sg_glowStrength > 0.0 ? 8.0 * sg_glowRadius : 0.0;
   float t = tmin;
   float prevRadius = 0.0;
   float prevD = 1e10;
@@ -129,6 +142,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
   for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
     if (i - outside >= sg_maxSteps) break;
     vec3 p = ro + rd * t;
+    sg_marchFloor = max(16.0 * max(eps, cone * (coneStart + t)), glowFloor);
     float d = sg_marchMap(p, split);
     h.steps += 1.0;
     h.d = d;

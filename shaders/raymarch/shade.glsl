@@ -155,7 +155,11 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
   for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
     if (i >= sg_shadowSteps) break;
     vec3 p = ro + rd * t;
+    // Lazy culling (common.glsl) only where the value is past twice t / k: k f / t >= 2 cannot shade.
+    sg_lazy = SG_LAZY_MARCH;
+    sg_lazyFloor = 2.0 * t / sg_shadowK;
     float d = sg_map(p);
+    sg_lazy = 1e20;
     float radius = sg_safeRadius(p, max(d, 0.0));
     // A relaxed step is kept only if the lowest the distance can be between the two samples (where
     // their spheres cross) still gives k * distance / t >= 1; else back to the plain step's end.

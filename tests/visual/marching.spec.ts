@@ -155,7 +155,7 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   expect(Math.max(...reds) - Math.min(...reds), `wall shades ${reds}`).toBeGreaterThan(10);
 });
 
-test('every culling style draws the 64-shape scaling scene exactly as the plain union, and nearest-first culls', async ({ harness }) => {
+test('every culling style draws the 64-shape scaling scene as the plain union (exact ones exactly), and nearest-first culls', async ({ harness }) => {
   test.setTimeout(300_000);
   const scaling = scalingScene(64);
   const size: [number, number] = [120, 90];
@@ -169,9 +169,16 @@ test('every culling style draws the 64-shape scaling scene exactly as the plain 
   const plain = await draw(CULL_STYLES.none);
   // The scene is in view: most of the picture is shapes, not sky.
   expect(new Set(pixels.map(([x, y]) => rgb(plain, x, y).join())).size).toBeGreaterThan(200);
+  // Exact culling gives the plain union's distances, so the same picture; lazy culling (the default:
+  // the march takes a far group's bound for its distance) takes other steps, so hits land elsewhere
+  // within the threshold: a channel level at most, in few pixels.
   for (const [name, style] of Object.entries(CULL_STYLES)) {
     if (name === 'none') continue;
-    expect(diffStats(await draw(style), plain, pixels).max, `largest channel difference, ${name} vs the plain union`).toBe(0);
+    const d = diffStats(await draw(style), plain, pixels);
+    const lazy = style.lazy !== false && style.order !== 'fixed';
+    const summary = `${name} vs the plain union: largest channel difference ${d.max}, ${d.changed} of ${d.count} pixels differ`;
+    expect(d.max, summary).toBeLessThanOrEqual(lazy ? 1 : 0);
+    expect(d.changed, summary).toBeLessThanOrEqual(lazy ? 0.01 * d.count : 0);
   }
   // Primitive evaluations a pixel (the counting build): culling skips most of the 64 shapes.
   const primitives = async (style: Partial<CullStyle>) => {

@@ -13,12 +13,72 @@ export function enclose(a: Bound, b: Bound): Bound {
   return { center, radius };
 }
 
-/** Encloses many spheres (pairwise; not minimal but always enclosing). */
+/**
+ * Encloses many spheres in one nearly as small as the smallest: the better of the pairwise merge and
+ * a centre refined by Badoiu-Clarkson iterations (step 1/(k+1) towards the farthest sphere; Badoiu &
+ * Clarkson, "Optimal core-sets for balls", 2003) from the centre of the spheres' box, keeping the best
+ * centre seen. Each candidate's radius is the farthest member surface from its centre, so whichever
+ * is chosen encloses every sphere.
+ */
 export function encloseAll(bounds: readonly Bound[]): Bound {
   if (bounds.length === 0) return null;
-  let acc: Bound = bounds[0];
-  for (let i = 1; i < bounds.length; i++) acc = enclose(acc, bounds[i]);
-  return acc;
+  if (bounds.some((b) => !b)) return null;
+  const spheres = bounds as readonly Sphere[];
+  let best: Sphere = spheres[0];
+  for (let i = 1; i < spheres.length; i++) best = enclose(best, spheres[i])!;
+  if (spheres.length <= 2) return best;
+  const reach = (c: Vec3) => spheres.reduce((r, s) => Math.max(r, length(sub(s.center, c)) + s.radius), 0);
+  let centre: Vec3 = [0, 0, 0];
+  for (let axis = 0; axis < 3; axis++) {
+    const lo = Math.min(...spheres.map((s) => s.center[axis] - s.radius));
+    const hi = Math.max(...spheres.map((s) => s.center[axis] + s.radius));
+    centre[axis] = (lo + hi) / 2;
+  }
+  for (let k = 1; k <= BADOIU_CLARKSON_STEPS; k++) {
+    let far = spheres[0];
+    let farReach = -Infinity;
+    for (const s of spheres) {
+      const r = length(sub(s.center, centre)) + s.radius;
+      if (r > farReach) [far, farReach] = [s, r];
+    }
+    if (farReach < best.radius) best = { center: centre, radius: farReach };
+    const towards = sub(far.center, centre);
+    const d = length(towards);
+    // The point of the farthest sphere farthest from the centre.
+    const point = d > 0 ? add(far.center, scale(towards, far.radius / d)) : add(far.center, [far.radius, 0, 0]);
+    centre = add(centre, scale(sub(point, centre), 1 / (k + 1)));
+  }
+  const radius = reach(centre);
+  return radius < best.radius ? { center: centre, radius } : best;
+}
+
+/** Refinement steps of encloseAll: within a few percent of the minimal sphere for culling groups. */
+const BADOIU_CLARKSON_STEPS = 64;
+
+/** A box of half extents `half` about `center`, rounded by `radius`: the points within `radius` of it. */
+export interface RoundedBox {
+  center: Vec3;
+  half: Vec3;
+  radius: number;
+}
+
+/**
+ * A rounded box enclosing spheres: rounding r = the smallest radius, and the box around every
+ * sphere's centre grown by its radius less r. A sphere of radius s >= r lies in the cube of half
+ * s - r about its centre rounded by r (its farthest point from that cube, along an axis, is r away).
+ * One sphere gives itself; many of one size give their centres' box rounded by that size.
+ */
+export function roundedBoxAround(spheres: readonly Sphere[]): RoundedBox {
+  const radius = Math.max(0, Math.min(...spheres.map((s) => s.radius)));
+  const lo: Vec3 = [Infinity, Infinity, Infinity];
+  const hi: Vec3 = [-Infinity, -Infinity, -Infinity];
+  for (const s of spheres) {
+    for (let axis = 0; axis < 3; axis++) {
+      lo[axis] = Math.min(lo[axis], s.center[axis] - (s.radius - radius));
+      hi[axis] = Math.max(hi[axis], s.center[axis] + (s.radius - radius));
+    }
+  }
+  return { center: scale(add(lo, hi), 0.5), half: scale(sub(hi, lo), 0.5), radius };
 }
 
 /** Grows a sphere by `r` (for rounding, shells, displacement, smooth blends). */

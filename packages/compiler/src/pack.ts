@@ -1,26 +1,42 @@
 import type { SceneDocument } from '@sdfgraph/graph';
-import { encloseAll } from './bounds.js';
-import type { CullingPlan } from './emit/cullPlan.js';
+import { encloseAll, roundedBoxAround } from './bounds.js';
+import { boundVec4s, type CullingPlan } from './emit/cullPlan.js';
 import { envFrom, resolveValue, type Env } from './eval/env.js';
 import { shapeBound, shapeLipschitz } from './eval/shapeInfo.js';
 import { findGround } from './ground.js';
 import type { IrScene, IrShape } from './ir/types.js';
-import type { Bound } from './kinds/types.js';
+import type { Bound, Sphere } from './kinds/types.js';
 import type { PackedUniforms } from './types.js';
 
 /** Largest Lipschitz bound honoured; beyond it the march would crawl, so it is clamped. */
 const MAX_LIPSCHITZ = 20;
 
-/** Computes the culling spheres for every slot (4 floats each) in the given environment. */
+/**
+ * Computes the culling bounds of every slot in the given environment: a sphere as centre and radius
+ * (4 floats), a rounded box as centre and rounding radius, then half extents (8 floats). The radius is
+ * grown a little against float32 rounding in the shader.
+ */
 export function packBounds(culling: CullingPlan, env: Env): Float32Array {
-  const out = new Float32Array(Math.max(1, culling.slots.length) * 4);
+  const out = new Float32Array(Math.max(1, boundVec4s(culling.slots)) * 4);
   const memo = new Map<IrShape, Bound>();
+  const pad = (r: number) => r * (1 + 1e-5) + 1e-5;
   for (const slot of culling.slots) {
-    const b = encloseAll(slot.members.map((m) => shapeBound(m, env, memo)).filter((x) => !x || x.radius >= 0));
+    const members = slot.members.map((m) => shapeBound(m, env, memo)).filter((x) => !x || x.radius >= 0);
     const o = slot.index * 4;
-    // An unbounded member disables the test: a huge radius makes `dist < best` always true.
-    if (!b) out.set([0, 0, 0, 1e10], o);
-    else out.set([b.center[0], b.center[1], b.center[2], b.radius * (1 + 1e-5) + 1e-5], o);
+    // An unbounded member disables the test: a huge radius makes `dist < best` always true. So does
+    // a slot whose members are all empty (no bound then, and nothing to skip).
+    if (members.length === 0 || members.some((b) => !b)) {
+      out.set([0, 0, 0, 1e10], o);
+      continue;
+    }
+    if (slot.box) {
+      const b = roundedBoxAround(members as Sphere[]);
+      const slack = Math.max(...b.half, b.radius) * 1e-5 + 1e-5;
+      out.set([b.center[0], b.center[1], b.center[2], b.radius + slack, b.half[0], b.half[1], b.half[2], Math.hypot(...b.half) + b.radius], o);
+    } else {
+      const b = encloseAll(members)!;
+      out.set([b.center[0], b.center[1], b.center[2], pad(b.radius)], o);
+    }
   }
   return out;
 }

@@ -1,5 +1,10 @@
 // sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for rgb + reflectivity.
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #ifndef SG_ZERO
 #define SG_ZERO 0
 #endif
@@ -96,23 +101,27 @@ float sdScene(vec3 p) {
     if (!(sg_n9 < sg_d0)) break;
     if (sg_n9 == sg_c6) {
       sg_c6 = 1e20;
-      vec3 sg_p10 = (p - vec3((-2.4), 0.75, 0.0));
-      vec3 sg_p11 = (sg_p10 - vec3(0.0, 0.35, 0.0));
-      float sg_d12 = sdSphere(sg_p11, 0.6);
-      vec3 sg_p13 = (sg_p10 - vec3(0.3, (-0.15), 0.0));
-      float sg_d14 = sdBox(sg_p13, vec3(0.45, 0.45, 0.45));
-      float sg_d15 = opSmoothUnion(sg_d12, sg_d14, 0.35);
-      sg_d0 = min(sg_d0, sg_d15);
+      if (sg_n9 > sg_lazyFloor && sg_n9 > sg_lazy * 1.06877971) sg_d0 = min(sg_d0, sg_n9); else {
+        vec3 sg_p10 = (p - vec3((-2.4), 0.75, 0.0));
+        vec3 sg_p11 = (sg_p10 - vec3(0.0, 0.35, 0.0));
+        float sg_d12 = sdSphere(sg_p11, 0.6);
+        vec3 sg_p13 = (sg_p10 - vec3(0.3, (-0.15), 0.0));
+        float sg_d14 = sdBox(sg_p13, vec3(0.45, 0.45, 0.45));
+        float sg_d15 = opSmoothUnion(sg_d12, sg_d14, 0.35);
+        sg_d0 = min(sg_d0, sg_d15);
+      }
     } else {
       sg_c7 = 1e20;
-      vec3 sg_p16 = (p - vec3(0.0, 0.8, 0.0));
-      float sg_d17 = sdBox(sg_p16, vec3(0.6, 0.6, 0.6));
-      float sg_d18 = sdSphere(sg_p16, 0.78);
-      float sg_d19 = fOpDifferenceChamfer(sg_d17, sg_d18, 0.08);
-      vec3 sg_p20 = (sg_p16 - vec3(0.0, (-0.6), 0.0));
-      float sg_d21 = sdCappedCylinder(sg_p20, 0.5, 0.5);
-      float sg_d22 = fOpUnionRound(sg_d19, sg_d21, 0.12);
-      sg_d0 = min(sg_d0, sg_d22);
+      if (sg_n9 > sg_lazyFloor && sg_n9 > sg_lazy * 1.2083379) sg_d0 = min(sg_d0, sg_n9); else {
+        vec3 sg_p16 = (p - vec3(0.0, 0.8, 0.0));
+        float sg_d17 = sdBox(sg_p16, vec3(0.6, 0.6, 0.6));
+        float sg_d18 = sdSphere(sg_p16, 0.78);
+        float sg_d19 = fOpDifferenceChamfer(sg_d17, sg_d18, 0.08);
+        vec3 sg_p20 = (sg_p16 - vec3(0.0, (-0.6), 0.0));
+        float sg_d21 = sdCappedCylinder(sg_p20, 0.5, 0.5);
+        float sg_d22 = fOpUnionRound(sg_d19, sg_d21, 0.12);
+        sg_d0 = min(sg_d0, sg_d22);
+      }
     }
   }
   return sg_d0;
@@ -177,23 +186,27 @@ float sdObjects(vec3 p) {
     if (!(sg_n61 < sg_d53)) break;
     if (sg_n61 == sg_c58) {
       sg_c58 = 1e20;
-      vec3 sg_p62 = (p - vec3((-2.4), 0.75, 0.0));
-      vec3 sg_p63 = (sg_p62 - vec3(0.0, 0.35, 0.0));
-      float sg_d64 = sdSphere(sg_p63, 0.6);
-      vec3 sg_p65 = (sg_p62 - vec3(0.3, (-0.15), 0.0));
-      float sg_d66 = sdBox(sg_p65, vec3(0.45, 0.45, 0.45));
-      float sg_d67 = opSmoothUnion(sg_d64, sg_d66, 0.35);
-      sg_d53 = min(sg_d53, sg_d67);
+      if (sg_n61 > sg_lazyFloor && sg_n61 > sg_lazy * 1.06877971) sg_d53 = min(sg_d53, sg_n61); else {
+        vec3 sg_p62 = (p - vec3((-2.4), 0.75, 0.0));
+        vec3 sg_p63 = (sg_p62 - vec3(0.0, 0.35, 0.0));
+        float sg_d64 = sdSphere(sg_p63, 0.6);
+        vec3 sg_p65 = (sg_p62 - vec3(0.3, (-0.15), 0.0));
+        float sg_d66 = sdBox(sg_p65, vec3(0.45, 0.45, 0.45));
+        float sg_d67 = opSmoothUnion(sg_d64, sg_d66, 0.35);
+        sg_d53 = min(sg_d53, sg_d67);
+      }
     } else {
       sg_c59 = 1e20;
-      vec3 sg_p68 = (p - vec3(0.0, 0.8, 0.0));
-      float sg_d69 = sdBox(sg_p68, vec3(0.6, 0.6, 0.6));
-      float sg_d70 = sdSphere(sg_p68, 0.78);
-      float sg_d71 = fOpDifferenceChamfer(sg_d69, sg_d70, 0.08);
-      vec3 sg_p72 = (sg_p68 - vec3(0.0, (-0.6), 0.0));
-      float sg_d73 = sdCappedCylinder(sg_p72, 0.5, 0.5);
-      float sg_d74 = fOpUnionRound(sg_d71, sg_d73, 0.12);
-      sg_d53 = min(sg_d53, sg_d74);
+      if (sg_n61 > sg_lazyFloor && sg_n61 > sg_lazy * 1.2083379) sg_d53 = min(sg_d53, sg_n61); else {
+        vec3 sg_p68 = (p - vec3(0.0, 0.8, 0.0));
+        float sg_d69 = sdBox(sg_p68, vec3(0.6, 0.6, 0.6));
+        float sg_d70 = sdSphere(sg_p68, 0.78);
+        float sg_d71 = fOpDifferenceChamfer(sg_d69, sg_d70, 0.08);
+        vec3 sg_p72 = (sg_p68 - vec3(0.0, (-0.6), 0.0));
+        float sg_d73 = sdCappedCylinder(sg_p72, 0.5, 0.5);
+        float sg_d74 = fOpUnionRound(sg_d71, sg_d73, 0.12);
+        sg_d53 = min(sg_d53, sg_d74);
+      }
     }
   }
   return sg_d53;

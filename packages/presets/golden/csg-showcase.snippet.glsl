@@ -3,6 +3,11 @@ uniform vec4 sg_P[21];
 uniform vec4 sg_B[2];
 uniform float sg_time;
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #ifndef SG_ZERO
 #define SG_ZERO 0
 #endif
@@ -99,23 +104,27 @@ float sdScene(vec3 p) {
     if (!(sg_n9 < sg_d0)) break;
     if (sg_n9 == sg_c6) {
       sg_c6 = 1e20;
-      vec3 sg_p10 = (p - sg_P[3].xyz);
-      vec3 sg_p11 = (sg_p10 - sg_P[5].xyz);
-      float sg_d12 = sdSphere(sg_p11, sg_P[6].x);
-      vec3 sg_p13 = (sg_p10 - sg_P[8].xyz);
-      float sg_d14 = sdBox(sg_p13, sg_P[9].xyz);
-      float sg_d15 = opSmoothUnion(sg_d12, sg_d14, sg_P[1].z);
-      sg_d0 = min(sg_d0, sg_d15);
+      if (sg_n9 > sg_lazyFloor && sg_n9 > sg_lazy * sg_B[0].w) sg_d0 = min(sg_d0, sg_n9); else {
+        vec3 sg_p10 = (p - sg_P[3].xyz);
+        vec3 sg_p11 = (sg_p10 - sg_P[5].xyz);
+        float sg_d12 = sdSphere(sg_p11, sg_P[6].x);
+        vec3 sg_p13 = (sg_p10 - sg_P[8].xyz);
+        float sg_d14 = sdBox(sg_p13, sg_P[9].xyz);
+        float sg_d15 = opSmoothUnion(sg_d12, sg_d14, sg_P[1].z);
+        sg_d0 = min(sg_d0, sg_d15);
+      }
     } else {
       sg_c7 = 1e20;
-      vec3 sg_p16 = (p - sg_P[10].xyz);
-      float sg_d17 = sdBox(sg_p16, sg_P[13].xyz);
-      float sg_d18 = sdSphere(sg_p16, sg_P[12].y);
-      float sg_d19 = fOpDifferenceChamfer(sg_d17, sg_d18, sg_P[12].x);
-      vec3 sg_p20 = (sg_p16 - sg_P[14].xyz);
-      float sg_d21 = sdCappedCylinder(sg_p20, sg_P[12].z, sg_P[12].w);
-      float sg_d22 = fOpUnionRound(sg_d19, sg_d21, sg_P[6].w);
-      sg_d0 = min(sg_d0, sg_d22);
+      if (sg_n9 > sg_lazyFloor && sg_n9 > sg_lazy * sg_B[1].w) sg_d0 = min(sg_d0, sg_n9); else {
+        vec3 sg_p16 = (p - sg_P[10].xyz);
+        float sg_d17 = sdBox(sg_p16, sg_P[13].xyz);
+        float sg_d18 = sdSphere(sg_p16, sg_P[12].y);
+        float sg_d19 = fOpDifferenceChamfer(sg_d17, sg_d18, sg_P[12].x);
+        vec3 sg_p20 = (sg_p16 - sg_P[14].xyz);
+        float sg_d21 = sdCappedCylinder(sg_p20, sg_P[12].z, sg_P[12].w);
+        float sg_d22 = fOpUnionRound(sg_d19, sg_d21, sg_P[6].w);
+        sg_d0 = min(sg_d0, sg_d22);
+      }
     }
   }
   return sg_d0;
@@ -180,23 +189,27 @@ float sdObjects(vec3 p) {
     if (!(sg_n61 < sg_d53)) break;
     if (sg_n61 == sg_c58) {
       sg_c58 = 1e20;
-      vec3 sg_p62 = (p - sg_P[3].xyz);
-      vec3 sg_p63 = (sg_p62 - sg_P[5].xyz);
-      float sg_d64 = sdSphere(sg_p63, sg_P[6].x);
-      vec3 sg_p65 = (sg_p62 - sg_P[8].xyz);
-      float sg_d66 = sdBox(sg_p65, sg_P[9].xyz);
-      float sg_d67 = opSmoothUnion(sg_d64, sg_d66, sg_P[1].z);
-      sg_d53 = min(sg_d53, sg_d67);
+      if (sg_n61 > sg_lazyFloor && sg_n61 > sg_lazy * sg_B[0].w) sg_d53 = min(sg_d53, sg_n61); else {
+        vec3 sg_p62 = (p - sg_P[3].xyz);
+        vec3 sg_p63 = (sg_p62 - sg_P[5].xyz);
+        float sg_d64 = sdSphere(sg_p63, sg_P[6].x);
+        vec3 sg_p65 = (sg_p62 - sg_P[8].xyz);
+        float sg_d66 = sdBox(sg_p65, sg_P[9].xyz);
+        float sg_d67 = opSmoothUnion(sg_d64, sg_d66, sg_P[1].z);
+        sg_d53 = min(sg_d53, sg_d67);
+      }
     } else {
       sg_c59 = 1e20;
-      vec3 sg_p68 = (p - sg_P[10].xyz);
-      float sg_d69 = sdBox(sg_p68, sg_P[13].xyz);
-      float sg_d70 = sdSphere(sg_p68, sg_P[12].y);
-      float sg_d71 = fOpDifferenceChamfer(sg_d69, sg_d70, sg_P[12].x);
-      vec3 sg_p72 = (sg_p68 - sg_P[14].xyz);
-      float sg_d73 = sdCappedCylinder(sg_p72, sg_P[12].z, sg_P[12].w);
-      float sg_d74 = fOpUnionRound(sg_d71, sg_d73, sg_P[6].w);
-      sg_d53 = min(sg_d53, sg_d74);
+      if (sg_n61 > sg_lazyFloor && sg_n61 > sg_lazy * sg_B[1].w) sg_d53 = min(sg_d53, sg_n61); else {
+        vec3 sg_p68 = (p - sg_P[10].xyz);
+        float sg_d69 = sdBox(sg_p68, sg_P[13].xyz);
+        float sg_d70 = sdSphere(sg_p68, sg_P[12].y);
+        float sg_d71 = fOpDifferenceChamfer(sg_d69, sg_d70, sg_P[12].x);
+        vec3 sg_p72 = (sg_p68 - sg_P[14].xyz);
+        float sg_d73 = sdCappedCylinder(sg_p72, sg_P[12].z, sg_P[12].w);
+        float sg_d74 = fOpUnionRound(sg_d71, sg_d73, sg_P[6].w);
+        sg_d53 = min(sg_d53, sg_d74);
+      }
     }
   }
   return sg_d53;

@@ -1,5 +1,10 @@
 // sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for rgb + reflectivity.
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #define SG_GROUND
 // Exact plane dot(p, n) + h = 0, n normalised here (a zero n gives the constant h). Source: Quilez, "Distance functions" (iquilezles.org/articles/distfunctions).
 float sdPlane(vec3 p, vec3 n, float h) {

@@ -3,6 +3,11 @@ uniform vec4 sg_P[6];
 uniform vec4 sg_B[1];
 uniform float sg_time;
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #define SG_GROUND
 // vec2(sin x, cos x) to float32 accuracy on every GPU (built-in sin/cos precision is implementation-defined; SwiftShader's is ~2e-4). Source: Moshier, Cephes Math Library (sinf.c, cosf.c): Cody-Waite reduction by pi/2, minimax polynomials on [-pi/4, pi/4].
 vec2 polySinCos(float x) {

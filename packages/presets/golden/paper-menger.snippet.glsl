@@ -3,6 +3,11 @@ uniform vec4 sg_P[6];
 uniform vec4 sg_B[1];
 uniform float sg_time;
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #define SG_GROUND
 // Exact box distance, b = half extents. Source: Quilez, "Distance functions" (iquilezles.org/articles/distfunctions).
 float sdBox(vec3 p, vec3 b) {

@@ -1,5 +1,10 @@
 // sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for rgb + reflectivity.
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #define SG_GROUND
 // Infinite repetition with period c; a period of 0 leaves that axis alone. Source: Quilez, "Distance functions", opRepetition (round(x) written floor(x + 0.5)).
 vec3 opRep(vec3 p, vec3 c) {

@@ -3,6 +3,11 @@ uniform vec4 sg_P[7];
 uniform vec4 sg_B[1];
 uniform float sg_time;
 const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+#ifndef SG_LAZY
+#define SG_LAZY
+float sg_lazy = 1e20;
+float sg_lazyFloor = 0.0;
+#endif
 #define SG_GROUND
 // Infinite repetition with period c; a period of 0 leaves that axis alone. Source: Quilez, "Distance functions", opRepetition (round(x) written floor(x + 0.5)).
 vec3 opRep(vec3 p, vec3 c) {

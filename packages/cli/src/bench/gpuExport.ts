@@ -79,9 +79,9 @@ export function writeGpuScenes(dir: string, presets: readonly { id: string; docu
 export const CULL_STYLES: Record<string, Partial<CullStyle>> = {
   none: { enabled: false },
   nearest: {},
-  'nearest-fanout8': { fanout: 8 },
+  'nearest-exact': { lazy: false },
+  'nearest-spheres': { boxes: false, lazy: false },
   'nearest-leaves8': { leafGroup: 8 },
-  'nearest-leaves16': { leafGroup: 16 },
   fixed: { order: 'fixed' },
 };
 

@@ -1,9 +1,12 @@
 import type { IrShape, IrUnion } from '../ir/types.js';
 
 /**
- * A static plan for culling a union's children by bounding spheres. It depends only on structure
- * (child order and kinds), never on param values, so a value change never changes the shader.
- * Sphere values live in `sg_B` and are recomputed on the CPU by `packUniforms`.
+ * A static plan for culling a union's children by bounds. It depends only on structure (child order
+ * and kinds), never on param values, so a value change never changes the shader. A costly child
+ * alone is bounded by a sphere (one `sg_B` vec4: centre, radius); a group of children by a rounded
+ * box (two: centre and rounding radius, then half extents), which hugs flat or long layouts that a
+ * sphere would enclose with mostly empty space. Bound values live in `sg_B`, recomputed on the CPU
+ * by `packUniforms`. `slot` is the bound's first vec4 in `sg_B`.
  */
 export type CullItem = { kind: 'leaf'; shape: IrShape; slot: number | null } | { kind: 'group'; slot: number; items: CullItem[] };
 
@@ -13,10 +16,17 @@ export interface UnionPlan {
   items: CullItem[];
 }
 
-/** One `sg_B` slot: the sphere enclosing `members` (in the union's frame). */
+/** One bound in `sg_B` from vec4 `index`: the sphere (or, with `box`, rounded box) enclosing `members` (in the union's frame). */
 export interface CullSlot {
   index: number;
   members: IrShape[];
+  box: boolean;
+}
+
+/** The number of `sg_B` vec4s the slots take. */
+export function boundVec4s(slots: readonly CullSlot[]): number {
+  const last = slots[slots.length - 1];
+  return last ? last.index + (last.box ? 2 : 1) : 0;
 }
 
 /** How unions are culled (the default is what sdfgraph ships; the others are for the benchmark). */
@@ -31,9 +41,16 @@ export interface CullStyle {
   leafGroup: number;
   /** Children at least this costly get their own bounding-sphere test. */
   leafCost: number;
+  /** Groups bounded by rounded boxes (else spheres). */
+  boxes: boolean;
+  /**
+   * Lazy: in the outer unions, a group far enough away (by sg_lazy and sg_lazyFloor, which the
+   * ray-march template sets for marching and shadows) counts as its bound's distance (see emitGlsl).
+   */
+  lazy: boolean;
 }
 
-export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4 };
+export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, boxes: true, lazy: true };
 
 /** Rough cost of one evaluation in units of a primitive, used to decide where a bound test pays. */
 export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): number {
@@ -67,18 +84,19 @@ export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slo
   const always: IrShape[] = [];
   const bounded: IrShape[] = [];
   for (const c of node.children) (style.enabled && isBounded(c) ? bounded : always).push(c);
-  const alloc = (members: IrShape[]): number => {
-    slots.push({ index: slots.length, members });
-    return slots.length - 1;
+  const alloc = (members: IrShape[], box: boolean): number => {
+    const index = boundVec4s(slots);
+    slots.push({ index, members, box });
+    return index;
   };
-  let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape]) : null }));
+  let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape], false) : null }));
   // Group consecutive children under shared spheres (leafGroup, then fanout at a time) until few enough remain.
   for (let group = style.leafGroup; items.length > style.fanout; group = style.fanout) {
     const next: CullItem[] = [];
     for (let i = 0; i < items.length; i += group) {
       const chunk = items.slice(i, i + group);
       if (chunk.length === 1) next.push(chunk[0]);
-      else next.push({ kind: 'group', slot: alloc(chunk.flatMap(membersOf)), items: chunk });
+      else next.push({ kind: 'group', slot: alloc(chunk.flatMap(membersOf), style.boxes), items: chunk });
     }
     items = next;
   }

@@ -71,7 +71,20 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
     return irIds.get(s)!;
   };
   const planOf = (u: IrUnion) => plans.get(u)!;
+  // Unions whose value reaches the scene's distance unchanged (through unions and materials only):
+  // where lazy culling may stand a group's bound distance for the group's (a lower bound stays one
+  // through a minimum, not through a subtraction or a rounding).
+  const direct = new Set<IrUnion>();
+  const markDirect = (s: IrShape) => {
+    if (s.op === 'material') markDirect(s.child);
+    else if (s.op === 'union' && !direct.has(s)) {
+      direct.add(s);
+      s.children.forEach(markDirect);
+    }
+  };
+  if (style.lazy) markDirect(scene.root);
   const baked = options.bake && options.bakedBounds ? options.bakedBounds(cullSlots) : null;
+  const slotBoxes = new Map(cullSlots.map((slot) => [slot.index, slot.box]));
 
   let counter = 0;
   let usesCullLoop = false;
@@ -203,26 +216,39 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
         if (mode !== 'material') line(`${d} = min(${d}, ${r.d});`, u.id);
         else line(`if (${r.d} < ${d}) { ${d} = ${r.d}; ${m} = ${r.m}; }`, u.id);
       };
-      /** Distance from p to the centre of culling sphere `slot`, and its radius. */
-      const centreDistance = (slot: number): string => {
-        if (!baked) return `length(${p} - sg_B[${slot}].xyz)`;
-        const o = slot * 4;
-        return `length(${p} - vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])}))`;
+      /** `sg_B[index]` as GLSL, or its baked value: xyz or w. */
+      const bound = (index: number, part: 'xyz' | 'w'): string => {
+        if (!baked) return `sg_B[${index}].${part}`;
+        const o = index * 4;
+        return part === 'w' ? glslFloat(baked[o + 3]) : `vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])})`;
       };
-      const radius = (slot: number): string => (baked ? glslFloat(baked[slot * 4 + 3]) : `sg_B[${slot}].w`);
-      /** Distance from p to culling sphere `slot`: a lower bound on the distance to what it encloses. */
-      const boundDistance = (slot: number): string => `${centreDistance(slot)} - ${radius(slot)}`;
+      /**
+       * Distance from p to the bound at `slot` (a lower bound on the distance to what it encloses):
+       * to a sphere, or to a rounded box, as sdBox less the rounding (Quilez, "Distance functions").
+       */
+      const boundDistance = (slot: number): string => {
+        if (!slotBoxes.get(slot)) return `length(${p} - ${bound(slot, 'xyz')}) - ${bound(slot, 'w')}`;
+        library.add('sdBox');
+        return `sdBox(${p} - ${bound(slot, 'xyz')}, ${bound(slot + 1, 'xyz')}) - ${bound(slot, 'w')}`;
+      };
+      /** The size of the bound at `slot`: a sphere's radius, a rounded box's half diagonal plus rounding. */
+      const boundSize = (slot: number): string => bound(slotBoxes.get(slot) ? slot + 1 : slot, 'w');
       const emitBody = (item: CullItem) => {
         scopes.push(new Map());
         if (item.kind === 'leaf') take(item.shape);
         else emitItems(item.items);
         scopes.pop();
       };
-      // Children without a sphere first, in order; then those with one, nearest sphere first, until the
-      // nearest left is no closer than the best distance so far (cullOrder in eval/cpu.ts is the same).
-      // A lone sphere is a plain test; two or more are visited by a loop that picks the nearest
+      // Children without a bound first, in order; then those with one, nearest bound first, until the
+      // nearest left is no closer than the best distance so far (evaluateIr in eval/cpu.ts is the same).
+      // A lone bound is a plain test; two or more are visited by a loop that picks the nearest
       // unvisited one each time, so that every child's code is written once. The fixed order (a culling
       // style for comparison) tests each in turn.
+      // Lazy (the outer unions' distance functions): a picked group farther than sg_lazyFloor and than
+      // sg_lazy times its size is not entered; its bound distance stands for it, which is no more than
+      // the distance to anything in it, and ends the loop (see common.glsl; off unless a template
+      // sets sg_lazy, so the CPU evaluator and exported snippets are exact).
+      const lazy = mode !== 'material' && direct.has(u);
       const emitItems = (items: CullItem[]) => {
         for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);
         const tested = items.filter((item): item is CullItem & { slot: number } => item.slot !== null);
@@ -261,7 +287,15 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
           line(`${i === 0 ? '' : '} else '}${last ? '{' : `if (${nearest} == ${near[i]}) {`}`, u.id);
           indent++;
           line(`${near[i]} = 1e20;`, u.id);
+          if (lazy) {
+            line(`if (${nearest} > sg_lazyFloor && ${nearest} > sg_lazy * ${boundSize(item.slot)}) ${d} = min(${d}, ${nearest}); else {`, u.id);
+            indent++;
+          }
           emitBody(item);
+          if (lazy) {
+            indent--;
+            line('}', u.id);
+          }
           indent--;
         });
         line('}', u.id);

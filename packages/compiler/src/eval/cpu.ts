@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, mix, sub } from './glslMath.js';
+import { boxDistance, length, mix, sub } from './glslMath.js';
 import type { CullItem, CullingPlan } from '../emit/cullPlan.js';
 import type { IrShape } from '../ir/types.js';
 import { resolveArgs, type Env } from './env.js';
@@ -61,15 +61,18 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
           const r = evalShape(child, q);
           if (r.d < best.d) best = r;
         };
-        const bound = (slot: number) => {
-          const o = slot * 4;
-          return length(sub(q, [bounds[o], bounds[o + 1], bounds[o + 2]])) - bounds[o + 3];
+        // The distance to the bound at `slot`: a sphere, or for a group a rounded box (see cullPlan.ts).
+        const bound = (item: CullItem) => {
+          const o = item.slot! * 4;
+          const rel = sub(q, [bounds[o], bounds[o + 1], bounds[o + 2]]);
+          if (item.kind === 'leaf' || !culling.style.boxes) return length(rel) - bounds[o + 3];
+          return boxDistance(rel, [bounds[o + 4], bounds[o + 5], bounds[o + 6]]) - bounds[o + 3];
         };
         // As emitGlsl writes it: children without a sphere in order, then the rest nearest sphere
         // first (the first of equal ones), while the nearest is closer than the best so far.
         const visit = (items: CullItem[]) => {
           for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);
-          const tested = items.filter((item) => item.slot !== null).map((item) => ({ item, near: bound(item.slot!) }));
+          const tested = items.filter((item) => item.slot !== null).map((item) => ({ item, near: bound(item) }));
           for (let k = 0; k < tested.length; k++) {
             let next = 0;
             for (let i = 1; i < tested.length; i++) if (tested[i].near < tested[next].near) next = i;

@@ -37,3 +37,9 @@ export const radians = (deg: number): number => (deg * Math.PI) / 180;
 export const vfloor = (a: Vec3): Vec3 => [Math.floor(a[0]), Math.floor(a[1]), Math.floor(a[2])];
 /** Component-wise GLSL mix(a, b, t) with a vec3 t. */
 export const vmix = (a: Vec3, b: Vec3, t: Vec3): Vec3 => [mix(a[0], b[0], t[0]), mix(a[1], b[1], t[1]), mix(a[2], b[2], t[2])];
+
+/** Signed distance to a box of half extents `half` about the origin (Quilez, "Distance functions"). */
+export function boxDistance(p: Vec3, half: Vec3): number {
+  const q = sub(vabs(p), half);
+  return length(vmax(q, 0)) + Math.min(maxComp(q), 0);
+}

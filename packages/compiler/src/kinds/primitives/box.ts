@@ -1,4 +1,4 @@
-import { length, maxComp, sub, vabs, vmax } from '../../eval/glslMath.js';
+import { boxDistance, length } from '../../eval/glslMath.js';
 import { primitive } from '../types.js';
 
 export const box = primitive({
@@ -12,9 +12,6 @@ export const box = primitive({
   exact: true,
   lipschitz: () => 1,
   glsl: (p, a) => `sdBox(${p}, ${a.size})`,
-  cpu: (p, a) => {
-    const q = sub(vabs(p), a.size);
-    return length(vmax(q, 0)) + Math.min(maxComp(q), 0);
-  },
+  cpu: (p, a) => boxDistance(p, a.size),
   bounds: (a) => ({ center: [0, 0, 0], radius: length(a.size) }),
 });
