@@ -94,6 +94,55 @@ describe('emission', () => {
   });
 });
 
+describe('lazy culling', () => {
+  /** Eight spheres in a row under a union, as nodes and edges; `wrap` puts the union under other nodes. */
+  const row = (wrap: (union: string) => { nodes: SceneDocument['nodes']; edges: SceneDocument['edges']; top: string }): SceneDocument => {
+    const nodes: SceneDocument['nodes'] = [{ id: 'all', kind: 'op.unionN', params: {}, position: { x: 0, y: 0 } }];
+    const edges: SceneDocument['edges'] = [];
+    for (let i = 0; i < 8; i++) {
+      nodes.push({ id: `s${i}`, kind: 'sdf.sphere', params: { radius: 0.3 }, position: { x: 0, y: 0 } }, { id: `t${i}`, kind: 'domain.translate', params: { offset: [i, 0, 0] }, position: { x: 0, y: 0 } });
+      edges.push({ from: { node: `s${i}`, port: 'out' }, to: { node: `t${i}`, port: 'shape' } }, { from: { node: `t${i}`, port: 'out' }, to: { node: 'all', port: 'shapes' } });
+    }
+    const outer = wrap('all');
+    nodes.push(...outer.nodes, { id: 'out', kind: 'scene.output', params: {}, position: { x: 0, y: 0 } });
+    edges.push(...outer.edges, { from: { node: outer.top, port: 'out' }, to: { node: 'out', port: 'shape' } });
+    return { format: 'sdfgraph', version: 1, nodes, edges, output: 'out' };
+  };
+  const body = (code: string, header: string) => {
+    const from = code.slice(code.indexOf(header));
+    return from.slice(0, from.indexOf('\n}'));
+  };
+
+  it('is written in the distance of an outer union, never in its material or under a subtraction', () => {
+    const outer = compileGraph(row((u) => ({ nodes: [], edges: [], top: u })), { target: 'snippet' });
+    expect(outer.ok).toBe(true);
+    // Two groups of four, each a rounded box (its size in the second vec4), picked nearest first.
+    expect(body(outer.sceneCode, 'float sdScene(vec3 p) {')).toMatch(/if \(sg_n\d+ > sg_lazyFloor && sg_n\d+ > sg_lazy \* sg_B\[\d+\]\.w\) sg_d\d+ = min\(sg_d\d+, sg_n\d+\); else \{/);
+    expect(body(outer.sceneCode, 'float sdScene(vec3 p) {')).toContain('sdBox(p - sg_B[');
+    expect(body(outer.sceneCode, 'vec4 sceneMaterial(vec3 p) {')).not.toContain('sg_lazy');
+    // Off unless a template turns it on: the snippet alone computes exact distances.
+    expect(outer.sceneCode).toContain('float sg_lazy = 1e20;');
+    const cut = compileGraph(
+      row((u) => ({
+        nodes: [
+          { id: 'big', kind: 'sdf.sphere', params: { radius: 5 }, position: { x: 0, y: 0 } },
+          { id: 'cut', kind: 'op.subtraction', params: {}, position: { x: 0, y: 0 } },
+        ],
+        edges: [
+          { from: { node: 'big', port: 'out' }, to: { node: 'cut', port: 'a' } },
+          { from: { node: u, port: 'out' }, to: { node: 'cut', port: 'b' } },
+        ],
+        top: 'cut',
+      })),
+      { target: 'snippet' },
+    );
+    expect(cut.ok).toBe(true);
+    // The union is culled (a loop over its groups) but not lazily: its distance is negated.
+    expect(body(cut.sceneCode, 'float sdScene(vec3 p) {')).toContain('sdBox(p - sg_B[');
+    expect(body(cut.sceneCode, 'float sdScene(vec3 p) {')).not.toContain('sg_lazy');
+  });
+});
+
 describe('ground split', () => {
   const doc: SceneDocument = {
     format: 'sdfgraph',

@@ -88,7 +88,7 @@ export const CULL_STYLES: Record<string, Partial<CullStyle>> = {
 /**
  * Writes `cull-<n>-<style>.fast.txt` for every culling style and scaling scene into `dir` (fast mode,
  * baked as in benchScaling), and with `counts` the countEvals build and the builds that count
- * primitive evaluations and culling-sphere distances per pixel too.
+ * primitive evaluations and culling-bound distances per pixel too.
  */
 export function writeCullStyleScenes(dir: string, size: [number, number], counts: boolean): string[] {
   mkdirSync(dir, { recursive: true });
@@ -99,7 +99,7 @@ export function writeCullStyleScenes(dir: string, size: [number, number], counts
       const baked = compileGraph(doc, { bake: true, culling });
       const id = `cull-${n}-${style}`;
       const variants: Variant[] = [[id, false, bakedScene(baked, doc)]];
-      if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)], [`${id}-spheres`, true, countingScene(baked, doc, 0, 'spheres')]);
+      if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)], [`${id}-bounds`, true, countingScene(baked, doc, 0, 'bounds')]);
       files.push(...writeVariants(dir, doc, 'fast', size, variants));
     }
   }

@@ -5,14 +5,14 @@ import type { SceneCodeInput } from '@sdfgraph/renderer';
 
 /**
  * The scene code of `result` with a counter after every primitive (and fractal) evaluation in
- * `sdScene` (and, with a ground plane, in `sdObjects` and `sdGroundPlane`, which the march samples), for the scaling benchmark: culling spheres change how many primitives one evaluation of
+ * `sdScene` (and, with a ground plane, in `sdObjects` and `sdGroundPlane`, which the march samples), for the scaling benchmark: culling bounds change how many primitives one evaluation of
  * the scene runs, not how many evaluations a pixel needs. The template outputs this count instead
  * of sg_map's when the scene defines SG_COUNT_PRIMITIVES (shaders/raymarch/main.glsl).
  * Every emitted line is one statement, and the line map tags each primitive's line with its node.
- * `spheres` counts the culling-sphere distances computed instead (emitGlsl writes each as
+ * `bounds` counts the culling-bound distances computed instead (emitGlsl writes each as
  * `float sg_c.. = length(...` or `sdBox(...` for a rounded box, or, for a lone test, `if (length(...`).
  */
-export function countingScene(result: CompileResult, doc: SceneDocument, time = 0, what: 'primitives' | 'spheres' = 'primitives'): SceneCodeInput {
+export function countingScene(result: CompileResult, doc: SceneDocument, time = 0, what: 'primitives' | 'bounds' = 'primitives'): SceneCodeInput {
   const kindOf = new Map(doc.nodes.map((n) => [n.id, n.kind]));
   const isLeaf = (id: string | null) => {
     const def = id ? CATALOG.get(kindOf.get(id) ?? '') : undefined;
@@ -24,8 +24,8 @@ export function countingScene(result: CompileResult, doc: SceneDocument, time = 
     if (/^float (sdScene|sdObjects|sdGroundPlane)\(/.test(line)) inScene = true;
     else if (inScene && line === '}') inScene = false;
     else if (inScene && what === 'primitives' && isLeaf(result.lineMap[i]) && /^\s*float sg_d\w* = .*;$/.test(line)) return `${line} sg_primEvals += 1.0;`;
-    else if (inScene && what === 'spheres' && /^\s*float sg_c\w* = (length|sdBox)\(/.test(line)) return `${line} sg_primEvals += 1.0;`;
-    else if (inScene && what === 'spheres' && /^\s*if \((length|sdBox)\(/.test(line)) return `sg_primEvals += 1.0; ${line}`;
+    else if (inScene && what === 'bounds' && /^\s*float sg_c\w* = (length|sdBox)\(/.test(line)) return `${line} sg_primEvals += 1.0;`;
+    else if (inScene && what === 'bounds' && /^\s*if \((length|sdBox)\(/.test(line)) return `sg_primEvals += 1.0; ${line}`;
     return line;
   });
   const packed = result.packUniforms(doc, time);

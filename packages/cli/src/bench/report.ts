@@ -195,14 +195,15 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null, cull: { cou
 
 /**
  * The culling-style counts (bench/gpu/cull-counts.md, sdfbench's table of the counting builds) as one
- * row per style: primitive evaluations and culling-sphere distances per pixel for each scene size.
+ * row per style: scene evaluations, primitive evaluations and culling-bound distances per pixel for
+ * each scene size, and how the work (primitives plus bounds) grows.
  */
 export function cullCountsTable(md: string): string {
   const counts = new Map<string, Map<string, number>>();
   const sizes = new Set<number>();
   for (const line of md.split('\n')) {
     const cells = line.split('|').map((c) => c.trim());
-    const m = /^cull-(\d+)-(.+?)(-primitives|-spheres)?$/.exec(cells[1] ?? '');
+    const m = /^cull-(\d+)-(.+?)(-primitives|-bounds)?$/.exec(cells[1] ?? '');
     const value = Number(cells[6]);
     if (!m || !Number.isFinite(value)) continue;
     sizes.add(Number(m[1]));
@@ -212,12 +213,12 @@ export function cullCountsTable(md: string): string {
   }
   const ns = [...sizes].sort((a, b) => a - b);
   const [small, large] = [ns[0], ns[ns.length - 1]];
-  const header = ['style', ...ns.map((n) => `primitives/px ${n}`), ...ns.map((n) => `spheres/px ${n}`), `primitives ${large} / ${small}`, `primitives + spheres ${large} / ${small}`];
+  const header = ['style', ...ns.map((n) => `evaluations/px ${n}`), ...ns.map((n) => `primitives/px ${n}`), ...ns.map((n) => `bounds/px ${n}`), `primitives ${large} / ${small}`, `primitives + bounds ${large} / ${small}`];
   const rows = [...counts].map(([style, c]) => {
     const at = (key: string) => c.get(key) ?? NaN;
-    const work = (n: number) => at(`${n}-primitives`) + at(`${n}-spheres`);
-    return [style, ...ns.map((n) => f1(at(`${n}-primitives`))), ...ns.map((n) => f1(at(`${n}-spheres`))), f2(at(`${large}-primitives`) / at(`${small}-primitives`)), f2(work(large) / work(small))];
+    const work = (n: number) => at(`${n}-primitives`) + at(`${n}-bounds`);
+    return [style, ...ns.map((n) => f1(at(`${n}`))), ...ns.map((n) => f1(at(`${n}-primitives`))), ...ns.map((n) => f1(at(`${n}-bounds`))), f2(at(`${large}-primitives`) / at(`${small}-primitives`)), f2(work(large) / work(small))];
   });
-  const intro = `Exact counts from ${md.split('\n')[0].replace(/^GPU: /, '').replace(/\. .*$/, '')}, at ${/(\d+x\d+)/.exec(md)?.[1] ?? '?'}: primitive evaluations and culling-sphere distances per pixel (every scene evaluation of the pixel; ${f1(counts.get('nearest')?.get(`${large}`) ?? NaN)} evaluations per pixel at ${large} shapes in every style).`;
+  const intro = `Exact counts from ${md.split('\n')[0].replace(/^GPU: /, '').replace(/\. .*$/, '')}, at ${/(\d+x\d+)/.exec(md)?.[1] ?? '?'}: scene evaluations, primitive evaluations and culling-bound distances (sphere or rounded box) per pixel, over every scene evaluation of the pixel.`;
   return [intro, '', `| ${header.join(' | ')} |`, `|${header.map(() => '---').join('|')}|`, ...rows.map((r) => `| ${r.join(' | ')} |`)].join('\n');
 }
