@@ -27,29 +27,35 @@ export function encloseAll(bounds: readonly Bound[]): Bound {
   let best: Sphere = spheres[0];
   for (let i = 1; i < spheres.length; i++) best = enclose(best, spheres[i])!;
   if (spheres.length <= 2) return best;
-  const reach = (c: Vec3) => spheres.reduce((r, s) => Math.max(r, length(sub(s.center, c)) + s.radius), 0);
-  let centre: Vec3 = [0, 0, 0];
-  for (let axis = 0; axis < 3; axis++) {
-    const lo = Math.min(...spheres.map((s) => s.center[axis] - s.radius));
-    const hi = Math.max(...spheres.map((s) => s.center[axis] + s.radius));
-    centre[axis] = (lo + hi) / 2;
-  }
-  for (let k = 1; k <= BADOIU_CLARKSON_STEPS; k++) {
-    let far = spheres[0];
-    let farReach = -Infinity;
-    for (const s of spheres) {
-      const r = length(sub(s.center, centre)) + s.radius;
-      if (r > farReach) [far, farReach] = [s, r];
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (const { center, radius } of spheres) {
+    for (let axis = 0; axis < 3; axis++) {
+      lo[axis] = Math.min(lo[axis], center[axis] - radius);
+      hi[axis] = Math.max(hi[axis], center[axis] + radius);
     }
-    if (farReach < best.radius) best = { center: centre, radius: farReach };
-    const towards = sub(far.center, centre);
-    const d = length(towards);
-    // The point of the farthest sphere farthest from the centre.
-    const point = d > 0 ? add(far.center, scale(towards, far.radius / d)) : add(far.center, [far.radius, 0, 0]);
-    centre = add(centre, scale(sub(point, centre), 1 / (k + 1)));
   }
-  const radius = reach(centre);
-  return radius < best.radius ? { center: centre, radius } : best;
+  let [x, y, z] = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
+  for (let k = 1; k <= BADOIU_CLARKSON_STEPS + 1; k++) {
+    // The sphere reaching farthest from (x, y, z), and how far.
+    let far = spheres[0];
+    let farD = 0;
+    let reach = -Infinity;
+    for (const s of spheres) {
+      const [dx, dy, dz] = [s.center[0] - x, s.center[1] - y, s.center[2] - z];
+      const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+      if (d + s.radius > reach) [far, farD, reach] = [s, d, d + s.radius];
+    }
+    if (reach < best.radius) best = { center: [x, y, z], radius: reach };
+    if (k > BADOIU_CLARKSON_STEPS) break;
+    // Step 1 / (k + 1) of the way to that sphere's farthest point.
+    const out = farD > 0 ? far.radius / farD : 0;
+    const step = 1 / (k + 1);
+    x += (far.center[0] + (far.center[0] - x) * out - x) * step;
+    y += (far.center[1] + (far.center[1] - y) * out - y) * step;
+    z += (far.center[2] + (far.center[2] - z) * out - z) * step;
+  }
+  return best;
 }
 
 /** Refinement steps of encloseAll: within a few percent of the minimal sphere for culling groups. */

@@ -147,7 +147,7 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null, cull: { cou
     out.push('');
   }
   out.push('## Scaling', '');
-  out.push('Unions of 16, 64 and 256 shapes over the same area, in Morton order (packages/cli/src/bench/scenes.ts), bounds on, compiled baked (hundreds of shapes have more params than a fragment shader may have uniforms). Paper mode evaluates every child (one bounding sphere only); fast uses the compiler\'s culling spheres, so its primitive evaluations per scene evaluation stay small.', '');
+  out.push('Unions of 16, 64 and 256 shapes over the same area, in Morton order (packages/cli/src/bench/scenes.ts), bounds on, compiled baked (hundreds of shapes have more params than a fragment shader may have uniforms). Paper mode evaluates every child (one bounding sphere only); fast uses the compiler\'s culling (rounded boxes around groups of four, nearest first, lazy in the march and shadows), so its primitive evaluations per scene evaluation stay small.', '');
   out.push('| primitives | mode | size | evals/px mean | p95 | primitive evals/px | ms/frame | TS compile ms (CPU) |');
   out.push('|---|---|---|---|---|---|---|---|');
   for (const row of r.scaling) out.push(`| ${row.primitives} | ${row.mode} | ${row.size} | ${f1(row.evalsPerPixelMean)} | ${row.evalsPerPixelP95} | ${f1(row.primitiveEvalsPerPixelMean)} | ${f1(row.msPerFrame)} | ${f2(row.tsCompileMs)} (${f2(row.tsCompileCpuMs)}) |`);
@@ -186,7 +186,7 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null, cull: { cou
   out.push('');
   if (cull.counts || cull.times) {
     out.push('## Culling styles (bench/gpu/cull)', '');
-    out.push('The scaling scenes in fast mode with each culling style of `CULL_STYLES` (packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ships (children visited nearest sphere first in a loop, fanout 4), `none` the plain union; `fixed` tests each child in order with plain branches; `leaves` and `fanout` change the tree\'s shape. Every style draws the same pixels (tests/visual/marching.spec.ts). Evaluation counts are exact and renderer-independent; frame times mean something only on a GPU.', '');
+    out.push('The scaling scenes in fast mode with each culling style of `CULL_STYLES` (packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ships (groups of four children under rounded boxes, visited nearest first in a loop, and lazy: in the march and shadows a group far enough away counts as its box\'s distance); `nearest-exact` is the same without the lazy part, `nearest-spheres` bounds groups by spheres (and is not lazy); `nearest-leaves8` puts eight children in each lowest group; `fixed` tests each child in order with plain branches; `none` is the plain union. The exact styles draw the plain union\'s pixels, the lazy ones within one level of 255 in under 1% of them (tests/visual/marching.spec.ts). Evaluation counts are exact and renderer-independent; frame times mean something only on a GPU.', '');
     if (cull.counts) out.push(cullCountsTable(cull.counts), '');
     if (cull.times) out.push('GPU frame times:', '', cull.times.trim(), '');
   }
