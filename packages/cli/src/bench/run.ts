@@ -41,7 +41,7 @@ export interface ScalingRow {
   msPerFrame: number;
   evalsPerPixelMean: number;
   evalsPerPixelP95: number;
-  /** Primitive evaluations per pixel inside those scene evaluations (culling spheres cut these). */
+  /** Primitive evaluations per pixel inside those scene evaluations (culling bounds cut these). */
   primitiveEvalsPerPixelMean: number;
   tsCompileMs: number;
   tsCompileCpuMs: number;
@@ -192,7 +192,7 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
 /**
  * The scaling scenes in both modes at one size (bounds on: they are bounded). They are compiled
  * baked (params as literals), since hundreds of shapes need more params than a fragment shader may
- * have uniforms; paper mode is compiled without culling spheres (a plain union inside the paper's
+ * have uniforms; paper mode is compiled without culling bounds (a plain union inside the paper's
  * one bounding sphere).
  */
 export async function benchScaling(h: Harness, scenes: readonly { primitives: number; document: SceneDocument }[], size: [number, number], s: RunSettings): Promise<ScalingRow[]> {

@@ -4,7 +4,7 @@ import { SCALING_EXTENT, scalingScene } from './scenes.js';
 
 /**
  * The culling the compiler writes for large unions, on the benchmark's scaling scenes: nearest
- * sphere first, so that an evaluation near the shapes computes a handful of primitives whatever
+ * bound first, so that an evaluation near the shapes computes a handful of primitives whatever
  * their number, and the distance is exactly the union's (every shape is an exact distance).
  */
 
@@ -23,7 +23,7 @@ describe('culling of the scaling scenes', () => {
     it(`${n} shapes: the culled distance equals the plain union's`, () => {
       const ev = createEvaluator(scalingScene(n));
       if (!ev.ok) throw new Error('does not compile');
-      // The plain union: every shape's distance, from the same evaluator with culling spheres that never cull.
+      // The plain union: every shape's distance, from the same evaluator with culling bounds that never cull.
       const doc = scalingScene(n);
       const shapes = doc.nodes.filter((node) => node.kind.startsWith('sdf.'));
       expect(shapes).toHaveLength(n);

@@ -31,13 +31,13 @@ export function boundVec4s(slots: readonly CullSlot[]): number {
 
 /** How unions are culled (the default is what sdfgraph ships; the others are for the benchmark). */
 export interface CullStyle {
-  /** No culling spheres at all: every child is evaluated (the paper's plain union). */
+  /** No culling bounds at all: every child is evaluated (the paper's plain union). */
   enabled: boolean;
-  /** nearest: visit children nearest sphere first; fixed: in their order, each behind its own test. */
+  /** nearest: visit children nearest bound first; fixed: in their order, each behind its own test. */
   order: 'nearest' | 'fixed';
-  /** Children per group sphere. */
+  /** Children per group. */
   fanout: number;
-  /** Children per lowest-level group sphere (then `fanout` per level above). */
+  /** Children per lowest-level group (then `fanout` per level above). */
   leafGroup: number;
   /** Children at least this costly get their own bounding-sphere test. */
   leafCost: number;
@@ -90,7 +90,7 @@ export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slo
     return index;
   };
   let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape], false) : null }));
-  // Group consecutive children under shared spheres (leafGroup, then fanout at a time) until few enough remain.
+  // Group consecutive children under shared bounds (leafGroup, then fanout at a time) until few enough remain.
   for (let group = style.leafGroup; items.length > style.fanout; group = style.fanout) {
     const next: CullItem[] = [];
     for (let i = 0; i < items.length; i += group) {

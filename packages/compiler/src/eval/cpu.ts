@@ -17,7 +17,7 @@ export interface CpuSample {
 
 /**
  * Evaluates a lowered scene at a point with the same maths, branches and culling as the emitted GLSL.
- * `bounds` holds the culling spheres (4 floats per slot) for the same environment; `counter`, when
+ * `bounds` holds the culling bounds (packBounds: 4 floats a sphere, 8 a rounded box) for the same environment; `counter`, when
  * given, counts the primitive evaluations the culling let through.
  */
 export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32Array, env: Env, p: Vec3, counter?: { primitives: number }): CpuSample {
@@ -68,7 +68,7 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
           if (item.kind === 'leaf' || !culling.style.boxes) return length(rel) - bounds[o + 3];
           return boxDistance(rel, [bounds[o + 4], bounds[o + 5], bounds[o + 6]]) - bounds[o + 3];
         };
-        // As emitGlsl writes it: children without a sphere in order, then the rest nearest sphere
+        // As emitGlsl writes it: children without a bound in order, then the rest nearest bound
         // first (the first of equal ones), while the nearest is closer than the best so far.
         const visit = (items: CullItem[]) => {
           for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);

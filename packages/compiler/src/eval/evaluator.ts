@@ -11,7 +11,7 @@ export interface SceneEvaluator {
   distance(p: Vec3): number;
   /** Distance, material and the primitive node nearest to `p`. */
   sample(p: Vec3): CpuSample;
-  /** How many primitive distances one evaluation at `p` computes (what the culling spheres let through). */
+  /** How many primitive distances one evaluation at `p` computes (what the culling bounds let through). */
   primitivesAt(p: Vec3): number;
   /** Sphere-traces a ray; returns the hit distance and node, or null on a miss. */
   raycast(origin: Vec3, dir: Vec3, options?: { maxSteps?: number; maxDistance?: number; epsilon?: number }): { t: number; node: string | null } | null;
