@@ -155,14 +155,18 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   expect(Math.max(...reds) - Math.min(...reds), `wall shades ${reds}`).toBeGreaterThan(10);
 });
 
-test('every culling style draws the 64-shape scaling scene as the plain union (exact ones exactly), and nearest-first culls', async ({ harness }) => {
+test('every culling style draws the 64-shape scaling scene as the plain union (exact ones exactly), and nearest-first lazy culling culls most', async ({ harness }) => {
   test.setTimeout(300_000);
   const scaling = scalingScene(64);
   const size: [number, number] = [120, 90];
   const pixels = Array.from({ length: size[0] * size[1] }, (_, i) => [i % size[0], Math.floor(i / size[0])] as [number, number]);
-  const draw = (culling: Partial<CullStyle>, counting = false) => {
+  const compiled = (culling: Partial<CullStyle>) => {
     const baked = compileGraph(scaling, { bake: true, culling });
     if (!baked.ok) throw new Error('the scaling scene does not compile');
+    return baked;
+  };
+  const draw = (culling: Partial<CullStyle>, counting = false) => {
+    const baked = compiled(culling);
     const scene = counting ? countingScene(baked, scaling, 0) : bakedScene(baked, scaling);
     return harness.render({ scene, camera: scaling.camera, size, time: 0, options: counting ? { countEvals: true } : {} });
   };
@@ -175,7 +179,7 @@ test('every culling style draws the 64-shape scaling scene as the plain union (e
   for (const [name, style] of Object.entries(CULL_STYLES)) {
     if (name === 'none') continue;
     const d = diffStats(await draw(style), plain, pixels);
-    const lazy = style.lazy !== false && style.order !== 'fixed';
+    const lazy = compiled(style).sceneCode.includes('> sg_lazyFloor');
     const summary = `${name} vs the plain union: largest channel difference ${d.max}, ${d.changed} of ${d.count} pixels differ`;
     expect(d.max, summary).toBeLessThanOrEqual(lazy ? 1 : 0);
     expect(d.changed, summary).toBeLessThanOrEqual(lazy ? 0.01 * d.count : 0);
@@ -185,6 +189,8 @@ test('every culling style draws the 64-shape scaling scene as the plain union (e
     const img = await draw(style, true);
     return pixels.reduce((s, [x, y]) => s + evalCountAt(img, x, y), 0) / pixels.length;
   };
-  const [none, nearest] = [await primitives(CULL_STYLES.none), await primitives(CULL_STYLES.nearest)];
+  const [none, nearest, exact] = [await primitives(CULL_STYLES.none), await primitives(CULL_STYLES.nearest), await primitives(CULL_STYLES['nearest-exact'])];
   expect(nearest, `primitive evaluations a pixel: nearest ${nearest}, none ${none}`).toBeLessThan(0.15 * none);
+  // Lazy culling skips groups the exact walk enters (bench/gpu/cull-counts.md: 28.0 against 46.1 at 500x400).
+  expect(nearest, `primitive evaluations a pixel: nearest ${nearest}, nearest-exact ${exact}`).toBeLessThan(0.8 * exact);
 });

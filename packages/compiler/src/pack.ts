@@ -13,13 +13,14 @@ const MAX_LIPSCHITZ = 20;
 
 /**
  * Computes the culling bounds of every slot in the given environment: a sphere as centre and radius
- * (4 floats), a rounded box as centre and rounding radius, then half extents (8 floats). The radius is
- * grown a little against float32 rounding in the shader.
+ * (4 floats), a rounded box as centre and rounding radius, then half extents and size (half diagonal
+ * plus rounding, for lazy culling: 8 floats).
  */
 export function packBounds(culling: CullingPlan, env: Env): Float32Array {
   const out = new Float32Array(Math.max(1, boundVec4s(culling.slots)) * 4);
   const memo = new Map<IrShape, Bound>();
-  const pad = (r: number) => r * (1 + 1e-5) + 1e-5;
+  // Grown a little against float32 rounding in the shader, relative to the bound's extent.
+  const pad = (r: number, extent = r) => r + extent * 1e-5 + 1e-5;
   for (const slot of culling.slots) {
     const members = slot.members.map((m) => shapeBound(m, env, memo)).filter((x) => !x || x.radius >= 0);
     const o = slot.index * 4;
@@ -31,8 +32,7 @@ export function packBounds(culling: CullingPlan, env: Env): Float32Array {
     }
     if (slot.box) {
       const b = roundedBoxAround(members as Sphere[]);
-      const slack = Math.max(...b.half, b.radius) * 1e-5 + 1e-5;
-      out.set([b.center[0], b.center[1], b.center[2], b.radius + slack, b.half[0], b.half[1], b.half[2], Math.hypot(...b.half) + b.radius], o);
+      out.set([b.center[0], b.center[1], b.center[2], pad(b.radius, Math.max(...b.half, b.radius)), b.half[0], b.half[1], b.half[2], Math.hypot(...b.half) + b.radius], o);
     } else {
       const b = encloseAll(members)!;
       out.set([b.center[0], b.center[1], b.center[2], pad(b.radius)], o);

@@ -23,6 +23,17 @@ export interface CullSlot {
   box: boolean;
 }
 
+/**
+ * The first vec4s of the slots that are rounded boxes (the rest are spheres), for emitGlsl and
+ * evaluateIr (which asks at every point, hence the cache; a plan's slots are final once planned).
+ */
+export function boxSlots(slots: readonly CullSlot[]): ReadonlySet<number> {
+  let boxes = boxSlotCache.get(slots);
+  if (!boxes) boxSlotCache.set(slots, (boxes = new Set(slots.filter((slot) => slot.box).map((slot) => slot.index))));
+  return boxes;
+}
+const boxSlotCache = new WeakMap<readonly CullSlot[], ReadonlySet<number>>();
+
 /** The number of `sg_B` vec4s the slots take. */
 export function boundVec4s(slots: readonly CullSlot[]): number {
   const last = slots[slots.length - 1];

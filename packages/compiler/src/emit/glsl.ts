@@ -1,6 +1,6 @@
 import type { IrScene, IrShape, IrUnion, IrValue, IrValueNode } from '../ir/types.js';
 import { glslFloat, glslLiteral } from './format.js';
-import type { CullItem, CullingPlan, CullSlot } from './cullPlan.js';
+import { boxSlots, type CullItem, type CullingPlan, type CullSlot } from './cullPlan.js';
 import type { GroundSplit } from '../ground.js';
 
 /** A line of generated code and the graph node it came from. */
@@ -84,7 +84,7 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
   };
   if (style.lazy) markDirect(scene.root);
   const baked = options.bake && options.bakedBounds ? options.bakedBounds(cullSlots) : null;
-  const slotBoxes = new Map(cullSlots.map((slot) => [slot.index, slot.box]));
+  const boxes = boxSlots(cullSlots);
 
   let counter = 0;
   let usesCullLoop = false;
@@ -227,12 +227,12 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
        * to a sphere, or to a rounded box, as sdBox less the rounding (Quilez, "Distance functions").
        */
       const boundDistance = (slot: number): string => {
-        if (!slotBoxes.get(slot)) return `length(${p} - ${bound(slot, 'xyz')}) - ${bound(slot, 'w')}`;
+        if (!boxes.has(slot)) return `length(${p} - ${bound(slot, 'xyz')}) - ${bound(slot, 'w')}`;
         library.add('sdBox');
         return `sdBox(${p} - ${bound(slot, 'xyz')}, ${bound(slot + 1, 'xyz')}) - ${bound(slot, 'w')}`;
       };
       /** The size of the bound at `slot`: a sphere's radius, a rounded box's half diagonal plus rounding. */
-      const boundSize = (slot: number): string => bound(slotBoxes.get(slot) ? slot + 1 : slot, 'w');
+      const boundSize = (slot: number): string => bound(boxes.has(slot) ? slot + 1 : slot, 'w');
       const emitBody = (item: CullItem) => {
         scopes.push(new Map());
         if (item.kind === 'leaf') take(item.shape);

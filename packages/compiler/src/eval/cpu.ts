@@ -1,6 +1,6 @@
 import type { Vec3 } from '@sdfgraph/graph';
 import { boxDistance, length, mix, sub } from './glslMath.js';
-import type { CullItem, CullingPlan } from '../emit/cullPlan.js';
+import { boxSlots, type CullItem, type CullingPlan } from '../emit/cullPlan.js';
 import type { IrShape } from '../ir/types.js';
 import { resolveArgs, type Env } from './env.js';
 
@@ -21,6 +21,7 @@ export interface CpuSample {
  * given, counts the primitive evaluations the culling let through.
  */
 export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32Array, env: Env, p: Vec3, counter?: { primitives: number }): CpuSample {
+  const boxes = boxSlots(culling.slots);
   const argsMemo = new Map<IrShape, Record<string, unknown>>();
   const argsOf = (s: IrShape & { args: Record<string, unknown> }) => {
     let a = argsMemo.get(s);
@@ -65,7 +66,7 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
         const bound = (item: CullItem) => {
           const o = item.slot! * 4;
           const rel = sub(q, [bounds[o], bounds[o + 1], bounds[o + 2]]);
-          if (item.kind === 'leaf' || !culling.style.boxes) return length(rel) - bounds[o + 3];
+          if (!boxes.has(item.slot!)) return length(rel) - bounds[o + 3];
           return boxDistance(rel, [bounds[o + 4], bounds[o + 5], bounds[o + 6]]) - bounds[o + 3];
         };
         // As emitGlsl writes it: children without a bound in order, then the rest nearest bound
