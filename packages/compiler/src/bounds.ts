@@ -35,16 +35,24 @@ export function encloseAll(bounds: readonly Bound[]): Bound {
       hi[axis] = Math.max(hi[axis], center[axis] + radius);
     }
   }
-  let [x, y, z] = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
+  let x = (lo[0] + hi[0]) / 2;
+  let y = (lo[1] + hi[1]) / 2;
+  let z = (lo[2] + hi[2]) / 2;
   for (let k = 1; k <= BADOIU_CLARKSON_STEPS + 1; k++) {
     // The sphere reaching farthest from (x, y, z), and how far.
     let far = spheres[0];
     let farD = 0;
     let reach = -Infinity;
     for (const s of spheres) {
-      const [dx, dy, dz] = [s.center[0] - x, s.center[1] - y, s.center[2] - z];
+      const dx = s.center[0] - x;
+      const dy = s.center[1] - y;
+      const dz = s.center[2] - z;
       const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-      if (d + s.radius > reach) [far, farD, reach] = [s, d, d + s.radius];
+      if (d + s.radius > reach) {
+        far = s;
+        farD = d;
+        reach = d + s.radius;
+      }
     }
     if (reach < best.radius) best = { center: [x, y, z], radius: reach };
     if (k > BADOIU_CLARKSON_STEPS) break;

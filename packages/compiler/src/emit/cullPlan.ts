@@ -6,9 +6,9 @@ import type { IrShape, IrUnion } from '../ir/types.js';
  * alone is bounded by a sphere (one `sg_B` vec4: centre, radius); a group of children by a rounded
  * box (two: centre and rounding radius, then half extents), which hugs flat or long layouts that a
  * sphere would enclose with mostly empty space. Bound values live in `sg_B`, recomputed on the CPU
- * by `packUniforms`. `slot` is the bound's first vec4 in `sg_B`.
+ * by `packUniforms`. `slot` is the item's bound.
  */
-export type CullItem = { kind: 'leaf'; shape: IrShape; slot: number | null } | { kind: 'group'; slot: number; items: CullItem[] };
+export type CullItem = { kind: 'leaf'; shape: IrShape; slot: CullSlot | null } | { kind: 'group'; slot: CullSlot; items: CullItem[] };
 
 export interface UnionPlan {
   /** Children without a bound (planes, infinite repetition): always evaluated, first. */
@@ -22,17 +22,6 @@ export interface CullSlot {
   members: IrShape[];
   box: boolean;
 }
-
-/**
- * The first vec4s of the slots that are rounded boxes (the rest are spheres), for emitGlsl and
- * evaluateIr (which asks at every point, hence the cache; a plan's slots are final once planned).
- */
-export function boxSlots(slots: readonly CullSlot[]): ReadonlySet<number> {
-  let boxes = boxSlotCache.get(slots);
-  if (!boxes) boxSlotCache.set(slots, (boxes = new Set(slots.filter((slot) => slot.box).map((slot) => slot.index))));
-  return boxes;
-}
-const boxSlotCache = new WeakMap<readonly CullSlot[], ReadonlySet<number>>();
 
 /** The number of `sg_B` vec4s the slots take. */
 export function boundVec4s(slots: readonly CullSlot[]): number {
@@ -95,10 +84,10 @@ export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slo
   const always: IrShape[] = [];
   const bounded: IrShape[] = [];
   for (const c of node.children) (style.enabled && isBounded(c) ? bounded : always).push(c);
-  const alloc = (members: IrShape[], box: boolean): number => {
-    const index = boundVec4s(slots);
-    slots.push({ index, members, box });
-    return index;
+  const alloc = (members: IrShape[], box: boolean): CullSlot => {
+    const slot = { index: boundVec4s(slots), members, box };
+    slots.push(slot);
+    return slot;
   };
   let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape], false) : null }));
   // Group consecutive children under shared bounds (leafGroup, then fanout at a time) until few enough remain.

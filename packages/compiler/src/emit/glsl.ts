@@ -1,6 +1,6 @@
 import type { IrScene, IrShape, IrUnion, IrValue, IrValueNode } from '../ir/types.js';
 import { glslFloat, glslLiteral } from './format.js';
-import { boxSlots, type CullItem, type CullingPlan, type CullSlot } from './cullPlan.js';
+import type { CullItem, CullingPlan, CullSlot } from './cullPlan.js';
 import type { GroundSplit } from '../ground.js';
 
 /** A line of generated code and the graph node it came from. */
@@ -84,7 +84,6 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
   };
   if (style.lazy) markDirect(scene.root);
   const baked = options.bake && options.bakedBounds ? options.bakedBounds(cullSlots) : null;
-  const boxes = boxSlots(cullSlots);
 
   let counter = 0;
   let usesCullLoop = false;
@@ -223,16 +222,16 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
         return part === 'w' ? glslFloat(baked[o + 3]) : `vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])})`;
       };
       /**
-       * Distance from p to the bound at `slot` (a lower bound on the distance to what it encloses):
-       * to a sphere, or to a rounded box, as sdBox less the rounding (Quilez, "Distance functions").
+       * Distance from p to a slot's bound (a lower bound on the distance to what it encloses): to a
+       * sphere, or to a rounded box, as sdBox less the rounding (Quilez, "Distance functions").
        */
-      const boundDistance = (slot: number): string => {
-        if (!boxes.has(slot)) return `length(${p} - ${bound(slot, 'xyz')}) - ${bound(slot, 'w')}`;
+      const boundDistance = ({ index: i, box }: CullSlot): string => {
+        if (!box) return `length(${p} - ${bound(i, 'xyz')}) - ${bound(i, 'w')}`;
         library.add('sdBox');
-        return `sdBox(${p} - ${bound(slot, 'xyz')}, ${bound(slot + 1, 'xyz')}) - ${bound(slot, 'w')}`;
+        return `sdBox(${p} - ${bound(i, 'xyz')}, ${bound(i + 1, 'xyz')}) - ${bound(i, 'w')}`;
       };
-      /** The size of the bound at `slot`: a sphere's radius, a rounded box's half diagonal plus rounding. */
-      const boundSize = (slot: number): string => bound(boxes.has(slot) ? slot + 1 : slot, 'w');
+      /** The size of a slot's bound: a sphere's radius, a rounded box's half diagonal plus rounding. */
+      const boundSize = ({ index: i, box }: CullSlot): string => bound(box ? i + 1 : i, 'w');
       const emitBody = (item: CullItem) => {
         scopes.push(new Map());
         if (item.kind === 'leaf') take(item.shape);
@@ -251,7 +250,7 @@ export function emitGlsl(scene: IrScene, options: EmitOptions): EmittedScene {
       const lazy = mode !== 'material' && direct.has(u);
       const emitItems = (items: CullItem[]) => {
         for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);
-        const tested = items.filter((item): item is CullItem & { slot: number } => item.slot !== null);
+        const tested = items.filter((item): item is CullItem & { slot: CullSlot } => item.slot !== null);
         if (style.order === 'fixed') {
           for (const item of tested) {
             line(`if (${boundDistance(item.slot)} < ${d}) {`, u.id);

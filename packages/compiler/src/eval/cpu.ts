@@ -1,6 +1,6 @@
 import type { Vec3 } from '@sdfgraph/graph';
 import { boxDistance, length, mix, sub } from './glslMath.js';
-import { boxSlots, type CullItem, type CullingPlan } from '../emit/cullPlan.js';
+import type { CullItem, CullingPlan } from '../emit/cullPlan.js';
 import type { IrShape } from '../ir/types.js';
 import { resolveArgs, type Env } from './env.js';
 
@@ -21,7 +21,6 @@ export interface CpuSample {
  * given, counts the primitive evaluations the culling let through.
  */
 export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32Array, env: Env, p: Vec3, counter?: { primitives: number }): CpuSample {
-  const boxes = boxSlots(culling.slots);
   const argsMemo = new Map<IrShape, Record<string, unknown>>();
   const argsOf = (s: IrShape & { args: Record<string, unknown> }) => {
     let a = argsMemo.get(s);
@@ -64,9 +63,10 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
         };
         // The distance to the bound at `slot`: a sphere, or for a group a rounded box (see cullPlan.ts).
         const bound = (item: CullItem) => {
-          const o = item.slot! * 4;
+          const { index, box } = item.slot!;
+          const o = index * 4;
           const rel = sub(q, [bounds[o], bounds[o + 1], bounds[o + 2]]);
-          if (!boxes.has(item.slot!)) return length(rel) - bounds[o + 3];
+          if (!box) return length(rel) - bounds[o + 3];
           return boxDistance(rel, [bounds[o + 4], bounds[o + 5], bounds[o + 6]]) - bounds[o + 3];
         };
         // As emitGlsl writes it: children without a bound in order, then the rest nearest bound
