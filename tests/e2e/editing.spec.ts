@@ -74,6 +74,8 @@ test('a param typed out of range is refused with the reason and nothing changes'
   await entry.fill('-4');
   await entry.press('Enter');
   await expect(page.getByRole('alert').filter({ hasText: 'between' })).toBeVisible();
+  // The refused text stays in the focused entry, to be corrected (not reset under the user's hands).
+  await expect(entry).toHaveValue('-4');
   await entry.fill('2.5');
   await entry.press('Enter');
   await expect(page.getByRole('slider', { name: 'radius', exact: true })).toHaveValue('2.5');

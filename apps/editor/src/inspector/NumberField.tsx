@@ -19,13 +19,13 @@ export function NumberField({ name, value, min, max, step, integer, disabled, on
   const gesture = useGesture();
   const [text, setText] = useState(formatNumber(value));
   const [error, setError] = useState<string | null>(null);
+  // While the entry has focus its text is the user's: a refused value stays there to be fixed.
   const [editing, setEditing] = useState(false);
   useEffect(() => {
     if (!editing) setText(formatNumber(value));
   }, [value, editing]);
 
   const commit = () => {
-    setEditing(false);
     const n = Number(text.trim());
     if (text.trim() === '' || !Number.isFinite(n)) {
       setError('Enter a number.');
@@ -44,7 +44,6 @@ export function NumberField({ name, value, min, max, step, integer, disabled, on
   const onKey = (e: KeyboardEvent<HTMLInputElement>) => {
     if (e.key === 'Enter') commit();
     if (e.key === 'Escape') {
-      setEditing(false);
       setText(formatNumber(value));
       setError(null);
     }
@@ -83,7 +82,10 @@ export function NumberField({ name, value, min, max, step, integer, disabled, on
         disabled={disabled}
         onFocus={() => setEditing(true)}
         onChange={(e) => setText(e.target.value)}
-        onBlur={commit}
+        onBlur={() => {
+          setEditing(false);
+          commit();
+        }}
         onKeyDown={onKey}
       />
       {error && (
