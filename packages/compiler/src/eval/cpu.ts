@@ -18,7 +18,7 @@ export interface CpuSample {
 /**
  * Evaluates a lowered scene at a point with the same maths, branches and culling as the emitted GLSL.
  * `bounds` holds the culling bounds (packBounds: 4 floats a sphere, 8 a rounded box) for the same environment; `counter`, when
- * given, counts the primitive evaluations the culling let through.
+ * given, counts the primitive evaluations the culling let through (each shape once per point it is evaluated at).
  */
 export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32Array, env: Env, p: Vec3, counter?: { primitives: number }): CpuSample {
   const argsMemo = new Map<IrShape, Record<string, unknown>>();
@@ -30,7 +30,19 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
     }
     return a as never;
   };
+  // The IR is a DAG: a shape shared by several parents (a smooth union taking one node on both
+  // inputs) would be evaluated once per path, 2^n for a chain of n. Each shape is evaluated once per
+  // point instead, as emitGlsl writes it once per point expression. A domain node makes one new
+  // point per point it is given, so a point's identity stands for its value along every path.
+  const done = new Map<IrShape, Map<Vec3, CpuSample>>();
   const evalShape = (s: IrShape, q: Vec3): CpuSample => {
+    let atShape = done.get(s);
+    if (!atShape) done.set(s, (atShape = new Map()));
+    let r = atShape.get(q);
+    if (!r) atShape.set(q, (r = evalUncached(s, q)));
+    return r;
+  };
+  const evalUncached = (s: IrShape, q: Vec3): CpuSample => {
     switch (s.op) {
       case 'empty':
         return { d: 1e10, material: DEFAULT_MATERIAL, node: null };
