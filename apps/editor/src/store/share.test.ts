@@ -40,6 +40,13 @@ describe('share links', () => {
     expect(!r!.ok && r!.errors[0].message).toMatch(/too long \(1,048,577 characters/);
   });
 
+  it('names the share link, not a file, when the link holds nothing', () => {
+    for (const hash of [SHARE_PREFIX, SHARE_PREFIX + toBase64Url(deflateSync(new Uint8Array(0)))]) {
+      const r = decodeShareHash(hash, CATALOG);
+      expect(!r!.ok && r!.errors).toEqual([{ severity: 'error', code: 'bad-link', path: '(link)', message: 'The share link is empty: it holds no scene after "#scene=".' }]);
+    }
+  });
+
   it('reports damaged and invalid links with every problem', () => {
     const damaged = decodeShareHash(SHARE_PREFIX + 'AAAA', CATALOG);
     expect(damaged?.ok).toBe(false);

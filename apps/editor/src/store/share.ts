@@ -84,6 +84,7 @@ export function decodeShareHash(hash: string, catalog: Catalog): Result<SceneDoc
   const inflated = inflateLimited(bytes, MAX_SHARED_BYTES);
   if (inflated === 'too-large') return fail(`The share link expands to more than ${MAX_SHARED_BYTES / 1024 / 1024} MB; it was not opened.`);
   if (inflated === 'corrupt') return fail('The share link is damaged (its data does not decompress).');
+  if (inflated.length === 0) return fail('The share link is empty: it holds no scene after "#scene=".');
   try {
     return parseDocument(inflated, catalog);
   } catch {
