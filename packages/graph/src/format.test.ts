@@ -38,6 +38,29 @@ describe('parseDocument on hostile files', () => {
     expect(firstError(parseDocument(JSON.stringify({ ...doc(), name: '🌀'.repeat(1_100_000) }), catalog))?.code).toBe('too-large');
   });
 
+  it('reads a 4 MB file of one array quickly and without a path per element', () => {
+    const base = JSON.stringify(doc());
+    const count = Math.floor((LIMITS.fileBytes - base.length - 20) / 2);
+    const text = base.replace('"output"', `"extra":[${'0,'.repeat(count - 1)}0],"output"`);
+    expect(text.length).toBeGreaterThan(LIMITS.fileBytes - 100);
+    const heapBefore = process.memoryUsage().heapUsed;
+    const start = performance.now();
+    const r = parseDocument(text, catalog);
+    // Before: 1.6 to 2.4 s and several hundred megabytes of path strings; now about 0.1 s (the JSON parse).
+    expect(performance.now() - start).toBeLessThan(1000);
+    expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(150 * 1024 * 1024);
+    expect(r.ok ? [] : r.errors.map((e) => e.message)).toEqual(['(document) has unknown field "extra".']);
+  });
+
+  it('finds a prototype key deep in a large array, with its path', () => {
+    const items = Array.from({ length: 100_000 }, () => ({ a: [1, 2] }));
+    const text = JSON.stringify({ ...doc(), extra: items }).replace('{"a":[1,2]}]', '{"a":[1,{"__proto__":0}]}]');
+    expect(firstError(parseDocument(text, catalog))).toMatchObject({ code: 'forbidden-key', path: 'extra[99999].a[1].__proto__' });
+    const shared = { a: 1 };
+    const code = { ...doc(), extra: [shared, shared, JSON.parse('{"deep":{"constructor":1}}')] };
+    expect(loadDocument(code, catalog)).toMatchObject({ ok: false, errors: [{ code: 'forbidden-key', path: 'extra[2].deep.constructor' }] });
+  });
+
   it('writes prototype-key paths unambiguously, whatever the keys on the way', () => {
     const text = JSON.stringify(doc()).replace('"output"', '"render":{"a b":{"__proto__":1}},"output"');
     expect(firstError(parseDocument(text, catalog))).toMatchObject({ code: 'forbidden-key', path: 'render["a b"].__proto__' });

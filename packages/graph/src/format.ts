@@ -32,7 +32,7 @@ export function parseDocument(input: string | Uint8Array, catalog: Catalog): Res
   } catch (e) {
     return fail('bad-json', '(file)', `The file is not valid JSON: ${printable((e as Error).message)}.`);
   }
-  return loadDocument(raw, catalog);
+  return loadValue(raw, catalog, true);
 }
 
 /** The engine's JSON error quotes the file: escape its newlines, control characters and byte order marks. */
@@ -54,12 +54,17 @@ function utf8Length(text: string, limit: number): number {
 
 /** Validates an already-parsed value as a scene document, migrating older versions first. */
 export function loadDocument(raw: unknown, catalog: Catalog): Result<SceneDocument> {
+  return loadValue(raw, catalog, false);
+}
+
+/** loadDocument; `tree` when the value is fresh from JSON.parse (no object in it is shared). */
+function loadValue(raw: unknown, catalog: Catalog, tree: boolean): Result<SceneDocument> {
   if (raw === null || typeof raw !== 'object' || Array.isArray(raw)) return fail('not-object', '(document)', 'A scene file must hold a JSON object.');
   let migrated: ReturnType<typeof migrateDocument>;
   try {
     // Over-long lists fail validation at once; walking all of their keys first would take seconds.
     const refused = tooLong(raw, 'nodes', LIMITS.nodes) || tooLong(raw, 'edges', LIMITS.edges);
-    const forbidden = refused ? null : findForbiddenKey(raw);
+    const forbidden = refused ? null : findForbiddenKey(raw, tree);
     if (forbidden) return fail('forbidden-key', forbidden, `The key at ${forbidden} is not allowed in a scene file.`);
     const obj = raw as Record<string, unknown>;
     if (obj.format !== 'sdfgraph') return fail('not-sdfgraph', 'format', 'This is not an sdfgraph scene (the "format" field must be "sdfgraph").');
@@ -87,24 +92,73 @@ export function formatDiagnostics(diags: readonly Diagnostic[]): string {
 }
 
 const FORBIDDEN_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
+/** Most objects one walk visits: a value built in code may hold far more than a 4 MB file can. */
+const MAX_VISITS = 2_000_000;
 
 /**
- * Finds a prototype-polluting key anywhere in a parsed value (iteratively, so deep nesting cannot
- * overflow). Each object is visited once: a value built in code may share objects or loop back.
+ * Finds a prototype-polluting key anywhere in a parsed value and returns its path. The walk is
+ * iterative (deep nesting cannot overflow) and keeps only objects on its stack; the path is worked
+ * out only for a key found, since a 4 MB file of one array holds two million elements and a path
+ * string for each took seconds and hundreds of megabytes. `tree` says the value came from
+ * JSON.parse, which never shares an object; a value built in code may share objects or loop back,
+ * so then each object is visited once.
  */
-function findForbiddenKey(root: unknown): string | null {
-  const stack: { value: unknown; path: string }[] = [{ value: root, path: '' }];
-  const seen = new Set<object>();
-  while (stack.length) {
-    const { value, path } = stack.pop()!;
-    if (value === null || typeof value !== 'object' || seen.has(value)) continue;
-    seen.add(value);
-    if (seen.size > 2_000_000) return null;
+function findForbiddenKey(root: unknown, tree: boolean): string | null {
+  const holder = forbiddenKeyHolder(root, tree ? null : new Set());
+  return holder ? pathTo(root, holder) : null;
+}
+
+/** The first object found that has a forbidden key of its own, or null. */
+function forbiddenKeyHolder(root: unknown, seen: Set<object> | null): object | null {
+  const stack: unknown[] = [root];
+  let visits = 0;
+  while (stack.length > 0 && visits++ < MAX_VISITS) {
+    const value = stack.pop();
+    if (value === null || typeof value !== 'object' || seen?.has(value)) continue;
+    seen?.add(value);
+    const record = value as Record<string | number, unknown>;
+    if (isDenseArray(value)) {
+      for (let i = 0; i < value.length; i++) if (typeof value[i] === 'object') stack.push(value[i]);
+      continue;
+    }
     for (const key of Object.keys(value)) {
-      const child = appendPath(path, Array.isArray(value) ? Number(key) : key);
-      if (!Array.isArray(value) && FORBIDDEN_KEYS.has(key)) return child;
-      stack.push({ value: (value as Record<string, unknown>)[key], path: child });
+      if (!Array.isArray(value) && FORBIDDEN_KEYS.has(key)) return value;
+      if (typeof record[key] === 'object') stack.push(record[key]);
     }
   }
   return null;
+}
+
+/**
+ * An array read by index (Object.keys would make a string per element). One longer than a file can
+ * hold is built in code and may be sparse (length 10^9), so only its own keys are read.
+ */
+const isDenseArray = (value: object): value is unknown[] => Array.isArray(value) && value.length <= LIMITS.fileBytes;
+
+/** An object on the path search's stack, and how it was reached. */
+interface Visit {
+  value: object;
+  parent: Visit | null;
+  key: string | number;
+}
+
+/** The JSON path of the forbidden key of `holder`, found again from `root` with each object's parent kept. */
+function pathTo(root: unknown, holder: object): string {
+  const seen = new Set<object>();
+  const stack: Visit[] = [{ value: root as object, parent: null, key: '' }];
+  while (stack.length > 0) {
+    const visit = stack.pop()!;
+    const { value } = visit;
+    if (value === null || typeof value !== 'object' || seen.has(value)) continue;
+    seen.add(value);
+    if (value === holder) {
+      const segments: (string | number)[] = [Object.keys(holder).find((k) => FORBIDDEN_KEYS.has(k))!];
+      for (let v: Visit | null = visit; v?.parent; v = v.parent) segments.push(v.key);
+      return segments.reverse().reduce<string>((path, segment) => appendPath(path, segment), '');
+    }
+    const record = value as Record<string | number, unknown>;
+    if (isDenseArray(value)) for (let i = 0; i < value.length; i++) stack.push({ value: value[i] as object, parent: visit, key: i });
+    else for (const key of Object.keys(value)) stack.push({ value: record[key] as object, parent: visit, key: Array.isArray(value) ? Number(key) : key });
+  }
+  return '(document)';
 }
