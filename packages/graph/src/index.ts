@@ -2,6 +2,7 @@ export type * from './types.js';
 export * from './signature.js';
 export { LIMITS } from './limits.js';
 export { documentSchema, documentJsonSchema } from './schema.js';
+export { RENDER_SETTINGS, type RenderSettingKey, type RenderSettingSpec } from './renderSettings.js';
 export { validateGraph, checkParam } from './validate.js';
 export { parseDocument, loadDocument, serializeDocument, formatDiagnostics } from './format.js';
 export { CURRENT_VERSION, MIGRATIONS, migrateDocument, type Migration } from './migrate.js';

@@ -8,7 +8,6 @@ export const LIMITS = {
   nameLength: 200,
   kindLength: 64,
   paramsPerNode: 64,
-  renderKeys: 100,
   /** Longest chain of connected nodes: compiling walks the graph recursively, so depth costs stack. */
   depth: 500,
   /** Most diagnostics one validation reports; a broken 20000-edge file would otherwise list 40000. */

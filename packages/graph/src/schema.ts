@@ -1,5 +1,6 @@
 import { z } from 'zod';
 import { LIMITS } from './limits.js';
+import { renderSettingsSchema } from './renderSettings.js';
 
 /**
  * The structural schema of a scene document (zod). It checks shapes, types, finiteness and sizes;
@@ -69,10 +70,6 @@ export const cameraSchema = z.strictObject({
   up: vec3.optional(),
   fov: finite.refine((n) => n >= 10 && n <= 120, { message: 'must be between 10 and 120 degrees' }).optional(),
 });
-
-export const renderSettingsSchema = z
-  .record(name, z.union([finite, z.boolean(), z.string().max(64), vec3], { error: 'must be a number, true or false, a name or a list of three numbers' }))
-  .refine((r) => Object.keys(r).length <= LIMITS.renderKeys, { message: `may have at most ${LIMITS.renderKeys} options` });
 
 const nodeList = <T extends z.ZodType>(item: T) => z.array(item).max(LIMITS.nodes, `may hold at most ${LIMITS.nodes} nodes`);
 const edgeList = <T extends z.ZodType>(item: T) => z.array(item).max(LIMITS.edges, `may hold at most ${LIMITS.edges} edges`);

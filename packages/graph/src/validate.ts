@@ -1,6 +1,7 @@
 import { LIMITS } from './limits.js';
 import { documentShellSchema, edgeSchema, nodeSchema, plainEdge, plainNode } from './schema.js';
 import { formatPath } from './path.js';
+import { unknownRenderOption } from './renderSettings.js';
 import { inputPorts, OUTPUT_KIND, type Catalog, type ParamSpec } from './signature.js';
 import { topoSort } from './topoSort.js';
 import type { Diagnostic, GraphEdge, ParamValue, Result, SceneDocument } from './types.js';
@@ -68,7 +69,12 @@ type Issue = { code: string; message: string; path: PropertyKey[]; keys?: string
 function checkSchema(input: unknown): Result<SceneDocument> {
   const report = new Report();
   const addIssues = (issues: readonly Issue[], prefix: PropertyKey[]) => {
-    for (const issue of issues) report.add(schemaDiagnostic(input, issue, prefix));
+    for (const issue of issues) {
+      if (issue.code === 'unrecognized_keys' && issue.keys && prefix.length === 0 && issue.path.length === 1 && issue.path[0] === 'render') {
+        // One diagnostic per unknown option, at its own path, so each names its key.
+        for (const key of issue.keys) if (!report.full) report.add(error('unknown-render-option', formatPath(['render', key]), unknownRenderOption(key)));
+      } else report.add(schemaDiagnostic(input, issue, prefix));
+    }
   };
   const shell = documentShellSchema.safeParse(input);
   if (!shell.success) addIssues(shell.error.issues as Issue[], []);
@@ -103,8 +109,7 @@ function schemaDiagnostic(input: unknown, issue: Issue, prefix: PropertyKey[]): 
   if (issue.code === 'invalid_key') {
     // Point at the object holding the bad key: the key itself may be any text, even empty.
     const key = String(path.pop());
-    const what = path[path.length - 1] === 'params' ? 'param' : 'option';
-    text = `has an invalid ${what} name ${quote(key)}: a name ${issue.issues?.[0]?.message ?? 'starts with a lowercase letter'}`;
+    text = `has an invalid param name ${quote(key)}: a name ${issue.issues?.[0]?.message ?? 'starts with a lowercase letter'}`;
   } else text = describeIssue(issue);
   const where = formatPath(path);
   const nodeId = nodeIdAt(input, path);

@@ -240,7 +240,7 @@ export function optionsFromSettings(settings: RenderSettings | undefined): { opt
   const options: Record<string, unknown> = {};
   const unknownKeys: string[] = [];
   for (const [k, v] of Object.entries(settings ?? {})) {
-    if (k in SPECS) options[k] = v;
+    if (Object.hasOwn(SPECS, k)) options[k] = v;
     else unknownKeys.push(k);
   }
   return { options: options as Partial<RenderOptions>, unknownKeys };
