@@ -1,5 +1,7 @@
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseDocument } from './format.js';
+import { RENDER_SETTINGS } from './renderSettings.js';
 import { testCatalog } from './testing.js';
 import type { SceneDocument } from './types.js';
 import { validateGraph } from './validate.js';
@@ -74,5 +76,13 @@ describe('the render block', () => {
 
   it('refuses a render block that is not an object', () => {
     expect(problems([1, 2])).toEqual([{ path: 'render', message: 'render must be an object (found array).' }]);
+  });
+
+  it('is listed in docs/format.md with every range and choice', () => {
+    const doc = readFileSync(new URL('../../../docs/format.md', import.meta.url), 'utf8');
+    for (const [key, spec] of Object.entries(RENDER_SETTINGS)) {
+      const written = 'choices' in spec ? `\`${key}\` ${spec.choices.slice(0, -1).join(', ')} or ${spec.choices.at(-1)}` : 'min' in spec ? `\`${key}\` ${spec.min}-${spec.max}` : 'options' in spec ? `\`${key}\` (${spec.options.map((o) => `\`${o}\``).join(', ')})` : `\`${key}\``;
+      expect(doc, key).toContain(written);
+    }
   });
 });
