@@ -34,7 +34,7 @@ export const CHROMIUM_ARGS = [
 /** The page the harness runs in: one canvas, no margins, device scale 1. */
 export const HARNESS_HTML = '<!doctype html><html><head><meta charset="utf-8"><style>html,body{margin:0;background:#000}canvas{display:block}</style></head><body><canvas id="sg-canvas" width="500" height="400"></canvas></body></html>';
 
-const STAGE_TEXT = { document: 'invalid scene', shader: 'shader compile failed', webgl: 'WebGL unavailable', internal: 'internal error in the render page' } as const;
+const STAGE_TEXT = { document: 'invalid scene', shader: 'shader compile failed', webgl: 'WebGL unavailable', time: 'over the time limit', internal: 'internal error in the render page' } as const satisfies Record<Extract<RenderResponse, { ok: false }>['stage'], string>;
 
 /** A failure the user can act on (missing browser, bad harness, shader error). */
 export class HarnessError extends Error {
@@ -130,7 +130,9 @@ export async function launchHarness(opts: { executablePath?: string; extraArgs?:
   }
   let browser: Browser;
   try {
-    browser = await chromium.launch({ executablePath, args: [...CHROMIUM_ARGS, ...(opts.extraArgs ?? [])], headless: true });
+    // Signals are the caller's to handle (the CLI's guarded): Playwright's own SIGTERM handler closes
+    // the browser under a running render, which then fails as if the page had crashed.
+    browser = await chromium.launch({ executablePath, args: [...CHROMIUM_ARGS, ...(opts.extraArgs ?? [])], headless: true, handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false });
   } catch (e) {
     throw new HarnessError(`could not start Chromium at ${executablePath}: ${(e as Error).message.split('\n')[0]}`);
   }

@@ -1,11 +1,17 @@
 import { Command, CommanderError } from 'commander';
+import { registerBench } from './commands/bench.js';
 import { compileCommand } from './commands/compile.js';
 import { evalCommand } from './commands/eval.js';
 import { kindsCommand } from './commands/kinds.js';
+import { registerRender } from './commands/render.js';
 import { validateCommand } from './commands/validate.js';
 import { UserError } from './io.js';
 
-/** Runs the CLI with `argv` (without node and script); resolves to the exit code. Never throws for user errors. */
+/**
+ * Runs the CLI with `argv` (without node and script); resolves to the exit code. Never throws for
+ * user errors. Every module imported here is light (graph, compiler, commander): render and bench
+ * load the browser side, three.js's renderer and the presets only when they run.
+ */
 export async function main(argv: string[]): Promise<number> {
   let code = 0;
   const program = new Command()
@@ -38,7 +44,8 @@ export async function main(argv: string[]): Promise<number> {
   program.command('kinds').option('--json', 'print the catalog as JSON').description('list the node kinds').action((opts) => {
     code = kindsCommand(opts);
   });
-  await registerOptional(program, (c) => (code = c));
+  registerRender(program, (c) => (code = c));
+  registerBench(program, (c) => (code = c));
   try {
     await program.parseAsync(pointsAsOperands(argv), { from: 'user' });
     return code;
@@ -51,15 +58,6 @@ export async function main(argv: string[]): Promise<number> {
     process.stderr.write(`sdfgraph: internal error: ${(e as Error).stack ?? e}\n`);
     return 70;
   }
-}
-
-/** Commands that need a browser (render, bench) are registered from their own modules. */
-async function registerOptional(program: Command, setCode: (c: number) => void): Promise<void> {
-  const { registerRender } = await import('./commands/render.js').catch(() => ({ registerRender: undefined }));
-  registerRender?.(program, setCode);
-  const benchModule = './commands/bench.js';
-  const { registerBench } = (await import(benchModule).catch(() => ({ registerBench: undefined }))) as { registerBench?: (p: Command, s: (c: number) => void) => void };
-  registerBench?.(program, setCode);
 }
 
 /** `eval` points such as -1.5,2,0 look like flags to a parser; pass them as operands after `--`. */

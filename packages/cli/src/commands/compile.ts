@@ -1,6 +1,6 @@
 import { compileGraph, type Target } from '@sdfgraph/compiler';
 import { formatDiagnostics } from '@sdfgraph/graph';
-import { documentUniforms } from '@sdfgraph/renderer';
+import { documentUniforms } from '@sdfgraph/renderer/settings';
 import { readScene, UserError, writeOut } from '../io.js';
 
 const TARGETS: Target[] = ['webgl2', 'webgl1', 'snippet', 'shadertoy'];

@@ -1,7 +1,7 @@
 import { writeFileSync } from 'node:fs';
 import type { Command } from 'commander';
-import { RENDER_MODES, RENDER_OPTION_TABLE, type RenderMode, type RenderOptions } from '@sdfgraph/renderer';
-import { encodePng, HarnessError, launchHarness, type RenderRequest } from '../headless.js';
+import { MAX_SAMPLES, RENDER_MODES, RENDER_OPTION_TABLE, type OptionDescription, type RenderMode, type RenderOptions, type RenderRequest } from '@sdfgraph/renderer/settings';
+import { guarded, MAX_TIMEOUT_S } from '../guard.js';
 import { readScene, UserError } from '../io.js';
 
 /** Options of `sdfgraph render`, as commander passes them. */
@@ -14,7 +14,11 @@ export interface RenderCommandOptions {
   samples?: string;
   set?: string[];
   webgl1?: boolean;
+  timeout?: string;
 }
+
+/** How long a render may take unless --timeout says otherwise. */
+export const DEFAULT_TIMEOUT_S = 120;
 
 const MAX_SIDE = 4096;
 
@@ -58,13 +62,46 @@ function parseSet(items: string[]): Partial<RenderOptions> {
         throw new UserError(`--set ${item}: "${raw}" is not a ${spec.type} value`);
       }
     }
+    const problem = optionProblem(spec, value);
+    if (problem) throw new UserError(`--set ${item}: ${key} ${problem}`);
     out[key] = value;
   }
   return out as Partial<RenderOptions>;
 }
 
-/** `sdfgraph render FILE -o OUT.png`: renders a scene in headless Chromium with the real renderer. */
+/** What is wrong with a --set value, or null: the renderer would silently clamp or ignore it. */
+function optionProblem(spec: OptionDescription, value: unknown): string | null {
+  switch (spec.type) {
+    case 'bool':
+      return typeof value === 'boolean' ? null : 'must be true or false';
+    case 'enum':
+      return spec.options.includes(value as string) ? null : `must be one of ${spec.options.join(', ')}`;
+    case 'vec3':
+    case 'color': {
+      const ok = Array.isArray(value) && value.length === 3 && value.every((c) => typeof c === 'number' && Number.isFinite(c) && (spec.type === 'vec3' || (c >= 0 && c <= 1)));
+      return ok ? null : `must be three ${spec.type === 'color' ? 'numbers in 0..1' : 'finite numbers'}, e.g. ${spec.key}=${(spec.default as number[]).join(',')}`;
+    }
+    default: {
+      const n = value as number;
+      if (spec.choices) return spec.choices.includes(n) ? null : `must be one of ${spec.choices.join(', ')}`;
+      const ok = typeof n === 'number' && n >= spec.min && n <= spec.max && (spec.type === 'float' || Number.isInteger(n));
+      return ok ? null : `must be ${spec.type === 'int' ? 'an integer' : 'a number'} in ${spec.min}..${spec.max}`;
+    }
+  }
+}
+
+/**
+ * `sdfgraph render FILE -o OUT.png`: renders a scene in headless Chromium with the real renderer,
+ * stopping past --timeout seconds (default DEFAULT_TIMEOUT_S) or on a signal (see guarded).
+ */
 export async function renderCommand(file: string, opts: RenderCommandOptions): Promise<number> {
+  const timeoutS = opts.timeout === undefined ? DEFAULT_TIMEOUT_S : parseNumber('timeout', opts.timeout, 1, MAX_TIMEOUT_S);
+  const req = renderRequest(file, opts);
+  return guarded('render', () => renderToFile(file, opts.output!, req, performance.now() + timeoutS * 1000), timeoutS);
+}
+
+/** Checks every flag and reads the scene before a browser starts. */
+function renderRequest(file: string, opts: RenderCommandOptions): RenderRequest {
   if (!opts.output) throw new UserError('render needs -o OUT.png');
   const doc = readScene(file);
   const options: Partial<RenderOptions> = parseSet(opts.set ?? []);
@@ -77,11 +114,16 @@ export async function renderCommand(file: string, opts: RenderCommandOptions): P
     options,
     size: parseSize(opts.size ?? '500x400'),
     time: opts.time === undefined ? 0 : parseNumber('time', opts.time, -1e6, 1e6),
-    samples: opts.samples === undefined ? 1 : parseNumber('samples', opts.samples, 1, 4096, true),
+    samples: opts.samples === undefined ? 1 : parseNumber('samples', opts.samples, 1, MAX_SAMPLES, true),
     webgl1: !!opts.webgl1,
   };
   if (opts.camera !== undefined) req.camera = parseCamera(opts.camera);
+  return req;
+}
 
+async function renderToFile(file: string, output: string, req: RenderRequest, deadline: number): Promise<number> {
+  // The browser side (playwright-core, pngjs) loads only here, so that the light commands start quickly.
+  const { encodePng, HarnessError, launchHarness } = await import('../headless.js');
   const t0 = Date.now();
   let harness;
   try {
@@ -90,13 +132,13 @@ export async function renderCommand(file: string, opts: RenderCommandOptions): P
     throw new UserError((e as Error).message);
   }
   try {
-    const img = await harness.render(req);
+    const img = await harness.render({ ...req, timeLimitMs: Math.max(1, deadline - performance.now()) });
     try {
-      writeFileSync(opts.output, encodePng(img));
+      writeFileSync(output, encodePng(img));
     } catch (e) {
-      throw new UserError(`cannot write ${opts.output}: ${(e as Error).message}`);
+      throw new UserError(`cannot write ${output}: ${(e as Error).message}`);
     }
-    process.stdout.write(`wrote ${opts.output} (${img.width}x${img.height}, ${img.api}, ${req.samples} sample${req.samples === 1 ? '' : 's'}, ${Date.now() - t0} ms)\n`);
+    process.stdout.write(`wrote ${output} (${img.width}x${img.height}, ${img.api}, ${req.samples} sample${req.samples === 1 ? '' : 's'}, ${Date.now() - t0} ms)\n`);
     return 0;
   } catch (e) {
     if (e instanceof HarnessError) {
@@ -104,7 +146,8 @@ export async function renderCommand(file: string, opts: RenderCommandOptions): P
         .filter((p) => p.nodeId || p.line)
         .map((p) => `  ${p.nodeId ? `node ${p.nodeId}` : `line ${p.line}`}: ${p.message}`)
         .join('\n');
-      throw new UserError(`cannot render ${file}: ${e.message.split('\n')[0]}${where ? `\n${where}` : ''}`);
+      const hint = e.response?.stage === 'time' ? '\n  lower --size or --samples, lighten the scene (--set maxSteps=..., aaSamples=1, reflectionBounces=0, shadows=false), or raise --timeout' : '';
+      throw new UserError(`cannot render ${file}: ${e.message.split('\n')[0]}${where ? `\n${where}` : ''}${hint}`);
     }
     throw e;
   } finally {
@@ -122,9 +165,10 @@ export function registerRender(program: Command, setCode: (code: number) => void
     .option('--mode <mode>', `render mode: ${RENDER_MODES.join(' | ')}`)
     .option('--camera <eye:target>', 'camera as EX,EY,EZ:TX,TY,TZ')
     .option('--time <seconds>', 'animation time', '0')
-    .option('--samples <n>', 'progressive frames to accumulate (anti-aliasing, depth of field)', '1')
+    .option('--samples <n>', `progressive frames to accumulate (anti-aliasing, depth of field), 1..${MAX_SAMPLES}`, '1')
     .option('--set <key=value...>', 'any renderer option, e.g. --set fogDensity=0.1 aaSamples=4')
     .option('--webgl1', 'render with the WebGL1 path')
+    .option('--timeout <seconds>', `stop with exit 1 after this long (1..${MAX_TIMEOUT_S})`, String(DEFAULT_TIMEOUT_S))
     .description('render a scene to a PNG in headless Chromium')
     .action(async (file: string, opts: RenderCommandOptions) => {
       setCode(await renderCommand(file, opts));

@@ -12,7 +12,8 @@ import { RaymarchRenderer } from '../RaymarchRenderer.js';
 import { cameraFromDocument, normalizeCamera } from '../camera.js';
 import { optionsFromSettings } from '../options.js';
 import { sceneCodeResult } from '../sceneCodeResult.js';
-import type { RenderRequest, RenderResponse, TimingResponse } from './protocol.js';
+import { MAX_SAMPLES, type RenderRequest, type RenderResponse, type TimingResponse } from './protocol.js';
+import { drawWithinLimit } from './timeLimit.js';
 
 interface HarnessState {
   renderer: RaymarchRenderer | null;
@@ -83,7 +84,8 @@ function renderRequest(req: RenderRequest): RenderResponse {
   }
 
   const [w, h] = req.size ?? [500, 400];
-  r.setSize(Math.max(1, Math.round(w)), Math.max(1, Math.round(h)));
+  const size: [number, number] = [Math.max(1, Math.round(w)), Math.max(1, Math.round(h))];
+  r.setSize(size[0], size[1]);
   r.setTime(req.time ?? 0);
   const fromDoc = optionsFromSettings(doc?.render).options;
   r.setOptions({ ...renderer.DEFAULT_RENDER_OPTIONS, controls: 'none', adaptiveResolution: false, ...fromDoc, ...req.options });
@@ -109,11 +111,19 @@ function renderRequest(req: RenderRequest): RenderResponse {
   }
   r.setTime(req.time ?? 0);
 
-  const samples = Math.max(1, Math.min(4096, Math.round(req.samples ?? 1)));
-  r.setOptions({ maxFrames: Math.max(samples, 1) });
-  for (let i = 0; i < samples; i++) r.render();
+  const samples = Math.max(1, Math.min(MAX_SAMPLES, Math.round(req.samples ?? 1)));
+  r.setOptions({ maxFrames: samples });
+  if (req.timeLimitMs === undefined) drawSamples(r, samples);
+  else {
+    const late = drawWithinLimit(r, samples, req.timeLimitMs, size);
+    if (late) return { ok: false, stage: 'time', error: late, problems: [] };
+  }
   const px = r.readPixels();
   return { ok: true, width: px.width, height: px.height, pixels: base64(px.data), stats: r.stats, api: r.api, compiled, camera: r.getCamera(), options: r.getOptions() };
+}
+
+function drawSamples(r: RaymarchRenderer, samples: number): void {
+  for (let i = 0; i < samples; i++) r.render();
 }
 
 /** Times frames of the scene set by the last sdfRender call (for the benchmark). */
