@@ -43,12 +43,18 @@ describe('parseDocument on hostile files', () => {
     const count = Math.floor((LIMITS.fileBytes - base.length - 20) / 2);
     const text = base.replace('"output"', `"extra":[${'0,'.repeat(count - 1)}0],"output"`);
     expect(text.length).toBeGreaterThan(LIMITS.fileBytes - 100);
+    // Timed against JSON.parse of the same text, so that a loaded machine slows both alike.
+    let start = performance.now();
+    JSON.parse(text);
+    const parseMs = performance.now() - start;
     const heapBefore = process.memoryUsage().heapUsed;
-    const start = performance.now();
+    start = performance.now();
     const r = parseDocument(text, catalog);
-    // Before: 1.6 to 2.4 s and several hundred megabytes of path strings; now about 0.1 s (the JSON parse).
-    expect(performance.now() - start).toBeLessThan(1000);
-    expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(150 * 1024 * 1024);
+    const ms = performance.now() - start;
+    // Before: 1.6 to 2.4 s (about 15 JSON parses) and 340 to 490 MB of path strings; now about 1.5 parses
+    // and 20 MB (scripts/benchParse.mjs).
+    expect(ms).toBeLessThan(5 * parseMs + 250);
+    expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(100 * 1024 * 1024);
     expect(r.ok ? [] : r.errors.map((e) => e.message)).toEqual(['(document) has unknown field "extra".']);
   });
 
