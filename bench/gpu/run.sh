@@ -32,26 +32,32 @@ elif [ ! -x "$bin" ]; then
   exit 1
 fi
 
-# Two sets: scenes/ (every preset and the scaling scenes, both modes; `sdfgraph bench --export-gpu`)
-# and cull/ (the scaling scenes in each culling style, fast mode; `sdfgraph bench --cull-styles`),
-# in the order SETS gives (default "scenes cull"; a set with no files is skipped). Each writes
-# <set>.md-style results: scenes -> results.md / results.txt, cull -> cull.md / cull.txt.
+# Three sets: scenes/ (every preset and the scaling scenes, both modes; `sdfgraph bench --export-gpu`),
+# reference/ (per preset its editor shader, shadertoy export and hand-written reference, written by
+# the same export; ROUNDS rounds, default 3, best kept) and cull/ (the scaling scenes in each culling
+# style, fast mode; `sdfgraph bench --cull-styles`), in the order SETS gives (default
+# "scenes reference cull"; a set with no files is skipped). Each writes <set>.md-style results:
+# scenes -> results.md / results.txt, reference -> reference.md / reference.txt, cull -> cull.md / cull.txt.
 gpu_line() {
   if command -v nvidia-smi > /dev/null; then
     printf '\nnvidia-smi: %s\n' "$(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader | head -n 1)"
   fi
 }
-for set in ${SETS:-scenes cull}; do
+for set in ${SETS:-scenes reference cull}; do
   files=("$here/$set"/*.txt)
   if [ ! -e "${files[0]}" ]; then
     [ "$set" = scenes ] && echo "run.sh: no scene files in bench/gpu/scenes; run: node packages/cli/bin/sdfgraph.js bench --export-gpu" >&2
     continue
   fi
   name=$([ "$set" = scenes ] && echo results || echo "$set")
-  {
+  rounds=$([ "$set" = reference ] && echo "${ROUNDS:-3}" || echo 1)
+  if ! {
     command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | sed 's/^/nvidia-smi: /' || true
-    "$bin" -n "$frames" -o "$here/$name.md" "${files[@]}"
-  } 2>&1 | tee "$here/$name.txt"
+    "$bin" -n "$frames" -r "$rounds" -o "$here/$name.md" "${files[@]}"
+  } 2>&1 | tee "$here/$name.txt"; then
+    echo "run.sh: sdfbench failed on the $set set (above: its message; no GPU or no EGL/GLES driver here?); bench/gpu/$name.md was not written" >&2
+    exit 1
+  fi
   gpu_line >> "$here/$name.md"
   # Which scene files (and so which shaders) these numbers are for: compare with a fresh export.
   printf 'Scene files: sha256 %s (of bench/gpu/%s/*.txt in name order).\n' "$(cat "${files[@]}" | sha256sum | cut -c1-16)" "$set" >> "$here/$name.md"

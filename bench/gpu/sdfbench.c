@@ -4,12 +4,16 @@
  * offscreen framebuffer through EGL and OpenGL ES 3 with no display, and reports milliseconds per
  * frame (GL timer queries when the driver has EXT_disjoint_timer_query, else the median of
  * glFinish-timed frames) and, for the countEvals scene files, the distance evaluations per pixel.
+ * Scene files of the reference comparison (mode editor, shadertoy or reference: `sdfgraph bench
+ * --export-gpu` writes them to bench/gpu/reference/) are tabled per preset with their ratios to the
+ * hand-written reference, frame time and compile + first frame; -r runs every file that many rounds,
+ * in turn, and keeps each file's best.
  *
  * EGL and GLES are loaded at run time (dlopen) from the system libraries, so building needs only a
  * C compiler: cc -O2 -o sdfbench sdfbench.c -ldl. The few EGL/GL names used are declared below with
  * their values from the Khronos registry (egl.h, gl3.h, gl2ext.h).
  *
- * usage: sdfbench [-n FRAMES] [-w] [-o TABLE.md] SCENE.txt...
+ * usage: sdfbench [-n FRAMES] [-r ROUNDS] [-w] [-o TABLE.md] SCENE.txt...
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -302,9 +306,17 @@ static const char *VERTEX =
     "  gl_Position = vec4(p, 0.0, 1.0);\n"
     "}\n";
 
-static GLuint compile(GLenum type, const char *src) {
+/* Compiles src; from round 1 on a comment line after its first (#version) line makes the text new, so
+   that no shader cache of the driver answers. */
+static GLuint compile(GLenum type, const char *src, int round) {
   GLuint sh = glCreateShader(type);
-  glShaderSource(sh, 1, &src, NULL);
+  const char *eol = strchr(src, '\n');
+  char note[32];
+  snprintf(note, sizeof note, "// round %d\n", round);
+  const char *parts[3] = {src, note, eol ? eol + 1 : ""};
+  GLint lengths[3] = {eol ? (GLint)(eol + 1 - src) : (GLint)strlen(src), (GLint)strlen(note), -1};
+  if (round > 0) glShaderSource(sh, 3, parts, lengths);
+  else glShaderSource(sh, 1, &src, NULL);
   glCompileShader(sh);
   GLint ok = 0;
   glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
@@ -317,9 +329,9 @@ static GLuint compile(GLenum type, const char *src) {
   return sh;
 }
 
-static GLuint link_program(const char *fragment, double *ms) {
+static GLuint link_program(const char *fragment, int round, double *ms) {
   double t0 = now_ms();
-  GLuint vs = compile(GL_VERTEX_SHADER, VERTEX), fs = compile(GL_FRAGMENT_SHADER, fragment);
+  GLuint vs = compile(GL_VERTEX_SHADER, VERTEX, round), fs = compile(GL_FRAGMENT_SHADER, fragment, round);
   if (!vs || !fs) return 0;
   GLuint prog = glCreateProgram();
   glAttachShader(prog, vs);
@@ -385,7 +397,9 @@ static int has_extension(const char *ext) {
 
 typedef struct {
   char name[128], mode[16];
-  double ms, compile_ms, evals_mean;
+  /* first_ms: from compileShader to the end of the first frame (glFinish), the user's wait for a new
+     shader; compile_first_ms: that minus a frame (ms), the part a new shader adds. */
+  double ms, compile_ms, first_ms, compile_first_ms, evals_mean;
   int evals_p95, timed_by_gpu, counted, width, height;
 } Result;
 
@@ -403,13 +417,13 @@ static const Result *find(const Result *rs, const int *ok, int n, const char *na
 
 /* printf into one of a few static buffers (one per column of a table row). */
 static const char *fmt(int slot, const char *f, double v) {
-  static char buf[8][32];
+  static char buf[12][32];
   snprintf(buf[slot], sizeof buf[slot], f, v);
   return buf[slot];
 }
 
 /* Runs one scene file; returns 1 on success. */
-static int run_scene(const char *path, int frames, int gpu_timer, Result *r) {
+static int run_scene(const char *path, int frames, int gpu_timer, int round, Result *r) {
   size_t len;
   char *text = read_file(path, &len);
   Scene s;
@@ -423,7 +437,8 @@ static int run_scene(const char *path, int frames, int gpu_timer, Result *r) {
   r->counted = s.count_evals;
   r->width = s.width;
   r->height = s.height;
-  GLuint prog = link_program(s.shader, &r->compile_ms);
+  double started = now_ms();
+  GLuint prog = link_program(s.shader, round, &r->compile_ms);
   if (!prog) return 0;
   GLuint fbo, rb;
   glGenFramebuffers(1, &fbo);
@@ -453,7 +468,10 @@ static int run_scene(const char *path, int frames, int gpu_timer, Result *r) {
     free(px);
     free(counts);
   } else {
-    for (int i = 0; i < 3; i++) glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glFinish();
+    r->first_ms = now_ms() - started;
+    for (int i = 0; i < 2; i++) glDrawArrays(GL_TRIANGLES, 0, 3);
     glFinish();
     double *ms = malloc(sizeof(double) * (size_t)frames);
     GLuint *queries = malloc(sizeof(GLuint) * (size_t)frames);
@@ -480,6 +498,7 @@ static int run_scene(const char *path, int frames, int gpu_timer, Result *r) {
     }
     qsort(ms, (size_t)frames, sizeof(double), cmp_double);
     r->ms = ms[(frames - 1) / 2];
+    r->compile_first_ms = r->first_ms - r->ms;
     free(ms);
     free(queries);
   }
@@ -488,18 +507,46 @@ static int run_scene(const char *path, int frames, int gpu_timer, Result *r) {
   return 1;
 }
 
+static int is_reference_mode(const char *mode) {
+  return !strcmp(mode, "editor") || !strcmp(mode, "shadertoy") || !strcmp(mode, "reference");
+}
+
+/* x / y to two places, or "-" where either is missing. */
+static const char *ratio(int slot, const Result *x, const Result *y, int compile) {
+  double a = x ? (compile ? x->compile_first_ms : x->ms) : 0, b = y ? (compile ? y->compile_first_ms : y->ms) : 0;
+  return x && y && b > 0 ? fmt(slot, "%.2f", a / b) : "-";
+}
+
+/* The reference comparison: per preset the frame time and compile + first frame (first frame minus a
+   frame) of its editor, shadertoy and hand-written shaders, and the ratios to the hand-written one. */
+static void reference_table(FILE *f, const Result *rs, const int *ok, int n) {
+  fprintf(f, "| preset | editor ms | shadertoy ms | reference ms | editor / reference | shadertoy / reference | editor compile + first ms | shadertoy | reference | editor / reference | shadertoy / reference |\n");
+  fprintf(f, "|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int i = 0; i < n; i++) {
+    if (!ok[i] || !is_reference_mode(rs[i].mode)) continue;
+    int seen = 0;
+    for (int j = 0; j < i && !seen; j++) seen = ok[j] && is_reference_mode(rs[j].mode) && !strcmp(rs[j].name, rs[i].name);
+    if (seen) continue;
+    const Result *e = find(rs, ok, n, rs[i].name, "editor", 0), *t = find(rs, ok, n, rs[i].name, "shadertoy", 0), *r = find(rs, ok, n, rs[i].name, "reference", 0);
+    fprintf(f, "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", rs[i].name, e ? fmt(0, "%.3f", e->ms) : "-", t ? fmt(1, "%.3f", t->ms) : "-", r ? fmt(2, "%.3f", r->ms) : "-", ratio(3, e, r, 0), ratio(4, t, r, 0),
+            e ? fmt(5, "%.0f", e->compile_first_ms) : "-", t ? fmt(6, "%.0f", t->compile_first_ms) : "-", r ? fmt(7, "%.0f", r->compile_first_ms) : "-", ratio(8, e, r, 1), ratio(9, t, r, 1));
+  }
+}
+
 int main(int argc, char **argv) {
-  int frames = 30, wall = 0;
+  int frames = 30, wall = 0, rounds = 1;
   const char *table = NULL;
   int first = 1;
   while (first < argc && argv[first][0] == '-') {
     if (!strcmp(argv[first], "-n") && first + 1 < argc) frames = atoi(argv[first + 1]), first += 2;
     else if (!strcmp(argv[first], "-o") && first + 1 < argc) table = argv[first + 1], first += 2;
+    else if (!strcmp(argv[first], "-r") && first + 1 < argc) rounds = atoi(argv[first + 1]), first += 2;
     else if (!strcmp(argv[first], "-w")) wall = 1, first += 1;
-    else die("usage: sdfbench [-n FRAMES] [-w] [-o TABLE.md] SCENE.txt...");
+    else die("usage: sdfbench [-n FRAMES] [-r ROUNDS] [-w] [-o TABLE.md] SCENE.txt...");
   }
-  if (first >= argc) die("usage: sdfbench [-n FRAMES] [-w] [-o TABLE.md] SCENE.txt...");
+  if (first >= argc) die("usage: sdfbench [-n FRAMES] [-r ROUNDS] [-w] [-o TABLE.md] SCENE.txt...");
   if (frames < 1) frames = 1;
+  if (rounds < 1) rounds = 1;
   load();
   const char *how = "";
   EGLDisplay dpy = open_display(&how);
@@ -513,12 +560,23 @@ int main(int argc, char **argv) {
   int n = argc - first;
   Result *results = calloc((size_t)n, sizeof(Result));
   int *ok = calloc((size_t)n, sizeof(int));
-  for (int i = 0; i < n; i++) {
-    ok[i] = run_scene(argv[first + i], frames, gpu_timer, &results[i]);
-    Result *r = &results[i];
-    if (ok[i]) printf("%s\t%s\t%s\t%.3f ms\tcompile %.1f ms\tevals %.1f\n", argv[first + i], r->name, r->mode, r->ms, r->compile_ms, r->evals_mean);
-    fflush(stdout);
+  /* Every file in turn, `rounds` times; each file keeps its best frame time and its best compile. */
+  for (int round = 0; round < rounds; round++) {
+    for (int i = 0; i < n; i++) {
+      Result r;
+      if (!run_scene(argv[first + i], frames, gpu_timer, round, &r)) continue;
+      printf("%s\t%s\t%s\t%.3f ms\tcompile %.1f ms\tfirst frame %.1f ms\tevals %.1f\n", argv[first + i], r.name, r.mode, r.ms, r.compile_ms, r.first_ms, r.evals_mean);
+      fflush(stdout);
+      Result *best = &results[i];
+      if (!ok[i]) *best = r;
+      if (r.ms < best->ms) best->ms = r.ms, best->timed_by_gpu = r.timed_by_gpu;
+      if (r.compile_ms < best->compile_ms) best->compile_ms = r.compile_ms;
+      if (r.compile_first_ms < best->compile_first_ms) best->compile_first_ms = r.compile_first_ms;
+      ok[i] = 1;
+    }
   }
+  int reference = 0;
+  for (int i = 0; i < n; i++) reference |= ok[i] && is_reference_mode(results[i].mode);
 
   /* One row per preset: frame time in each mode (timing files) and evaluations (count files). */
   FILE *out = table ? fopen(table, "w") : NULL;
@@ -526,8 +584,13 @@ int main(int argc, char **argv) {
   for (int k = 0; k < 2; k++) {
     FILE *f = sinks[k];
     if (!f) continue;
-    fprintf(f, "GPU: %s (%s; %s; %s). %dx%d, median of %d frames.\n\n", renderer, glGetString(GL_VERSION), how, gpu_timer ? "GL timer queries" : "glFinish-timed", n > 0 ? results[0].width : 0,
-            n > 0 ? results[0].height : 0, frames);
+    fprintf(f, "GPU: %s (%s; %s; %s). %dx%d, median of %d frames%s.\n\n", renderer, glGetString(GL_VERSION), how, gpu_timer ? "GL timer queries" : "glFinish-timed", n > 0 ? results[0].width : 0,
+            n > 0 ? results[0].height : 0, frames, rounds > 1 ? fmt(0, ", best of %.0f rounds", rounds) : "");
+    if (reference) {
+      fprintf(f, "Compile + first frame: from compileShader to the end of the first frame (glFinish), minus a frame.\n\n");
+      reference_table(f, results, ok, n);
+      continue;
+    }
     fprintf(f, "| preset | paper ms | fast ms | fast / paper | paper evals/px | fast evals/px | shader compile+link ms |\n|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < n; i++) {
       const char *name = results[i].name;

@@ -2,9 +2,11 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { compileGraph, type CullStyle } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { cameraFromDocument, frameUniforms, normalizeOptions, optionsFromSettings, sceneCodeResult } from '@sdfgraph/renderer';
+import { cameraFromDocument, featuresOf, frameUniforms, normalizeOptions, optionsFromSettings, sceneCodeResult } from '@sdfgraph/renderer';
 import { bakedScene, compileScaling, countingScene } from './instrument.js';
 import { boundsOption, MODE_OPTIONS, type BenchMode } from './modes.js';
+import { referenceSource, shadertoyExport, type ReferenceKind } from './reference.js';
+import { shadertoyWebgl2 } from './rawShader.js';
 import { scalingScene } from './scenes.js';
 
 /**
@@ -26,13 +28,49 @@ export function gpuSceneText(id: string, doc: SceneDocument, mode: BenchMode, si
   const options = normalizeOptions({ ...optionsFromSettings(doc.render).options, ...MODE_OPTIONS[mode], ...boundsOption(!!scene), countEvals: count });
   const shader = result.assemble('webgl2', { reflectionBounces: options.reflectionBounces, aaSamples: options.aaSamples, countEvals: count, maxStepsCap: options.maxStepsCap });
   const uniforms = frameUniforms({ options, camera: cameraFromDocument(doc), packed: result.packUniforms(doc, 0), bounded: result.bounded, width: size[0], height: size[1], frame: 0, time: 0 });
+  return sceneFileText(id, mode, size, count, uniforms, shader.code);
+}
+
+/** The scene file format above, from its parts. */
+function sceneFileText(id: string, mode: string, size: [number, number], count: boolean, uniforms: Record<string, number | boolean | ArrayLike<number>>, shader: string): string {
   const lines = ['sdfgraph-gpu 1', `name ${id}`, `mode ${mode}`, `size ${size[0]} ${size[1]}`, `count ${count ? 1 : 0}`];
   for (const [name, value] of Object.entries(uniforms)) {
     const v = typeof value === 'boolean' ? [value ? 1 : 0] : typeof value === 'number' ? [value] : Array.from(value);
     lines.push(`u ${name} ${v.length} ${v.map((x) => String(Math.fround(x))).join(' ')}`);
   }
   lines.push('shader');
-  return lines.join('\n') + '\n' + shader.code;
+  return lines.join('\n') + '\n' + shader;
+}
+
+/**
+ * The reference comparison's three shaders of a preset as scene files (mode `editor`, `shadertoy`,
+ * `reference`): the editor's with the renderer's default options for the document, assembled as
+ * RaymarchRenderer assembles it (featuresOf), and the two Shadertoy-style ones in the harness's
+ * WebGL2 wrapper with iResolution set to the size.
+ */
+export function referenceSceneText(id: string, doc: SceneDocument, kind: ReferenceKind, size: [number, number]): string {
+  if (kind !== 'editor') {
+    const source = kind === 'shadertoy' ? shadertoyExport(doc) : referenceSource(id);
+    return sceneFileText(id, kind, size, false, { iResolution: [size[0], size[1], 1], iTime: 0, iFrame: 0 }, shadertoyWebgl2(source));
+  }
+  const result = compileGraph(doc, { target: 'webgl2' });
+  if (!result.ok) throw new Error(`preset ${id} does not compile`);
+  const options = normalizeOptions(optionsFromSettings(doc.render).options);
+  const shader = result.assemble('webgl2', featuresOf(options));
+  const uniforms = frameUniforms({ options, camera: cameraFromDocument(doc), packed: result.packUniforms(doc, 0), bounded: result.bounded, width: size[0], height: size[1], frame: 0, time: 0 });
+  return sceneFileText(id, kind, size, false, uniforms, shader.code);
+}
+
+/** Writes `<preset>.<kind>.txt` for each preset with a reference and each kind into `dir`; returns the file names. */
+export function writeReferenceScenes(dir: string, presets: readonly { id: string; document: SceneDocument }[], size: [number, number]): string[] {
+  mkdirSync(dir, { recursive: true });
+  return presets.flatMap((p) =>
+    (['editor', 'shadertoy', 'reference'] as const).map((kind) => {
+      const name = `${p.id}.${kind}.txt`;
+      writeFileSync(join(dir, name), referenceSceneText(p.id, p.document, kind, size));
+      return name;
+    }),
+  );
 }
 
 /** A scene file to write: its name, whether it is a counting build, and its scene code (else the document's own compile). */
