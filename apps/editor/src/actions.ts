@@ -1,5 +1,5 @@
 import { CATALOG, compileGraph, type Target } from '@sdfgraph/compiler';
-import { formatDiagnostics, parseDocument, serializeDocument, type SceneDocument } from '@sdfgraph/graph';
+import { formatDiagnostics, LIMITS, parseDocument, type SceneDocument } from '@sdfgraph/graph';
 import type { Editor } from './editor';
 import { emptyScene } from './defaultScene';
 import { autoLayout } from './canvas/autoLayout';
@@ -9,6 +9,8 @@ import { encodeShareHash } from './store/share';
 import { downloadText, fileNameFor } from './store/fileIo';
 import type { Group } from './store/library';
 import type { Draft } from './store/drafts';
+import { parseSaved, serializeForSave, textBytes } from './store/savedText';
+import { openOver } from './keepWork';
 import { featuresOf } from '@sdfgraph/renderer';
 import { effectiveOptions } from './viewport/renderOptions';
 
@@ -36,7 +38,12 @@ export function cutSelection(e: Editor): string | null {
 
 /** Pastes clipboard text (a fragment or a whole scene) next to where it was copied from. */
 export function pasteText(e: Editor, text: string | null): void {
-  const frag = parseFragment(text ?? localClipboard);
+  const source = text ?? localClipboard;
+  if (source.length > LIMITS.fileBytes || textBytes(source) > LIMITS.fileBytes) {
+    e.ui.getState().toast(`The paste was refused: the clipboard holds ${(textBytes(source) / 1024 / 1024).toFixed(1)} MB, and a scene holds at most ${LIMITS.fileBytes / 1024 / 1024} MB.`, 'error');
+    return;
+  }
+  const frag = parseFragment(source);
   if (!frag) {
     e.ui.getState().toast('The clipboard holds no sdfgraph nodes.', 'error');
     return;
@@ -67,15 +74,15 @@ export function layoutGraph(e: Editor): void {
 }
 
 export function newScene(e: Editor): void {
-  e.docs.getState().replaceDocument(emptyScene());
-  e.ui.getState().toast('New empty scene. Undo brings the previous one back.');
+  const { keptDraft } = openOver(e, emptyScene());
+  e.ui.getState().toast(keptDraft ? 'New empty scene. The previous one is kept under Drafts, and Undo brings it back.' : 'New empty scene. Undo brings the previous one back.');
   requestAnimationFrame(() => e.canvasActions.frameAll());
 }
 
-/** Opens a document (from a file, a preset or a link) as one undoable step. */
+/** Opens a document (from a file, a preset or a link) as one undoable step; the work it replaces is kept as a draft. */
 export function openDocument(e: Editor, doc: SceneDocument, source: string): void {
-  e.docs.getState().replaceDocument(structuredClone(doc));
-  e.ui.getState().toast(`Opened ${source}. Undo returns to the previous scene.`);
+  const { keptDraft } = openOver(e, structuredClone(doc));
+  e.ui.getState().toast(keptDraft ? `Opened ${source}. The previous scene is kept under Drafts, and Undo returns to it.` : `Opened ${source}. Undo returns to the previous scene.`);
   requestAnimationFrame(() => e.canvasActions.frameAll());
 }
 
@@ -100,7 +107,12 @@ export async function importFile(e: Editor, file: File): Promise<void> {
 
 export function saveToFile(e: Editor): void {
   const doc = e.docs.getState().doc;
-  downloadText(fileNameFor(doc.name, '.sdfgraph.json'), serializeDocument(doc), 'application/json');
+  downloadText(fileNameFor(doc.name, '.sdfgraph.json'), serializeForSave(doc), 'application/json');
+}
+
+/** Offers a draft's text as a file, exactly as it was kept (a draft that does not open can be fixed by hand). */
+export function downloadDraft(d: Pick<Draft, 'name' | 'text'>): void {
+  downloadText(fileNameFor(d.name, '.sdfgraph.json'), d.text, 'application/json');
 }
 
 export function shareUrl(e: Editor): string {
@@ -148,7 +160,7 @@ export async function keepThisTabVersion(e: Editor): Promise<void> {
 
 /** Opens a recovered draft as one undoable step (the draft stays in the list). */
 export function openDraft(e: Editor, draft: Draft): void {
-  const r = parseDocument(draft.text, CATALOG);
+  const r = parseSaved(draft.text, CATALOG);
   if (!r.ok) {
     e.ui.getState().showImportErrors('The draft', formatDiagnostics(r.errors).split('\n'));
     return;

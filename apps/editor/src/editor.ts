@@ -1,11 +1,14 @@
 import { get as idbGet, set as idbSet, update as idbUpdate } from 'idb-keyval';
 import { CATALOG, compileGraph, type CompileResult } from '@sdfgraph/compiler';
-import { formatDiagnostics, parseDocument, type SceneDocument } from '@sdfgraph/graph';
+import { formatDiagnostics, type SceneDocument } from '@sdfgraph/graph';
 import { DEFAULT_PRESET_ID, getPreset } from '@sdfgraph/presets';
 import { createAutosave, type AsyncStorage, type Autosave } from './store/autosave';
 import { createDocumentStore, type DocumentStore } from './store/documentStore';
 import { createLibrary, type Library } from './store/library';
 import { decodeShareHash } from './store/share';
+import type { SyncStorage } from './store/lastEdit';
+import { openOver } from './keepWork';
+import { parseSaved } from './store/savedText';
 import { createUiStore, type KeyValueStorage, type UiState } from './store/uiStore';
 import { createStore, type StoreApi } from 'zustand/vanilla';
 import { createLiveView, type LiveView } from './viewport/liveView';
@@ -38,6 +41,11 @@ export interface Editor {
   crashGuard: CrashGuard;
   /** Test hook for shader failures (window.__sdfgraph.debug). */
   faults: ShaderFaults;
+  /**
+   * Documents that are unchanged copies of something opened (the first-visit scene, a file, preset,
+   * link or draft): replacing one of them loses nothing, so no draft is kept (see keepWork.ts).
+   */
+  reproducible: WeakSet<SceneDocument>;
 }
 
 export interface ViewHandles {
@@ -51,10 +59,13 @@ export function firstVisitScene(): SceneDocument {
   return structuredClone(getPreset(DEFAULT_PRESET_ID)?.document ?? defaultScene(CATALOG));
 }
 
-export function createEditor(options: { storage?: AsyncStorage; kv?: (KeyValueStorage & MarkerStorage) | null } = {}): Editor {
+type BrowserStorage = KeyValueStorage & MarkerStorage & SyncStorage;
+
+export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStorage | null } = {}): Editor {
   const storage: AsyncStorage = options.storage ?? { get: (k) => idbGet(k), set: (k, v) => idbSet(k, v), update: (k, fn) => idbUpdate(k, fn) };
   const kv = options.kv === undefined ? safeLocalStorage() : options.kv;
-  const docs = createDocumentStore(firstVisitScene(), CATALOG);
+  const first = firstVisitScene();
+  const docs = createDocumentStore(first, CATALOG);
   const view = createStore<ViewHandles>()(() => ({ renderer: null, error: null }));
   const crashGuard = createCrashGuard(kv);
   const faults = createShaderFaults();
@@ -69,7 +80,7 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: (KeyValueSt
   return {
     docs,
     ui: createUiStore(kv),
-    autosave: createAutosave(docs, storage, CATALOG),
+    autosave: createAutosave(docs, storage, CATALOG, { lastEdit: kv }),
     library: createLibrary(storage),
     canvasActions: { frameAll: () => {}, center: () => ({ x: 0, y: 0 }), sizes: () => new Map() },
     live,
@@ -78,6 +89,7 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: (KeyValueSt
     thumbnailCache: createThumbnailCache(storage),
     crashGuard,
     faults,
+    reproducible: new WeakSet([first]),
   };
 }
 
@@ -88,7 +100,7 @@ export function showScene(renderer: ViewportRenderer, guard: CrashGuard, result:
   if (!renderer.setScene(result, doc)) guard.disarm();
 }
 
-function safeLocalStorage(): (KeyValueStorage & MarkerStorage) | null {
+function safeLocalStorage(): BrowserStorage | null {
   try {
     return window.localStorage;
   } catch {
@@ -98,8 +110,8 @@ function safeLocalStorage(): (KeyValueStorage & MarkerStorage) | null {
 
 /**
  * Brings back the last autosaved scene (in safe mode, when the page died while drawing last time),
- * then opens a share link from the URL hash on top of it (as an undoable step, so the restored work
- * is one Undo away). A bad link changes nothing.
+ * then opens a share link from the URL hash on top of it (as an undoable step, and with the restored
+ * work kept as a draft). A bad link changes nothing.
  */
 export async function bootEditor(editor: Editor, hash: string): Promise<void> {
   const restored = await editor.autosave.restore();
@@ -121,17 +133,20 @@ function crashedScene(editor: Editor, restored: SceneDocument | null): SceneDocu
   // Read once: from here on the marker belongs to what this page draws.
   editor.crashGuard.disarm();
   const savedAt = editor.autosave.state.getState().lastSavedAt ?? 0;
-  const fromMarker = marker.text ? parseDocument(marker.text, CATALOG) : null;
+  const fromMarker = marker.text ? parseSaved(marker.text, CATALOG) : null;
   return fromMarker?.ok && (!restored || marker.at >= savedAt) ? fromMarker.value : restored;
 }
 
-/** Opens the scene of a share link (as an undoable step); a bad or oversized link changes nothing. */
+/**
+ * Opens the scene of a share link (as an undoable step, the work it replaces kept as a draft); a bad
+ * or oversized link changes nothing.
+ */
 export function openShareHash(editor: Editor, hash: string): void {
   const shared = decodeShareHash(hash, CATALOG);
   if (!shared) return;
   if (shared.ok) {
-    editor.docs.getState().replaceDocument(shared.value);
-    editor.ui.getState().toast('Opened the shared scene. Undo returns to your previous work.');
+    const { keptDraft } = openOver(editor, shared.value);
+    editor.ui.getState().toast(keptDraft ? 'Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.' : 'Opened the shared scene. Undo returns to your previous work.');
   } else {
     editor.ui.getState().showImportErrors('The share link', formatDiagnostics(shared.errors).split('\n'));
   }

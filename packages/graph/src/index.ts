@@ -9,3 +9,4 @@ export { CURRENT_VERSION, MIGRATIONS, migrateDocument, type Migration } from './
 export { topoSort } from './topoSort.js';
 export * from './ops.js';
 export { formatPath } from './path.js';
+export { checkEdit } from './editCheck.js';

@@ -1,10 +1,10 @@
 import { useEditor, useSlice } from '../useEditor';
-import { keepThisTabVersion, openOtherTabVersion, saveToFile } from '../actions';
+import { downloadDraft, keepThisTabVersion, openOtherTabVersion, saveToFile } from '../actions';
 
 /**
- * Notices that stay until the user acts, under the toolbar: a failing autosave (a full disk), safe
- * mode after a crash while drawing, and a save conflict with another tab. Each says what happened,
- * what is kept, and offers the way out.
+ * Notices that stay until the user acts, under the toolbar: a failing autosave (a full disk), an
+ * autosaved scene that could not be opened, safe mode after a crash while drawing, and a save
+ * conflict with another tab. Each says what happened, what is kept, and offers the way out.
  */
 export function Banners() {
   const editor = useEditor();
@@ -12,6 +12,7 @@ export function Banners() {
   const conflict = useSlice(editor.autosave.state, (s) => s.conflict);
   const drafts = useSlice(editor.autosave.drafts.state, (s) => s.drafts.length);
   const saveError = useSlice(editor.autosave.state, (s) => s.error);
+  const unreadable = useSlice(editor.autosave.state, (s) => s.restoreProblem);
   // The wrapper always renders: it is the (empty, zero-height) second row of the app grid.
   return (
     <div className="sg-banners">
@@ -24,6 +25,32 @@ export function Banners() {
           </button>
           <button type="button" onClick={() => void editor.autosave.flush()}>
             Try again
+          </button>
+        </div>
+      )}
+      {unreadable && (
+        <div className="sg-banner is-error" role="alert" aria-label="Saved scene not opened" data-testid="restore-banner">
+          <strong>The autosaved scene could not be opened.</strong>
+          <div className="sg-banner-body">
+            {unreadable.draftId
+              ? 'It is kept unchanged under Drafts, and the editor opened the default scene instead. Download it to fix it by hand; the problems:'
+              : 'Browser storage refused to keep it as a draft, so download it now: it is only in this tab. The problems:'}
+            <ul className="sg-banner-problems" aria-label="Problems of the saved scene">
+              {unreadable.lines.map((line, i) => (
+                <li key={i}>{line}</li>
+              ))}
+            </ul>
+          </div>
+          <button type="button" onClick={() => downloadDraft(unreadable)}>
+            Download saved scene
+          </button>
+          {unreadable.draftId && (
+            <button type="button" className="sg-link" onClick={() => editor.ui.getState().openDialog('drafts')}>
+              Drafts
+            </button>
+          )}
+          <button type="button" onClick={() => editor.autosave.state.setState({ restoreProblem: null })}>
+            Dismiss
           </button>
         </div>
       )}

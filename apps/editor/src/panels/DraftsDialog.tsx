@@ -1,13 +1,17 @@
 import { useEditor, useSlice } from '../useEditor';
-import { openDraft } from '../actions';
+import { downloadDraft, openDraft } from '../actions';
+import type { DraftReason } from '../store/drafts';
 import { Modal } from './Modal';
 
 const REASON = {
   conflict: 'kept when another tab had saved first',
   replaced: 'kept when a tab chose to keep its own version',
-} as const;
+  unreadable: 'the autosaved scene, which could not be opened',
+  opened: 'kept when another scene was opened over it',
+  unload: 'last changes of a closed tab, kept when another tab had saved since',
+} as const satisfies Record<DraftReason, string>;
 
-/** Versions of the scene kept aside by save conflicts between tabs; each can be opened or deleted. */
+/** Versions of the scene kept aside so that nothing is lost; each can be opened, downloaded or deleted. */
 export function DraftsDialog() {
   const editor = useEditor();
   const drafts = useSlice(editor.autosave.drafts.state, (s) => s.drafts);
@@ -15,7 +19,7 @@ export function DraftsDialog() {
   return (
     <Modal title="Drafts" onClose={close} wide>
       {drafts.length === 0 ? (
-        <p className="sg-muted">No drafts. Drafts appear when two tabs save the same scene.</p>
+        <p className="sg-muted">No drafts. Drafts appear when two tabs save the same scene, when a scene is opened over unsaved work, or when a saved scene cannot be opened.</p>
       ) : (
         <ul className="sg-drafts" aria-label="Drafts">
           {[...drafts].reverse().map((d) => (
@@ -27,6 +31,9 @@ export function DraftsDialog() {
               <span className="sg-grow" />
               <button type="button" onClick={() => openDraft(editor, d)}>
                 Open
+              </button>
+              <button type="button" onClick={() => downloadDraft(d)}>
+                Download
               </button>
               <button type="button" onClick={() => void editor.autosave.drafts.remove(d.id)}>
                 Delete

@@ -3,6 +3,9 @@ import { CATALOG } from '@sdfgraph/compiler';
 import { createDocumentStore } from './documentStore';
 import { createAutosave, type AsyncStorage } from './autosave';
 import { emptyScene } from '../defaultScene';
+import { serializeDocument } from '@sdfgraph/graph';
+import type { Draft } from './drafts';
+import { largeScene } from './testScenes';
 
 function memory(): AsyncStorage & { data: Map<string, unknown>; fail: unknown } {
   const data = new Map<string, unknown>();
@@ -123,10 +126,46 @@ describe('autosave', () => {
     expect(a.drafts.state.getState().drafts.map((d) => d.id)).toContain('A');
   });
 
-  it('ignores a stored scene that no longer validates', async () => {
+  // Issue 17, item 1: a stored scene that failed to parse was dropped, and the next edit overwrote it.
+  it('keeps a stored scene that no longer parses as a draft, says why, and saves over the slot only after that', async () => {
+    const storage = memory();
+    const bad = serializeDocument({ ...emptyScene(), name: 'Far away', render: { maxDistance: 5_000_000 } });
+    storage.data.set('sdfgraph:autosave', { text: bad, savedAt: 1234, rev: 3, tab: 'old' });
+    const docs = createDocumentStore(emptyScene(), CATALOG);
+    const a = createAutosave(docs, storage, CATALOG, { debounceMs: 60_000 });
+    expect(await a.restore()).toBeNull();
+    const problem = a.state.getState().restoreProblem!;
+    expect(problem.lines).toHaveLength(1);
+    expect(problem.lines[0]).toMatch(/^error: render\.maxDistance: render\.maxDistance must be /);
+    expect(problem).toMatchObject({ name: 'Far away', text: bad, draftId: 'unreadable-saved-rev3' });
+    const drafts = storage.data.get('sdfgraph:drafts') as Draft[];
+    expect(drafts).toEqual([{ id: 'unreadable-saved-rev3', name: 'Far away', text: bad, savedAt: 1234, reason: 'unreadable' }]);
+    // The next edit takes the slot (at the revision it held: no conflict), and the draft stays.
+    docs.getState().addNode('sdf.sphere', { x: 0, y: 0 });
+    await a.flush();
+    expect(a.state.getState().status).toBe('saved');
+    expect((storage.data.get('sdfgraph:autosave') as { rev: number }).rev).toBe(4);
+    expect((storage.data.get('sdfgraph:drafts') as Draft[]).map((d) => d.text)).toEqual([bad]);
+  });
+
+  it('reports a stored scene that does not parse even when keeping the draft fails', async () => {
     const storage = memory();
     storage.data.set('sdfgraph:autosave', { text: '{"format":"sdfgraph","version":1}', savedAt: 1 });
     const a = createAutosave(createDocumentStore(emptyScene(), CATALOG), storage, CATALOG);
+    storage.fail = Object.assign(new Error('full'), { name: 'QuotaExceededError' });
     expect(await a.restore()).toBeNull();
+    expect(a.state.getState().restoreProblem).toMatchObject({ draftId: null, text: '{"format":"sdfgraph","version":1}' });
+    expect(a.state.getState().restoreProblem!.lines[0]).toMatch(/nodes/);
+  });
+
+  it('saves and restores a scene of 3.9 MB (over 4 MB written pretty)', async () => {
+    const storage = memory();
+    const docs = createDocumentStore(emptyScene(), CATALOG);
+    const a = createAutosave(docs, storage, CATALOG, { debounceMs: 60_000 });
+    const big = largeScene();
+    docs.getState().replaceDocument(big);
+    await a.flush();
+    const restored = await createAutosave(createDocumentStore(emptyScene(), CATALOG), storage, CATALOG).restore();
+    expect(restored).toEqual(big);
   });
 });

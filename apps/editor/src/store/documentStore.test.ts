@@ -3,6 +3,8 @@ import { CATALOG } from '@sdfgraph/compiler';
 import { createDocumentStore } from './documentStore';
 import { emptyScene } from '../defaultScene';
 import { extractFragment } from './fragment';
+import { parseDocument, serializeDocument } from '@sdfgraph/graph';
+import { largeScene } from './testScenes';
 
 const fresh = () => createDocumentStore(emptyScene(), CATALOG);
 
@@ -123,5 +125,50 @@ describe('document store', () => {
     expect(s.getState().doc.camera?.eye).toEqual([1, 2, 3]);
     s.getState().setRenderOption('maxSteps', 64);
     expect(s.getState().doc.render).toEqual({ maxSteps: 64 });
+  });
+
+  // Issue 17, item 1: the editor held values its own validator refused, and lost the scene on reload.
+  describe('never holds a document that a file could not hold', () => {
+    const opensAsFile = (s: ReturnType<typeof fresh>) => parseDocument(serializeDocument(s.getState().doc), CATALOG).ok;
+
+    it('refuses Max distance 5000000 with the format\'s message and keeps the old value', () => {
+      const s = fresh();
+      expect(s.getState().setRenderOption('maxDistance', 100)).toBeNull();
+      const before = s.getState().doc;
+      expect(s.getState().setRenderOption('maxDistance', 5_000_000)).toMatch(/^render\.maxDistance must be /);
+      expect(s.getState().doc).toBe(before);
+      expect(s.getState().doc.render).toEqual({ maxDistance: 100 });
+      expect(opensAsFile(s)).toBe(true);
+    });
+
+    it('refuses a scene camera about 7.9e6 out (Use view as scene camera after 28 wheel ticks)', () => {
+      const s = fresh();
+      const reason = s.getState().setCamera({ eye: [0, 3_400_000, 7_900_000], target: [0, 0, 0], up: [0, 1, 0], fov: 45 });
+      expect(reason).toBe('camera.eye[1] must be between -1000000 and 1000000.');
+      expect(s.getState().doc.camera).toBeUndefined();
+      expect(s.temporal.getState().pastStates).toHaveLength(0);
+    });
+
+    it('keeps dragged nodes inside the number range and ignores positions that are not numbers', () => {
+      const s = fresh();
+      s.getState().addNode('sdf.sphere', { x: 0, y: 0 });
+      s.getState().moveNodes(new Map([['sphere1', { x: 3e6, y: Number.NaN }]]));
+      expect(s.getState().doc.nodes[1].position).toEqual({ x: 1e6, y: 0 });
+      expect(opensAsFile(s)).toBe(true);
+    });
+
+    it('refuses a paste that would take the scene over the file size', () => {
+      // 3.7 MB in 3,002 nodes (labels of three-byte characters): room for nodes, not for bytes.
+      const doc = largeScene(3000, '€'.repeat(200));
+      const s = createDocumentStore(doc, CATALOG);
+      const frag = extractFragment(doc, ['sphere1', 'sphere2']);
+      frag.nodes = frag.nodes.map((n) => ({ ...n, label: '€'.repeat(200) }));
+      expect(s.getState().insertFragment(frag, { x: 0, y: 0 })).toBeInstanceOf(Map);
+      // 900 nodes of about 700 bytes each: 0.6 MB more.
+      const many = { ...frag, nodes: Array.from({ length: 900 }, (_, i) => ({ ...frag.nodes[0], id: `n${i}` })) };
+      const before = s.getState().doc;
+      expect(s.getState().insertFragment(many, { x: 0, y: 0 })).toMatch(/^The paste was refused: The scene would be 4\.\d MB, and a scene file holds at most 4\.0 MB\.$/);
+      expect(s.getState().doc).toBe(before);
+    });
   });
 });

@@ -2,11 +2,13 @@ import { temporal } from 'zundo';
 import { createStore, type StoreApi } from 'zustand/vanilla';
 import {
   addNode,
+  checkEdit,
   connect,
   disconnect,
   moveNodes,
   removeNodes,
   setParam,
+  LIMITS,
   type CameraSettings,
   type Catalog,
   type GraphEdge,
@@ -16,6 +18,7 @@ import {
 } from '@sdfgraph/graph';
 import { edgeKey } from './edgeKey';
 import { insertFragment, type Fragment } from './fragment';
+import { sizeProblem } from './savedText';
 
 /** What undo/redo tracks: the document only (selection changes are never history entries). */
 export interface TrackedState {
@@ -42,10 +45,11 @@ export interface DocumentState extends TrackedState {
   setParam(nodeId: string, name: string, value: ParamValue): string | null;
   /** Moves nodes (editor positions). */
   moveNodes(positions: ReadonlyMap<string, { x: number; y: number }>): void;
-  setLabel(nodeId: string, label: string): void;
-  setName(name: string): void;
-  setCamera(camera: CameraSettings | undefined): void;
-  setRenderOption(key: string, value: number | boolean | string | [number, number, number]): void;
+  /** The edits below return null, or why the edit was refused (the document then stays as it was). */
+  setLabel(nodeId: string, label: string): string | null;
+  setName(name: string): string | null;
+  setCamera(camera: CameraSettings | undefined): string | null;
+  setRenderOption(key: string, value: number | boolean | string | [number, number, number]): string | null;
   /** Drops the scene's saved render options (back to the renderer's defaults). */
   clearRenderOptions(): void;
   /** Inserts copied nodes with fresh ids, offset by `offset`, and selects them; returns the id map. */
@@ -73,12 +77,25 @@ export type DocumentStore = StoreApi<DocumentState> & {
 /** How many undo steps are kept. */
 export const HISTORY_LIMIT = 200;
 
+/** Positions stay inside the format's number range (a node dragged or laid out far away is kept at its edge). */
+const clampCoordinate = (v: number, old: number) => (Number.isFinite(v) ? Math.min(LIMITS.maxAbsNumber, Math.max(-LIMITS.maxAbsNumber, v)) : old);
+
 /**
  * Creates the editor's document store (zustand vanilla + zundo). Every action goes through the pure
- * operations of `@sdfgraph/graph`, so the store never holds a document those operations would refuse.
+ * operations of `@sdfgraph/graph` and then through `checkEdit`, the checks a file gets, for the part
+ * of the document it changed; an edit that adds nodes is also held to the file size limit. So the
+ * store never holds a document that it could not save and open again.
  */
 export function createDocumentStore(initial: SceneDocument, catalog: Catalog): DocumentStore {
   let gestureStart: SceneDocument | null = null;
+
+  /** Takes `doc` if a file holding it would be valid; otherwise returns why not and keeps the old one. */
+  const accept = (doc: SceneDocument, touched: readonly string[] = []): string | null => {
+    const problems = checkEdit(doc, catalog, touched);
+    if (problems.length > 0) return problems[0].message;
+    store.setState({ doc });
+    return null;
+  };
 
   const store = createStore<DocumentState>()(
     temporal(
@@ -90,7 +107,10 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         addNode(kind, position) {
           const r = addNode(get().doc, catalog, kind, position);
           if (!r.ok) return { reason: r.reason };
+          if (r.doc.nodes.length > LIMITS.nodes) return { reason: `A scene holds at most ${LIMITS.nodes.toLocaleString('en')} nodes.` };
           const id = r.doc.nodes[r.doc.nodes.length - 1].id;
+          const problem = checkEdit(r.doc, catalog, [id])[0]?.message ?? sizeProblem(r.doc);
+          if (problem) return { reason: problem };
           set({ doc: r.doc, selection: [id], selectedEdges: [] });
           return { id };
         },
@@ -124,17 +144,23 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         setParam(nodeId, name, value) {
           const r = setParam(get().doc, catalog, nodeId, name, value);
           if (!r.ok) return r.reason;
-          set({ doc: r.doc });
-          return null;
+          return accept(r.doc, [nodeId]);
         },
         moveNodes(positions) {
-          if (positions.size > 0) set({ doc: moveNodes(get().doc, positions) });
+          if (positions.size === 0) return;
+          const doc = get().doc;
+          const kept = new Map<string, { x: number; y: number }>();
+          for (const n of doc.nodes) {
+            const p = positions.get(n.id);
+            if (p) kept.set(n.id, { x: clampCoordinate(p.x, n.position.x), y: clampCoordinate(p.y, n.position.y) });
+          }
+          set({ doc: moveNodes(doc, kept) });
         },
         setLabel(nodeId, label) {
           const doc = get().doc;
-          const trimmed = label.slice(0, 200);
-          set({
-            doc: {
+          const trimmed = label.slice(0, LIMITS.labelLength);
+          return accept(
+            {
               ...doc,
               nodes: doc.nodes.map((n) => {
                 if (n.id !== nodeId) return n;
@@ -142,19 +168,20 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
                 return trimmed ? { ...rest, label: trimmed } : rest;
               }),
             },
-          });
+            [nodeId],
+          );
         },
         setName(name) {
           const { name: _old, ...rest } = get().doc;
-          set({ doc: name ? { ...rest, name: name.slice(0, 200) } : rest });
+          return accept(name ? { ...rest, name: name.slice(0, LIMITS.nameLength) } : rest);
         },
         setCamera(camera) {
           const { camera: _old, ...rest } = get().doc;
-          set({ doc: camera ? { ...rest, camera } : rest });
+          return accept(camera ? { ...rest, camera } : rest);
         },
         setRenderOption(key, value) {
           const doc = get().doc;
-          set({ doc: { ...doc, render: { ...doc.render, [key]: value } } });
+          return accept({ ...doc, render: { ...doc.render, [key]: value } });
         },
         clearRenderOptions() {
           const { render: _old, ...rest } = get().doc;
@@ -163,6 +190,8 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         insertFragment(fragment, offset) {
           const r = insertFragment(get().doc, catalog, fragment, offset);
           if (typeof r === 'string') return r;
+          const tooLarge = sizeProblem(r.doc);
+          if (tooLarge) return `The paste was refused: ${tooLarge}`;
           set({ doc: r.doc, selection: [...r.ids.values()], selectedEdges: [] });
           return r.ids;
         },

@@ -2,9 +2,10 @@ import { createStore, type StoreApi } from 'zustand/vanilla';
 import type { AsyncStorage } from './autosave';
 
 /**
- * A version of a scene kept aside so that nothing is lost when two tabs edit at once: this tab's
- * version when another tab saved first ('conflict'), or the other tab's version when this tab chose
- * to keep its own ('replaced').
+ * A version of a scene kept aside so that nothing is lost: this tab's version when another tab saved
+ * first ('conflict'); the other tab's version when this tab chose to keep its own ('replaced'); a
+ * saved scene that no longer opens ('unreadable'); the work a file, preset or share link was opened
+ * over ('opened'); the last changes of a closed tab that another tab's save had overtaken ('unload').
  */
 export interface Draft {
   id: string;
@@ -12,8 +13,11 @@ export interface Draft {
   /** The serialized document. */
   text: string;
   savedAt: number;
-  reason: 'conflict' | 'replaced';
+  reason: DraftReason;
 }
+
+export const DRAFT_REASONS = ['conflict', 'replaced', 'unreadable', 'opened', 'unload'] as const;
+export type DraftReason = (typeof DRAFT_REASONS)[number];
 
 export interface DraftsState {
   drafts: Draft[];
@@ -38,7 +42,7 @@ function readDrafts(raw: unknown): Draft[] {
     name: typeof d.name === 'string' ? d.name.slice(0, 200) : '',
     text: d.text,
     savedAt: Number(d.savedAt) || 0,
-    reason: d.reason === 'replaced' ? 'replaced' : 'conflict',
+    reason: DRAFT_REASONS.includes(d.reason) ? d.reason : 'conflict',
   }));
 }
 

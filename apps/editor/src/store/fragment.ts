@@ -1,4 +1,4 @@
-import { freshId, LIMITS, OUTPUT_KIND, validateGraph, type Catalog, type GraphEdge, type GraphNode, type SceneDocument } from '@sdfgraph/graph';
+import { LIMITS, OUTPUT_KIND, validateGraph, type Catalog, type GraphEdge, type GraphNode, type SceneDocument } from '@sdfgraph/graph';
 
 /** Part of a graph as it travels through the clipboard or the snippet library. */
 export interface Fragment {
@@ -41,8 +41,29 @@ export function parseFragment(text: string): Fragment | null {
 }
 
 /**
+ * Hands out node ids the way `freshId` does (the kind's last segment plus the lowest free number),
+ * for many nodes at once: one set of used ids and one counter per base name, so a paste of n nodes
+ * takes time linear in n instead of a scan of the whole document per node.
+ */
+function idAllocator(doc: SceneDocument): (kind: string) => string {
+  const used = new Set(doc.nodes.map((n) => n.id));
+  const next = new Map<string, number>();
+  return (kind) => {
+    const base = (kind.split('.').pop() ?? 'node').replace(/[^A-Za-z0-9]/g, '').slice(0, 40) || 'node';
+    let i = next.get(base) ?? 1;
+    while (used.has(`${base}${i}`)) i++;
+    next.set(base, i + 1);
+    used.add(`${base}${i}`);
+    return `${base}${i}`;
+  };
+}
+
+const count = (n: number) => n.toLocaleString('en');
+
+/**
  * Adds a fragment's nodes with fresh ids (offset on the canvas) and its internal edges, then validates
- * the whole result, so a hostile clipboard can never put an invalid node into the document.
+ * the whole result, so a hostile clipboard can never put an invalid node into the document. The
+ * node and edge limits are checked before any work, so an oversized paste is refused at once.
  * Returns the new document and the old-to-new id map, or a sentence saying why it was refused.
  */
 export function insertFragment(
@@ -52,17 +73,23 @@ export function insertFragment(
   offset: { x: number; y: number },
 ): { doc: SceneDocument; ids: Map<string, string> } | string {
   if (fragment.nodes.length === 0) return 'There is nothing to paste.';
+  const nodeCount = doc.nodes.length + fragment.nodes.length;
+  if (nodeCount > LIMITS.nodes) {
+    return `The paste was refused: it holds ${count(fragment.nodes.length)} nodes, and with the scene's ${count(doc.nodes.length)} that makes ${count(nodeCount)}; a scene holds at most ${count(LIMITS.nodes)}.`;
+  }
+  const edgeCount = doc.edges.length + fragment.edges.length;
+  if (edgeCount > LIMITS.edges) {
+    return `The paste was refused: it holds ${count(fragment.edges.length)} connections, and with the scene's ${count(doc.edges.length)} that makes ${count(edgeCount)}; a scene holds at most ${count(LIMITS.edges)}.`;
+  }
   const ids = new Map<string, string>();
-  let work: SceneDocument = doc;
+  const allocate = idAllocator(doc);
   const added: GraphNode[] = [];
   for (const n of fragment.nodes) {
     if (typeof n.kind !== 'string' || typeof n.id !== 'string') return 'The pasted data is not a valid graph.';
-    const id = freshId(work, n.kind);
+    const id = allocate(n.kind);
     ids.set(n.id, id);
     const pos = n.position && typeof n.position === 'object' ? n.position : { x: 0, y: 0 };
-    const node: GraphNode = { ...structuredClone(n), id, position: { x: Number(pos.x) + offset.x, y: Number(pos.y) + offset.y } };
-    added.push(node);
-    work = { ...work, nodes: [...work.nodes, node] };
+    added.push({ ...structuredClone(n), id, position: { x: Number(pos.x) + offset.x, y: Number(pos.y) + offset.y } });
   }
   const edges = fragment.edges.map((e) => ({ from: { node: ids.get(e.from.node)!, port: e.from.port }, to: { node: ids.get(e.to.node)!, port: e.to.port } }));
   const candidate: SceneDocument = { ...doc, nodes: [...doc.nodes, ...added], edges: [...doc.edges, ...edges] };

@@ -29,4 +29,27 @@ describe('group library', () => {
     expect(inst.exposed).toEqual([{ node: 'smoothUnion2', param: 'k', label: 'blend' }]);
     expect(docs.getState().doc.nodes).toHaveLength(doc.nodes.length + 4);
   });
+
+  // Issue 17, item 5: each tab wrote its whole list, so of two tabs each making a group one was lost.
+  it('keeps the groups two tabs make at the same time, and a removal in one tab removes only that group', async () => {
+    const data = new Map<string, unknown>();
+    const storage = { get: async (k: string) => structuredClone(data.get(k)), set: async (k: string, v: unknown) => void data.set(k, structuredClone(v)) };
+    const doc = defaultScene(CATALOG);
+    const tabA = createLibrary(storage);
+    const tabB = createLibrary(storage);
+    await tabA.load();
+    await tabB.load();
+    await tabA.add(makeGroup(doc, ['sphere1'], 'From A', [], 1));
+    await tabB.add(makeGroup(doc, ['box1'], 'From B', [], 2));
+    const stored = () => (data.get('sdfgraph:library') as { name: string }[]).map((g) => g.name);
+    expect(stored()).toEqual(['From A', 'From B']);
+    expect(tabB.state.getState().groups.map((g) => g.name)).toEqual(['From A', 'From B']);
+    // Tab A still shows only its own group; removing it leaves B's.
+    await tabA.remove(tabA.state.getState().groups[0].id);
+    expect(stored()).toEqual(['From B']);
+    expect(tabA.state.getState().groups.map((g) => g.name)).toEqual(['From B']);
+    const reloaded = createLibrary(storage);
+    await reloaded.load();
+    expect(reloaded.state.getState().groups.map((g) => g.name)).toEqual(['From B']);
+  });
 });

@@ -3,6 +3,7 @@ import { getKind } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import type { AsyncStorage } from './autosave';
 import { describeStorageError } from './autosave';
+import { updateIn } from './drafts';
 import { extractFragment, parseFragment, type Fragment } from './fragment';
 
 /** A param of a group that its user chose to show when the group is inserted. */
@@ -86,14 +87,22 @@ function readGroups(raw: unknown): Group[] {
   return out;
 }
 
-/** The user's library of groups, kept in IndexedDB (through `storage`). */
+/**
+ * The user's library of groups, kept in IndexedDB (through `storage`). Tabs share it, so a change is
+ * never a write of this tab's list (which would drop the groups another tab added since this one
+ * loaded): each add or remove is applied to the stored list in one read-modify-write step (one
+ * IndexedDB transaction, which other tabs cannot interleave), and the tab then shows the merged list.
+ */
 export function createLibrary(storage: AsyncStorage, key = LIBRARY_KEY): Library {
   const state = createStore<LibraryState>()(() => ({ groups: [], instances: [], error: null }));
-  const persist = async (groups: Group[]) => {
-    state.setState({ groups });
+  /** Applies `op` to this tab's list at once, and to the stored list in one step. */
+  const change = async (op: (groups: Group[]) => Group[]) => {
+    // Shown at once; replaced by the merged list when the write is done.
+    state.setState({ groups: op(state.getState().groups) });
     try {
-      await storage.set(key, groups);
-      state.setState({ error: null });
+      let merged: Group[] = [];
+      await updateIn(storage, key, (old) => (merged = op(readGroups(old))));
+      state.setState({ groups: merged, error: null });
     } catch (e) {
       state.setState({ error: describeStorageError(e).replace('Autosave failed', 'Saving the group library failed') });
     }
@@ -107,8 +116,8 @@ export function createLibrary(storage: AsyncStorage, key = LIBRARY_KEY): Library
         state.setState({ error: describeStorageError(e) });
       }
     },
-    add: (group) => persist([...state.getState().groups, group]),
-    remove: (id) => persist(state.getState().groups.filter((g) => g.id !== id)),
+    add: (group) => change((groups) => [...groups.filter((g) => g.id !== group.id), group]),
+    remove: (id) => change((groups) => groups.filter((g) => g.id !== id)),
     recordInstance(group, ids) {
       const instance: GroupInstance = {
         groupId: group.id,

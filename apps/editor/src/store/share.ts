@@ -1,5 +1,6 @@
 import { deflateSync, Inflate, strToU8 } from 'fflate';
-import { LIMITS, parseDocument, serializeDocument, type Catalog, type Diagnostic, type Result, type SceneDocument } from '@sdfgraph/graph';
+import { serializeForSave } from './savedText';
+import { LIMITS, parseDocument, type Catalog, type Diagnostic, type Result, type SceneDocument } from '@sdfgraph/graph';
 
 /** The URL hash prefix that carries a shared scene: `#scene=<base64url of deflated JSON>`. */
 export const SHARE_PREFIX = '#scene=';
@@ -64,7 +65,7 @@ export function inflateLimited(data: Uint8Array, limit: number): Uint8Array | 't
 
 /** Builds the hash part of a share link for a document. */
 export function encodeShareHash(doc: SceneDocument): string {
-  return SHARE_PREFIX + toBase64Url(deflateSync(strToU8(serializeDocument(doc)), { level: 9 }));
+  return SHARE_PREFIX + toBase64Url(deflateSync(strToU8(serializeForSave(doc)), { level: 9 }));
 }
 
 const fail = (message: string): Result<never> => ({ ok: false, errors: [{ severity: 'error', code: 'bad-link', path: '(link)', message } satisfies Diagnostic] });

@@ -1,5 +1,5 @@
 import { DEFAULT_RENDER_OPTIONS, RENDER_OPTION_TABLE, type OptionDescription, type OptionGroup } from '@sdfgraph/renderer';
-import type { ParamSpec, ParamValue, Vec3 } from '@sdfgraph/graph';
+import { checkParam, type ParamSpec, type ParamValue, type Vec3 } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { ParamField } from '../inspector/ParamField';
 import { effectiveOptions, isViewerOption } from './renderOptions';
@@ -38,9 +38,12 @@ export function RenderOptionsPanel() {
   const viewer = useSlice(ui, (s) => s.viewer);
   const options = effectiveOptions(doc, viewer);
   const groups = [...new Set(RENDER_OPTION_TABLE.map((d) => d.group))];
+  // The option's own range first (the field's entry takes any number), then the checks a file gets.
   const set = (d: OptionDescription, value: ParamValue): string | null => {
-    if (isViewerOption(d)) ui.getState().setViewerOption(d.key, value);
-    else docs.getState().setRenderOption(d.key, value);
+    const problem = checkParam(asSpec(d), value);
+    if (problem) return `${d.label} ${problem}.`;
+    if (!isViewerOption(d)) return docs.getState().setRenderOption(d.key, value);
+    ui.getState().setViewerOption(d.key, value);
     return null;
   };
   return (

@@ -23,8 +23,9 @@ export function ViewportBar() {
   const store = () => {
     if (!renderer) return;
     const c = renderer.getCamera();
-    docs.getState().setCamera({ eye: round(c.eye), target: round(c.target), up: round(c.up), fov: Math.round(c.fov * 10) / 10 });
-    ui.getState().toast('The scene now opens with this view.');
+    const problem = docs.getState().setCamera({ eye: round(c.eye), target: round(c.target), up: round(c.up), fov: Math.round(c.fov * 10) / 10 });
+    if (problem) ui.getState().toast(`This view was not stored as the scene camera, since a scene file could not hold it: ${problem} Zoom in and try again.`, 'error');
+    else ui.getState().toast('The scene now opens with this view.');
   };
   return (
     <div className="sg-panel-bar sg-viewport-bar" role="toolbar" aria-label="Viewport">

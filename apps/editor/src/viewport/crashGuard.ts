@@ -1,4 +1,5 @@
-import { serializeDocument, type SceneDocument } from '@sdfgraph/graph';
+import type { SceneDocument } from '@sdfgraph/graph';
+import { serializeForSave } from '../store/savedText';
 
 /** Where the marker lives: localStorage, whose writes are synchronous and survive a killed page. */
 export type MarkerStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
@@ -80,7 +81,7 @@ export function createCrashGuard(storage: MarkerStorage | null, options: { goodF
       armed = true;
       let text: string | null = null;
       try {
-        text = serializeDocument(doc);
+        text = serializeForSave(doc);
       } catch {
         text = null;
       }
