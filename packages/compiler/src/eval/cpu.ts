@@ -31,11 +31,13 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
     return a as never;
   };
   // The IR is a DAG: a shape shared by several parents (a smooth union taking one node on both
-  // inputs) would be evaluated once per path, 2^n for a chain of n. Each shape is evaluated once per
-  // point instead, as emitGlsl writes it once per point expression. A domain node makes one new
+  // inputs) would be evaluated once per path, 2^n for a chain of n. A shared shape is evaluated once
+  // per point instead, as emitGlsl writes it once per point expression. A domain node makes one new
   // point per point it is given, so a point's identity stands for its value along every path.
+  const shared = sharedShapes(root);
   const done = new Map<IrShape, Map<Vec3, CpuSample>>();
   const evalShape = (s: IrShape, q: Vec3): CpuSample => {
+    if (!shared.has(s)) return evalUncached(s, q);
     let atShape = done.get(s);
     if (!atShape) done.set(s, (atShape = new Map()));
     let r = atShape.get(q);
@@ -103,4 +105,28 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
     }
   };
   return evalShape(root, p);
+}
+
+/** The shapes of each lowered scene that more than one parent refers to (worked out once per scene). */
+const sharedByRoot = new WeakMap<IrShape, ReadonlySet<IrShape>>();
+
+function sharedShapes(root: IrShape): ReadonlySet<IrShape> {
+  const known = sharedByRoot.get(root);
+  if (known) return known;
+  const seen = new Set<IrShape>();
+  const shared = new Set<IrShape>();
+  const stack = [root];
+  while (stack.length > 0) {
+    const s = stack.pop()!;
+    if (seen.has(s)) {
+      shared.add(s);
+      continue;
+    }
+    seen.add(s);
+    if (s.op === 'domain' || s.op === 'material') stack.push(s.child);
+    else if (s.op === 'combine') stack.push(s.a, s.b);
+    else if (s.op === 'union') stack.push(...s.children);
+  }
+  sharedByRoot.set(root, shared);
+  return shared;
 }
