@@ -2,7 +2,7 @@ import { PRESETS } from '@sdfgraph/presets';
 import { rawFirstFrame, rawImage, shadertoyWebgl2 } from '../../packages/cli/src/bench/rawShader';
 import { REFERENCE_PRESETS, referenceSource } from '../../packages/cli/src/bench/reference';
 import { meanAbsError } from '../../packages/cli/src/bench/stats';
-import { expect, rgb, test } from '../support/renderHarness';
+import { expect, luma, test } from '../support/renderHarness';
 
 /**
  * The hand-written shaders of bench/reference/ draw their preset's default picture: the benchmark
@@ -24,9 +24,14 @@ for (const id of REFERENCE_PRESETS) {
     expect([reference.width, reference.height]).toEqual(SIZE);
     const error = meanAbsError(editor, reference);
     expect(error).toBeLessThan(LIMIT);
-    // Not two blank pictures: the centre shows the object, the top corner the fogged ground or sky.
-    const centre = rgb(reference, SIZE[0] / 2, SIZE[1] / 2);
-    const corner = rgb(reference, 2, 2);
-    expect(Math.max(...centre.map((c, i) => Math.abs(c - corner[i])))).toBeGreaterThan(20);
+    // Not two blank pictures: lit surfaces, shadows and fog span a range of brightness.
+    let [darkest, brightest] = [255, 0];
+    for (let y = 0; y < SIZE[1]; y += 4) {
+      for (let x = 0; x < SIZE[0]; x += 4) {
+        darkest = Math.min(darkest, luma(reference, x, y));
+        brightest = Math.max(brightest, luma(reference, x, y));
+      }
+    }
+    expect(brightest - darkest).toBeGreaterThan(80);
   });
 }

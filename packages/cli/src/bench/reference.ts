@@ -106,7 +106,10 @@ async function measureEditor(h: Harness, doc: SceneDocument, size: [number, numb
 async function measureRaw(h: Harness, source: string, size: [number, number], nonce: number, frames: number): Promise<Measured> {
   const first = await rawFirstFrame(h.page, shadertoyWebgl2(source, nonce), size);
   const samples = await rawTimeFrames(h.page, frames);
-  return { ms: median(samples), compileMs: Math.max(0, first.firstMs - first.againMs), image: await rawImage(h.page) };
+  // The frame without the compile: the same frame again, or the timed frames' median where that is
+  // lower (on a loaded machine one frame can take longer than the first frame and its compile did).
+  const frame = Math.min(first.againMs, median(samples));
+  return { ms: median(samples), compileMs: Math.max(0, first.firstMs - frame), image: await rawImage(h.page) };
 }
 
 /**
