@@ -1,14 +1,16 @@
 import type { AssembledShader, CompileResult, PackedUniforms } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { AdaptiveScale, GUARD_SCALE, largerProbe, scaleFromProbes, STILL_BUDGET_FACTOR, type Probe } from './adaptive.js';
+import { FrameCost } from './adaptive.js';
 import { Gl1Backend } from './backend/gl1Backend.js';
 import { ThreeBackend } from './backend/threeBackend.js';
-import { contextAttributes, type Backend, type BackendProgram, type DrawSize, type Pixels } from './backend/types.js';
+import { contextAttributes, type Backend, type BackendProgram, type CompileOutcome, type DrawSize, type GpuFence, type Pixels } from './backend/types.js';
 import type { CameraState } from './camera.js';
 import { Emitter } from './events.js';
 import { frameUniforms } from './frameUniforms.js';
 import { DEFAULT_RENDER_OPTIONS, featuresDiffer, featuresOf, normalizeOptions, type RenderOptions } from './options.js';
+import { Pass } from './pass.js';
 import { Picker, type PickResult } from './picking.js';
+import { Programs } from './programs.js';
 import { mapShaderLog, type ShaderErrorReport } from './shaderErrors.js';
 import { ViewController } from './viewController.js';
 
@@ -18,18 +20,26 @@ export interface RendererInit {
   webgl1?: boolean;
   /** Keep the drawing buffer between frames (screenshots at any time; slower on some GPUs). */
   preserveDrawingBuffer?: boolean;
+  /**
+   * For a page the user works in: shaders compile in the background while the last good program
+   * keeps drawing (setScene and setOptions return before the driver is done), and scene, option
+   * and camera changes all count as movement (interactive frames) until the view is still.
+   */
+  live?: boolean;
 }
 
 /** Per-frame numbers, also sent with every `frame` event. */
 export interface FrameStats {
-  /** GPU time of a recent march pass (timer query) or the CPU-side frame interval, in ms. */
+  /** Time of the last complete pass drawn by the loop (its tiles, each from draw until the GPU finished it), in ms. */
   frameTimeMs: number | null;
   timer: 'gpu' | 'cpu';
+  /** How long the shader compile in flight has been running, in ms, or null. */
+  compilingMs: number | null;
   /** Current render scale (adaptive resolution). */
   scale: number;
   /** Frames blended into the image shown (progressive accumulation). */
   accumulatedFrames: number;
-  /** Shader programs compiled since construction (a slider must not change this). */
+  /** Shader programs compiled since construction (a slider must not change this, nor a variant compiled before). */
   compiles: number;
   /** Frames drawn since construction. */
   frames: number;
@@ -38,7 +48,8 @@ export interface FrameStats {
 export interface RendererEvents extends Record<string, unknown> {
   /** A compile failed; the previous program keeps rendering. */
   error: ShaderErrorReport;
-  compile: { ok: boolean; ms: number; compiles: number };
+  /** A program is ready (or failed); `cached`: the exact source was compiled before, nothing compiled now. */
+  compile: { ok: boolean; ms: number; compiles: number; cached: boolean };
   frame: FrameStats;
   /** The user moved the camera with the controls. */
   camera: CameraState;
@@ -47,15 +58,43 @@ export interface RendererEvents extends Record<string, unknown> {
 }
 
 const EMPTY_PACKED: PackedUniforms = { params: new Float32Array(4), bounds: new Float32Array(4), sceneBound: null, stepFactor: 1 };
-/** How long after the last camera movement the view counts as still. */
+/** How long after the last camera movement (or, live, the last edit) the view counts as still. */
 const STILL_AFTER_MS = 200;
+/** How often a tile's fence is polled between animation frames. */
+const FENCE_POLL_MS = 1;
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+const nextTask = (ms = 0) => new Promise<void>((resolve) => setTimeout(resolve, ms));
+
+/** A tile drawn and not yet known to be finished by the GPU. */
+interface InFlight {
+  fence: GpuFence;
+  pass: Pass;
+  pixels: number;
+  whole: boolean;
+  startedAt: number;
+  /** The FrameCost generation it was drawn in (a tile of an older program or options is not timed). */
+  epoch: number;
+}
+
+/** Options of renderFrames (the export path). */
+export interface RenderFramesOptions {
+  signal?: AbortSignal;
+  /** Called after each tile with the frames done so far (fractional inside a frame). */
+  onProgress?: (framesDone: number) => void;
+}
+
+function samePacked(a: PackedUniforms, b: PackedUniforms): boolean {
+  const same = (x: Float32Array, y: Float32Array) => x.length === y.length && x.every((v, i) => Object.is(v, y[i]));
+  return same(a.params, b.params) && same(a.bounds, b.bounds) && a.stepFactor === b.stepFactor && JSON.stringify(a.sceneBound) === JSON.stringify(b.sceneBound);
+}
 
 /**
  * Ray-marches a compiled scene graph on a canvas (paper 3.2: an orthographic camera and one
  * full-screen quad whose fragment shader marches every pixel; the view comes from three's
  * TrackballControls). Params are uniforms: updateParams never compiles; only setScene and
- * code-changing options (reflectionBounces, aaSamples, countEvals, maxStepsCap) do.
+ * code-changing options (featuresDiffer) do, and a source compiled before comes from the program
+ * cache. The animation loop draws each pass in tiles sized to keep every draw short (FrameCost),
+ * into a work buffer that is shown only once the pass is complete.
  *
  * @example
  * const r = new RaymarchRenderer(canvas);
@@ -68,14 +107,18 @@ export class RaymarchRenderer {
   /** The WebGL version in use. */
   readonly api: 'webgl2' | 'webgl1';
   private readonly backend: Backend;
+  private readonly live: boolean;
+  private readonly programs: Programs;
   private readonly events = new Emitter<RendererEvents>();
   private readonly view: ViewController;
-  private readonly adaptive = new AdaptiveScale();
+  private readonly cost = new FrameCost();
   private readonly picker = new Picker();
   private result: CompileResult | null = null;
   private doc: SceneDocument | null = null;
   private shader: AssembledShader | null = null;
   private program: BackendProgram | null = null;
+  /** The scene whose program is compiling (its document follows updateParams meanwhile). */
+  private incoming: { result: CompileResult; doc: SceneDocument } | null = null;
   private packed: PackedUniforms = EMPTY_PACKED;
   private options: RenderOptions = { ...DEFAULT_RENDER_OPTIONS };
   private cssSize: { width: number; height: number };
@@ -84,12 +127,18 @@ export class RaymarchRenderer {
   private time = 0;
   private playing = false;
   private dirty = true;
+  private lastChange = -Infinity;
   private accumulated = 0;
+  private scale = 1;
   private lastSize: DrawSize = { width: 1, height: 1 };
-  private compiles = 0;
+  private lastInteractive = false;
+  private pass: Pass | null = null;
+  private inFlight: InFlight | null = null;
+  private costEpoch = 0;
   private frames = 0;
   private frameMs: number | null = null;
   private rafId: number | null = null;
+  private pollId: ReturnType<typeof setTimeout> | null = null;
   private lastTick: number | null = null;
   private lost = false;
   private disposed = false;
@@ -97,6 +146,9 @@ export class RaymarchRenderer {
   private readonly onLost = (e: Event) => {
     e.preventDefault();
     this.lost = true;
+    this.programs.forget();
+    this.pass = null;
+    this.inFlight = null;
     this.events.emit('contextlost', undefined);
   };
   private readonly onRestored = () => this.restore();
@@ -114,6 +166,8 @@ export class RaymarchRenderer {
       this.backend = new Gl1Backend(gl1);
     }
     this.api = this.backend.target;
+    this.live = !!init.live;
+    this.programs = new Programs(this.backend, this.live);
     canvas.addEventListener('webglcontextlost', this.onLost as EventListener, false);
     canvas.addEventListener('webglcontextrestored', this.onRestored, false);
     this.cssSize = { width: canvas.width || 1, height: canvas.height || 1 };
@@ -128,9 +182,11 @@ export class RaymarchRenderer {
   // ---- scene -----------------------------------------------------------------------------------
 
   /**
-   * Uses a compiled scene: assembles it for this backend and compiles the shader. On a compile
-   * error the last good program and frame stay, the `error` event fires with problems mapped to
-   * nodes, and this returns false.
+   * Uses a compiled scene: assembles it for this backend and gets its program (from the cache when
+   * the exact source was compiled before). On a compile error the last good program and frame
+   * stay, the `error` event fires with problems mapped to nodes, and this returns false. Live, the
+   * compile runs in the background: this returns true, the old scene draws until the new program
+   * links, and a later setScene or setOptions drops a compile it makes obsolete.
    */
   setScene(result: CompileResult, doc: SceneDocument | null): boolean {
     if (!result.ok) {
@@ -139,34 +195,37 @@ export class RaymarchRenderer {
       return false;
     }
     const shader = result.assemble(this.backend.target, featuresOf(this.options));
-    // Nothing compiles on a lost context: keep the newest scene so that restore() compiles it.
-    const lost = this.lost || this.backend.isContextLost();
-    const program = lost ? null : this.compile(shader, result.lineMap);
-    if (!program && !lost) return false;
-    if (this.program && !lost) this.backend.release(this.program);
-    this.program = program;
-    this.result = result;
-    this.shader = shader;
-    this.doc = doc;
-    this.packed = this.pack();
-    this.error = null;
-    this.dirty = true;
-    this.adaptive.costChanged();
-    return true;
+    if (this.lost || this.backend.isContextLost()) {
+      // Nothing compiles on a lost context: keep the newest scene so that restore() compiles it.
+      this.programs.forget();
+      this.incoming = null;
+      this.program = null;
+      this.result = result;
+      this.shader = shader;
+      this.doc = doc;
+      this.packed = this.pack();
+      return true;
+    }
+    return this.want(shader, result, doc as SceneDocument, null);
   }
 
   /** New param values for the current scene's structure: re-packs uniforms only, never compiles. */
   updateParams(doc: SceneDocument): void {
+    if (this.incoming) {
+      // The document belongs to the scene compiling; the old scene keeps its values till then.
+      this.incoming.doc = doc;
+      return;
+    }
     if (!this.result) return;
     this.doc = doc;
     this.packed = this.pack();
-    this.dirty = true;
+    this.changed();
   }
 
   /** Raw uniform values for a scene without a document (hand-written scene code, tests). */
   setPackedUniforms(packed: PackedUniforms): void {
     this.packed = packed;
-    this.dirty = true;
+    this.changed();
   }
 
   /** The last compile failure since the last successful setScene, or null. */
@@ -182,34 +241,30 @@ export class RaymarchRenderer {
   // ---- options and camera ----------------------------------------------------------------------
 
   /**
-   * Changes options (clamped, see RENDER_OPTION_TABLE). Returns true when the shader was recompiled,
-   * which happens only for reflectionBounces, aaSamples, countEvals and maxStepsCap. If that compile
-   * fails the code-changing options keep their old values.
+   * Changes options (clamped, see RENDER_OPTION_TABLE). Returns true when a new program was asked
+   * for, which happens only for options that change code (featuresDiffer). If its compile fails the
+   * code-changing options keep their old values.
    */
   setOptions(partial: Partial<RenderOptions>): boolean {
     const prev = this.options;
     const next = normalizeOptions(partial, prev);
     this.options = next;
-    this.dirty = true;
-    if (JSON.stringify(next) !== JSON.stringify(prev)) this.adaptive.costChanged();
+    if (JSON.stringify(next) !== JSON.stringify(prev)) {
+      this.changed();
+      this.cost.suspect();
+    }
     if (next.controls !== prev.controls) this.view.setControls(next.controls);
     if (next.pixelRatio !== prev.pixelRatio) this.applySize();
-    if (!featuresDiffer(prev, next) || !this.result) return false;
-    const shader = this.result.assemble(this.backend.target, featuresOf(next));
+    const scene = this.incoming ?? (this.result ? { result: this.result, doc: this.doc as SceneDocument } : null);
+    if (!featuresDiffer(prev, next) || !scene) return false;
+    const shader = scene.result.assemble(this.backend.target, featuresOf(next));
     if (this.lost || this.backend.isContextLost()) {
       // Compiled by restore(), like a scene set while the context is lost.
       this.shader = shader;
       return true;
     }
-    const program = this.compile(shader, this.result.lineMap);
-    if (!program) {
-      this.options = { ...next, ...featuresOf(prev) };
-      return false;
-    }
-    if (this.program) this.backend.release(this.program);
-    this.program = program;
-    this.shader = shader;
-    return true;
+    const shown = this.shader && this.result ? featuresOf(prev) : null;
+    return this.want(shader, scene.result, scene.doc, shown) !== false;
   }
 
   getOptions(): RenderOptions {
@@ -219,7 +274,7 @@ export class RaymarchRenderer {
   /** Sets the view (partial: the rest stays). */
   setCamera(camera: Partial<CameraState>): void {
     this.view.set(camera);
-    this.dirty = true;
+    this.changed();
   }
 
   getCamera(): CameraState {
@@ -262,78 +317,121 @@ export class RaymarchRenderer {
   // ---- frames ----------------------------------------------------------------------------------
 
   /**
-   * Draws one frame now. While the view is still and `accumulate` is on, successive calls blend
-   * jittered frames (up to maxFrames); any change restarts from a single frame. Returns false when
-   * nothing was drawn (no scene, context lost, or already converged).
+   * Draws one whole pass now. While the view is still and `accumulate` is on, successive calls
+   * blend jittered frames (up to maxFrames); any change restarts from a single frame. Returns false
+   * when nothing was drawn (no scene, context lost, or already converged).
    */
   render(): boolean {
-    if (this.lost || this.disposed || !this.program) return false;
-    const t = now();
-    const interactive = this.isInteractive(t);
-    const exact = this.options.countEvals;
-    if (!exact && this.options.adaptiveResolution && this.adaptive.recheck(t)) this.dirty = true;
-    if (!exact && this.options.adaptiveResolution && this.adaptive.probing) this.probe(interactive);
-    const scale = exact ? 1 : this.adaptive.update({ enabled: this.options.adaptiveResolution, interactive, frameMs: this.frameMs, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale });
-    const size = this.scaledSize(scale);
-    if (size.width !== this.lastSize.width || size.height !== this.lastSize.height) this.dirty = true;
-    if (this.dirty) this.accumulated = 0;
-    this.dirty = false;
-    const progressive = this.options.accumulate && !exact && !interactive;
-    if (progressive && this.accumulated >= this.options.maxFrames) {
+    if (this.lost || this.disposed) return false;
+    this.programs.poll(this.program);
+    if (!this.program) return false;
+    this.pass = null;
+    this.inFlight = null;
+    const pass = this.beginPass(false);
+    if (!pass) {
       this.backend.present(this.lastSize);
       return false;
     }
-    const frame = progressive ? this.accumulated : 0;
-    this.backend.draw(this.program, this.uniformsFor(size, frame), size, 1 / (frame + 1));
-    this.backend.present(size);
-    const cpuMs = now() - t;
-    this.lastSize = size;
-    this.accumulated = frame + 1;
-    this.frames++;
-    const gpu = this.backend.pollGpuTime();
-    if (gpu !== null) this.frameMs = gpu;
-    else if (!this.backend.gpuTimer && this.rafId === null) this.frameMs = cpuMs;
-    this.events.emit('frame', this.stats);
+    this.backend.draw(this.program, pass.uniforms, pass.size, pass.weight);
+    this.endPass(pass);
     return true;
   }
 
   /**
-   * Times frames before a scene or options of unknown cost draw at a chosen scale, so that no frame
-   * can freeze the page: probes from GUARD_SCALE up to 1/4, each no larger than the one before says
-   * fits the still budget (largerProbe), then the scale that fits (scaleFromProbes). It waits for
-   * the GPU, because timer queries answer frames late and must not mix in frames of the old cost.
-   * The first draw may include the driver compiling the program on first use, so the guard-scale
-   * probe is the quicker of two. Probes are never
-   * composited: the real frame is presented over them in the same task. A choice below full scale
-   * is probed once more a second later (AdaptiveScale.recheck).
+   * Draws `frames` still passes tile by tile, yielding to the event loop between tiles (each tile
+   * waits for the GPU through a fence polled from later tasks), so that a long export never blocks
+   * the page; `signal` cancels (the promise rejects with an AbortError). The last pass is presented.
    */
-  private probe(interactive: boolean): void {
-    this.backend.waitForGpu();
-    const warmup = this.timeProbe(GUARD_SCALE);
-    // Delays only ever add time: the quicker of the two is the truer.
-    const first = Math.min(warmup, this.timeProbe(GUARD_SCALE));
-    const probes: Probe[] = [{ scale: GUARD_SCALE, ms: first }];
-    for (let next = largerProbe(GUARD_SCALE, first, this.options.frameBudgetMs); next !== null; ) {
-      const ms = this.timeProbe(next);
-      probes.push({ scale: next, ms });
-      next = largerProbe(next, ms, this.options.frameBudgetMs);
+  async renderFrames(frames: number, { signal, onProgress }: RenderFramesOptions = {}): Promise<void> {
+    const check = () => {
+      if (signal?.aborted) throw new DOMException('The render was cancelled.', 'AbortError');
+      if (this.lost) throw new Error('The graphics context was lost while rendering.');
+    };
+    for (this.programs.poll(this.program); this.programs.compilingSince !== null; this.programs.poll(this.program)) {
+      check();
+      await nextTask(5);
     }
-    // Drop the timer results of frames drawn before the change (and of the probes, counted here).
-    this.backend.pollGpuTime();
-    this.frameMs = null;
-    const scale = scaleFromProbes(probes, { budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, interactive });
-    // Probe once more later only where probing is cheap: a guard-scale draw past the still budget is no accident.
-    this.adaptive.probed(scale, now(), first <= this.options.frameBudgetMs * STILL_BUDGET_FACTOR);
+    if (!this.program) throw new Error(this.error?.log || 'The scene shader did not compile.');
+    this.pass = null;
+    this.inFlight = null;
+    for (let i = 0; i < frames; i++) {
+      const pass = this.beginPass(true);
+      if (!pass) break;
+      this.pass = pass;
+      while (!pass.done) {
+        check();
+        this.drawTile(pass);
+        while (!this.inFlight!.fence.done()) await nextTask(FENCE_POLL_MS);
+        this.tileFinished();
+        onProgress?.(i + Math.min(1, pass.covered / pass.pixels));
+        await nextTask();
+      }
+    }
+    this.backend.present(this.lastSize);
   }
 
-  /** One probe: draw, present (whose copy waits for the draw) and wait for the GPU; the fixed cost of that round trip is part of the time, taken apart by scaleFromProbes. */
-  private timeProbe(scale: number): number {
-    const size = this.scaledSize(scale);
+  /**
+   * Begins the next pass, or returns null when accumulation has converged. The scale is chosen at
+   * the start of an accumulation and kept to its end (a change of scale would restart it); `still`
+   * treats the view as still whatever moved last.
+   */
+  private beginPass(still: boolean): Pass | null {
     const t = now();
-    this.backend.draw(this.program!, this.uniformsFor(size, 0), size, 1);
-    this.backend.present(size);
-    this.backend.waitForGpu();
-    return Math.max(0.01, now() - t);
+    const interactive = !still && this.isInteractive(t);
+    const exact = this.options.countEvals;
+    const progressive = this.options.accumulate && !exact && !interactive;
+    const adaptive = this.options.adaptiveResolution && !exact;
+    if (this.dirty || !progressive || this.lastInteractive) this.accumulated = 0;
+    this.dirty = false;
+    const keep = progressive && this.accumulated > 0;
+    if (!adaptive) this.scale = 1;
+    else if (!keep) this.scale = this.cost.scale({ interactive, width: this.width, height: this.height, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, current: this.scale });
+    const size = this.scaledSize(this.scale);
+    if (size.width !== this.lastSize.width || size.height !== this.lastSize.height) this.accumulated = 0;
+    if (progressive && this.accumulated >= this.options.maxFrames) return null;
+    const frame = progressive ? this.accumulated : 0;
+    const pass = new Pass(size, frame, this.uniformsFor(size, frame), this.scale, interactive, adaptive && frame === 0 && !this.cost.trusted);
+    this.backend.beginPass(size, pass.weight);
+    return pass;
+  }
+
+  /** Draws the pass's next tile (sized by FrameCost) and fences it; a completed pass is shown at once (the GPU runs it in order). */
+  private drawTile(pass: Pass): void {
+    const startedAt = now();
+    const tile = pass.nextTile(this.cost.tilePixels());
+    this.backend.draw(this.program!, pass.uniforms, pass.size, pass.weight, tile);
+    const pixels = tile.width * tile.height;
+    this.inFlight = { fence: this.backend.fence(), pass, pixels, whole: pixels === pass.pixels, startedAt, epoch: this.costEpoch };
+    if (pass.done) this.endPass(pass);
+  }
+
+  /** The tile in flight finished: time it, and restart a provisional pass whose scale turned out wrong. */
+  private tileFinished(): void {
+    const f = this.inFlight!;
+    this.inFlight = null;
+    if (f.epoch !== this.costEpoch) return;
+    const ms = now() - f.startedAt;
+    f.pass.ms += ms;
+    this.cost.observe(f.pixels, ms, f.whole);
+    if (f.pass.done) this.frameMs = f.pass.ms;
+    if (this.pass !== f.pass || !f.pass.provisional || !this.cost.trusted) return;
+    f.pass.provisional = false;
+    const scale = this.cost.scale({ interactive: f.pass.interactive, width: this.width, height: this.height, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, current: f.pass.scale });
+    if (scale === f.pass.scale) return;
+    // Begun at a scale the cost does not allow: begin again (the frame not yet shown).
+    this.pass = null;
+    this.dirty = true;
+  }
+
+  private endPass(pass: Pass): void {
+    this.backend.endPass();
+    this.backend.present(pass.size);
+    this.lastSize = pass.size;
+    this.accumulated = pass.frame + 1;
+    this.lastInteractive = pass.interactive;
+    this.frames++;
+    if (this.pass === pass) this.pass = null;
+    this.events.emit('frame', this.stats);
   }
 
   private scaledSize(scale: number): DrawSize {
@@ -344,15 +442,16 @@ export class RaymarchRenderer {
     return frameUniforms({ options: this.options, camera: this.view.get(), packed: this.packed, bounded: !!this.result?.bounded, width: size.width, height: size.height, frame, time: this.time });
   }
 
-  /** Whether the next loop tick has anything new to draw. */
+  /** Whether the loop has anything left to draw or compile. */
   needsFrame(): boolean {
-    if (this.lost || !this.program) return false;
-    if (this.dirty || this.isInteractive(now())) return true;
-    if (this.options.adaptiveResolution && !this.options.countEvals && this.adaptive.recheckDue(now())) return true;
+    if (this.lost) return false;
+    if (this.programs.compilingSince !== null || this.pass || this.inFlight) return true;
+    if (!this.program) return false;
+    if (this.dirty || this.isInteractive(now()) || this.lastInteractive) return true;
     return this.options.accumulate && !this.options.countEvals && this.accumulated < this.options.maxFrames;
   }
 
-  /** Starts the animation loop (requestAnimationFrame): controls, time, progressive frames. */
+  /** Starts the animation loop (requestAnimationFrame): controls, time, compiles, tiles of progressive frames. */
   start(): void {
     if (this.rafId !== null || this.disposed) return;
     const tick = (ts: number) => {
@@ -366,30 +465,61 @@ export class RaymarchRenderer {
   stop(): void {
     if (this.rafId !== null) cancelAnimationFrame(this.rafId);
     this.rafId = null;
+    if (this.pollId !== null) clearTimeout(this.pollId);
+    this.pollId = null;
   }
 
   private step(ts: number): void {
     const dt = this.lastTick === null ? 0 : Math.min(0.25, (ts - this.lastTick) / 1000);
-    // CPU-side frame time when there is no GPU timer: the interval between drawn loop frames.
-    if (!this.backend.gpuTimer && this.lastTick !== null && this.accumulated > 0) this.frameMs = ts - this.lastTick;
     this.lastTick = ts;
     if (this.playing) this.setTime(this.time + dt);
     this.view.update();
-    if (this.needsFrame()) this.render();
+    this.pump();
+  }
+
+  /**
+   * One turn of the loop: finish a compile the driver is done with, then, unless the GPU is still
+   * on the last tile, draw the next one. A still pass that a change made stale is dropped (the last
+   * complete image stays); a moving one is finished, so that something is shown while moving.
+   */
+  private pump(): void {
+    if (this.lost || this.disposed) return;
+    this.programs.poll(this.program);
+    if (this.inFlight) {
+      if (!this.inFlight.fence.done()) return this.pollSoon();
+      this.tileFinished();
+    }
+    if (!this.program) return;
+    if (this.pass && !this.pass.interactive && (this.dirty || this.isInteractive(now()))) this.pass = null;
+    this.pass ??= this.needsFrame() ? this.beginPass(false) : null;
+    if (!this.pass) return;
+    this.drawTile(this.pass);
+    this.pollSoon();
+  }
+
+  /** Polls the tile's fence again before the next animation frame. */
+  private pollSoon(): void {
+    if (this.pollId !== null || this.rafId === null) return;
+    this.pollId = setTimeout(() => {
+      this.pollId = null;
+      this.pump();
+    }, FENCE_POLL_MS);
   }
 
   get stats(): FrameStats {
+    const since = this.programs.compilingSince;
     return {
       frameTimeMs: this.frameMs,
       timer: this.backend.gpuTimer ? 'gpu' : 'cpu',
-      scale: this.adaptive.scale,
+      compilingMs: since === null ? null : now() - since,
+      scale: this.scale,
       accumulatedFrames: this.accumulated,
-      compiles: this.compiles,
+      compiles: this.programs.compiles,
       frames: this.frames,
     };
   }
 
-  /** The canvas pixels (RGBA, top row first) of the last frame. */
+  /** The canvas pixels (RGBA, top row first) of the last complete pass. */
   readPixels(): Pixels {
     this.backend.present(this.lastSize);
     return this.backend.readPixels();
@@ -426,7 +556,7 @@ export class RaymarchRenderer {
     if (this.disposed) return;
     this.stop();
     this.view.dispose();
-    if (this.program && !this.lost) this.backend.release(this.program);
+    if (!this.lost) this.programs.dispose();
     this.program = null;
     this.backend.dispose();
     this.canvas.removeEventListener('webglcontextlost', this.onLost as EventListener, false);
@@ -437,14 +567,52 @@ export class RaymarchRenderer {
 
   // ---- internals -------------------------------------------------------------------------------
 
-  private compile(shader: AssembledShader, lineMap: readonly (string | null)[]): BackendProgram | null {
-    const t = now();
-    const outcome = this.backend.compile(shader.code);
-    this.compiles++;
-    this.events.emit('compile', { ok: outcome.ok, ms: now() - t, compiles: this.compiles });
-    if (outcome.ok) return outcome.program;
-    this.fail({ kind: 'driver', log: outcome.log, problems: mapShaderLog(outcome.log, outcome.lineShift, shader.sceneLineOffset, lineMap) });
-    return null;
+  /**
+   * Asks for the program of `shader` and, once it is there, draws `result` with it. `revert`: the
+   * features to go back to if the compile fails (an option change). Returns what Programs.request
+   * does: true or false when settled now, null while compiling.
+   */
+  private want(shader: AssembledShader, result: CompileResult, doc: SceneDocument, revert: ReturnType<typeof featuresOf> | null): boolean {
+    this.incoming = { result, doc };
+    const settle = (outcome: CompileOutcome, info: { ms: number; cached: boolean }): boolean => {
+      const scene = this.incoming ?? { result, doc };
+      this.incoming = null;
+      this.events.emit('compile', { ok: outcome.ok, ms: info.ms, compiles: this.programs.compiles, cached: info.cached });
+      if (!outcome.ok) {
+        if (revert) this.options = { ...this.options, ...revert };
+        this.fail({ kind: 'driver', log: outcome.log, problems: mapShaderLog(outcome.log, outcome.lineShift, shader.sceneLineOffset, scene.result.lineMap) });
+        return false;
+      }
+      this.use(outcome.program, shader, scene.result, scene.doc);
+      return true;
+    };
+    return this.programs.request({ code: shader.code, settle }, this.program) ?? true;
+  }
+
+  /** Draws with `program` from now on; the same program as before (same source) restarts nothing unless the uniforms changed. */
+  private use(program: BackendProgram, shader: AssembledShader, result: CompileResult, doc: SceneDocument): void {
+    const same = program === this.program;
+    this.program = program;
+    this.shader = shader;
+    this.result = result;
+    this.doc = doc;
+    this.error = null;
+    const packed = this.pack();
+    const moved = !samePacked(packed, this.packed);
+    this.packed = packed;
+    if (same && !moved) return;
+    if (!same) {
+      this.cost.reset();
+      this.costEpoch++;
+      this.pass = null;
+    }
+    this.changed();
+  }
+
+  /** Something drawn changed: accumulation restarts, and live, the view counts as moving for a moment. */
+  private changed(): void {
+    this.dirty = true;
+    if (this.live) this.lastChange = now();
   }
 
   /**
@@ -469,7 +637,7 @@ export class RaymarchRenderer {
   }
 
   private isInteractive(t: number): boolean {
-    return t - this.view.lastMove < STILL_AFTER_MS || (this.playing && !!this.result?.usesTime);
+    return t - Math.max(this.view.lastMove, this.lastChange) < STILL_AFTER_MS || (this.playing && !!this.result?.usesTime);
   }
 
   private applySize(): void {
@@ -478,6 +646,8 @@ export class RaymarchRenderer {
     this.height = Math.max(1, Math.round(this.cssSize.height * r));
     this.backend.setSize(this.width, this.height);
     this.view.handleResize();
+    // The buffers were reallocated: a pass under way lost what it drew.
+    this.pass = null;
     this.dirty = true;
   }
 
@@ -488,9 +658,11 @@ export class RaymarchRenderer {
     this.backend.setSize(this.width, this.height);
     // The old program died with the context; compile the same shader again.
     this.program = null;
-    if (this.shader && this.result) this.program = this.compile(this.shader, this.result.lineMap);
+    this.pass = null;
+    this.inFlight = null;
+    this.programs.forget();
+    if (this.shader && this.result) this.want(this.shader, this.result, this.doc as SceneDocument, null);
     this.dirty = true;
-    this.adaptive.costChanged();
     this.events.emit('contextrestored', undefined);
     if (this.rafId === null) this.render();
   }

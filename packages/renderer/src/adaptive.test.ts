@@ -1,87 +1,77 @@
 import { describe, expect, it } from 'vitest';
-import { AdaptiveScale, GUARD_SCALE, largerProbe, PROBE_MAX_SCALE, scaleFromProbes } from './adaptive.js';
+import { FIRST_TILE_PIXELS, FrameCost, GUARD_SCALE, STILL_PASS_MS, TILE_MS } from './adaptive.js';
 
-describe('AdaptiveScale', () => {
-  const base = { enabled: true, budgetMs: 20, minScale: 0.25 };
-  it('drops while interactive and over budget, never below minScale while that keeps frames within the still budget', () => {
-    const a = new AdaptiveScale();
-    expect(a.update({ ...base, interactive: true, frameMs: 80 })).toBe(0.5);
-    expect(a.update({ ...base, interactive: true, frameMs: 160 })).toBe(0.25);
+/** A cost model that has timed one tile at `msPerPixel` (after the untimed first tile). */
+function learnt(msPerPixel: number, pixels = 20_000): FrameCost {
+  const c = new FrameCost();
+  c.observe(FIRST_TILE_PIXELS, 800, false);
+  c.observe(pixels, msPerPixel * pixels, false);
+  return c;
+}
+
+describe('FrameCost', () => {
+  const frame = { width: 800, height: 600, budgetMs: 33, minScale: 0.35 };
+  it('does not time the first tile after a reset (drivers finish compiling on the first draw)', () => {
+    const c = new FrameCost();
+    c.observe(FIRST_TILE_PIXELS, 900, false);
+    expect(c.perPixelMs).toBeNull();
+    expect(c.tilePixels()).toBe(FIRST_TILE_PIXELS);
   });
-  it('goes straight back to full scale when still and a full frame fits the still budget', () => {
-    const a = new AdaptiveScale();
-    a.update({ ...base, interactive: true, frameMs: 320 });
-    expect(a.scale).toBe(0.25);
-    // 5 ms at a quarter scale predicts 80 ms at full scale: within 4 x 20 ms.
-    expect(a.update({ ...base, interactive: false, frameMs: 5 })).toBe(1);
+  it('sizes tiles to TILE_MS, growing at most eightfold a tile', () => {
+    const c = new FrameCost();
+    c.observe(64, 800, false);
+    c.observe(64, 1, false);
+    // 1 ms for 64 pixels would allow 1536 pixels; growth caps it at 8 x 64.
+    expect(c.tilePixels()).toBe(512);
+    c.observe(512, 4, false);
+    expect(c.tilePixels()).toBe(Math.round(TILE_MS / (4 / 512)));
   });
-  it('keeps a still view below full scale when full frames would overrun the still budget', () => {
-    const a = new AdaptiveScale();
-    a.update({ ...base, interactive: true, frameMs: 320 });
-    // 20 ms at 0.25 predicts 320 ms at full scale; 80 ms fits at 0.5.
-    expect(a.update({ ...base, interactive: false, frameMs: 20 })).toBe(0.5);
+  it('trusts an estimate only from two tiles worth of timed work, or a whole pass', () => {
+    const c = new FrameCost();
+    c.observe(64, 800, false);
+    c.observe(64, 2, false);
+    expect(c.trusted).toBe(false);
+    c.observe(512, TILE_MS, false);
+    expect(c.trusted).toBe(false);
+    c.observe(512, TILE_MS, false);
+    expect(c.trusted).toBe(true);
+    // The average over the timed tiles, not the last one: a tile slowed by a busy machine decides less.
+    expect(c.perPixelMs).toBeCloseTo((2 + 2 * TILE_MS) / (64 + 1024));
+    const fast = new FrameCost();
+    fast.observe(64, 5, true);
+    fast.observe(480_000, 3, true);
+    expect(fast.trusted).toBe(true);
   });
-  it('goes below minScale, to the guard scale, only when minScale frames would block the page', () => {
-    const a = new AdaptiveScale();
-    a.update({ ...base, interactive: true, frameMs: 320 });
-    expect(a.update({ ...base, interactive: true, frameMs: 400 })).toBe(GUARD_SCALE);
-    expect(a.update({ ...base, interactive: false, frameMs: 100 })).toBe(GUARD_SCALE);
+  it('keeps a still view at full scale whenever a full pass fits STILL_PASS_MS (SwiftShader: about 1.3 s)', () => {
+    const c = learnt(1300 / (800 * 600));
+    expect(c.scale({ ...frame, interactive: false, current: 0.25 })).toBe(1);
   });
-  it('climbs one step at a time when moving and frames are fast', () => {
-    const a = new AdaptiveScale();
-    a.update({ ...base, interactive: true, frameMs: 320 });
-    expect(a.scale).toBe(0.25);
-    expect(a.update({ ...base, interactive: true, frameMs: 1 })).toBe(0.3125);
+  it('lowers a still view only as far as a pass fits STILL_PASS_MS, and only to the guard scale below minScale', () => {
+    // A full pass of 3.5 x STILL_PASS_MS: scale 0.53 fits, 0.5 on the 1/16 grid.
+    const slow = learnt((3.5 * STILL_PASS_MS) / (800 * 600));
+    expect(slow.scale({ ...frame, interactive: false, current: 1 })).toBe(0.5);
+    // A millisecond a pixel: minScale passes take a minute, a 1/16 pass 1.9 s.
+    expect(learnt(1).scale({ ...frame, interactive: false, current: 1 })).toBe(1 / 16);
+    // Ten (worst-case settings at 4 pixels a CSS pixel): not even 1/16 fits, so the guard scale.
+    expect(learnt(10).scale({ ...frame, interactive: false, current: 1 })).toBe(GUARD_SCALE);
   });
-  it('after a change of cost asks for a probe, then starts from the guard scale', () => {
-    const a = new AdaptiveScale();
-    a.costChanged();
-    expect(a.probing).toBe(true);
-    a.probed(GUARD_SCALE, 0);
-    expect(a.probing).toBe(false);
-    expect(a.scale).toBe(GUARD_SCALE);
-    // A probe of 0.01 ms at 1/64 scale predicts 41 ms at full scale: still, that fits.
-    expect(a.update({ ...base, interactive: false, frameMs: 0.01 })).toBe(1);
-    a.costChanged();
-    a.probed(GUARD_SCALE, 0);
-    // 1 ms at 1/64 predicts 4 s: 80 ms fits at 0.14, so 0.125.
-    expect(a.update({ ...base, interactive: false, frameMs: 1 })).toBe(0.125);
+  it('while moving, drops at once to fit the budget and climbs one quantum a pass', () => {
+    const c = learnt((3.5 * 33) / (800 * 600));
+    expect(c.scale({ ...frame, interactive: true, current: 1 })).toBe(0.5);
+    const fast = learnt(1e-6);
+    expect(fast.scale({ ...frame, interactive: true, current: 0.5 })).toBe(0.5625);
   });
-  it('probes larger only as far as the last probe says fits the still budget', () => {
-    // 0.01 ms at 1/64 predicts 0.16 ms at a quarter: probe there.
-    expect(largerProbe(GUARD_SCALE, 0.01, 20)).toBe(PROBE_MAX_SCALE);
-    // 1 ms at 1/64 predicts 80 ms (the still budget exactly) at 0.14.
-    expect(largerProbe(GUARD_SCALE, 1, 20)).toBeCloseTo(Math.sqrt(80) / 64, 6);
-    // 70 ms at 1/64: nothing twice as large fits.
-    expect(largerProbe(GUARD_SCALE, 70, 20)).toBeNull();
+  it('with an unknown cost keeps the current scale while moving and provisionally full scale while still', () => {
+    const c = new FrameCost();
+    expect(c.scale({ ...frame, interactive: true, current: 0.375 })).toBe(0.375);
+    expect(c.scale({ ...frame, interactive: false, current: 0.375 })).toBe(1);
   });
-  it('chooses the scale from the probes, with the fixed cost of a draw taken apart', () => {
-    const still = { budgetMs: 20, minScale: 0.25, interactive: false };
-    // 24 ms for a tiny draw and 25 ms for a quarter: nearly all fixed cost, so full scale fits.
-    expect(scaleFromProbes([{ scale: 1 / 64, ms: 24 }, { scale: 1 / 4, ms: 25 }], still)).toBe(1);
-    // 2 ms at 1/64 and 32 ms at 1/4 (about 2 ms fixed, 30 ms for the pixels): 80 ms fits at 0.40.
-    expect(scaleFromProbes([{ scale: 1 / 64, ms: 2 }, { scale: 1 / 4, ms: 32 }], still)).toBe(0.375);
-    // One probe alone: all per pixel. 70 ms at 1/64 is past the budget even at minScale: the guard.
-    expect(scaleFromProbes([{ scale: GUARD_SCALE, ms: 70 }], still)).toBe(GUARD_SCALE);
-  });
-  it('probes once more a second after choosing less than full scale', () => {
-    const a = new AdaptiveScale();
-    a.costChanged();
-    a.probed(0.25, 1000);
-    expect(a.recheckDue(1500)).toBe(false);
-    expect(a.recheck(2000)).toBe(true);
-    expect(a.probing).toBe(true);
-    a.probed(0.25, 2100);
-    // Only once per change of cost.
-    expect(a.recheckDue(9999)).toBe(false);
-    a.costChanged();
-    a.probed(1, 0);
-    expect(a.recheckDue(9999)).toBe(false);
-  });
-  it('stays at full scale when disabled or within budget', () => {
-    const a = new AdaptiveScale();
-    expect(a.update({ ...base, enabled: false, interactive: true, frameMs: 999 })).toBe(1);
-    expect(a.update({ ...base, interactive: true, frameMs: 10 })).toBe(1);
-    expect(a.update({ ...base, interactive: true, frameMs: null })).toBe(1);
+  it('suspect keeps the estimate but quarters the next tile and withdraws trust', () => {
+    const c = learnt(1e-4);
+    const before = c.tilePixels();
+    c.suspect();
+    expect(c.tilePixels()).toBe(Math.round(before / 4));
+    expect(c.trusted).toBe(false);
+    expect(c.perPixelMs).toBeCloseTo(1e-4);
   });
 });

@@ -1,130 +1,137 @@
-/** Inputs to one adaptive-resolution decision. */
-export interface ScaleInput {
-  enabled: boolean;
-  /** The camera is moving or an animation is playing. */
-  interactive: boolean;
-  /** Last measured frame time at the current scale, or null when unknown. */
-  frameMs: number | null;
-  budgetMs: number;
-  minScale: number;
-}
-
 /** Scales are multiples of this, so small timing noise does not restart accumulation. */
 const QUANTUM = 1 / 16;
 
-/** While the view is still, a frame may take this many times the budget (progressive frames are not a game loop). */
-export const STILL_BUDGET_FACTOR = 4;
-
 /**
  * The lowest scale of all (1/4096 of the pixels). minScale bounds how much sharpness is traded for
- * speed; only a scene so slow that even minScale frames would overrun the still budget (and so block
- * the page: the GPU, the compositor and soon the main thread stall behind a long draw) goes below
- * it, straight to this. Worst-case settings on a software rasteriser cost milliseconds a pixel.
+ * speed; only a scene so slow that even minScale passes would take too long goes below it, straight
+ * to this. Worst-case settings on a software rasteriser cost milliseconds a pixel.
  */
 export const GUARD_SCALE = 1 / 64;
 
-/** A choice below full scale is probed once more this long after the first probes. */
-export const RECHECK_MS = 1000;
+/**
+ * What one tile of a pass should cost on the GPU. A draw cannot be interrupted, and while it runs
+ * the GPU process answers nothing (input waits for the compositor, any status query waits), so
+ * tiles stay well under the 50 ms of a long task.
+ */
+export const TILE_MS = 24;
 
-/** The largest probe: a probe is a real draw, so it must itself fit the still budget. */
-export const PROBE_MAX_SCALE = 1 / 4;
-
-/** One timed probe draw. */
-export interface Probe {
-  scale: number;
-  ms: number;
-}
+/** The first tiles after a cost change: this many pixels, then at most TILE_GROWTH times the last. */
+export const FIRST_TILE_PIXELS = 64;
+const MIN_TILE_PIXELS = 16;
+const TILE_GROWTH = 8;
 
 /**
- * The scale of the next, larger probe after one at `scale` took `ms`, or null when a probe at least
- * twice as large could overrun the still budget. Assuming time proportional to pixels overstates a
- * small draw (it has a fixed cost too), so the next probe costs at most the budget.
+ * The longest a still pass may take. Tiles keep the page answering however long a pass is, but
+ * the picture only changes when a pass completes: a still view goes to full scale whenever a full
+ * pass fits this, else to the largest scale that does.
  */
-export function largerProbe(scale: number, ms: number, budgetMs: number): number | null {
-  const fits = scale * Math.sqrt((budgetMs * STILL_BUDGET_FACTOR) / Math.max(ms, 1e-3));
-  const next = Math.min(PROBE_MAX_SCALE, fits);
-  return next >= scale * 2 ? next : null;
+export const STILL_PASS_MS = 4000;
+
+/** While the view moves, a pass whose minScale frame exceeds this many budgets goes below minScale. */
+export const MOVING_FLOOR_FACTOR = 4;
+
+/** Inputs to one choice of scale, made when a pass begins. */
+export interface ScaleInput {
+  /** The camera is moving or an animation is playing. */
+  interactive: boolean;
+  /** Full-scale size in pixels. */
+  width: number;
+  height: number;
+  /** Target time of a whole frame while the view moves. */
+  budgetMs: number;
+  minScale: number;
+  /** The scale of the pass before. */
+  current: number;
 }
 
-/**
- * The scale to draw at after probes of growing size: the last two separate a draw's fixed cost from
- * its cost a pixel (one probe alone counts all of its time as per pixel), and the scale is the
- * largest whose predicted frame fits the budget (the still budget when `interactive` is false).
- */
-export function scaleFromProbes(probes: readonly Probe[], input: { budgetMs: number; minScale: number; interactive: boolean }): number {
-  const last = probes[probes.length - 1];
-  const prev = probes.length > 1 ? probes[probes.length - 2] : null;
-  const perArea = prev ? Math.max(0, (last.ms - prev.ms) / (last.scale ** 2 - prev.scale ** 2)) : last.ms / last.scale ** 2;
-  const fixed = prev ? Math.max(0, last.ms - perArea * last.scale ** 2) : 0;
-  const limit = input.budgetMs * STILL_BUDGET_FACTOR;
-  const target = input.interactive ? input.budgetMs : limit;
-  const fits = perArea > 0 ? Math.sqrt(Math.max(0, target - fixed) / perArea) : 1;
-  const floor = fixed + perArea * input.minScale ** 2 > limit ? Math.min(GUARD_SCALE, input.minScale) : input.minScale;
-  return Math.min(1, Math.max(floor, Math.floor(fits / QUANTUM) * QUANTUM));
-}
+/** Timed work the estimate averages over before halving its sums (older tiles count less). */
+const WINDOW_MS = 2000;
 
 /**
- * Adaptive resolution: when frames run over budget the render scale drops (pixel count is roughly
- * proportional to frame time, so scale goes with sqrt(budget / time)). While the view moves the
- * budget is `budgetMs` and the scale climbs back gently; while it is still the budget is
- * STILL_BUDGET_FACTOR times larger and the scale goes straight to what fits (full scale for any
- * scene that can afford it). After a change of unknown cost (`costChanged`) the renderer first
- * times probe frames from GUARD_SCALE up (`probing`, largerProbe, scaleFromProbes), so no single
- * frame can freeze the page. Scales are multiples of 1/16, or GUARD_SCALE.
+ * What drawing costs, learnt from timed tiles (each one fenced: the time from its draw until the
+ * GPU finished it, an upper bound of its GPU time). Tiles are sized from the last tile's cost a
+ * pixel (about TILE_MS each; parts of a frame cost more than others, and the next tile is most like
+ * the last); passes are scaled from the average over recent tiles (total time over total pixels,
+ * so that one tile slowed by a busy machine does not decide a whole accumulation). After `reset` (a
+ * new shader) tiles start at FIRST_TILE_PIXELS and grow by at most TILE_GROWTH a tile, so no draw of
+ * unknown cost keeps the GPU busy for long; the first tile after a reset is not timed, since
+ * drivers (SwiftShader among them) finish compiling a program when it is first drawn.
  */
-export class AdaptiveScale {
-  scale = 1;
-  /** True from costChanged() until the renderer has timed its probes (see probed). */
-  probing = false;
-  /** When to probe once more (a busy moment can make probes look slow), or null. */
-  private recheckAt: number | null = null;
-  private rechecked = false;
+export class FrameCost {
+  /** Average milliseconds a pixel over recent tiles, or null until a tile after the reset was timed. */
+  perPixelMs: number | null = null;
+  /** Whether perPixelMs stands on enough timed work (or a whole pass) that fixed costs and noise do not dominate it. */
+  trusted = false;
+  private tile = FIRST_TILE_PIXELS;
+  private warm = false;
+  private sumMs = 0;
+  private sumPixels = 0;
 
-  /** A new shader or new options: the last frame time says nothing about the next frame. */
-  costChanged(): void {
-    this.probing = true;
-    this.rechecked = false;
+  /** A new shader: what was learnt says nothing about the next draws. */
+  reset(): void {
+    this.perPixelMs = null;
+    this.trusted = false;
+    this.tile = FIRST_TILE_PIXELS;
+    this.warm = false;
+    this.sumMs = 0;
+    this.sumPixels = 0;
   }
 
   /**
-   * The renderer timed its probes at time `t` and chose `scale` (scaleFromProbes); frames start
-   * there. A choice below full scale is probed once more later, if `recheck` allows.
+   * New options of unknown effect on the cost (more steps, say): the estimate stays as a guess,
+   * but the next tile is a quarter of the size and the estimate must earn trust again.
    */
-  probed(scale: number, t: number, recheck = true): void {
-    this.probing = false;
-    this.scale = scale;
-    this.recheckAt = recheck && scale < 1 && !this.rechecked ? t + RECHECK_MS : null;
-    this.rechecked = true;
+  suspect(): void {
+    this.trusted = false;
+    this.tile = Math.max(MIN_TILE_PIXELS, Math.round(this.tile / 4));
+    this.sumMs = 0;
+    this.sumPixels = 0;
   }
 
-  /** Whether a second probe is due at time `t` (a view that draws no more frames would keep a bad first choice). */
-  recheckDue(t: number): boolean {
-    return this.recheckAt !== null && t >= this.recheckAt;
+  /** Pixels for the next tile. */
+  tilePixels(): number {
+    return this.tile;
   }
 
-  /** Starts the second probe when it is due; returns whether it did. */
-  recheck(t: number): boolean {
-    if (!this.recheckDue(t)) return false;
-    this.recheckAt = null;
-    this.probing = true;
-    return true;
-  }
-
-  update(input: ScaleInput): number {
-    if (!input.enabled) {
-      this.scale = 1;
-      this.probing = false;
-      this.recheckAt = null;
-      return 1;
+  /** A tile of `pixels` took `ms` from draw to finish; `wholePass` when it was a whole pass. */
+  observe(pixels: number, ms: number, wholePass: boolean): void {
+    if (!this.warm) {
+      this.warm = true;
+      return;
     }
-    if (input.frameMs === null || !(input.frameMs > 0)) return this.scale;
-    const limit = input.budgetMs * STILL_BUDGET_FACTOR;
-    const ideal = this.scale * Math.sqrt((input.interactive ? input.budgetMs : limit) / input.frameMs);
-    // Moving: drop at once, climb at most one quantum a frame (no oscillation). Still: what fits.
-    const next = !input.interactive || ideal < this.scale ? ideal : Math.min(ideal, this.scale + QUANTUM);
-    const atMinScale = input.frameMs * (input.minScale / this.scale) ** 2;
-    const floor = atMinScale > limit ? Math.min(GUARD_SCALE, input.minScale) : input.minScale;
-    this.scale = Math.min(1, Math.max(floor, Math.floor(next / QUANTUM) * QUANTUM));
-    return this.scale;
+    const t = Math.max(ms, 0.05);
+    const n = Math.max(1, pixels);
+    this.tile = Math.round(Math.max(MIN_TILE_PIXELS, Math.min((TILE_MS * n) / t, this.tile * TILE_GROWTH)));
+    if (this.sumMs > WINDOW_MS) {
+      this.sumMs /= 2;
+      this.sumPixels /= 2;
+    }
+    this.sumMs += t;
+    this.sumPixels += n;
+    this.perPixelMs = this.sumMs / this.sumPixels;
+    this.trusted ||= wholePass || this.sumMs >= 2 * TILE_MS;
+  }
+
+  /** Predicted time of a pass at `scale` of a `width` x `height` frame, or null when unknown. */
+  passMs(scale: number, width: number, height: number): number | null {
+    return this.perPixelMs === null ? null : this.perPixelMs * width * height * scale * scale;
+  }
+
+  /**
+   * The scale of the next pass. Moving: the largest whose frame fits the budget (dropping at once,
+   * climbing one quantum a pass so the scale does not oscillate). Still: full scale when a full pass
+   * fits STILL_PASS_MS, else the largest that does. Unknown cost: the current scale while moving,
+   * full scale while still (the renderer restarts the pass once the cost is known, see trusted).
+   * Below minScale only when even minScale would be too slow; then GUARD_SCALE.
+   */
+  scale(input: ScaleInput): number {
+    const area = input.width * input.height;
+    if (this.perPixelMs === null) return input.interactive ? input.current : 1;
+    const target = input.interactive ? input.budgetMs : STILL_PASS_MS;
+    const limit = input.interactive ? input.budgetMs * MOVING_FLOOR_FACTOR : STILL_PASS_MS;
+    const ideal = Math.sqrt(target / (this.perPixelMs * area));
+    const next = input.interactive && ideal > input.current ? Math.min(ideal, input.current + QUANTUM) : ideal;
+    const floor = this.perPixelMs * area * input.minScale ** 2 > limit ? Math.min(GUARD_SCALE, input.minScale) : input.minScale;
+    return Math.min(1, Math.max(floor, Math.floor(next / QUANTUM) * QUANTUM));
   }
 }

@@ -16,7 +16,8 @@ export {
 export { DEFAULT_CAMERA, normalizeCamera, cameraFromDocument, cameraRay, cameraBasis, type CameraState } from './camera.js';
 export { mapShaderLog, type ShaderProblem, type ShaderErrorReport } from './shaderErrors.js';
 export { frameUniforms, boundsActive, documentUniforms } from './frameUniforms.js';
-export { AdaptiveScale } from './adaptive.js';
+export { FrameCost, GUARD_SCALE } from './adaptive.js';
+export type { RenderFramesOptions } from './RaymarchRenderer.js';
 export type { PickResult } from './picking.js';
 export type { Pixels, UniformValues } from './backend/types.js';
 export { sceneCodeResult, type SceneCodeInput } from './sceneCodeResult.js';

@@ -1,9 +1,9 @@
-import { useState } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import { useEditor } from '../useEditor';
 import { Modal } from '../panels/Modal';
 import { downloadBlob, fileNameFor } from '../store/fileIo';
 import { effectiveOptions } from './renderOptions';
-import { renderOffscreen } from './offscreen';
+import { exportImage } from './offscreen';
 
 const SIZES: [number, number][] = [
   [640, 360],
@@ -13,7 +13,11 @@ const SIZES: [number, number][] = [
   [3840, 2160],
 ];
 
-/** Exports the current view (camera and options) as a PNG at a chosen size. */
+/**
+ * Exports the current view (camera and options) as a PNG at a chosen size. The image renders a
+ * sample at a time in short tiles (exportImage), so the page answers meanwhile, the bar shows the
+ * samples done, and Cancel stops the render.
+ */
 export function ExportDialog() {
   const editor = useEditor();
   const renderer = editor.view.getState().renderer;
@@ -21,30 +25,39 @@ export function ExportDialog() {
   const [height, setHeight] = useState(720);
   const [frames, setFrames] = useState(16);
   const [busy, setBusy] = useState(false);
+  const [done, setDone] = useState(0);
   const [error, setError] = useState<string | null>(null);
-  const close = () => editor.ui.getState().openDialog(null);
+  const abort = useRef<AbortController | null>(null);
+  // Closing the dialog (Cancel, Escape, the close button) stops a render under way.
+  useEffect(() => () => abort.current?.abort(), []);
+  const close = () => {
+    abort.current?.abort();
+    editor.ui.getState().openDialog(null);
+  };
   const valid = (n: number) => Number.isInteger(n) && n >= 16 && n <= 8192;
 
-  const run = () => {
+  const run = async () => {
     if (!renderer) return setError('The 3D view is not available.');
+    const controller = new AbortController();
+    abort.current = controller;
     setBusy(true);
+    setDone(0);
     setError(null);
-    // Let the dialog paint "Rendering…" before the (blocking) GPU work starts.
-    setTimeout(() => {
-      try {
-        const doc = editor.docs.getState().doc;
-        const canvas = renderOffscreen({ doc, options: effectiveOptions(doc, editor.ui.getState().viewer), camera: renderer.getCamera(), width, height, frames });
-        canvas.toBlob((blob) => {
-          setBusy(false);
-          if (!blob) return setError('The browser could not encode the image (it may be too large).');
-          downloadBlob(fileNameFor(doc.name, `-${width}x${height}.png`), blob);
-          close();
-        }, 'image/png');
-      } catch (e) {
-        setBusy(false);
-        setError((e as Error).message);
-      }
-    }, 30);
+    const doc = editor.docs.getState().doc;
+    try {
+      const job = { doc, options: effectiveOptions(doc, editor.ui.getState().viewer), camera: renderer.getCamera(), width, height, frames };
+      const canvas = await exportImage(job, { signal: controller.signal, onProgress: setDone });
+      const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
+      if (controller.signal.aborted) return;
+      if (!blob) throw new Error('The browser could not encode the image (it may be too large).');
+      downloadBlob(fileNameFor(doc.name, `-${width}x${height}.png`), blob);
+      close();
+    } catch (e) {
+      if (!controller.signal.aborted) setError((e as Error).message);
+    } finally {
+      if (abort.current === controller) abort.current = null;
+      setBusy(false);
+    }
   };
 
   return (
@@ -52,7 +65,7 @@ export function ExportDialog() {
       <form
         onSubmit={(e) => {
           e.preventDefault();
-          run();
+          void run();
         }}
       >
         <div className="sg-preset-sizes" role="group" aria-label="Common sizes">
@@ -82,6 +95,11 @@ export function ExportDialog() {
           <span className="sg-field-name">samples</span>
           <input type="number" min={1} max={256} value={frames} onChange={(e) => setFrames(Math.max(1, Math.min(256, Math.round(Number(e.target.value)))))} aria-label="Samples per pixel" />
         </label>
+        {busy && (
+          <progress className="sg-export-progress" max={frames} value={done} aria-label="Export progress">
+            {Math.round((done / frames) * 100)}%
+          </progress>
+        )}
         {error && (
           <p className="sg-error-text" role="alert">
             {error}

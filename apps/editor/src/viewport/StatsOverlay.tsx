@@ -8,9 +8,17 @@ interface Shown {
   scale: number;
   frames: number;
   compiles: number;
+  /** How long the shader compile in flight has run, or null. */
+  compilingMs: number | null;
 }
 
-/** FPS and frame time in the viewport corner, updated twice a second. */
+/** Refresh period: quick enough for the compile timer to count tenths of a second. */
+const REFRESH_MS = 250;
+
+/**
+ * FPS, frame time, scale, accumulated frames and compiles in the viewport corner, and while a shader
+ * compiles (the last good image stays meanwhile) how long it has been compiling.
+ */
 export function StatsOverlay() {
   const editor = useEditor();
   const renderer = useSlice(editor.view, (s) => s.renderer);
@@ -24,8 +32,8 @@ export function StatsOverlay() {
       const t = performance.now();
       const fps = ((s.frames - last.frames) * 1000) / Math.max(1, t - last.t);
       last = { frames: s.frames, t };
-      setShown({ fps, ms: s.frameTimeMs, timer: s.timer, scale: s.scale, frames: s.accumulatedFrames, compiles: s.compiles });
-    }, 500);
+      setShown({ fps, ms: s.frameTimeMs, timer: s.timer, scale: s.scale, frames: s.accumulatedFrames, compiles: s.compiles, compilingMs: s.compilingMs });
+    }, REFRESH_MS);
     return () => clearInterval(id);
   }, [renderer]);
   if (!shown) return null;
@@ -36,7 +44,13 @@ export function StatsOverlay() {
       <span>{Math.round(shown.scale * 100)}%</span>
       <span title="Progressive frames accumulated">{shown.frames}×</span>
       <span title="Shader compiles">{shown.compiles}c</span>
-      {pending && <span className="sg-stats-pending">compiling…</span>}
+      {shown.compilingMs !== null ? (
+        <span className="sg-stats-pending" role="status" data-testid="compiling">
+          compiling {(shown.compilingMs / 1000).toFixed(1)} s
+        </span>
+      ) : (
+        pending && <span className="sg-stats-pending">compiling…</span>
+      )}
     </div>
   );
 }

@@ -30,7 +30,8 @@ export function Viewport() {
     if (!canvas || !host) return;
     let r: RaymarchRenderer;
     try {
-      r = new RaymarchRenderer(canvas);
+      // Live: compiles run in the background and frames are drawn in short tiles, so the page never waits on the GPU.
+      r = new RaymarchRenderer(canvas, { live: true });
     } catch (e) {
       editor.view.setState({ renderer: null, error: (e as Error).message });
       return;

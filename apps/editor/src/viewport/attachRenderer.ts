@@ -36,6 +36,8 @@ export function attachRenderer(editor: Editor, renderer: ViewportRenderer): () =
   });
   const offError = renderer.on('error', (report) => {
     if (report.kind !== 'driver') return;
+    // Compiles finish after setScene returned: a rejected shader draws nothing new, the proven one stays.
+    crashGuard.disarm();
     const problems: Diagnostic[] = report.problems.map((p) => ({
       severity: 'error',
       code: 'shader',
@@ -46,7 +48,11 @@ export function attachRenderer(editor: Editor, renderer: ViewportRenderer): () =
     live.setShaderErrors(problems);
   });
   const offCompile = renderer.on('compile', (c) => {
-    if (c.ok) live.setShaderErrors([]);
+    if (!c.ok) return;
+    live.setShaderErrors([]);
+    // The new program draws from the next frame on: frames of the old one, drawn while it
+    // compiled, must not count as proof that the new one works.
+    crashGuard.arm(docs.getState().doc);
   });
   const offFrame = renderer.on('frame', () => crashGuard.frame());
   return () => {

@@ -1,6 +1,6 @@
 import { compileGraph } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { RaymarchRenderer, type CameraState, type RenderOptions } from '@sdfgraph/renderer';
+import { RaymarchRenderer, type CameraState, type RenderFramesOptions, type RenderOptions } from '@sdfgraph/renderer';
 
 export interface OffscreenJob {
   doc: SceneDocument;
@@ -18,19 +18,41 @@ export interface OffscreenJob {
  */
 export function renderOffscreen(job: OffscreenJob, reuse?: { canvas: HTMLCanvasElement; renderer: RaymarchRenderer }): HTMLCanvasElement {
   const canvas = reuse?.canvas ?? document.createElement('canvas');
-  canvas.width = job.width;
-  canvas.height = job.height;
   const renderer = reuse?.renderer ?? new RaymarchRenderer(canvas, { preserveDrawingBuffer: true });
   try {
-    renderer.setOptions({ ...job.options, pixelRatio: 1, adaptiveResolution: false, accumulate: job.frames > 1, maxFrames: Math.max(1, job.frames), controls: 'none' });
-    renderer.setSize(job.width, job.height);
-    renderer.setCamera(job.camera);
-    const result = compileGraph(job.doc, { target: 'webgl2' });
-    if (!result.ok || !renderer.setScene(result, job.doc)) throw new Error(result.diagnostics[0]?.message ?? 'The scene shader did not compile.');
+    prepare(renderer, canvas, job);
     for (let i = 0; i < job.frames; i++) renderer.render();
     renderer.readPixels();
   } finally {
     if (!reuse) renderer.dispose();
   }
   return canvas;
+}
+
+/**
+ * renderOffscreen for big images (Export PNG): samples one at a time, in tiles, yielding to the
+ * event loop between them, so the page keeps answering, `onProgress` can move a bar and `signal`
+ * can cancel (the promise then rejects with an AbortError). Resolves to the finished canvas.
+ */
+export async function exportImage(job: OffscreenJob, progress: RenderFramesOptions = {}): Promise<HTMLCanvasElement> {
+  const canvas = document.createElement('canvas');
+  const renderer = new RaymarchRenderer(canvas, { preserveDrawingBuffer: true });
+  try {
+    prepare(renderer, canvas, job);
+    await renderer.renderFrames(job.frames, progress);
+  } finally {
+    renderer.dispose();
+  }
+  return canvas;
+}
+
+/** Sizes the canvas, sets options and camera, and compiles the job's scene (throws when it does not compile). */
+function prepare(renderer: RaymarchRenderer, canvas: HTMLCanvasElement, job: OffscreenJob): void {
+  canvas.width = job.width;
+  canvas.height = job.height;
+  renderer.setOptions({ ...job.options, pixelRatio: 1, adaptiveResolution: false, accumulate: job.frames > 1, maxFrames: Math.max(1, job.frames), controls: 'none' });
+  renderer.setSize(job.width, job.height);
+  renderer.setCamera(job.camera);
+  const result = compileGraph(job.doc, { target: 'webgl2' });
+  if (!result.ok || !renderer.setScene(result, job.doc)) throw new Error(result.diagnostics[0]?.message ?? 'The scene shader did not compile.');
 }

@@ -1,6 +1,10 @@
 import { readCanvas, waitForCanvas } from './readCanvas.js';
 import { GpuTimer } from './gpuTimer.js';
-import type { Backend, BackendProgram, CompileOutcome, DrawSize, Pixels, UniformValue, UniformValues } from './types.js';
+import { blockingFence } from './fence.js';
+import type { Backend, BackendProgram, CompileOutcome, DrawSize, GpuFence, PendingCompile, Pixels, Rect, UniformValue, UniformValues } from './types.js';
+
+/** KHR_parallel_shader_compile's one enum. */
+const COMPLETION_STATUS_KHR = 0x91b1;
 
 const QUAD_VERTEX = 'attribute vec2 position;\nvoid main() { gl_Position = vec4(position, 0.0, 1.0); }\n';
 const PRESENT_FRAGMENT = `precision mediump float;
@@ -17,10 +21,23 @@ interface Gl1Program extends BackendProgram {
   code: string;
 }
 
+interface Gl1Pending extends PendingCompile {
+  program: WebGLProgram;
+  vs: WebGLShader;
+  fs: WebGLShader;
+}
+
+/** One accumulation buffer: a texture and the framebuffer drawing into it. */
+interface Target {
+  texture: WebGLTexture;
+  framebuffer: WebGLFramebuffer;
+}
+
 /**
  * WebGL1 fallback without three.js (which dropped WebGL1 in r163): the same two passes, a
- * full-screen triangle pair drawn with the assembled webgl1 shader into an accumulation texture
- * (half-float where the extensions allow, else RGBA8), then copied to the canvas.
+ * full-screen triangle pair drawn with the assembled webgl1 shader into accumulation textures
+ * (half-float where the extensions allow, else RGBA8; one for the pass being drawn, one for the
+ * last complete pass), then copied to the canvas.
  */
 export class Gl1Backend implements Backend {
   readonly target = 'webgl1' as const;
@@ -32,9 +49,11 @@ export class Gl1Backend implements Backend {
   private nextId = 1;
   private quad!: WebGLBuffer;
   private present_!: WebGLProgram;
-  private texture!: WebGLTexture;
-  private framebuffer!: WebGLFramebuffer;
+  /** The last complete pass (what present shows) and the pass being drawn. */
+  private shown!: Target;
+  private work!: Target;
   private texelType = 0;
+  private parallel = false;
 
   /** `gl` is a WebGL1 context created on the canvas (see contextAttributes). */
   constructor(gl: WebGLRenderingContext) {
@@ -56,21 +75,27 @@ export class Gl1Backend implements Backend {
     const halfRender = gl.getExtension('EXT_color_buffer_half_float');
     gl.getExtension('OES_texture_half_float_linear');
     this.texelType = half && halfRender ? half.HALF_FLOAT_OES : gl.UNSIGNED_BYTE;
-    this.texture = gl.createTexture()!;
-    this.framebuffer = gl.createFramebuffer()!;
-    this.allocateTarget();
+    this.parallel = !!gl.getExtension('KHR_parallel_shader_compile');
+    this.shown = { texture: gl.createTexture()!, framebuffer: gl.createFramebuffer()! };
+    this.work = { texture: gl.createTexture()!, framebuffer: gl.createFramebuffer()! };
+    this.allocateTargets();
   }
 
-  private allocateTarget(): void {
+  private allocateTargets(): void {
+    this.allocateTarget(this.shown);
+    this.allocateTarget(this.work);
+  }
+
+  private allocateTarget(target: Target): void {
     const gl = this.gl;
-    gl.bindTexture(gl.TEXTURE_2D, this.texture);
+    gl.bindTexture(gl.TEXTURE_2D, target.texture);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, this.width, this.height, 0, gl.RGBA, this.texelType, null);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.texture, 0);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, target.texture, 0);
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE && this.texelType !== gl.UNSIGNED_BYTE) {
       this.texelType = gl.UNSIGNED_BYTE;
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, this.width, this.height, 0, gl.RGBA, this.texelType, null);
@@ -78,7 +103,8 @@ export class Gl1Backend implements Backend {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
-  private link(fragment: string): { program: WebGLProgram | null; log: string } {
+  /** Compiles and links without asking for the status, which would wait for the driver. */
+  private startLink(fragment: string): Omit<Gl1Pending, 'code'> {
     const gl = this.gl;
     const vs = gl.createShader(gl.VERTEX_SHADER)!;
     gl.shaderSource(vs, QUAD_VERTEX);
@@ -91,6 +117,12 @@ export class Gl1Backend implements Backend {
     gl.attachShader(program, fs);
     gl.bindAttribLocation(program, 0, 'position');
     gl.linkProgram(program);
+    return { program, vs, fs };
+  }
+
+  /** The link status and log (waits for the driver), deleting what a failed link leaves. */
+  private finishLink({ program, vs, fs }: Omit<Gl1Pending, 'code'>): { program: WebGLProgram | null; log: string } {
+    const gl = this.gl;
     const ok = gl.getProgramParameter(program, gl.LINK_STATUS) as boolean;
     const log = ok ? '' : [gl.getShaderInfoLog(fs), gl.getProgramInfoLog(program)].filter(Boolean).join('\n');
     gl.deleteShader(vs);
@@ -102,11 +134,29 @@ export class Gl1Backend implements Backend {
     return { program, log };
   }
 
-  compile(code: string): CompileOutcome {
-    const r = this.link(code);
+  private link(fragment: string): { program: WebGLProgram | null; log: string } {
+    return this.finishLink(this.startLink(fragment));
+  }
+
+  startCompile(code: string): Gl1Pending {
+    return { code, ...this.startLink(code) };
+  }
+
+  compileDone(pending: PendingCompile): boolean {
+    return !this.parallel || !!this.gl.getProgramParameter((pending as Gl1Pending).program, COMPLETION_STATUS_KHR);
+  }
+
+  finishCompile(pending: PendingCompile): CompileOutcome {
+    const r = this.finishLink(pending as Gl1Pending);
     if (!r.program) return { ok: false, log: r.log, lineShift: 0 };
-    const program: Gl1Program = { id: this.nextId++, program: r.program, uniforms: this.uniformsOf(r.program), code };
+    const program: Gl1Program = { id: this.nextId++, program: r.program, uniforms: this.uniformsOf(r.program), code: pending.code };
     return { ok: true, program };
+  }
+
+  cancelCompile(pending: PendingCompile): void {
+    const { program, vs, fs } = pending as Gl1Pending;
+    for (const shader of [vs, fs]) this.gl.deleteShader(shader);
+    this.gl.deleteProgram(program);
   }
 
   private uniformsOf(program: WebGLProgram): Gl1Program['uniforms'] {
@@ -133,7 +183,7 @@ export class Gl1Backend implements Backend {
     const canvas = this.gl.canvas;
     canvas.width = this.width;
     canvas.height = this.height;
-    this.allocateTarget();
+    this.allocateTargets();
   }
 
   private upload(u: Gl1Program['uniforms'][number], v: UniformValue): void {
@@ -172,11 +222,31 @@ export class Gl1Backend implements Backend {
     gl.drawArrays(gl.TRIANGLES, 0, 6);
   }
 
-  draw(program: BackendProgram, uniforms: UniformValues, size: DrawSize, weight: number): void {
+  beginPass(size: DrawSize, weight: number): void {
+    if (weight >= 1) return;
+    // The pass blends onto the last complete one: copy that into the work buffer first.
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.work.framebuffer);
+    gl.viewport(0, 0, this.width, this.height);
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(0, 0, size.width, size.height);
+    this.drawTexture(this.shown, { width: this.width, height: this.height });
+    gl.disable(gl.SCISSOR_TEST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
+  endPass(): void {
+    [this.shown, this.work] = [this.work, this.shown];
+  }
+
+  draw(program: BackendProgram, uniforms: UniformValues, size: DrawSize, weight: number, tile?: Rect): void {
     const gl = this.gl;
     const p = program as Gl1Program;
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
+    const t = tile ?? { x: 0, y: 0, ...size };
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.work.framebuffer);
     gl.viewport(0, 0, size.width, size.height);
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(t.x, t.y, t.width, t.height);
     gl.disable(gl.DEPTH_TEST);
     // Progressive accumulation: result = a * new + (1 - a) * old.
     gl.enable(gl.BLEND);
@@ -192,6 +262,7 @@ export class Gl1Backend implements Backend {
     this.drawQuad(p.program);
     this.timer.end();
     gl.disable(gl.BLEND);
+    gl.disable(gl.SCISSOR_TEST);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
@@ -199,13 +270,23 @@ export class Gl1Backend implements Backend {
     const gl = this.gl;
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, this.width, this.height);
+    this.drawTexture(this.shown, size);
+  }
+
+  /** Draws the `size` rectangle of a target's texture over the whole viewport (the present shader). */
+  private drawTexture(from: Target, size: DrawSize): void {
+    const gl = this.gl;
     gl.useProgram(this.present_);
     gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, this.texture);
+    gl.bindTexture(gl.TEXTURE_2D, from.texture);
     gl.uniform1i(gl.getUniformLocation(this.present_, 'sg_accum'), 0);
     gl.uniform2f(gl.getUniformLocation(this.present_, 'sg_uvScale'), size.width / this.width, size.height / this.height);
     gl.uniform2f(gl.getUniformLocation(this.present_, 'sg_canvasSize'), this.width, this.height);
     this.drawQuad(this.present_);
+  }
+
+  fence(): GpuFence {
+    return blockingFence(this.gl);
   }
 
   readPixels(): Pixels {
@@ -233,7 +314,9 @@ export class Gl1Backend implements Backend {
     const gl = this.gl;
     gl.deleteBuffer(this.quad);
     gl.deleteProgram(this.present_);
-    gl.deleteTexture(this.texture);
-    gl.deleteFramebuffer(this.framebuffer);
+    for (const target of [this.shown, this.work]) {
+      gl.deleteTexture(target.texture);
+      gl.deleteFramebuffer(target.framebuffer);
+    }
   }
 }

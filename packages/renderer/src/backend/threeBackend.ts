@@ -19,7 +19,8 @@ import {
 } from 'three';
 import { GpuTimer } from './gpuTimer.js';
 import { readCanvas, waitForCanvas } from './readCanvas.js';
-import type { Backend, BackendProgram, CompileOutcome, DrawSize, Pixels, UniformValues } from './types.js';
+import { syncFence } from './fence.js';
+import type { Backend, BackendProgram, CompileOutcome, DrawSize, GpuFence, PendingCompile, Pixels, Rect, UniformValues } from './types.js';
 
 /** Full-screen quad: the march runs per pixel in the fragment shader (paper 3.2). */
 const QUAD_VERTEX = 'in vec3 position;\nvoid main() { gl_Position = vec4(position.xy, 0.0, 1.0); }\n';
@@ -36,6 +37,15 @@ interface ThreeProgram extends BackendProgram {
   material: RawShaderMaterial;
 }
 
+interface ThreePending extends PendingCompile {
+  material: RawShaderMaterial;
+}
+
+/** What three keeps for a material: the program, whose isReady polls COMPLETION_STATUS_KHR. */
+interface MaterialProgram {
+  currentProgram?: { getUniforms(): unknown; isReady(): boolean };
+}
+
 /** Strips the `#version` line: three.js adds its own for glslVersion GLSL3. */
 function withoutVersion(code: string): string {
   return code.startsWith('#version') ? code.slice(code.indexOf('\n') + 1) : code;
@@ -44,7 +54,8 @@ function withoutVersion(code: string): string {
 /**
  * WebGL2 through three.js: an orthographic camera and one full-screen quad with a RawShaderMaterial
  * (a ShaderMaterial that adds no three.js prelude, so the assembled shader is compiled as written),
- * rendered into a half-float accumulation target that a second quad copies to the canvas.
+ * rendered into half-float accumulation targets (one for the pass being drawn, one for the last
+ * complete pass) that a second quad copies to the canvas.
  */
 export class ThreeBackend implements Backend {
   readonly target = 'webgl2' as const;
@@ -58,7 +69,9 @@ export class ThreeBackend implements Backend {
   private readonly marchQuad: Mesh;
   private readonly presentScene = new Scene();
   private readonly presentMaterial: RawShaderMaterial;
-  private accum: WebGLRenderTarget;
+  /** The last complete pass (what present shows) and the pass being drawn. */
+  private shown: WebGLRenderTarget;
+  private work: WebGLRenderTarget;
   private width = 1;
   private height = 1;
   private nextId = 1;
@@ -93,7 +106,8 @@ export class ThreeBackend implements Backend {
     const presentQuad = new Mesh(this.geometry, this.presentMaterial);
     presentQuad.frustumCulled = false;
     this.presentScene.add(presentQuad);
-    this.accum = this.makeTarget();
+    this.shown = this.makeTarget();
+    this.work = this.makeTarget();
   }
 
   private makeTarget(): WebGLRenderTarget {
@@ -108,7 +122,7 @@ export class ThreeBackend implements Backend {
     });
   }
 
-  compile(code: string): CompileOutcome {
+  startCompile(code: string): ThreePending {
     const body = withoutVersion(code);
     const material = new RawShaderMaterial({
       glslVersion: GLSL3,
@@ -123,12 +137,22 @@ export class ThreeBackend implements Backend {
     material.blendEquation = AddEquation;
     material.blendSrc = ConstantAlphaFactor;
     material.blendDst = OneMinusConstantAlphaFactor;
-    this.shaderError = null;
     this.marchQuad.material = material;
+    // Compiles and links without asking for the status (three checks it on first use).
     this.renderer.compile(this.marchScene, this.camera);
+    return { code, material };
+  }
+
+  compileDone(pending: PendingCompile): boolean {
+    return this.programOf(pending as ThreePending)?.isReady() ?? true;
+  }
+
+  finishCompile(pending: PendingCompile): CompileOutcome {
+    const { material, code } = pending as ThreePending;
+    const body = withoutVersion(code);
+    this.shaderError = null;
     // three checks programs lazily on first use; getUniforms() runs that check now.
-    const props = this.renderer.properties.get(material) as { currentProgram?: { getUniforms(): unknown } };
-    props.currentProgram?.getUniforms();
+    this.programOf(pending as ThreePending)?.getUniforms();
     const failure = this.shaderError as { log: string; source: string } | null;
     if (failure) {
       const { log, source } = failure;
@@ -142,6 +166,14 @@ export class ThreeBackend implements Backend {
     return { ok: true, program };
   }
 
+  cancelCompile(pending: PendingCompile): void {
+    (pending as ThreePending).material.dispose();
+  }
+
+  private programOf(pending: ThreePending): MaterialProgram['currentProgram'] {
+    return (this.renderer.properties.get(pending.material) as MaterialProgram).currentProgram;
+  }
+
   release(program: BackendProgram): void {
     (program as ThreeProgram).material.dispose();
   }
@@ -150,10 +182,38 @@ export class ThreeBackend implements Backend {
     this.width = Math.max(1, Math.floor(width));
     this.height = Math.max(1, Math.floor(height));
     this.renderer.setSize(this.width, this.height, false);
-    this.accum.setSize(this.width, this.height);
+    this.shown.setSize(this.width, this.height);
+    this.work.setSize(this.width, this.height);
   }
 
-  draw(program: BackendProgram, uniforms: UniformValues, size: DrawSize, weight: number): void {
+  beginPass(size: DrawSize, weight: number): void {
+    if (weight >= 1) return;
+    // The pass blends onto the last complete one: copy that into the work target first.
+    this.copy(this.shown, this.work, size);
+  }
+
+  endPass(): void {
+    [this.shown, this.work] = [this.work, this.shown];
+  }
+
+  /** Copies the lower-left `size` rectangle of `from` into `to`, texel for texel. */
+  private copy(from: WebGLRenderTarget, to: WebGLRenderTarget | null, size: DrawSize): void {
+    const u = this.presentMaterial.uniforms;
+    u.sg_accum.value = from.texture;
+    u.sg_uvScale.value = [1, 1];
+    u.sg_canvasSize.value = [this.width, this.height];
+    this.presentMaterial.uniformsNeedUpdate = true;
+    if (to) {
+      to.viewport.set(0, 0, this.width, this.height);
+      to.scissor.set(0, 0, size.width, size.height);
+      to.scissorTest = true;
+    }
+    this.renderer.setRenderTarget(to);
+    this.renderer.render(this.presentScene, this.camera);
+    this.renderer.setRenderTarget(null);
+  }
+
+  draw(program: BackendProgram, uniforms: UniformValues, size: DrawSize, weight: number, tile?: Rect): void {
     const material = (program as ThreeProgram).material;
     const slots = material.uniforms as Record<string, IUniform>;
     for (const [k, v] of Object.entries(uniforms)) {
@@ -163,8 +223,11 @@ export class ThreeBackend implements Backend {
     material.uniformsNeedUpdate = true;
     material.blendAlpha = Math.min(1, Math.max(0, weight));
     this.marchQuad.material = material;
-    this.accum.viewport.set(0, 0, size.width, size.height);
-    this.renderer.setRenderTarget(this.accum);
+    const t = tile ?? { x: 0, y: 0, ...size };
+    this.work.viewport.set(0, 0, size.width, size.height);
+    this.work.scissor.set(t.x, t.y, t.width, t.height);
+    this.work.scissorTest = true;
+    this.renderer.setRenderTarget(this.work);
     this.timer.begin();
     this.renderer.render(this.marchScene, this.camera);
     this.timer.end();
@@ -173,12 +236,16 @@ export class ThreeBackend implements Backend {
 
   present(size: DrawSize): void {
     const u = this.presentMaterial.uniforms;
-    u.sg_accum.value = this.accum.texture;
+    u.sg_accum.value = this.shown.texture;
     u.sg_uvScale.value = [size.width / this.width, size.height / this.height];
     u.sg_canvasSize.value = [this.width, this.height];
     this.presentMaterial.uniformsNeedUpdate = true;
     this.renderer.setRenderTarget(null);
     this.renderer.render(this.presentScene, this.camera);
+  }
+
+  fence(): GpuFence {
+    return syncFence(this.gl);
   }
 
   readPixels(): Pixels {
@@ -200,13 +267,16 @@ export class ThreeBackend implements Backend {
   restore(): void {
     // three.js rebuilt its own state on webglcontextrestored; our target and timer start afresh.
     this.timer = new GpuTimer(this.gl);
-    this.accum.dispose();
-    this.accum = this.makeTarget();
-    this.accum.setSize(this.width, this.height);
+    for (const target of [this.shown, this.work]) target.dispose();
+    this.shown = this.makeTarget();
+    this.work = this.makeTarget();
+    this.shown.setSize(this.width, this.height);
+    this.work.setSize(this.width, this.height);
   }
 
   dispose(): void {
-    this.accum.dispose();
+    this.shown.dispose();
+    this.work.dispose();
     this.presentMaterial.dispose();
     this.geometry.dispose();
     this.renderer.dispose();

@@ -18,6 +18,25 @@ export interface DrawSize {
   height: number;
 }
 
+/** A rectangle of pixels from the lower left (a tile of a pass, drawn with the scissor test). */
+export interface Rect {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** A compile the driver may still be working on (KHR_parallel_shader_compile), opaque outside its backend. */
+export interface PendingCompile {
+  readonly code: string;
+}
+
+/** Marks the GPU commands issued so far; `done` never blocks (fenceSync where the context has it). */
+export interface GpuFence {
+  /** Whether the GPU has finished the commands before the fence (answers change between tasks). */
+  done(): boolean;
+}
+
 /** RGBA bytes, top row first. */
 export interface Pixels {
   width: number;
@@ -34,18 +53,36 @@ export interface Pixels {
 export interface Backend {
   /** Which assembled target the backend runs. */
   readonly target: 'webgl2' | 'webgl1';
-  /** Compiles the fragment shader (a full assembled shader, `#version` line included). */
-  compile(code: string): CompileOutcome;
+  /**
+   * Hands the fragment shader (a full assembled shader, `#version` line included) to the driver
+   * without asking for its status, which would wait for the compile.
+   */
+  startCompile(code: string): PendingCompile;
+  /** Whether the compile has finished (COMPLETION_STATUS_KHR; true at once without the extension). Never blocks with the extension. */
+  compileDone(pending: PendingCompile): boolean;
+  /** The outcome: queries the link status, so it waits for the driver when compileDone is false. */
+  finishCompile(pending: PendingCompile): CompileOutcome;
+  /** Drops a compile that is no longer wanted. */
+  cancelCompile(pending: PendingCompile): void;
   release(program: BackendProgram): void;
   /** Sets the drawing-buffer size in pixels (also the accumulation buffer's full size). */
   setSize(width: number, height: number): void;
   /**
-   * Renders `program` into the accumulation buffer's lower-left `size` rectangle:
-   * result = weight * new + (1 - weight) * old (weight 1 replaces).
+   * Starts a pass of progressive accumulation into the work buffer: with a weight below 1 the
+   * work buffer first takes a copy of the last complete pass, which the pass's draws blend onto.
    */
-  draw(program: BackendProgram, uniforms: UniformValues, size: DrawSize, weight: number): void;
-  /** Copies the `size` rectangle of the accumulation buffer to the whole canvas. */
+  beginPass(size: DrawSize, weight: number): void;
+  /**
+   * Renders `program` into the work buffer's lower-left `size` rectangle, only inside `tile` of it
+   * (the whole rectangle when omitted): result = weight * new + (1 - weight) * old (weight 1 replaces).
+   */
+  draw(program: BackendProgram, uniforms: UniformValues, size: DrawSize, weight: number, tile?: Rect): void;
+  /** The pass is complete: the work buffer becomes the image that present shows. */
+  endPass(): void;
+  /** Copies the `size` rectangle of the last complete pass to the whole canvas. */
   present(size: DrawSize): void;
+  /** A fence after the commands issued so far (a blocking one-pixel read where there is no fenceSync). */
+  fence(): GpuFence;
   /** The canvas contents (call right after present). */
   readPixels(): Pixels;
   /** Blocks until the GPU has finished every frame presented so far (see waitForCanvas). */
