@@ -49,6 +49,7 @@ try {
   const cases = [
     ['JSON.parse alone, 2.1 M numbers (the floor)', () => JSON.parse(numbers)],
     ['parseDocument, 4 MB: one array of 2.1 M numbers', () => m.parseDocument(numbers, m.CATALOG)],
+    ['JSON.parse alone, 1.4 M empty objects (the floor)', () => JSON.parse(objects)],
     ['parseDocument, 4 MB: one array of 1.4 M empty objects', () => m.parseDocument(objects, m.CATALOG)],
     [`decodeShareHash, a ${(link.length / 1024).toFixed(1)} kB link inflating to the 4 MB numbers file`, () => m.decodeShareHash(link, m.CATALOG)],
     ['CPU evaluator, 200 smooth unions sharing both inputs, one point', () => chain.distance([0.3, 1.7, -0.4])],
