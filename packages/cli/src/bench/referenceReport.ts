@@ -7,6 +7,8 @@ export interface ReferenceResults {
   browser: string;
   machine: string;
   date: string;
+  /** The code measured, e.g. "commit a49ab75" (null where unknown). */
+  code?: string | null;
   settings: { size: string; rounds: number; frames: number };
   rows: ReferenceRow[];
 }
@@ -28,7 +30,7 @@ export function referenceMarkdown(r: ReferenceResults): string {
   const at = (preset: string, kind: ReferenceKind) => r.rows.find((x) => x.preset === preset && x.kind === kind)!;
   const out: string[] = [REFERENCE_BEGIN, '## Against hand-written shaders (bench/reference)', ''];
   out.push(
-    `Each preset's editor shader (the renderer's default: fast march, colour), its shadertoy export (\`sdfgraph compile --target shadertoy\`) and a shader written by hand for the same picture (bench/reference/, plain sphere tracing with constants, see its README), drawn by ${r.renderer} in ${r.browser} on ${r.machine}, ${r.date}. ${r.settings.size}; the three interleaved in the same browser, ${r.settings.rounds} rounds, each number the best round. Frame: the median of ${r.settings.frames} frames, each drawn and finished by a one-pixel readPixels. Compile + first frame: a new shader's first frame minus the same frame again (the driver does its work at the first draw); every round's shader text is new, so that no cache answers. Targets (issue 13): editor / reference at most ${FRAME_TARGET.toFixed(1)} for the frame (aim 0.7), at most ${COMPILE_TARGET.toFixed(1)} for compile + first frame.`,
+    `Each preset's editor shader (the renderer's default: fast march, colour), its shadertoy export (\`sdfgraph compile --target shadertoy\`) and a shader written by hand for the same picture (bench/reference/, plain sphere tracing with constants, see its README), drawn by ${r.renderer} in ${r.browser} on ${r.machine}, ${r.date}${r.code ? ` (${r.code})` : ''}. ${r.settings.size}; the three interleaved in the same browser, ${r.settings.rounds} rounds, each number the best round. Frame: the median of ${r.settings.frames} frames, each drawn and finished by a one-pixel readPixels. Compile + first frame: a new shader's first frame minus the same frame again (the driver does its work at the first draw); every round's shader text is new, so that no cache answers. Targets (issue 13): editor / reference at most ${FRAME_TARGET.toFixed(1)} for the frame (aim 0.7), at most ${COMPILE_TARGET.toFixed(1)} for compile + first frame.`,
     '',
   );
   out.push('| preset | editor ms | shadertoy ms | reference ms | editor / reference | shadertoy / reference | editor compile + first ms | shadertoy | reference | editor / reference | shadertoy / reference |');

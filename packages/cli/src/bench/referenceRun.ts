@@ -1,3 +1,4 @@
+import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { join } from 'node:path';
@@ -64,6 +65,20 @@ export function imageWriter(out: string): (name: string, img: Image) => void {
   return (name, img) => writeFileSync(join(dir, `${name}.png`), encodePng(img));
 }
 
+/**
+ * Which code the numbers are for: the checkout's commit, and whether the shader template, compiler or
+ * renderer had changes not yet committed (null outside a git checkout).
+ */
+function codeVersion(): string | null {
+  try {
+    const git = (...args: string[]) => execFileSync('git', args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+    const dirty = git('status', '--porcelain', '--', 'shaders', 'packages/compiler/src', 'packages/renderer/src') !== '';
+    return `commit ${git('rev-parse', '--short', 'HEAD')}${dirty ? ' with uncommitted changes to the template, compiler or renderer' : ''}`;
+  } catch {
+    return null;
+  }
+}
+
 /** The reference comparison in a running harness, with what RESULTS.md says about the run. */
 export async function runReference(harness: Harness, o: ReferenceRunOptions, log: (line: string) => void): Promise<ReferenceResults> {
   const presets = referencePresets(o.wanted);
@@ -80,6 +95,7 @@ export async function runReference(harness: Harness, o: ReferenceRunOptions, log
     browser: `Chromium ${harness.browser.version()}`,
     machine: `${cpu[0]?.model.trim() ?? 'unknown CPU'}, ${cpu.length} cores`,
     date: new Date().toISOString(),
+    code: codeVersion(),
     settings: { size: `${o.size[0]}x${o.size[1]}`, rounds: o.rounds, frames: o.frames },
     rows,
   };
