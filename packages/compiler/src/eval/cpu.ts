@@ -125,7 +125,7 @@ function sharedShapes(root: IrShape): ReadonlySet<IrShape> {
     seen.add(s);
     if (s.op === 'domain' || s.op === 'material') stack.push(s.child);
     else if (s.op === 'combine') stack.push(s.a, s.b);
-    else if (s.op === 'union') stack.push(...s.children);
+    else if (s.op === 'union') for (const c of s.children) stack.push(c);
   }
   sharedByRoot.set(root, shared);
   return shared;
