@@ -1,6 +1,6 @@
-// ---- Sphere tracing -----------------------------------------------------------------------------
+// ---- Sphere tracing: what both marches share (marchFast.glsl, marchClassic.glsl) -----------------
 
-// The paper's fixed values, used when sg_classic is on (paper 3.3.1: "settled at 0.7").
+// The paper's fixed values for the classic march (paper 3.3.1: "settled at 0.7").
 #define SG_CLASSIC_STEP 0.7
 #define SG_CLASSIC_EPSILON 0.001
 
@@ -13,36 +13,6 @@ struct SgHit {
   float d;
 };
 
-// The smoothing coefficient of paper 3.3.1 (1 = none); classic mode uses the paper's 0.7 instead.
-float sg_smoothingFactor() {
-  return sg_classic ? SG_CLASSIC_STEP : clamp(sg_smoothing, 0.1, 1.0);
-}
-
-// How far a march may step from p where the field is d (d >= 0). Hart 1994: d / Lipschitz bound
-// (sg_stepFactor for the whole scene). The parts whose bound exceeds 1 lie inside sg_slowBound, and
-// the rest never overestimates, so min(d, distance to that sphere) is safe too: marches away from
-// those parts take full steps (PackedUniforms.slowBound). Classic mode: the paper's 0.7 d.
-float sg_safeRadius(vec3 p, float d) {
-  if (sg_classic) return SG_CLASSIC_STEP * d;
-  float s = sg_smoothingFactor();
-  float outside = length(p - sg_slowBound.xyz) - sg_slowBound.w;
-  return s * max(d * sg_stepFactor, min(d, outside));
-}
-
-// The over-relaxation factor for the next step from the last two samples (Balint and Valasek 2018,
-// "Accelerating Sphere Tracing"): if the surface ahead were a plane, the distance falls by `slope` per
-// unit stepped, and a step of 2 r / (1 + slope) is the longest whose sphere still meets this one. The
-// overlap test in the march catches surfaces that are not planes; sg_overRelax caps the factor.
-float sg_relax(float radius, float prevRadius, float stepLength) {
-  float slope = stepLength > 0.0 ? clamp((prevRadius - radius) / stepLength, 0.0, 1.0) : 1.0;
-  return min(2.0 / (1.0 + slope), clamp(sg_overRelax, 1.0, 2.0));
-}
-
-// Sphere tracing (paper 3.3, Hart 1994) with over-relaxation and a pixel-footprint cone epsilon
-// (Keinert et al. 2014, "Enhanced Sphere Tracing", Algorithm 2), the factor chosen per step by
-// sg_relax. pixelRadius is the footprint of one pixel per unit distance (0 disables the cone; classic mode has none);
-// coneStart is the path length before ro (reflected rays keep the footprint the primary ray had).
-// In classic mode this is the paper's loop exactly.
 // The hit on the ground plane at tPlane (its field there, ~0, from the plane's equation), or the miss
 // h when that is past the far limit (always when no plane was split off: tPlane is then 1e20).
 SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float tFar) {
@@ -81,189 +51,11 @@ float sg_marchMap(vec3 p, bool split) {
   return d;
 }
 
-SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {
-  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
-  bool relax = !sg_classic && sg_overRelax > 1.0;
-  bool secant = !sg_classic;
-  float eps = sg_classic ? SG_CLASSIC_EPSILON : sg_epsilon;
-  float cone = sg_classic ? 0.0 : pixelRadius;
-  float tFar = tmax;
-
-  // A ground plane split off by the compiler (SG_GROUND): the march samples only the objects
-  // (sdObjects) and meets the plane where the ray crosses it, tPlane, so rays to open ground take no
-  // steps closing in on it. Each step stops at tPlane: the plane lies exactly that far along the ray,
-  // the objects at least their safe radius. The paper's march (classic) does this only with its
-  // bounding volume on; a ray from below the plane marches the whole field.
-  bool split = false;
-  bool groundScene = false;
-  vec4 ground = vec4(0.0, 1.0, 0.0, 0.0);
-  float tPlane = 1e20;
-#ifdef SG_GROUND
-  groundScene = true;
-  ground = sceneGround();
-  float side = dot(ro, ground.xyz) - ground.w;
-  split = side > 0.0 && (sg_useBounds || !sg_classic);
-  if (split && dot(rd, ground.xyz) < 0.0) tPlane = side / -dot(rd, ground.xyz);
+// The floor of lazy culling at a march sample whose hit threshold is `threshold` (see sg_marchMap).
+float sg_marchFloorAt(float threshold) {
+#if SG_GLOW
+  return max(16.0 * threshold, 8.0 * sg_glowRadius);
+#else
+  return 16.0 * threshold;
 #endif
-
-  // The bounding sphere (paper 3.3.3) of everything marched, grown so that outside it every exact
-  // field is farther than any hit threshold: nothing marched can be hit before tEnter or after tLeave.
-  // With the bounds option the march starts at tEnter and stops at tLeave; without it, it marches
-  // from tmin but lands a sample on tEnter, starts afresh there, and from then on takes exactly the
-  // same samples: the option changes the cost, never the picture. (With a ground plane the sphere
-  // holds the objects only, so it applies only when the plane is split off.)
-  float tEnter = tmin;
-  float tLeave = tmax;
-  if (sg_sceneBound.w > 0.0 && (split || !groundScene)) {
-    float margin = 4.0 * max(eps, cone * (coneStart + length(ro - sg_sceneBound.xyz) + sg_sceneBound.w));
-    vec2 b = sg_sphereHit(ro, rd, vec4(sg_sceneBound.xyz, sg_sceneBound.w + margin));
-    if (b.y < tmin || b.x > tmax) {
-      tEnter = 1e20;
-      tLeave = -1.0;
-    } else {
-      tEnter = max(tmin, b.x);
-      tLeave = min(tmax, b.y);
-    }
-    if (sg_useBounds) {
-      if (tLeave < tEnter || tPlane <= tEnter) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-      tmin = tEnter;
-      tmax = tLeave;
-    }
-  }
-
-  float glowFloor = sg_glowStrength > 0.0 ? 8.0 * sg_glowRadius : 0.0;
-  float t = tmin;
-  float prevRadius = 0.0;
-  float prevD = 1e10;
-  float stepLength = 0.0;
-  float sampleT = t;
-  // Samples before tEnter do not count against sg_maxSteps (so both ways have the same budget inside).
-  int outside = 0;
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
-    if (i - outside >= sg_maxSteps) break;
-    vec3 p = ro + rd * t;
-    sg_marchFloor = max(16.0 * max(eps, cone * (coneStart + t)), glowFloor);
-    float d = sg_marchMap(p, split);
-    h.steps += 1.0;
-    h.d = d;
-    sampleT = t;
-    // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
-    // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
-    // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
-    // (f < epsilon): stepping back along the ray would march behind its start to no end.
-    if (d < 0.0 && t <= tmin) {
-      if (i == 0 && coneStart == 0.0) {
-        sg_fieldSign = -sg_fieldSign;
-        d = -d;
-        h.d = d;
-      } else {
-        h.t = t;
-        h.hit = true;
-        return h;
-      }
-    }
-    float radius = sg_safeRadius(p, abs(d));
-    bool inside = t >= tEnter && t <= tLeave;
-    if (!inside) {
-      if (t < tEnter) outside++;
-    } else {
-      h.closest = min(h.closest, abs(d));
-    }
-    // Keinert et al. 2014: this sphere and the last one no longer overlap, so the relaxed step may have
-    // passed a surface: go back to where a plain step from the last sample lands and try again there.
-    if (relax && radius + prevRadius < stepLength) {
-      t += prevRadius - stepLength;
-      stepLength = prevRadius;
-      if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-      continue;
-    }
-    // Hit when |f| is under epsilon or under the cone's radius at t (Keinert et al. 2014, section 3.2).
-    float threshold = max(eps, cone * (coneStart + t));
-    if (inside && abs(d) < threshold) {
-      h.t = t;
-      h.hit = true;
-      return h;
-    }
-    // The last approach, where sphere tracing closes in on a surface by a constant factor per step
-    // (slowly for grazing rays): a secant step to where the last two samples say f is 0, then regula
-    // falsi while the probe lands inside (the Illinois variant: Dowell and Jarratt 1971). Only a sample
-    // outside the surface and within the threshold is a hit (inside, f can touch 0 where two solids
-    // share a face, with no surface there); a probe that lands outside (the ray is passing a silhouette, or the
-    // surface curves away) or does not converge in a few steps is discarded, and the march goes on from
-    // t as if it had not been made: no miss becomes a hit. Not where the field may overestimate
-    // (inside sg_slowBound: fractal estimates), whose slope says little.
-    if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
-      float jump = d * stepLength / (prevD - d);
-      if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
-        // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves
-        // the end that stays, so that the chord does not creep from one side).
-        float ta = t;
-        float ga = d;
-        float tb = t + jump;
-        float fb = sg_marchMap(ro + rd * tb, split);
-        float gb = fb;
-        h.steps += 1.0;
-        for (int k = SG_ZERO; k < 4; k++) {
-          if (fb >= 0.0 && fb < max(eps, cone * (coneStart + tb))) {
-            h.t = tb;
-            h.d = fb;
-            h.hit = true;
-            return h;
-          }
-          if (fb > 0.0 || k == 3) break;
-          float tc = ta + (tb - ta) * ga / (ga - gb);
-          float fc = sg_marchMap(ro + rd * tc, split);
-          h.steps += 1.0;
-          if (fc >= 0.0 && fc < max(eps, cone * (coneStart + tc))) {
-            h.t = tc;
-            h.d = fc;
-            h.hit = true;
-            return h;
-          }
-          if (fc < 0.0) {
-            tb = tc;
-            fb = fc;
-            gb = fc;
-            ga *= 0.5;
-          } else {
-            ta = tc;
-            ga = fc;
-            gb *= 0.5;
-          }
-        }
-        secant = false;
-      }
-    }
-    float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;
-    // A relaxed step that would end past the plane, the bound's exit or the far limit is taken plain:
-    // the march stops there, where no fallback could take the step back, and a plain step skips nothing.
-    float limit = min(tPlane, tmax);
-    if (tLeave >= t) limit = min(limit, tLeave);
-    if (t + radius * omega > limit) omega = 1.0;
-    stepLength = (d < 0.0 ? -radius : radius) * omega;
-    prevRadius = radius;
-    prevD = d;
-    // The plane before the next sample (or before the entry): it is the hit.
-    if (split && t + stepLength >= tPlane) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-    if (t < tEnter && t + stepLength > tEnter) {
-      // Land on the entry and start afresh, as the march with the bounds option starts there.
-      t = tEnter;
-      prevRadius = 0.0;
-      prevD = 1e10;
-      stepLength = 0.0;
-      continue;
-    }
-    t += stepLength;
-    if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-    // Once past the exit, nothing more is inside: the march with the option has stopped here.
-    if (t > tLeave) tLeave = -1.0;
-  }
-  // Out of steps inside the range (grazing rays): shade at the last sample; fog hides the error
-  // (paper 3.5.3). Keinert's best-candidate pick is not used: a near miss early on the ray would be
-  // shaded with the wrong object's material.
-  // A ray that ran out of steps outside the bound is a miss: nothing is there.
-  if (sampleT < tEnter || sampleT > tLeave) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-  h.t = sampleT;
-  h.hit = true;
-  return h;
 }

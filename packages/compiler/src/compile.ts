@@ -106,7 +106,7 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
     assemble: (t, features, templateUniforms) =>
       assembleShader(
         sceneCode,
-        { paramVec4Count, boundVec4Count, bounded },
+        { paramVec4Count, boundVec4Count, bounded, ground: !!ground },
         t,
         { ...DEFAULT_FEATURES, ...features } as ShaderFeatures,
         t === 'shadertoy' ? { ...packUniforms(ir, culling, doc, 0), uniforms: { ...cameraUniforms(doc), ...templateUniforms } } : undefined,

@@ -4,11 +4,38 @@ import type { Diagnostic, SceneDocument } from '@sdfgraph/graph';
 /** What the compiler can produce. */
 export type Target = 'webgl2' | 'webgl1' | 'snippet' | 'shadertoy';
 
+/** What the ray-march shader outputs per pixel (paper 3.3.2). */
+export type RenderMode = 'color' | 'depth' | 'steps' | 'normals' | 'quality';
+/** Every render mode, in the order of the template's SG_MODE values (0 colour .. 4 quality). */
+export const RENDER_MODES = ['color', 'depth', 'steps', 'normals', 'quality'] as const satisfies readonly RenderMode[];
+
 /**
- * Renderer features that change shader code (everything else is a uniform).
- * Changing one of these means one recompile of the assembled shader, never of the graph.
+ * Renderer options that choose shader code: each is a compile-time constant of the assembled
+ * shader's variant, and the variant holds only the code they select (everything else is a uniform).
+ * Changing one of these means one recompile of the assembled shader, never of the graph. An effect
+ * is on when its strength is above 0; a variant with it off has none of its code.
  */
 export interface ShaderFeatures {
+  /** Output: colour, depth, march steps, normals or distance quality. Only colour shades. */
+  mode: RenderMode;
+  /** The paper's march, normals, AO and shadows exactly, instead of the fast ones. */
+  classic: boolean;
+  /** Soft shadows (paper 3.5.6). */
+  shadows: boolean;
+  /** Ambient occlusion (paper 3.5.4). */
+  ao: boolean;
+  /** Subsurface scattering (paper 3.5.5). */
+  sss: boolean;
+  /** Glow from near misses of the camera ray. */
+  glow: boolean;
+  /** Fog (paper 3.5.3). */
+  fog: boolean;
+  /** Depth of field: a thin lens instead of a pinhole. */
+  dof: boolean;
+  /** Hit epsilon grows with the pixel footprint (fast march only). */
+  coneEpsilon: boolean;
+  /** March only inside the scene's bounding sphere (paper 3.3.3); auto = when the scene is bounded. */
+  bounds: 'auto' | 'on' | 'off';
   /** Mirror reflection bounces, 0..3 (paper 3.5.2). */
   reflectionBounces: number;
   /** Samples per pixel for supersampling: 1, 4 or 9. */
@@ -19,7 +46,23 @@ export interface ShaderFeatures {
   maxStepsCap: number;
 }
 
-export const DEFAULT_FEATURES: ShaderFeatures = { reflectionBounces: 1, aaSamples: 1, countEvals: false, maxStepsCap: 1024 };
+/** The renderer's default options as features (shaders/raymarch/uniforms.glsl: AO 3, fog 0.05, no SSS, glow or lens). */
+export const DEFAULT_FEATURES: ShaderFeatures = {
+  mode: 'color',
+  classic: false,
+  shadows: true,
+  ao: true,
+  sss: false,
+  glow: false,
+  fog: true,
+  dof: false,
+  coneEpsilon: false,
+  bounds: 'auto',
+  reflectionBounces: 1,
+  aaSamples: 1,
+  countEvals: false,
+  maxStepsCap: 1024,
+};
 
 export interface CompileOptions {
   target?: Target;

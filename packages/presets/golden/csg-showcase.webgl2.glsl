@@ -1,5 +1,5 @@
 #version 300 es
-// sdfgraph ray-march shader (webgl2): reflectionBounces 1, aaSamples 1, countEvals false, maxStepsCap 1024.
+// sdfgraph ray-march shader (webgl2): mode color, fast march, effects shadows ao fog, bounds on, reflectionBounces 1, aaSamples 1, countEvals false, maxStepsCap 1024.
 precision highp float;
 precision highp int;
 #define SG_MAX_STEPS_CAP 1024
@@ -10,23 +10,22 @@ out vec4 sg_fragColor;
 // Renderer uniforms (paper 3.2: camera and scene options are passed down from the CPU as uniforms).
 // One declaration a line: `uniform TYPE NAME; // DEFAULT | what it is`. DEFAULT is the value the
 // shadertoy target bakes in (and the renderer's option default); `@EXPR` makes it a shadertoy expression.
+// Options that choose code (render mode, classic march, effects on or off) are no uniforms but
+// compile-time constants of the shader's variant (assemble.ts); a variant declares only the uniforms
+// its code reads.
 uniform vec2 sg_resolution; // @iResolution.xy | render target size in pixels
 uniform float sg_frame; // 0 | progressive frame index; 0 renders pixel centres, >0 jitters sub-pixel and lens samples
 uniform vec3 sg_eye; // 0, 2.5, 6 | camera position
 uniform vec3 sg_target; // 0, 0.5, 0 | point the camera looks at
 uniform vec3 sg_up; // 0, 1, 0 | camera up hint
 uniform float sg_fov; // 45 | vertical field of view in degrees
-uniform int sg_mode; // 0 | 0 colour, 1 depth, 2 steps, 3 normals, 4 distance quality (paper 3.3.2)
-uniform bool sg_classic; // false | the paper's march exactly: step 0.7, fixed epsilon, one bounding sphere
 uniform int sg_maxSteps; // 128 | march step limit (the loop runs to SG_MAX_STEPS_CAP and breaks here)
-uniform float sg_epsilon; // 0.0005 | hit distance (classic mode: the paper's fixed 0.001)
+uniform float sg_epsilon; // 0.0005 | hit distance of the fast march (the classic one has the paper's fixed 0.001)
 uniform float sg_maxDist; // 100 | far limit of every march
 uniform float sg_smoothing; // 1 | smoothing coefficient 0.1..1 times the scene's safe step factor (paper 3.3.1)
 uniform float sg_stepFactor; // 1 | 1 / Lipschitz bound of the scene, from packUniforms
 uniform vec4 sg_slowBound; // 0, 0, 0, 1e10 | sphere around the parts that need sg_stepFactor (PackedUniforms.slowBound); full steps outside it
 uniform float sg_overRelax; // 1.5 | largest over-relaxation factor, 1 = plain sphere tracing (Keinert et al. 2014; Balint and Valasek 2018)
-uniform bool sg_coneEpsilon; // false | grow the hit distance with the pixel footprint (Keinert et al. 2014): fewer steps, silhouettes half a pixel fatter
-uniform bool sg_useBounds; // false | march only inside sg_sceneBound (paper 3.3.3)
 uniform vec4 sg_sceneBound; // 0, 0, 0, 0 | scene bounding sphere, centre xyz and radius w
 uniform float sg_depthRange; // 20 | distance shown as white in depth mode
 uniform float sg_stepsRange; // 128 | step count shown as the top of the heat map in steps mode
@@ -44,7 +43,6 @@ uniform float sg_aoStep; // 0.1 | sample spacing delta of equation (3)
 uniform float sg_sssStrength; // 0 | subsurface scattering strength, 0 disables (paper 3.5.5)
 uniform float sg_sssStep; // 0.1 | subsurface sample spacing along the ray
 uniform vec3 sg_sssColor; // 1, 0.4, 0.3 | colour of scattered light
-uniform bool sg_shadows; // true | soft shadows (paper 3.5.6)
 uniform float sg_shadowK; // 16 | penumbra factor k: small is soft, large is hard
 uniform int sg_shadowSteps; // 64 | shadow march step limit
 uniform float sg_shadowMaxDist; // 20 | shadow ray length
@@ -298,9 +296,6 @@ float sg_evals = 0.0;
 // -1 while a camera sample starts inside a solid (sg_march): the sample then sees the complement.
 float sg_fieldSign = 1.0;
 float sg_map(vec3 p) {
-#ifdef SG_COUNT_EVALS
-  sg_evals += 1.0;
-#endif
   return sg_fieldSign * sdScene(p);
 }
 
@@ -363,9 +358,9 @@ vec3 sg_qualityRamp(float e) {
   vec3 a = mix(vec3(0.1, 0.75, 0.2), vec3(1.0, 0.9, 0.1), smoothstep(0.0, 0.25, e));
   return mix(a, vec3(0.9, 0.1, 0.1), smoothstep(0.25, 1.0, e));
 }
-// ---- Sphere tracing -----------------------------------------------------------------------------
+// ---- Sphere tracing: what both marches share (marchFast.glsl, marchClassic.glsl) -----------------
 
-// The paper's fixed values, used when sg_classic is on (paper 3.3.1: "settled at 0.7").
+// The paper's fixed values for the classic march (paper 3.3.1: "settled at 0.7").
 #define SG_CLASSIC_STEP 0.7
 #define SG_CLASSIC_EPSILON 0.001
 
@@ -378,36 +373,6 @@ struct SgHit {
   float d;
 };
 
-// The smoothing coefficient of paper 3.3.1 (1 = none); classic mode uses the paper's 0.7 instead.
-float sg_smoothingFactor() {
-  return sg_classic ? SG_CLASSIC_STEP : clamp(sg_smoothing, 0.1, 1.0);
-}
-
-// How far a march may step from p where the field is d (d >= 0). Hart 1994: d / Lipschitz bound
-// (sg_stepFactor for the whole scene). The parts whose bound exceeds 1 lie inside sg_slowBound, and
-// the rest never overestimates, so min(d, distance to that sphere) is safe too: marches away from
-// those parts take full steps (PackedUniforms.slowBound). Classic mode: the paper's 0.7 d.
-float sg_safeRadius(vec3 p, float d) {
-  if (sg_classic) return SG_CLASSIC_STEP * d;
-  float s = sg_smoothingFactor();
-  float outside = length(p - sg_slowBound.xyz) - sg_slowBound.w;
-  return s * max(d * sg_stepFactor, min(d, outside));
-}
-
-// The over-relaxation factor for the next step from the last two samples (Balint and Valasek 2018,
-// "Accelerating Sphere Tracing"): if the surface ahead were a plane, the distance falls by `slope` per
-// unit stepped, and a step of 2 r / (1 + slope) is the longest whose sphere still meets this one. The
-// overlap test in the march catches surfaces that are not planes; sg_overRelax caps the factor.
-float sg_relax(float radius, float prevRadius, float stepLength) {
-  float slope = stepLength > 0.0 ? clamp((prevRadius - radius) / stepLength, 0.0, 1.0) : 1.0;
-  return min(2.0 / (1.0 + slope), clamp(sg_overRelax, 1.0, 2.0));
-}
-
-// Sphere tracing (paper 3.3, Hart 1994) with over-relaxation and a pixel-footprint cone epsilon
-// (Keinert et al. 2014, "Enhanced Sphere Tracing", Algorithm 2), the factor chosen per step by
-// sg_relax. pixelRadius is the footprint of one pixel per unit distance (0 disables the cone; classic mode has none);
-// coneStart is the path length before ro (reflected rays keep the footprint the primary ray had).
-// In classic mode this is the paper's loop exactly.
 // The hit on the ground plane at tPlane (its field there, ~0, from the plane's equation), or the miss
 // h when that is past the far limit (always when no plane was split off: tPlane is then 1e20).
 SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float tFar) {
@@ -433,81 +398,94 @@ float sg_marchFloor = 0.0;
 float sg_marchMap(vec3 p, bool split) {
   sg_lazy = SG_LAZY_MARCH;
   sg_lazyFloor = sg_marchFloor;
-#ifdef SG_GROUND
-#ifdef SG_COUNT_EVALS
-  sg_evals += 1.0;
-#endif
   float d = sdObjects(p);
   d = sg_fieldSign * (split ? d : min(d, sdGroundPlane(p)));
-#else
-  float d = sg_map(p);
-#endif
   sg_lazy = 1e20;
   return d;
 }
 
-SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, float coneStart) {
+// The floor of lazy culling at a march sample whose hit threshold is `threshold` (see sg_marchMap).
+float sg_marchFloorAt(float threshold) {
+  return 16.0 * threshold;
+}
+// ---- The fast march: local step factor, over-relaxation, secant finish (README.md) ----------------
+
+// How far a march may step from p where the field is d (d >= 0). Hart 1994: d / Lipschitz bound
+// (sg_stepFactor for the whole scene) times the smoothing coefficient of paper 3.3.1 (1 = none). The
+// parts whose bound exceeds 1 lie inside sg_slowBound, and the rest never overestimates, so
+// min(d, distance to that sphere) is safe too: marches away from those parts take full steps
+// (PackedUniforms.slowBound).
+float sg_safeRadius(vec3 p, float d) {
+  float s = clamp(sg_smoothing, 0.1, 1.0);
+  float outside = length(p - sg_slowBound.xyz) - sg_slowBound.w;
+  return s * max(d * sg_stepFactor, min(d, outside));
+}
+
+// The over-relaxation factor for the next step from the last two samples (Balint and Valasek 2018,
+// "Accelerating Sphere Tracing"): if the surface ahead were a plane, the distance falls by `slope` per
+// unit stepped, and a step of 2 r / (1 + slope) is the longest whose sphere still meets this one. The
+// overlap test in the march catches surfaces that are not planes; sg_overRelax caps the factor.
+float sg_relax(float radius, float prevRadius, float stepLength) {
+  float slope = stepLength > 0.0 ? clamp((prevRadius - radius) / stepLength, 0.0, 1.0) : 1.0;
+  return min(2.0 / (1.0 + slope), clamp(sg_overRelax, 1.0, 2.0));
+}
+
+// The hit threshold at path length `path`: epsilon, or the cone's radius there where that is larger
+// (Keinert et al. 2014, section 3.2). cone is the footprint of one pixel per unit distance (0: none).
+float sg_threshold(float cone, float path) {
+  return sg_epsilon;
+}
+
+// Sphere tracing (paper 3.3, Hart 1994) with over-relaxation and a pixel-footprint cone epsilon
+// (Keinert et al. 2014, "Enhanced Sphere Tracing", Algorithm 2), the factor chosen per step by
+// sg_relax. cone is the footprint of one pixel per unit distance; coneStart is the path length before
+// ro (reflected rays keep the footprint the primary ray had).
+SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneStart) {
   SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
-  bool relax = !sg_classic && sg_overRelax > 1.0;
-  bool secant = !sg_classic;
-  float eps = sg_classic ? SG_CLASSIC_EPSILON : sg_epsilon;
-  float cone = sg_classic ? 0.0 : pixelRadius;
+  bool relax = sg_overRelax > 1.0;
+  bool secant = true;
   float tFar = tmax;
 
   // A ground plane split off by the compiler (SG_GROUND): the march samples only the objects
   // (sdObjects) and meets the plane where the ray crosses it, tPlane, so rays to open ground take no
   // steps closing in on it. Each step stops at tPlane: the plane lies exactly that far along the ray,
-  // the objects at least their safe radius. The paper's march (classic) does this only with its
-  // bounding volume on; a ray from below the plane marches the whole field.
+  // the objects at least their safe radius. A ray from below the plane marches the whole field.
+  // (With a ground plane the scene's sphere holds the objects only, so it applies only when split.)
   bool split = false;
-  bool groundScene = false;
   vec4 ground = vec4(0.0, 1.0, 0.0, 0.0);
   float tPlane = 1e20;
-#ifdef SG_GROUND
-  groundScene = true;
   ground = sceneGround();
   float side = dot(ro, ground.xyz) - ground.w;
-  split = side > 0.0 && (sg_useBounds || !sg_classic);
+  split = side > 0.0;
   if (split && dot(rd, ground.xyz) < 0.0) tPlane = side / -dot(rd, ground.xyz);
-#endif
+  bool bounded = split;
 
   // The bounding sphere (paper 3.3.3) of everything marched, grown so that outside it every exact
-  // field is farther than any hit threshold: nothing marched can be hit before tEnter or after tLeave.
-  // With the bounds option the march starts at tEnter and stops at tLeave; without it, it marches
-  // from tmin but lands a sample on tEnter, starts afresh there, and from then on takes exactly the
-  // same samples: the option changes the cost, never the picture. (With a ground plane the sphere
-  // holds the objects only, so it applies only when the plane is split off.)
-  float tEnter = tmin;
-  float tLeave = tmax;
-  if (sg_sceneBound.w > 0.0 && (split || !groundScene)) {
-    float margin = 4.0 * max(eps, cone * (coneStart + length(ro - sg_sceneBound.xyz) + sg_sceneBound.w));
+  // field is farther than any hit threshold: nothing marched can be hit before its entry or after its
+  // exit. With the bounds option (SG_BOUNDS) the march runs from the entry to the exit; without it, it
+  // marches from tmin but lands a sample on the entry, tEnter, starts afresh there, and from then on
+  // takes exactly the same samples: the option changes the cost, never the picture.
+  if (sg_sceneBound.w > 0.0 && bounded) {
+    float margin = 4.0 * sg_threshold(cone, coneStart + length(ro - sg_sceneBound.xyz) + sg_sceneBound.w);
     vec2 b = sg_sphereHit(ro, rd, vec4(sg_sceneBound.xyz, sg_sceneBound.w + margin));
-    if (b.y < tmin || b.x > tmax) {
-      tEnter = 1e20;
-      tLeave = -1.0;
-    } else {
-      tEnter = max(tmin, b.x);
-      tLeave = min(tmax, b.y);
-    }
-    if (sg_useBounds) {
-      if (tLeave < tEnter || tPlane <= tEnter) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-      tmin = tEnter;
-      tmax = tLeave;
-    }
+    float tEnter = max(tmin, b.x);
+    float tLeave = min(tmax, b.y);
+    if (b.y < tmin || b.x > tmax || tLeave < tEnter || tPlane <= tEnter) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
+    tmin = tEnter;
+    tmax = tLeave;
   }
 
-  float glowFloor = sg_glowStrength > 0.0 ? 8.0 * sg_glowRadius : 0.0;
   float t = tmin;
   float prevRadius = 0.0;
   float prevD = 1e10;
   float stepLength = 0.0;
   float sampleT = t;
-  // Samples before tEnter do not count against sg_maxSteps (so both ways have the same budget inside).
-  int outside = 0;
   for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
-    if (i - outside >= sg_maxSteps) break;
+    if (i >= sg_maxSteps) break;
     vec3 p = ro + rd * t;
-    sg_marchFloor = max(16.0 * max(eps, cone * (coneStart + t)), glowFloor);
+    // Hit when |f| is under the threshold at t (Keinert et al. 2014, section 3.2).
+    float threshold = sg_threshold(cone, coneStart + t);
+    sg_marchFloor = sg_marchFloorAt(threshold);
     float d = sg_marchMap(p, split);
     h.steps += 1.0;
     h.d = d;
@@ -528,12 +506,8 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
       }
     }
     float radius = sg_safeRadius(p, abs(d));
-    bool inside = t >= tEnter && t <= tLeave;
-    if (!inside) {
-      if (t < tEnter) outside++;
-    } else {
-      h.closest = min(h.closest, abs(d));
-    }
+    // Every sample lies in the bound (the march stops at its exit).
+    bool inside = true;
     // Keinert et al. 2014: this sphere and the last one no longer overlap, so the relaxed step may have
     // passed a surface: go back to where a plain step from the last sample lands and try again there.
     if (relax && radius + prevRadius < stepLength) {
@@ -542,8 +516,6 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
       if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
       continue;
     }
-    // Hit when |f| is under epsilon or under the cone's radius at t (Keinert et al. 2014, section 3.2).
-    float threshold = max(eps, cone * (coneStart + t));
     if (inside && abs(d) < threshold) {
       h.t = t;
       h.hit = true;
@@ -559,7 +531,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     // (inside sg_slowBound: fractal estimates), whose slope says little.
     if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
       float jump = d * stepLength / (prevD - d);
-      if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
+      if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
         // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves
         // the end that stays, so that the chord does not creep from one side).
         float ta = t;
@@ -569,7 +541,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
         float gb = fb;
         h.steps += 1.0;
         for (int k = SG_ZERO; k < 4; k++) {
-          if (fb >= 0.0 && fb < max(eps, cone * (coneStart + tb))) {
+          if (fb >= 0.0 && fb < sg_threshold(cone, coneStart + tb)) {
             h.t = tb;
             h.d = fb;
             h.hit = true;
@@ -579,7 +551,7 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
           float tc = ta + (tb - ta) * ga / (ga - gb);
           float fc = sg_marchMap(ro + rd * tc, split);
           h.steps += 1.0;
-          if (fc >= 0.0 && fc < max(eps, cone * (coneStart + tc))) {
+          if (fc >= 0.0 && fc < sg_threshold(cone, coneStart + tc)) {
             h.t = tc;
             h.d = fc;
             h.hit = true;
@@ -603,85 +575,63 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float pixelRadius, floa
     // A relaxed step that would end past the plane, the bound's exit or the far limit is taken plain:
     // the march stops there, where no fallback could take the step back, and a plain step skips nothing.
     float limit = min(tPlane, tmax);
-    if (tLeave >= t) limit = min(limit, tLeave);
     if (t + radius * omega > limit) omega = 1.0;
     stepLength = (d < 0.0 ? -radius : radius) * omega;
     prevRadius = radius;
     prevD = d;
     // The plane before the next sample (or before the entry): it is the hit.
     if (split && t + stepLength >= tPlane) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-    if (t < tEnter && t + stepLength > tEnter) {
-      // Land on the entry and start afresh, as the march with the bounds option starts there.
-      t = tEnter;
-      prevRadius = 0.0;
-      prevD = 1e10;
-      stepLength = 0.0;
-      continue;
-    }
     t += stepLength;
     if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-    // Once past the exit, nothing more is inside: the march with the option has stopped here.
-    if (t > tLeave) tLeave = -1.0;
   }
   // Out of steps inside the range (grazing rays): shade at the last sample; fog hides the error
   // (paper 3.5.3). Keinert's best-candidate pick is not used: a near miss early on the ray would be
   // shaded with the wrong object's material.
-  // A ray that ran out of steps outside the bound is a miss: nothing is there.
-  if (sampleT < tEnter || sampleT > tLeave) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
   h.t = sampleT;
   h.hit = true;
   return h;
 }
-// ---- Shading: normals, lighting, ambient occlusion, subsurface scattering, soft shadows ------------
+// ---- Fast shading: tetrahedral normals, AO that stops early, the empty ball, relaxed soft shadows --
 
 // Surface normal from the field's gradient. xyz: unit normal; w: |grad f| estimated from the same samples.
-// Fast: the tetrahedron technique, 4 evaluations at the corners k of a tetrahedron, sum k f(p + h k)
-// = 4 h grad f up to second-order terms (Quilez, "Normals for an SDF", iquilezles.org/articles/normalsSDF):
-// central-difference accuracy for two thirds of their cost. Classic: central differences, 6
-// evaluations, as ray marchers of the paper's time computed it (Quilez 2008, "Rendering worlds with two
-// triangles").
-// Both are one loop around one evaluation (each call of sg_map is a copy of the scene in the compiled
-// program; a loop from SG_ZERO is not unrolled): sum k f(p + h k) over the offsets k.
+// The tetrahedron technique: 4 evaluations at the corners k of a tetrahedron, sum k f(p + h k) = 4 h
+// grad f up to second-order terms (Quilez, "Normals for an SDF", iquilezles.org/articles/normalsSDF):
+// central-difference accuracy for two thirds of their cost. One loop around one evaluation (each
+// call of sg_map is a copy of the scene in the compiled program; a loop from SG_ZERO is not unrolled).
 vec4 sg_normal(vec3 p, float h) {
   vec3 g = vec3(0.0);
-  int count = sg_classic ? 6 : 4;
-  for (int i = SG_ZERO; i < 6; i++) {
-    if (i >= count) break;
-    // Classic: +-x, +-y, +-z. Fast: the corners (1,-1,-1), (-1,-1,1), (-1,1,-1), (1,1,1).
-    vec3 axis = i < 2 ? vec3(1.0, 0.0, 0.0) : i < 4 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
-    vec3 k = sg_classic ? axis * (i == 0 || i == 2 || i == 4 ? 1.0 : -1.0)
-                        : vec3(i == 0 || i == 3 ? 1.0 : -1.0, i >= 2 ? 1.0 : -1.0, i == 1 || i == 3 ? 1.0 : -1.0);
+  for (int i = SG_ZERO; i < 4; i++) {
+    // The corners (1,-1,-1), (-1,-1,1), (-1,1,-1), (1,1,1).
+    vec3 k = vec3(i == 0 || i == 3 ? 1.0 : -1.0, i >= 2 ? 1.0 : -1.0, i == 1 || i == 3 ? 1.0 : -1.0);
     g += k * sg_map(p + k * h);
   }
   float len = length(g);
-  return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / ((sg_classic ? 2.0 : 4.0) * h));
+  return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / (4.0 * h));
 }
 
-// Ambient occlusion, equation (3): ao = 1 - k * sum_{i=1..5} 2^-i (i*delta - f(p + n*i*delta)) (paper 3.5.4).
-// Fast mode takes the samples from the outermost in, `outer` = f(p + 5 delta n) given by the caller
-// (sg_normalBall), and stops once the rest cannot matter: f changes by at most L per unit (L = 1 /
+// The field at p + R n, R = 5 delta (the outermost AO sample): a ball of its safe radius around that
+// point holds no surface, which lets AO stop early and the soft shadow and the reflected ray skip
+// their start. A ball is vec2(R, field at p + R n).
+float sg_normalBall(vec3 p, vec3 n) {
+  return sg_map(p + n * (5.0 * sg_aoStep));
+}
+
+// Ambient occlusion, equation (3): ao = 1 - k * sum_{i=1..5} 2^-i (i*delta - f(p + n*i*delta)) (paper 3.5.4),
+// the samples taken from the outermost in, `outer` = f(p + 5 delta n) given by the caller
+// (sg_normalBall). It stops once the rest cannot matter: f changes by at most L per unit (L = 1 /
 // sg_stepFactor), so after sample j every inner term is at most 2^-i (x_i - f_j + L (x_j - x_i)); when
 // k times their sum is under half a level of 8-bit colour they are left out. The result is the same.
 float sg_ambientOcclusion(vec3 p, vec3 n, float outer) {
-  if (sg_aoStrength <= 0.0) return 1.0;
-  // Both modes run one loop from the outermost sample in (one evaluation site, see sg_normal);
-  // fast mode has the outermost already and may stop early.
   float lip = 1.0 / max(sg_stepFactor, 1e-3);
-  float sum = 0.0;
   float fj = outer;
   float xj = 5.0 * sg_aoStep;
-  int first = 5;
-  if (!sg_classic) {
-    sum = (xj - fj) / 32.0;
-    first = 4;
-  }
-  for (int j = SG_ZERO; j < 5; j++) {
-    int i = first - j;
-    if (i < 1) break;
+  float sum = (xj - fj) / 32.0;
+  for (int j = SG_ZERO; j < 4; j++) {
+    int i = 4 - j;
     // Sums over the inner samples m = 1..i of 2^-m and of 2^-m x_m.
     float wi = 1.0 - exp2(-float(i));
     float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
-    if (!sg_classic && sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
+    if (sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
     float x = float(i) * sg_aoStep;
     fj = sg_map(p + n * x);
     xj = x;
@@ -690,52 +640,22 @@ float sg_ambientOcclusion(vec3 p, vec3 n, float outer) {
   return clamp(1.0 - sg_aoStrength * sum, 0.0, 1.0);
 }
 
-// Subsurface scattering (paper 3.5.5): like equation (3) but sampled along the ray, into the surface.
-// Each sample compares f(p + rd*x) with the depth a solid half-space would have there, x*cos(theta):
-// thick parts match it (nothing gets through), thin parts stay shallower and let light scatter out.
-// The half-space normalisation is ours; without it grazing views of any large solid glow. d0 is the
-// field at p (the march stops up to epsilon short of the surface), so depths count from the surface.
-float sg_subsurface(vec3 p, vec3 rd, vec3 n, float d0) {
-  if (sg_sssStrength <= 0.0) return 0.0;
-  float cosTheta = max(-dot(rd, n), 0.02);
-  float sum = 0.0;
-  float w = 0.5;
-  for (int i = SG_ZERO + 1; i <= 5; i++) {
-    float x = float(i) * sg_sssStep;
-    sum += w * clamp(1.0 + (sg_map(p + rd * x) - d0) / (x * cosTheta), 0.0, 1.0);
-    w *= 0.5;
-  }
-  return clamp(sg_sssStrength * sum, 0.0, 1.0);
-}
-
-// The field at p + R n, R = 5 delta (the outermost AO sample): a ball of its safe radius around that
-// point holds no surface, which lets AO stop early and the soft shadow and the reflected ray skip
-// their start (fast mode). A ball is vec2(R, field at p + R n).
-float sg_normalBall(vec3 p, vec3 n) {
-  return sg_map(p + n * (5.0 * sg_aoStep));
-}
-
-// Whether the ball around p + R n holds a ray that starts `lift` above p along n.
-bool sg_ballHolds(vec3 p, vec3 n, vec2 ball, float lift) {
-  return !sg_classic && ball.x > lift && sg_safeRadius(p + n * ball.x, max(ball.y, 0.0)) >= ball.x - lift;
-}
-
 // How far a ray from ro (lift above the surface point along n) runs inside the empty ball: nothing can
 // be hit there, so a reflected ray's march starts at its exit.
 float sg_ballExit(vec3 ro, vec3 rd, float lift, vec3 n, vec2 ball) {
   float a = ball.x - lift;
   float rho = sg_safeRadius(ro + n * a, max(ball.y, 0.0));
-  if (sg_classic || a <= 0.0 || rho < a) return 0.0;
+  if (a <= 0.0 || rho < a) return 0.0;
   float b = a * dot(rd, n);
   return 0.999 * (b + sqrt(max(b * b - a * a + rho * rho, 0.0)));
 }
 
-// Where a soft-shadow march may start (fast mode). The ray from ro (tmin above the surface point
-// along n) starts inside the empty ball, centre c = ro + (R - tmin) n, radius rho: there the distance
-// to the surface is at least rho - |ro + t rd - c|. While k times that is at least t, the samples of
-// the march could not lower its result below 1, so the march starts where they become equal:
-// k (rho - s(t)) = t, s(t)^2 = t^2 - 2 t A cos + A^2 (A = R - tmin), a quadratic in t whose larger root
-// this is (the difference is concave in t and >= 0 at t = 0).
+// Where a soft-shadow march may start. The ray from ro (tmin above the surface point along n) starts
+// inside the empty ball, centre c = ro + (R - tmin) n, radius rho: there the distance to the surface
+// is at least rho - |ro + t rd - c|. While k times that is at least t, the samples of the march could
+// not lower its result below 1, so the march starts where they become equal: k (rho - s(t)) = t,
+// s(t)^2 = t^2 - 2 t A cos + A^2 (A = R - tmin), a quadratic in t whose larger root this is (the
+// difference is concave in t and >= 0 at t = 0).
 float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
   float a = ball.x - tmin;
   float rho = sg_safeRadius(ro + n * a, max(ball.y, 0.0));
@@ -749,17 +669,16 @@ float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
 }
 
 // Soft shadow (paper 3.5.6; Quilez, "Soft shadows in raymarched SDFs", iquilezles.org/articles/rmshadows):
-// 0 when the ray to the light hits something, else min over the march of k*f/t. Large k gives hard shadows.
-// Classic: steps of 0.7 f clamped to [0.005, 0.5], sampling the penumbra finely. Fast: safe steps
-// (sg_safeRadius), with the closest approach between two samples estimated where their spheres cross
-// (Aaltonen's improvement, same article), so that full steps keep the penumbra. Where the ray is far
-// from everything (k f / t well above 1) the step is over-relaxed as in sg_march, and kept only if
-// the two spheres overlap (no occluder skipped) and prove k * distance / t >= 1 all along the step
-// (the penumbra cannot have been missed); otherwise the march goes back to the plain step.
+// 0 when the ray to the light hits something, else min over the march of k*f/t. Large k gives hard
+// shadows. Safe steps (sg_safeRadius), with the closest approach between two samples estimated where
+// their spheres cross (Aaltonen's improvement, same article), so that full steps keep the penumbra.
+// Where the ray is far from everything (k f / t well above 1) the step is over-relaxed as in sg_march,
+// and kept only if the two spheres overlap (no occluder skipped) and prove k * distance / t >= 1 all
+// along the step (the penumbra cannot have been missed); otherwise the march goes back to the plain step.
 float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
   // Seen from inside a solid (sg_fieldSign, sg_march) the walls are lit as if they let the light in:
   // inside a closed solid every shadow ray is blocked, and the view would be ambient only.
-  if (!sg_shadows || sg_fieldSign < 0.0) return 1.0;
+  if (sg_fieldSign < 0.0) return 1.0;
   float tmax = sg_shadowMaxDist;
   // In a bounded scene every surface lies in the bounding sphere; grown to reach ro (lifted off the
   // surface, so it may sit just outside), it still does. Outside that sphere k f / t is at least k s / t,
@@ -771,16 +690,13 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
   bool bounded = bound.w > 0.0;
   bound.w = max(bound.w, length(ro - bound.xyz));
   float groundFloor = 1e20;
-#ifdef SG_GROUND
   vec4 ground = sceneGround();
   float rise = dot(rd, ground.xyz);
   groundFloor = sg_shadowK * ((dot(ro, ground.xyz) - ground.w) / tmax + rise);
-  bounded = bounded && !sg_classic && rise > 0.0;
-#endif
-  bool relax = !sg_classic && sg_overRelax > 1.0;
+  bounded = bounded && rise > 0.0;
+  bool relax = sg_overRelax > 1.0;
   float res = 1.0;
-  float t = tmin;
-  if (!sg_classic) t = max(t, sg_shadowSkip(ro, rd, tmin, n, ball));
+  float t = max(tmin, sg_shadowSkip(ro, rd, tmin, n, ball));
   if (t >= tmax) return 1.0;
   float prev = 0.0;
   float prevRadius = 0.0;
@@ -807,22 +723,36 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
     }
     // y: how far back along the ray from p the two spheres cross; the ray passed `side` from the surface there.
     float y = step > 0.0 ? (d * d - prev * prev + step * step) / (2.0 * step) : -1.0;
-    if (!sg_classic && y > 0.0 && y < min(d, step)) res = min(res, sg_shadowK * sqrt(d * d - y * y) / (t - y));
+    if (y > 0.0 && y < min(d, step)) res = min(res, sg_shadowK * sqrt(d * d - y * y) / (t - y));
     else res = min(res, sg_shadowK * d / t);
     // Early exit: fully shadowed, past the light range, or out of the bound where nothing can shade.
     if (res < 0.001 || t > tmax) break;
     if (bounded && sg_shadowK * (length(p - bound.xyz) - bound.w) >= res * t && groundFloor >= res) break;
-    if (sg_classic) {
-      step = clamp(d * SG_CLASSIC_STEP, 0.005, 0.5);
-    } else {
-      relaxed = relax && sg_shadowK * radius > 2.0 * t;
-      step = max(radius * (relaxed ? sg_relax(radius, prevRadius, step) : 1.0), 0.005);
-      prevRadius = radius;
-    }
+    relaxed = relax && sg_shadowK * radius > 2.0 * t;
+    step = max(radius * (relaxed ? sg_relax(radius, prevRadius, step) : 1.0), 0.005);
+    prevRadius = radius;
     prev = d;
     t += step;
   }
   return clamp(res, 0.0, 1.0);
+}
+// ---- Shading both marches share: subsurface scattering, lighting, fog ------------------------------
+
+// Subsurface scattering (paper 3.5.5): like equation (3) but sampled along the ray, into the surface.
+// Each sample compares f(p + rd*x) with the depth a solid half-space would have there, x*cos(theta):
+// thick parts match it (nothing gets through), thin parts stay shallower and let light scatter out.
+// The half-space normalisation is ours; without it grazing views of any large solid glow. d0 is the
+// field at p (the march stops up to epsilon short of the surface), so depths count from the surface.
+float sg_subsurface(vec3 p, vec3 rd, vec3 n, float d0) {
+  float cosTheta = max(-dot(rd, n), 0.02);
+  float sum = 0.0;
+  float w = 0.5;
+  for (int i = SG_ZERO + 1; i <= 5; i++) {
+    float x = float(i) * sg_sssStep;
+    sum += w * clamp(1.0 + (sg_map(p + rd * x) - d0) / (x * cosTheta), 0.0, 1.0);
+    w *= 0.5;
+  }
+  return clamp(sg_sssStrength * sum, 0.0, 1.0);
 }
 
 // Local illumination, equation (1): I = k_a + I_L k_d (l.n) + I_L k_s (h.n)^n (paper 3.5.1), with the
@@ -843,39 +773,13 @@ float sg_fogKeep(float x) {
 }
 // ---- Per pixel: camera ray, render modes, reflection bounces, supersampling, output ----------------
 
-// One camera sample at pixel position px (in pixels), lens sample lens in [0,1)^2; returns the colour
-// of the current mode (linear; gamma is applied per pixel).
-vec3 sg_sample(vec2 px, vec2 lens) {
-  sg_fieldSign = 1.0;
-  // Pinhole camera from eye, target and up (paper 3.3: a ray from the camera through the pixel).
-  vec3 fw = normalize(sg_target - sg_eye);
-  vec3 right = normalize(cross(fw, sg_up));
-  vec3 up = cross(right, fw);
-  float tanHalf = tan(radians(sg_fov) * 0.5);
-  vec2 uv = (2.0 * px - sg_resolution) / sg_resolution.y;
-  vec3 ro = sg_eye;
-  vec3 rd = normalize(fw + tanHalf * (uv.x * right + uv.y * up));
-  // Half a pixel's footprint per unit distance, for the cone epsilon (Keinert et al. 2014, section 3.2).
-  float pixelRadius = tanHalf / sg_resolution.y;
 
-  // Thin lens: sample the aperture disk, aim at the point where the pinhole ray meets the focus plane
-  // (Cook et al. 1984, "Distributed ray tracing").
-  if (sg_aperture > 0.0) {
-    float fd = sg_focusDist > 0.0 ? sg_focusDist : length(sg_target - sg_eye);
-    vec3 focal = ro + rd * (fd / dot(rd, fw));
-    vec2 l = sg_aperture * sg_concentricDisk(lens);
-    ro = sg_eye + right * l.x + up * l.y;
-    rd = normalize(focal - ro);
-  }
-
-  float cone = (sg_classic || !sg_coneEpsilon) ? 0.0 : pixelRadius;
-  float eps = sg_classic ? SG_CLASSIC_EPSILON : sg_epsilon;
-
-  // Colour: shade, then follow mirror reflections (paper 3.5.2). acc gathers colour, thr is the
-  // fraction of the pixel still to be filled by later segments (fog and reflectivity both take a share).
-  // The camera ray is the loop's first segment, so that the shader holds one march and one normal:
-  // every call of sg_map is a copy of the whole scene in the compiled program, and loops from SG_ZERO
-  // stay loops (a driver unrolling them copies their calls again).
+// Colour: shade, then follow mirror reflections (paper 3.5.2). acc gathers colour, thr is the
+// fraction of the pixel still to be filled by later segments (fog and reflectivity both take a share).
+// The camera ray is the loop's first segment, so that the shader holds one march and one normal:
+// every call of sg_map is a copy of the whole scene in the compiled program, and loops from SG_ZERO
+// stay loops (a driver unrolling them copies their calls again).
+vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
   vec3 lightDir = normalize(sg_lightDir);
   vec3 acc = vec3(0.0);
   float thr = 1.0;
@@ -883,42 +787,33 @@ vec3 sg_sample(vec2 px, vec2 lens) {
   float reflStart = 0.0;
   for (int b = SG_ZERO; b < SG_REFLECTION_BOUNCES + 1; b++) {
     SgHit h = sg_march(ro, rd, reflStart, sg_maxDist, cone, path);
-    // Paper 3.3.2: depth is proportional to the distance from the camera; steps is the march count.
-    if (b == 0 && sg_mode == 1) return vec3(h.hit ? clamp(h.t / sg_depthRange, 0.0, 1.0) : 1.0);
-    if (b == 0 && sg_mode == 2) return sg_heat(h.steps / max(sg_stepsRange, 1.0));
-    if (b == 0 && !h.hit && (sg_mode == 3 || sg_mode == 4)) return sg_mode == 3 ? vec3(0.0) : sg_background * 0.5;
     if (!h.hit) {
       vec3 bg = sg_background;
-      // Glow from near misses of the primary ray: brighter the closer the ray passed the surface.
-      if (b == 0 && sg_glowStrength > 0.0) bg += sg_glowColor * sg_glowStrength * exp(-h.closest / max(sg_glowRadius, 1e-4));
       acc += thr * bg;
-      thr = 0.0;
       break;
     }
     path += h.t;
     vec3 p = ro + rd * h.t;
-    float hitEps = max(eps, cone * path);
-    vec4 ng = sg_normal(p, max(0.5 * hitEps, 1e-4));
-    if (sg_mode == 3 || sg_mode == 4) return sg_mode == 3 ? ng.xyz * 0.5 + 0.5 : sg_qualityRamp(abs(ng.w - 1.0));
-    vec3 n = ng.xyz;
+    float hitEps = sg_threshold(cone, path);
+    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
+    float lift = max(4.0 * hitEps, 0.002);
     // The cone stops the march up to hitEps off the surface; shading from there would lighten AO and
-    // shift shadows, so step back onto the surface along the normal (the field's safe radius, no evaluation).
-    // (At most hitEps: a march that ran out of steps stays where it stopped.)
-    float onto = sg_classic ? 0.0 : min(sg_safeRadius(p, abs(h.d)), hitEps);
+    // shift shadows, so step back onto the surface along the normal (the field's safe radius, no
+    // evaluation). (At most hitEps: a march that ran out of steps stays where it stopped.)
+    float onto = min(sg_safeRadius(p, abs(h.d)), hitEps);
     if (h.d < 0.0) onto = -onto;
     p -= n * onto;
     float d0 = h.d - onto;
     vec4 mat = sceneMaterial(p);
-    float lift = max(4.0 * hitEps, 0.002);
-    // Fast mode: one evaluation along the normal (AO's outermost sample) finds an empty ball that AO,
-    // the soft shadow and the reflected ray use to stop early or start late (sg_normalBall).
-    float outer = (!sg_classic && (sg_aoStrength > 0.0 || sg_shadows || b < SG_REFLECTION_BOUNCES)) ? sg_normalBall(p, n) : 0.0;
+    // One evaluation along the normal (AO's outermost sample) finds an empty ball that AO, the soft
+    // shadow and the reflected ray use to stop early or start late (sg_normalBall).
+    float outer = sg_normalBall(p, n);
     vec2 ball = vec2(5.0 * sg_aoStep, outer);
     // Facing away from the light, the shadow multiplies nothing (sg_light: diffuse and specular are 0
-    // there), so fast mode does not march it.
-    float shadow = (!sg_classic && dot(n, lightDir) <= 0.0) ? 1.0 : sg_softShadow(p + n * lift, lightDir, lift, n, ball);
+    // there), so it is not marched.
+    float shadow = dot(n, lightDir) <= 0.0 ? 1.0 : sg_softShadow(p + n * lift, lightDir, lift, n, ball);
     float ao = sg_ambientOcclusion(p, n, outer);
-    vec3 c = sg_light(mat.rgb, n, rd, shadow, ao) + sg_sssColor * sg_lightColor * sg_subsurface(p, rd, n, d0);
+    vec3 c = sg_light(mat.rgb, n, rd, shadow, ao);
     float keep = sg_fogKeep(h.t);
     acc += thr * (1.0 - keep) * sg_fogColor;
     thr *= keep;
@@ -933,44 +828,40 @@ vec3 sg_sample(vec2 px, vec2 lens) {
   return acc;
 }
 
+// One camera sample at pixel position px (in pixels), lens sample lens in [0,1)^2 (depth of field
+// only); returns the colour of the current mode (linear; gamma is applied per pixel).
+vec3 sg_sample(vec2 px, vec2 lens) {
+  sg_fieldSign = 1.0;
+  // Pinhole camera from eye, target and up (paper 3.3: a ray from the camera through the pixel).
+  vec3 fw = normalize(sg_target - sg_eye);
+  vec3 right = normalize(cross(fw, sg_up));
+  vec3 up = cross(right, fw);
+  float tanHalf = tan(radians(sg_fov) * 0.5);
+  vec2 uv = (2.0 * px - sg_resolution) / sg_resolution.y;
+  vec3 ro = sg_eye;
+  vec3 rd = normalize(fw + tanHalf * (uv.x * right + uv.y * up));
+  float cone = 0.0;
+  return sg_colour(ro, rd, cone);
+}
+
 // The pixel: SG_AA_GRID^2 supersamples on a grid; from frame 1 on, the grid is jittered by an R2
 // sequence and the lens samples rotate per pixel (Cranley-Patterson), so that accumulated frames
 // converge to a clean image.
 vec4 sg_pixel(vec2 fragCoord) {
   vec2 jitter = sg_frame > 0.0 ? sg_sequenceR(sg_frame) - 0.5 : vec2(0.0);
-  vec2 rotation = sg_hashPair(fragCoord + 17.0 * fract(sg_frame * 0.618034));
   vec3 sum = vec3(0.0);
   for (int sy = SG_ZERO; sy < SG_AA_GRID; sy++) {
     for (int sx = SG_ZERO; sx < SG_AA_GRID; sx++) {
-      float index = float(sy * SG_AA_GRID + sx);
       vec2 offset = (vec2(float(sx), float(sy)) + 0.5 + jitter) / float(SG_AA_GRID) - 0.5;
-      vec2 lens = fract(sg_sequenceR(sg_frame * float(SG_AA_GRID * SG_AA_GRID) + index) + rotation);
+      vec2 lens = vec2(0.0);
       sum += sg_sample(fragCoord + offset, lens);
     }
   }
   vec3 c = sum / float(SG_AA_GRID * SG_AA_GRID);
-  if (sg_mode == 0) c = pow(max(c, vec3(0.0)), vec3(1.0 / max(sg_gamma, 0.1)));
-#ifdef SG_COUNT_EVALS
-  // Exact evaluation count for the benchmark: count = R + 256 G + 65536 B (bytes). A scene that
-  // defines SG_COUNT_PRIMITIVES counts its primitive evaluations in sg_primEvals instead (the
-  // benchmark's scaling scenes, packages/cli/src/bench/instrument.ts).
-#ifdef SG_COUNT_PRIMITIVES
-  float e = sg_primEvals;
-#else
-  float e = sg_evals;
-#endif
-  return vec4(mod(e, 256.0), mod(floor(e / 256.0), 256.0), floor(e / 65536.0), 255.0) / 255.0;
-#else
+  c = pow(max(c, vec3(0.0)), vec3(1.0 / max(sg_gamma, 0.1)));
   return vec4(c, 1.0);
-#endif
 }
 
-#ifdef SG_SHADERTOY
-void mainImage(out vec4 fragColor, in vec2 fragCoord) {
-  fragColor = sg_pixel(fragCoord);
-}
-#else
 void main() {
   SG_FRAG_COLOR = sg_pixel(gl_FragCoord.xy);
 }
-#endif

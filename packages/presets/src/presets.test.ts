@@ -1,8 +1,22 @@
 import { describe, expect, it } from 'vitest';
 import { serializeDocument, validateGraph } from '@sdfgraph/graph';
-import { CATALOG, compileGraph, createEvaluator } from '@sdfgraph/compiler';
-import { glslangErrors, wrapScene } from '../../compiler/src/testing/glslang.js';
+import { CATALOG, compileGraph, createEvaluator, type ShaderFeatures } from '@sdfgraph/compiler';
+import { glslangErrors, wrapScene, wrapShadertoy } from '../../compiler/src/testing/glslang.js';
 import { PRESETS } from './index.js';
+
+/** Variants that together take every branch of the template's conditionals. */
+const VARIANTS: Partial<ShaderFeatures>[] = [
+  {},
+  { classic: true },
+  { mode: 'depth' },
+  { mode: 'steps', classic: true, countEvals: true },
+  { mode: 'normals', classic: true },
+  { mode: 'quality', bounds: 'off' },
+  { sss: true, glow: true, dof: true, coneEpsilon: true, reflectionBounces: 3, aaSamples: 4 },
+  { classic: true, sss: true, glow: true, dof: true, bounds: 'off', reflectionBounces: 0 },
+  { shadows: false, ao: false, fog: false, reflectionBounces: 0, bounds: 'on' },
+  { countEvals: true },
+];
 
 describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) => {
   it('is a valid document with a camera, saved as a scene file', async () => {
@@ -21,12 +35,17 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
     await expect(compileGraph(preset.document, { target: 'snippet', bake: true }).code).toMatchFileSnapshot(`../golden/${id}.snippet-baked.glsl`);
   });
 
-  it('full shaders pass glslangValidator (GLSL ES 3.00 and 1.00)', () => {
+  it('full shaders of every variant pass glslangValidator (GLSL ES 3.00, 1.00 and shadertoy)', () => {
     const r = compileGraph(preset.document, { target: 'webgl2' });
     expect(glslangErrors(r.code)).toBeNull();
-    expect(glslangErrors(compileGraph(preset.document, { target: 'webgl1' }).code)).toBeNull();
     expect(glslangErrors(wrapScene(r.sceneCode, '100'))).toBeNull();
-  });
+    for (const v of VARIANTS) {
+      for (const target of ['webgl2', 'webgl1', 'shadertoy'] as const) {
+        const code = r.assemble(target, v).code;
+        expect(glslangErrors(target === 'shadertoy' ? wrapShadertoy(code) : code), `${target} ${JSON.stringify(v)}`).toBeNull();
+      }
+    }
+  }, 120_000);
 
   it('the camera looks at a surface (CPU ray from eye to target hits)', () => {
     const ev = createEvaluator(preset.document);
@@ -37,3 +56,4 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
     expect(hit).not.toBeNull();
   });
 });
+

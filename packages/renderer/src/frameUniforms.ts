@@ -1,8 +1,8 @@
-import type { CompileResult, PackedUniforms } from '@sdfgraph/compiler';
+import type { CompileResult, PackedUniforms, ShaderFeatures } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import type { UniformValues } from './backend/types.js';
 import { cameraFromDocument, cameraUniforms, type CameraState } from './camera.js';
-import { normalizeOptions, optionsFromSettings, optionUniforms, type RenderOptions } from './options.js';
+import { featuresOf, normalizeOptions, optionsFromSettings, optionUniforms, type RenderOptions } from './options.js';
 
 /** Everything one frame's uniforms depend on. */
 export interface FrameState {
@@ -16,7 +16,10 @@ export interface FrameState {
   time: number;
 }
 
-/** Whether the bounding-sphere march applies (paper 3.3.3): `auto` turns it on for bounded scenes. */
+/**
+ * Whether the bounding-sphere march applies (paper 3.3.3): `auto` turns it on for bounded scenes. The
+ * shader's variant decides it at compile time (usesBounds) and skips a scene bound of radius 0 (none).
+ */
 export function boundsActive(options: RenderOptions, bounded: boolean, sceneBound: PackedUniforms['sceneBound']): boolean {
   if (!sceneBound || options.bounds === 'off') return false;
   return options.bounds === 'on' || bounded;
@@ -35,7 +38,6 @@ export function frameUniforms(s: FrameState): UniformValues {
     sg_stepFactor: s.packed.stepFactor,
     sg_slowBound: s.packed.slowBound ?? [0, 0, 0, 1e10],
     sg_sceneBound: s.packed.sceneBound ?? [0, 0, 0, 0],
-    sg_useBounds: boundsActive(s.options, s.bounded, s.packed.sceneBound),
   };
 }
 
@@ -56,4 +58,12 @@ function withoutCulling(bounds: Float32Array): Float32Array {
  */
 export function documentUniforms(doc: Pick<SceneDocument, 'render' | 'camera'>): Record<string, number | boolean | number[]> {
   return { ...optionUniforms(normalizeOptions(optionsFromSettings(doc.render).options)), ...cameraUniforms(cameraFromDocument(doc)) };
+}
+
+/**
+ * The shader variant a document's own `render` options choose, to go with documentUniforms in an
+ * export: `compileGraph(doc, { target: 'shadertoy', features: documentFeatures(doc), templateUniforms: documentUniforms(doc) })`.
+ */
+export function documentFeatures(doc: Pick<SceneDocument, 'render'>): ShaderFeatures {
+  return featuresOf(normalizeOptions(optionsFromSettings(doc.render).options));
 }

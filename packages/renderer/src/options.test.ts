@@ -1,6 +1,7 @@
 import { DEFAULT_FEATURES, TEMPLATE_UNIFORMS } from '@sdfgraph/compiler';
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_RENDER_OPTIONS, featuresDiffer, normalizeOptions, optionsFromSettings, optionUniforms, RENDER_OPTION_TABLE } from './options.js';
+import { documentFeatures } from './frameUniforms.js';
+import { DEFAULT_RENDER_OPTIONS, featuresDiffer, featuresOf, normalizeOptions, optionsFromSettings, optionUniforms, RENDER_OPTION_TABLE, withCodeOptionsOf } from './options.js';
 
 describe('render options', () => {
   it('takes uniform-backed defaults from the template and feature defaults from the compiler', () => {
@@ -47,9 +48,33 @@ describe('render options', () => {
 
   it('knows which options change code', () => {
     const a = normalizeOptions({});
-    expect(featuresDiffer(a, normalizeOptions({ fogDensity: 0.3, mode: 'steps', aperture: 0.2 }))).toBe(false);
-    expect(featuresDiffer(a, normalizeOptions({ aaSamples: 9 }))).toBe(true);
-    expect(featuresDiffer(a, normalizeOptions({ countEvals: true }))).toBe(true);
+    expect(featuresOf(a)).toEqual(DEFAULT_FEATURES);
+    // Values that vary smoothly stay uniforms: no recompile while a strength stays above 0.
+    expect(featuresDiffer(a, normalizeOptions({ fogDensity: 0.3, aoStrength: 7, lightDirection: [1, 1, 0], epsilon: 0.01, maxSteps: 50 }))).toBe(false);
+    for (const change of [{ aaSamples: 9 }, { countEvals: true }, { mode: 'steps' }, { classic: true }, { shadows: false }, { aoStrength: 0 }, { fogDensity: 0 }, { sssStrength: 0.5 }, { glowStrength: 1 }, { aperture: 0.2 }, { coneEpsilon: true }, { bounds: 'off' }] as const) {
+      expect(featuresDiffer(a, normalizeOptions(change)), JSON.stringify(change)).toBe(true);
+    }
+  });
+
+  it('gives options that draw the same picture the same variant', () => {
+    // Outside colour mode nothing is shaded, and the classic march has no cone.
+    const depth = normalizeOptions({ mode: 'depth' });
+    expect(featuresDiffer(depth, normalizeOptions({ mode: 'depth', fogDensity: 0, shadows: false, glowStrength: 2 }))).toBe(false);
+    expect(featuresOf(depth)).toMatchObject({ mode: 'depth', shadows: false, ao: false, fog: false });
+    expect(featuresDiffer(normalizeOptions({ classic: true }), normalizeOptions({ classic: true, coneEpsilon: true }))).toBe(false);
+  });
+
+  it('reads the variant of a document from its render block', () => {
+    expect(documentFeatures({})).toEqual(DEFAULT_FEATURES);
+    expect(documentFeatures({ render: { classic: true, fogDensity: 0, sssStrength: 0.4 } })).toEqual({ ...DEFAULT_FEATURES, classic: true, fog: false, sss: true });
+  });
+
+  it('puts back the code-choosing options only', () => {
+    const prev = normalizeOptions({});
+    const next = normalizeOptions({ mode: 'normals', aoStrength: 0, ambient: 0.5 });
+    const kept = withCodeOptionsOf(next, prev);
+    expect(kept).toEqual({ ...next, mode: 'color', aoStrength: prev.aoStrength });
+    expect(featuresDiffer(kept, prev)).toBe(false);
   });
 
   it('caps loop limits at the compiled step cap', () => {

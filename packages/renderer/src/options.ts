@@ -1,15 +1,15 @@
-import { DEFAULT_FEATURES, TEMPLATE_UNIFORMS, normalizeFeatures, type ShaderFeatures } from '@sdfgraph/compiler';
+import { DEFAULT_FEATURES, RENDER_MODES, TEMPLATE_UNIFORMS, normalizeFeatures, type RenderMode, type ShaderFeatures } from '@sdfgraph/compiler';
 import type { RenderSettings, Vec3 } from '@sdfgraph/graph';
 
 /**
  * Renderer options: one typed table with defaults, ranges and a line of help each, from which the
  * editor builds its controls. Options backed by a template uniform take their default from
- * shaders/raymarch/uniforms.glsl (the one place the shadertoy export also reads); features change
- * shader code (a recompile); the rest steer the renderer itself.
+ * shaders/raymarch/uniforms.glsl (the one place the shadertoy export also reads); options that
+ * choose code are features of the shader's variant (featuresOf: a recompile, which the renderer's
+ * program cache makes free when flipping back); the rest steer the renderer itself.
  */
 
-export type RenderMode = 'color' | 'depth' | 'steps' | 'normals' | 'quality';
-export const RENDER_MODES = ['color', 'depth', 'steps', 'normals', 'quality'] as const satisfies readonly RenderMode[];
+export { RENDER_MODES, type RenderMode };
 
 /** Every renderer option. */
 export interface RenderOptions {
@@ -69,7 +69,7 @@ interface BaseSpec {
   doc: string;
   /** The template uniform this option sets (its default comes from uniforms.glsl). */
   uniform?: string;
-  /** The shader feature this option is (changing it recompiles). */
+  /** The shader feature this option is (changing it recompiles; its default is DEFAULT_FEATURES'). */
   feature?: keyof ShaderFeatures;
 }
 interface NumberSpec extends BaseSpec {
@@ -102,15 +102,15 @@ type SpecFor<V> = [V] extends [boolean] ? BoolSpec : [V] extends [number] ? Numb
 export type OptionDescription = { key: keyof RenderOptions; default: RenderOptions[keyof RenderOptions] } & (NumberSpec | BoolSpec | EnumSpec<string> | VecSpec);
 
 const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
-  mode: { type: 'enum', options: RENDER_MODES, uniform: 'sg_mode', label: 'Mode', group: 'view', doc: 'Output: shaded colour, depth, march steps, normals or distance quality (| |grad f| - 1 |) (paper 3.3.2).' },
-  classic: { type: 'bool', uniform: 'sg_classic', label: 'Classic march', group: 'march', doc: "The paper's march exactly: step 0.7, fixed epsilon, one bounding sphere; no over-relaxation or cone." },
+  mode: { type: 'enum', options: RENDER_MODES, feature: 'mode', label: 'Mode', group: 'view', doc: 'Output: shaded colour, depth, march steps, normals or distance quality (| |grad f| - 1 |) (paper 3.3.2).' },
+  classic: { type: 'bool', feature: 'classic', label: 'Classic march', group: 'march', doc: "The paper's march exactly: step 0.7, fixed epsilon, one bounding sphere; no over-relaxation or cone." },
   maxSteps: { type: 'int', min: 1, max: 4096, uniform: 'sg_maxSteps', label: 'Max steps', group: 'march', doc: 'Steps before a ray gives up (capped by maxStepsCap).' },
   epsilon: { type: 'float', min: 1e-6, max: 0.1, log: true, uniform: 'sg_epsilon', label: 'Hit epsilon', group: 'march', doc: 'A ray hits when the distance falls below this.' },
   maxDistance: { type: 'float', min: 1, max: 10000, log: true, uniform: 'sg_maxDist', label: 'Max distance', group: 'march', doc: 'Rays stop at this distance.' },
   smoothing: { type: 'float', min: 0.1, max: 1, step: 0.01, uniform: 'sg_smoothing', label: 'Smoothing', group: 'march', doc: 'Fraction of the safe distance stepped; lower removes ripples at the cost of steps (paper 3.3.1).' },
   overRelaxation: { type: 'float', min: 1, max: 2, step: 0.01, uniform: 'sg_overRelax', label: 'Over-relaxation', group: 'march', doc: 'Largest over-relaxation: each step takes up to this many times the distance (2 / (1 + slope) from the last two steps), falling back when spheres stop overlapping; 1 = off (Keinert et al. 2014; Balint and Valasek 2018).' },
-  coneEpsilon: { type: 'bool', uniform: 'sg_coneEpsilon', label: 'Pixel cone epsilon', group: 'march', doc: 'Hit epsilon grows with the pixel footprint, so far and grazing rays stop sooner; silhouettes grow by half a pixel (Keinert et al. 2014).' },
-  bounds: { type: 'enum', options: ['auto', 'on', 'off'], default: 'auto', label: 'Bounding sphere', group: 'march', doc: 'March only inside the scene bounding sphere (paper 3.3.3); auto = on for bounded scenes.' },
+  coneEpsilon: { type: 'bool', feature: 'coneEpsilon', label: 'Pixel cone epsilon', group: 'march', doc: 'Hit epsilon grows with the pixel footprint, so far and grazing rays stop sooner; silhouettes grow by half a pixel (Keinert et al. 2014).' },
+  bounds: { type: 'enum', options: ['auto', 'on', 'off'], feature: 'bounds', label: 'Bounding sphere', group: 'march', doc: 'March only inside the scene bounding sphere (paper 3.3.3); auto = on for bounded scenes.' },
   depthRange: { type: 'float', min: 0.01, max: 10000, log: true, uniform: 'sg_depthRange', label: 'Depth range', group: 'view', doc: 'Distance shown as white in depth mode.' },
   stepsRange: { type: 'float', min: 1, max: 4096, uniform: 'sg_stepsRange', label: 'Steps legend', group: 'view', doc: 'Step count at the top (red) of the steps heat map.' },
   lightDirection: { type: 'vec3', uniform: 'sg_lightDir', label: 'Light direction', group: 'lighting', doc: 'Direction towards the (directional) light.' },
@@ -127,7 +127,7 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
   sssStrength: { type: 'float', min: 0, max: 5, step: 0.05, uniform: 'sg_sssStrength', label: 'Subsurface', group: 'effects', doc: 'Subsurface scattering strength; 0 = off (paper 3.5.5).' },
   sssStep: { type: 'float', min: 0.005, max: 2, log: true, uniform: 'sg_sssStep', label: 'Subsurface step', group: 'effects', doc: 'Sample spacing along the ray into the surface.' },
   sssColor: { type: 'color', uniform: 'sg_sssColor', label: 'Subsurface colour', group: 'effects', doc: 'Colour of the scattered light.' },
-  shadows: { type: 'bool', uniform: 'sg_shadows', label: 'Soft shadows', group: 'effects', doc: 'March towards the light for shadows (paper 3.5.6).' },
+  shadows: { type: 'bool', feature: 'shadows', label: 'Soft shadows', group: 'effects', doc: 'March towards the light for shadows (paper 3.5.6).' },
   shadowSoftness: { type: 'float', min: 1, max: 256, log: true, uniform: 'sg_shadowK', label: 'Shadow hardness k', group: 'effects', doc: 'Penumbra factor: small is soft, large is hard.' },
   shadowSteps: { type: 'int', min: 1, max: 4096, uniform: 'sg_shadowSteps', label: 'Shadow steps', group: 'effects', doc: 'Step limit of the shadow march (capped by maxStepsCap).' },
   shadowMaxDistance: { type: 'float', min: 0.1, max: 10000, log: true, uniform: 'sg_shadowMaxDist', label: 'Shadow distance', group: 'effects', doc: 'How far the shadow ray looks for occluders.' },
@@ -225,14 +225,45 @@ export function normalizeOptions(partial: Partial<Record<keyof RenderOptions, un
   return o;
 }
 
-/** The code-changing part of the options. */
+/**
+ * The code-choosing part of the options: the shader variant (normalized, so that options which draw
+ * the same picture give the same variant). An effect is on when its strength is above 0, so a
+ * strength slider recompiles only when it leaves or reaches 0.
+ */
 export function featuresOf(o: RenderOptions): ShaderFeatures {
-  return { reflectionBounces: o.reflectionBounces, aaSamples: o.aaSamples, countEvals: o.countEvals, maxStepsCap: o.maxStepsCap };
+  return normalizeFeatures({
+    mode: o.mode,
+    classic: o.classic,
+    shadows: o.shadows,
+    ao: o.aoStrength > 0,
+    sss: o.sssStrength > 0,
+    glow: o.glowStrength > 0,
+    fog: o.fogDensity > 0,
+    dof: o.aperture > 0,
+    coneEpsilon: o.coneEpsilon,
+    bounds: o.bounds,
+    reflectionBounces: o.reflectionBounces,
+    aaSamples: o.aaSamples,
+    countEvals: o.countEvals,
+    maxStepsCap: o.maxStepsCap,
+  });
 }
 
-/** True when two option sets need different shader code. */
+/** True when two option sets need different shader code (different variants). */
 export function featuresDiffer(a: RenderOptions, b: RenderOptions): boolean {
-  return a.reflectionBounces !== b.reflectionBounces || a.aaSamples !== b.aaSamples || a.countEvals !== b.countEvals || a.maxStepsCap !== b.maxStepsCap;
+  const fa = featuresOf(a);
+  const fb = featuresOf(b);
+  return (Object.keys(fa) as (keyof ShaderFeatures)[]).some((k) => fa[k] !== fb[k]);
+}
+
+/** The options featuresOf reads. */
+export const CODE_OPTIONS = ['mode', 'classic', 'shadows', 'aoStrength', 'sssStrength', 'glowStrength', 'fogDensity', 'aperture', 'coneEpsilon', 'bounds', 'reflectionBounces', 'aaSamples', 'countEvals', 'maxStepsCap'] as const satisfies readonly (keyof RenderOptions)[];
+
+/** `next` with the code-choosing options of `prev` (for a variant that failed to compile). */
+export function withCodeOptionsOf(next: RenderOptions, prev: RenderOptions): RenderOptions {
+  const out = { ...next } as Record<string, unknown>;
+  for (const k of CODE_OPTIONS) out[k] = prev[k];
+  return out as unknown as RenderOptions;
 }
 
 /** Options saved in a document's `render` block (unknown keys are reported, not applied). */

@@ -1,9 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { compileGraph } from '../compile.js';
 import { sampleDocument } from '../sample.js';
-import { glslangErrors } from '../testing/glslang.js';
+import { glslangErrors, wrapShadertoy } from '../testing/glslang.js';
 import { DEFAULT_FEATURES, type ShaderFeatures } from '../types.js';
-import { assembleShader, normalizeFeatures, parseTemplateUniforms, TEMPLATE_UNIFORMS } from './assemble.js';
+import { assembleShader, parseTemplateUniforms, TEMPLATE_UNIFORMS } from './assemble.js';
+import { normalizeFeatures } from './variant.js';
 
 // A hand-written scene that follows the CompileResult.sceneCode contract: a sphere and a box over a plane.
 const SCENE = `// hand-written test scene
@@ -21,16 +22,15 @@ vec4 sceneMaterial(vec3 p) { return vec4(0.8, 0.8, 0.8, 0.3); }
 const INFO = { paramVec4Count: 2, boundVec4Count: 1, bounded: false };
 const TOY_VALUES = { params: new Float32Array([0, 1, 0, 1, 2, 0.5, 0, 0.5]), bounds: new Float32Array(4), sceneBound: null, stepFactor: 1 };
 
-/** Wraps a shadertoy image shader the way shadertoy.com does, so glslang can check it. */
-function shadertoyHarness(code: string): string {
-  return `#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform int iFrame;\nout vec4 sg_toyOut;\n${code}\nvoid main() { mainImage(sg_toyOut, gl_FragCoord.xy); }\n`;
-}
+const shadertoyHarness = wrapShadertoy;
 
-function check(target: 'webgl1' | 'webgl2' | 'shadertoy', features: ShaderFeatures, scene = SCENE, info = INFO) {
+function check(target: 'webgl1' | 'webgl2' | 'shadertoy', features: ShaderFeatures, scene = SCENE, info: typeof INFO & { ground?: boolean } = INFO) {
   const { code, sceneLineOffset } = assembleShader(scene, info, target, features, target === 'shadertoy' ? TOY_VALUES : undefined);
-  expect(glslangErrors(target === 'shadertoy' ? shadertoyHarness(code) : code)).toBeNull();
+  expect(glslangErrors(target === 'shadertoy' ? shadertoyHarness(code) : code), `${target} ${JSON.stringify(features)}`).toBeNull();
   // Ends with a newline (drivers warn about a directive at end of file otherwise).
-  expect(code.endsWith('#endif\n')).toBe(true);
+  expect(code.endsWith('}\n')).toBe(true);
+  // The variant's conditionals are resolved: none is left for the driver.
+  expect(code).not.toMatch(/^#(el)?if.*SG_(MODE|CLASSIC|SHADOWS|AO|SSS|GLOW|FOG|DOF|CONE|BOUNDS|REFLECTION_BOUNCES|SHADERTOY)/m);
   // The scene's first line sits exactly at sceneLineOffset.
   expect(code.split('\n')[sceneLineOffset - 1]).toBe(scene.split('\n')[0]);
   return code;
@@ -38,12 +38,54 @@ function check(target: 'webgl1' | 'webgl2' | 'shadertoy', features: ShaderFeatur
 
 describe('assembleShader', () => {
   it('compiles as GLSL ES 1.00 and 3.00 for every code-changing feature', () => {
-    const variants: Partial<ShaderFeatures>[] = [{}, { reflectionBounces: 0 }, { reflectionBounces: 3 }, { aaSamples: 4 }, { aaSamples: 9 }, { countEvals: true }, { maxStepsCap: 64 }];
+    const variants: Partial<ShaderFeatures>[] = [
+      {},
+      { reflectionBounces: 0 },
+      { reflectionBounces: 3 },
+      { aaSamples: 4 },
+      { aaSamples: 9 },
+      { countEvals: true },
+      { maxStepsCap: 64 },
+      ...(['depth', 'steps', 'normals', 'quality'] as const).flatMap((mode) => [{ mode }, { mode, classic: true }]),
+      { classic: true },
+      { classic: true, reflectionBounces: 0, shadows: false, ao: false, fog: false },
+      { shadows: false, ao: false, fog: false, reflectionBounces: 0 },
+      { shadows: false, ao: false, reflectionBounces: 2 },
+      { sss: true, glow: true, dof: true, coneEpsilon: true },
+      { classic: true, sss: true, glow: true, dof: true },
+      { bounds: 'on' },
+      { bounds: 'off', classic: true },
+    ];
     for (const v of variants) {
       const f = { ...DEFAULT_FEATURES, ...v };
       check('webgl1', f);
       check('webgl2', f);
     }
+  });
+
+  it('holds only the code of its variant', () => {
+    const fast = check('webgl2', DEFAULT_FEATURES);
+    const classic = check('webgl2', { ...DEFAULT_FEATURES, classic: true });
+    // The fast march over-relaxes and finishes by secant steps; the classic one steps 0.7 f.
+    expect(fast).toContain('sg_relax(radius, prevRadius, stepLength)');
+    expect(fast).toContain('float tc = ta + (tb - ta) * ga / (ga - gb);');
+    expect(fast).not.toContain('SG_CLASSIC_STEP * abs(d)');
+    expect(classic).toContain('float radius = SG_CLASSIC_STEP * abs(d);');
+    expect(classic).not.toContain('sg_relax(radius, prevRadius, stepLength)');
+    // Tetrahedral normals (4 evaluations) against central differences (6).
+    expect(fast).toContain('for (int i = SG_ZERO; i < 4; i++) {');
+    expect(classic).toContain('for (int i = SG_ZERO; i < 6; i++) {');
+    // Effects off: their calls are gone; on: present.
+    expect(fast).not.toContain('sg_subsurface(p, rd, n, d0)');
+    expect(check('webgl2', { ...DEFAULT_FEATURES, sss: true })).toContain('sg_subsurface(p, rd, n, d0)');
+    const bare = check('webgl2', { ...DEFAULT_FEATURES, shadows: false, ao: false, fog: false });
+    for (const call of ['sg_softShadow(p', 'sg_ambientOcclusion(p', 'sg_fogKeep(h.t)', 'sg_concentricDisk(lens)', 'h.closest / max']) expect(bare, call).not.toContain(call);
+    expect(check('webgl2', { ...DEFAULT_FEATURES, dof: true })).toContain('sg_concentricDisk(lens)');
+    // Depth mode: no shading at all.
+    const depth = check('webgl2', { ...DEFAULT_FEATURES, mode: 'depth' });
+    expect(depth).toContain('return vec3(h.hit ? clamp(h.t / sg_depthRange, 0.0, 1.0) : 1.0);');
+    expect(depth).not.toContain('sg_light(mat.rgb');
+    expect(depth).not.toContain('sg_heat(h.steps');
   });
 
   it('starts each target with its header', () => {
@@ -63,22 +105,25 @@ describe('assembleShader', () => {
   });
 
   it('bakes every uniform as a constant for shadertoy', () => {
-    const code = assembleShader(SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadows: false } });
+    const code = assembleShader(SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowK: 8 } });
     expect(code.code).not.toMatch(/^\s*uniform /m);
     expect(code.code).toContain('const vec4 sg_P[2] = vec4[2](vec4(0.0, 1.0, 0.0, 1.0), vec4(2.0, 0.5, 0.0, 0.5));');
     expect(code.code).toContain('const vec3 sg_eye = vec3(1.0, 2.0, 3.0);');
     expect(code.code).toContain('const float sg_fogDensity = 0.25;');
-    expect(code.code).toContain('const bool sg_shadows = false;');
+    expect(code.code).toContain('const float sg_shadowK = 8.0;');
     expect(code.code).toContain('#define sg_time iTime');
     expect(code.code).toContain('#define sg_resolution iResolution.xy');
     expect(glslangErrors(shadertoyHarness(code.code))).toBeNull();
   });
 
-  it('enables the bound test in shadertoy only for bounded scenes with a sphere', () => {
+  it('marches inside the bound only for bounded scenes (bounds auto) or bounds on', () => {
+    const startsAtEntry = 'tmin = tEnter;';
     const bounded = assembleShader(SCENE, { ...INFO, bounded: true }, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, sceneBound: [0, 1, 0, 3] }).code;
-    expect(bounded).toContain('const bool sg_useBounds = true;');
+    expect(bounded).toContain(startsAtEntry);
     expect(bounded).toContain('const vec4 sg_sceneBound = vec4(0.0, 1.0, 0.0, 3.0);');
-    expect(assembleShader(SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, TOY_VALUES).code).toContain('const bool sg_useBounds = false;');
+    expect(assembleShader(SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, TOY_VALUES).code).not.toContain(startsAtEntry);
+    expect(assembleShader(SCENE, INFO, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'on' }).code).toContain(startsAtEntry);
+    expect(assembleShader(SCENE, { ...INFO, bounded: true }, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'off' }).code).not.toContain(startsAtEntry);
   });
 
   it('is deterministic', () => {
@@ -117,7 +162,14 @@ describe('template uniforms', () => {
 
 describe('normalizeFeatures', () => {
   it('clamps to what the template supports', () => {
-    expect(normalizeFeatures({ reflectionBounces: 7, aaSamples: 5, countEvals: false, maxStepsCap: 1e9 })).toEqual({ reflectionBounces: 3, aaSamples: 4, countEvals: false, maxStepsCap: 4096 });
-    expect(normalizeFeatures({ reflectionBounces: -1, aaSamples: 16, countEvals: true, maxStepsCap: 0 })).toEqual({ reflectionBounces: 0, aaSamples: 9, countEvals: true, maxStepsCap: 1 });
+    expect(normalizeFeatures({ ...DEFAULT_FEATURES, reflectionBounces: 7, aaSamples: 5, maxStepsCap: 1e9 })).toEqual({ ...DEFAULT_FEATURES, reflectionBounces: 3, aaSamples: 4, maxStepsCap: 4096 });
+    expect(normalizeFeatures({ ...DEFAULT_FEATURES, reflectionBounces: -1, aaSamples: 16, countEvals: true, maxStepsCap: 0 })).toEqual({ ...DEFAULT_FEATURES, reflectionBounces: 0, aaSamples: 9, countEvals: true, maxStepsCap: 1 });
+    expect(normalizeFeatures({ ...DEFAULT_FEATURES, mode: 'nope' as never, bounds: 'maybe' as never })).toEqual(DEFAULT_FEATURES);
+  });
+
+  it('turns off what the variant cannot show', () => {
+    const lit = { ...DEFAULT_FEATURES, sss: true, glow: true, coneEpsilon: true };
+    expect(normalizeFeatures({ ...lit, mode: 'steps' })).toEqual({ ...DEFAULT_FEATURES, mode: 'steps', shadows: false, ao: false, fog: false, coneEpsilon: true });
+    expect(normalizeFeatures({ ...lit, classic: true }).coneEpsilon).toBe(false);
   });
 });

@@ -26,3 +26,8 @@ export function wrapScene(sceneCode: string, version: '100' | '300'): string {
     ? `#version 100\nprecision highp float;\n${sceneCode}\nvoid main() { ${call} gl_FragColor = vec4(d) + m; }\n`
     : `#version 300 es\nprecision highp float;\nout vec4 sg_out;\n${sceneCode}\nvoid main() { ${call} sg_out = vec4(d) + m; }\n`;
 }
+
+/** Wraps a shadertoy image shader the way shadertoy.com does (its uniforms, a main calling mainImage), so glslang can check it. */
+export function wrapShadertoy(code: string): string {
+  return `#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform int iFrame;\nout vec4 sg_toyOut;\n${code}\nvoid main() { mainImage(sg_toyOut, gl_FragCoord.xy); }\n`;
+}
