@@ -112,18 +112,38 @@ function findForbiddenKey(root: unknown, tree: boolean): string | null {
 function forbiddenKeyHolder(root: unknown, seen: Set<object> | null): object | null {
   const stack: unknown[] = [root];
   let visits = 0;
-  while (stack.length > 0 && visits++ < MAX_VISITS) {
-    const value = stack.pop();
-    if (value === null || typeof value !== 'object' || seen?.has(value)) continue;
+  const fresh = (value: object): boolean => {
+    if (seen?.has(value)) return false;
     seen?.add(value);
-    const record = value as Record<string | number, unknown>;
-    if (isDenseArray(value)) {
-      for (let i = 0; i < value.length; i++) if (typeof value[i] === 'object') stack.push(value[i]);
-      continue;
+    visits++;
+    return true;
+  };
+  /** Reads an object's own keys (as Object.keys lists them), stacking its object values; true at a forbidden key. */
+  const holdsForbidden = (value: object): boolean => {
+    for (const key in value) {
+      if (!Object.hasOwn(value, key)) continue;
+      if (FORBIDDEN_KEYS.has(key)) return true;
+      const child = (value as Record<string, unknown>)[key];
+      if (typeof child === 'object' && child !== null) stack.push(child);
     }
-    for (const key of Object.keys(value)) {
-      if (!Array.isArray(value) && FORBIDDEN_KEYS.has(key)) return value;
-      if (typeof record[key] === 'object') stack.push(record[key]);
+    return false;
+  };
+  while (stack.length > 0 && visits < MAX_VISITS) {
+    const value = stack.pop();
+    if (typeof value !== 'object' || value === null || !fresh(value)) continue;
+    if (!Array.isArray(value)) {
+      if (holdsForbidden(value)) return value;
+    } else if (isDenseArray(value)) {
+      for (let i = 0; i < value.length; i++) {
+        const child = value[i];
+        if (typeof child !== 'object' || child === null) continue;
+        // An object in a list is read where it is found rather than stacked: a 4 MB list of a million
+        // small objects would otherwise pass them all through the stack, most of the walk's time.
+        if (Array.isArray(child)) stack.push(child);
+        else if (fresh(child) && holdsForbidden(child)) return child;
+      }
+    } else {
+      for (const key of Object.keys(value)) stack.push((value as unknown as Record<string, unknown>)[key]);
     }
   }
   return null;
