@@ -1,8 +1,9 @@
 // `node scripts/benchParse.mjs [--runs N]`: times the CPU-side limits of docs/reliability.md ("Evaluation and
 // parsing limits"): parseDocument on 4 MB files of one array, the same file opened from a share link, and
 // the CPU evaluator on a chain of smooth unions that share both inputs. Bundles the TypeScript sources with
-// esbuild (no build needed) and prints the median time of N runs (5 by default) and the heap each run leaves
-// allocated (garbage included; run with --expose-gc for a clean baseline). JSON.parse alone is the floor.
+// esbuild (no build needed) and prints the median wall time of N runs (5 by default), the process's CPU time
+// (steadier on a busy machine; it includes the collector's threads) and the heap each run leaves allocated
+// (garbage included; run with --expose-gc for a clean baseline). JSON.parse alone is the floor.
 import { build } from 'esbuild';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -56,17 +57,21 @@ try {
   ];
   for (const [name, run] of cases) {
     const times = [];
+    const cpu = [];
     const heaps = [];
     for (let i = 0; i < runs; i++) {
       globalThis.gc?.();
       const heap = process.memoryUsage().heapUsed;
       const start = performance.now();
+      const cpuStart = process.cpuUsage();
       run();
+      const used = process.cpuUsage(cpuStart);
       times.push(performance.now() - start);
+      cpu.push((used.user + used.system) / 1000);
       heaps.push(process.memoryUsage().heapUsed - heap);
     }
     const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-    console.log(`${name}: ${median(times).toFixed(1)} ms, heap +${(median(heaps) / 1024 / 1024).toFixed(0)} MB (median of ${runs})`);
+    console.log(`${name}: ${median(times).toFixed(1)} ms (CPU ${median(cpu).toFixed(1)} ms), heap +${(median(heaps) / 1024 / 1024).toFixed(0)} MB (median of ${runs})`);
   }
 } finally {
   rmSync(out, { recursive: true, force: true });
