@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { serializeDocument, validateGraph } from '@sdfgraph/graph';
-import { CATALOG, compileGraph, createEvaluator, type ShaderFeatures } from '@sdfgraph/compiler';
+import { CATALOG, compileGraph, createEvaluator, DEFAULT_FEATURES, type ShaderFeatures } from '@sdfgraph/compiler';
 import { glslangErrors, wrapScene, wrapShadertoy } from '../../compiler/src/testing/glslang.js';
 import { PRESETS } from './index.js';
 
@@ -26,12 +26,10 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
     await expect(serializeDocument(preset.document)).toMatchFileSnapshot(`../scenes/${id}.sdfgraph.json`);
   });
 
-  it('compiles for every target to the committed golden GLSL', async () => {
-    for (const target of ['webgl2', 'webgl1', 'snippet', 'shadertoy'] as const) {
-      const r = compileGraph(preset.document, { target });
-      expect(r.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
-      await expect(r.code).toMatchFileSnapshot(`../golden/${id}.${target}.glsl`);
-    }
+  it('compiles to the committed golden scene code', async () => {
+    const r = compileGraph(preset.document, { target: 'snippet' });
+    expect(r.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
+    await expect(r.code).toMatchFileSnapshot(`../golden/${id}.snippet.glsl`);
     await expect(compileGraph(preset.document, { target: 'snippet', bake: true }).code).toMatchFileSnapshot(`../golden/${id}.snippet-baked.glsl`);
   });
 
@@ -57,3 +55,22 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
   });
 });
 
+// The template is shared by every preset, so it is snapshot once per target (and once for the classic
+// march), on paper-menger: a bounded scene over a split-off ground plane. A template change then
+// reads as one diff per target; the scenes' own code is in each preset's snippet golden.
+describe('the assembled ray-march shader', () => {
+  const menger = PRESETS.find((p) => p.id === 'paper-menger')!.document;
+
+  it('is the committed golden shader for each target and for the classic march', async () => {
+    for (const target of ['webgl2', 'webgl1', 'shadertoy'] as const) {
+      await expect(compileGraph(menger, { target }).code).toMatchFileSnapshot(`../golden/template.${target}.glsl`);
+    }
+    await expect(compileGraph(menger, { target: 'webgl2', features: { classic: true } }).code).toMatchFileSnapshot('../golden/template.webgl2-classic.glsl');
+  });
+
+  it('keeps the default fast colour shader small', () => {
+    // 40,240 bytes before variants (every option a uniform, every branch compiled in, comments and all).
+    const code = compileGraph(menger, { target: 'webgl2', features: DEFAULT_FEATURES }).code;
+    expect(code.length).toBeLessThan(16_500);
+  });
+});
