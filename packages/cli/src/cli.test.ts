@@ -67,6 +67,14 @@ describe('sdfgraph CLI', () => {
     expect(bad.stderr).toContain('unknown target "hlsl"');
   });
 
+  it("compile: full shaders are the variant of the scene's render options", () => {
+    const doc = { ...sampleDocument('op.smoothUnion'), render: { classic: true, mode: 'depth' as const } };
+    const r = run('compile', file('classic.sdfgraph.json', serializeDocument(doc)), '--target', 'webgl2');
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe(compileGraph(doc, { target: 'webgl2', features: { classic: true, mode: 'depth', shadows: false, ao: false, fog: false } }).code);
+    expect(r.stdout).toContain('// sdfgraph ray-march shader (webgl2): mode depth, classic march,');
+  });
+
   it('eval: one distance per point, equal to the CPU evaluator', () => {
     const r = run('eval', good, '0,0,0', '3,0,0', '-1.5,2,0.25');
     expect(r.status).toBe(0);

@@ -15,7 +15,7 @@ export {
 } from './options.js';
 export { DEFAULT_CAMERA, normalizeCamera, cameraFromDocument, cameraRay, cameraBasis, type CameraState } from './camera.js';
 export { mapShaderLog, type ShaderProblem, type ShaderErrorReport } from './shaderErrors.js';
-export { frameUniforms, boundsActive, documentUniforms } from './frameUniforms.js';
+export { frameUniforms, boundsActive, documentUniforms, documentFeatures } from './frameUniforms.js';
 export { FrameCost, GUARD_SCALE } from './adaptive.js';
 export type { RenderFramesOptions } from './RaymarchRenderer.js';
 export type { PickResult } from './picking.js';

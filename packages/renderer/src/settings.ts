@@ -4,5 +4,5 @@
  * tools, which must start quickly (the package's main entry loads three.js).
  */
 export { RENDER_OPTION_TABLE, DEFAULT_RENDER_OPTIONS, RENDER_MODES, normalizeOptions, type RenderOptions, type RenderMode, type OptionDescription } from './options.js';
-export { documentUniforms } from './frameUniforms.js';
+export { documentUniforms, documentFeatures } from './frameUniforms.js';
 export { MAX_SAMPLES, type RenderRequest, type RenderResponse, type TimingResponse } from './headless/protocol.js';

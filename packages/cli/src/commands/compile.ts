@@ -1,6 +1,6 @@
 import { compileGraph, type Target } from '@sdfgraph/compiler';
 import { formatDiagnostics } from '@sdfgraph/graph';
-import { documentUniforms } from '@sdfgraph/renderer/settings';
+import { documentFeatures, documentUniforms } from '@sdfgraph/renderer/settings';
 import { readScene, UserError, writeOut } from '../io.js';
 
 const TARGETS: Target[] = ['webgl2', 'webgl1', 'snippet', 'shadertoy'];
@@ -11,7 +11,8 @@ export function compileCommand(file: string, opts: { target?: string; bake?: boo
   if (!TARGETS.includes(target)) throw new UserError(`unknown target "${opts.target}"; choose one of ${TARGETS.join(', ')}`);
   const doc = readScene(file);
   // Shadertoy has no uniforms: bake the scene's saved camera and render options into the export.
-  const r = compileGraph(doc, { target, bake: opts.bake ?? false, templateUniforms: target === 'shadertoy' ? documentUniforms(doc) : undefined });
+  // Full shaders are the variant the document's render options choose (as the editor draws it).
+  const r = compileGraph(doc, { target, bake: opts.bake ?? false, features: documentFeatures(doc), templateUniforms: target === 'shadertoy' ? documentUniforms(doc) : undefined });
   const warnings = r.diagnostics.filter((d) => d.severity === 'warning');
   if (warnings.length) process.stderr.write(formatDiagnostics(warnings) + '\n');
   if (!r.ok) throw new UserError(`cannot compile ${file}:\n${formatDiagnostics(r.diagnostics.filter((d) => d.severity === 'error'))}`);
