@@ -26,7 +26,7 @@ export function gpuSceneText(id: string, doc: SceneDocument, mode: BenchMode, si
   const result = scene ? sceneCodeResult(scene) : compileGraph(doc, { target: 'webgl2' });
   if (!result.ok) throw new Error(`preset ${id} does not compile`);
   const options = normalizeOptions({ ...optionsFromSettings(doc.render).options, ...MODE_OPTIONS[mode], ...boundsOption(!!scene), countEvals: count });
-  const shader = result.assemble('webgl2', { reflectionBounces: options.reflectionBounces, aaSamples: options.aaSamples, countEvals: count, maxStepsCap: options.maxStepsCap });
+  const shader = result.assemble('webgl2', featuresOf(options));
   const uniforms = frameUniforms({ options, camera: cameraFromDocument(doc), packed: result.packUniforms(doc, 0), bounded: result.bounded, width: size[0], height: size[1], frame: 0, time: 0 });
   return sceneFileText(id, mode, size, count, uniforms, shader.code);
 }
