@@ -33,7 +33,7 @@ export function Banners() {
           <strong>The autosaved scene could not be opened.</strong>
           <div className="sg-banner-body">
             {unreadable.draftId
-              ? 'It is kept unchanged under Drafts, and the editor opened the default scene instead. Download it to fix it by hand; the problems:'
+              ? 'It is kept unchanged under Drafts, and the editor opened without it. Download it to fix it by hand; the problems:'
               : 'Browser storage refused to keep it as a draft, so download it now: it is only in this tab. The problems:'}
             <ul className="sg-banner-problems" aria-label="Problems of the saved scene">
               {unreadable.lines.map((line, i) => (

@@ -35,7 +35,7 @@ export function Toolbar() {
           Presets
         </button>
         {drafts > 0 && (
-          <button type="button" onClick={() => ui.getState().openDialog('drafts')} title="Versions kept aside when two tabs saved the same scene">
+          <button type="button" onClick={() => ui.getState().openDialog('drafts')} title="Versions of the scene kept aside so that nothing is lost (save conflicts, scenes opened over your work, a saved scene that did not open)">
             Drafts ({drafts})
           </button>
         )}

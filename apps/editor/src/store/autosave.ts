@@ -1,5 +1,5 @@
 import { createStore, type StoreApi } from 'zustand/vanilla';
-import { formatDiagnostics, type Catalog, type SceneDocument } from '@sdfgraph/graph';
+import { formatDiagnostics, type Catalog, type Diagnostic, type SceneDocument } from '@sdfgraph/graph';
 import type { DocumentStore } from './documentStore';
 import { createDrafts, updateIn, type Draft, type Drafts } from './drafts';
 import { clearLastEdit, dropLastEdit, readLastEdits, reconcileLastEdits, writeLastEdit, type SyncStorage } from './lastEdit';
@@ -190,7 +190,7 @@ export function createAutosave(
   };
 
   /** A stored scene that does not parse: kept as a draft and reported, never dropped. */
-  const keepUnreadable = async (text: string, savedAt: number, id: string, errors: Parameters<typeof formatDiagnostics>[0]): Promise<boolean> => {
+  const keepUnreadable = async (text: string, savedAt: number, id: string, errors: readonly Diagnostic[]): Promise<boolean> => {
     const draftId = `unreadable-${id}`;
     const kept = await keepDraft({ id: draftId, name: nameIn(text), text, savedAt: savedAt || now(), reason: 'unreadable' });
     const lines = formatDiagnostics(errors.slice(0, 5)).split('\n');

@@ -167,7 +167,7 @@ describe('document store', () => {
       // 900 nodes of about 700 bytes each: 0.6 MB more.
       const many = { ...frag, nodes: Array.from({ length: 900 }, (_, i) => ({ ...frag.nodes[0], id: `n${i}` })) };
       const before = s.getState().doc;
-      expect(s.getState().insertFragment(many, { x: 0, y: 0 })).toMatch(/^The paste was refused: The scene would be 4\.\d MB, and a scene file holds at most 4\.0 MB\.$/);
+      expect(s.getState().insertFragment(many, { x: 0, y: 0 })).toMatch(/^The paste was refused\. The scene would be 4\.\d MB, and a scene file holds at most 4\.0 MB\.$/);
       expect(s.getState().doc).toBe(before);
     });
   });

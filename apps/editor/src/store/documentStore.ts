@@ -191,7 +191,7 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
           const r = insertFragment(get().doc, catalog, fragment, offset);
           if (typeof r === 'string') return r;
           const tooLarge = sizeProblem(r.doc);
-          if (tooLarge) return `The paste was refused: ${tooLarge}`;
+          if (tooLarge) return `The paste was refused. ${tooLarge}`;
           set({ doc: r.doc, selection: [...r.ids.values()], selectedEdges: [] });
           return r.ids;
         },
