@@ -8,6 +8,7 @@ import { referenceSceneText, writeReferenceScenes } from './gpuExport.js';
 import { shadertoyWebgl2 } from './rawShader.js';
 import { REFERENCE_PRESETS, referenceSource, shadertoyExport } from './reference.js';
 import { REFERENCE_BEGIN, REFERENCE_END, spliceReferenceSection } from './referenceReport.js';
+import { referenceRunOptions } from './referenceRun.js';
 
 const preset = (id: string) => PRESETS.find((p) => p.id === id)!;
 
@@ -76,5 +77,19 @@ describe('spliceReferenceSection', () => {
   it('puts a first section before the native GPU section, or at the end', () => {
     expect(spliceReferenceSection('# r\n\n## Notes\n\n- a\n\n## Native GPU benchmark (bench/gpu)\n\nt\n', section)).toBe(`# r\n\n## Notes\n\n- a\n\n${section}\n\n## Native GPU benchmark (bench/gpu)\n\nt\n`);
     expect(spliceReferenceSection('# r\n\ntext', section)).toBe(`# r\n\ntext\n\n${section}\n`);
+  });
+});
+
+describe('referenceRunOptions', () => {
+  it('takes the first size, at most 500 wide in a full run, and 3 rounds of 3 frames by default', () => {
+    expect(referenceRunOptions({ sizes: '500x400,1920x1080' }, 'bench')).toEqual({ size: [500, 400], rounds: 3, frames: 3, wanted: null, out: 'bench', images: false });
+    expect(referenceRunOptions({ sizes: '1920x1080' }, 'bench').size).toEqual([500, 400]);
+    expect(referenceRunOptions({ only: 'reference', sizes: '1920x1080', rounds: '2', presets: 'mandelbulb' }, 'o')).toMatchObject({ size: [1920, 1080], rounds: 2, wanted: ['mandelbulb'] });
+    expect(referenceRunOptions({ quick: true }, 'o')).toMatchObject({ size: [200, 160], rounds: 1, frames: 1 });
+  });
+  it('refuses an unknown section and counts out of range, naming the flag', () => {
+    expect(() => referenceRunOptions({ only: 'scaling' }, 'o')).toThrow('--only takes one of: reference (got "scaling")');
+    expect(() => referenceRunOptions({ rounds: '0' }, 'o')).toThrow('--rounds must be a whole number 1..100 (got "0")');
+    expect(() => referenceRunOptions({ frames: '2.5' }, 'o')).toThrow('--frames must be a whole number 1..1000 (got "2.5")');
   });
 });
