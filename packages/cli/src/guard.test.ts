@@ -35,13 +35,21 @@ async function signalDuringRender(signal: NodeJS.Signals): Promise<{ code: numbe
   let stderr = '';
   child.stderr.on('data', (d) => (stderr += d));
   const exited = new Promise<number | null>((resolve) => child.on('exit', (code) => resolve(code)));
-  for (let i = 0; i < 600 && childrenOf(child.pid!).length === 0; i++) await sleep(100);
-  const browser = childrenOf(child.pid!);
-  await sleep(3000); // the harness loads and the heavy shader compiles and draws
-  child.kill(signal);
-  const code = await exited;
-  for (let i = 0; i < 50 && browser.some(alive); i++) await sleep(100);
-  return { code, stderr, browser };
+  let browser: number[] = [];
+  try {
+    for (let i = 0; i < 600 && browser.length === 0; i++) {
+      await sleep(100);
+      browser = childrenOf(child.pid!);
+    }
+    await sleep(3000); // the harness loads and the heavy shader compiles and draws
+    child.kill(signal);
+    const code = await Promise.race([exited, sleep(30000, 'hung' as const)]);
+    for (let i = 0; i < 50 && browser.some(alive); i++) await sleep(100);
+    return { code: code === 'hung' ? null : code, stderr, browser };
+  } finally {
+    // A CLI that ignored the signal must not keep drawing the heaviest scene under the next test.
+    for (const pid of [child.pid!, ...browser].filter(alive)) process.kill(pid, 'SIGKILL');
+  }
 }
 
 describe('render stops cleanly', () => {
