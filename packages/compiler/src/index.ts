@@ -7,5 +7,5 @@ export { CATEGORIES, type KindDef, type Category, type Bound, type Sphere } from
 export { glslFloat } from './emit/format.js';
 export { kindsMarkdown } from './docs.js';
 export { sampleDocument, type SampleVariant } from './sample.js';
-export { assembleShader, parseTemplateUniforms, TEMPLATE_UNIFORMS, type AssembleInfo, type TemplateUniform, type TemplateUniformType, type ShadertoyValues } from './emit/assemble.js';
+export { assembleShader, parseTemplateUniforms, shadertoySceneInputs, TEMPLATE_UNIFORMS, type AssembleInfo, type TemplateUniform, type TemplateUniformType, type ShadertoyValues } from './emit/assemble.js';
 export { normalizeFeatures, usesBounds, AA_SAMPLES } from './emit/variant.js';

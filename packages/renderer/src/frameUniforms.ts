@@ -54,7 +54,7 @@ function withoutCulling(bounds: Float32Array): Float32Array {
 /**
  * The template uniforms a document's own view implies (its `render` options and `camera`), for
  * baking into the shadertoy target:
- * `assembleShader(r.sceneCode, r, 'shadertoy', features, { ...r.packUniforms(doc, 0), uniforms: documentUniforms(doc) })`.
+ * `compileGraph(doc, { target: 'shadertoy', features: documentFeatures(doc), templateUniforms: documentUniforms(doc) })`.
  */
 export function documentUniforms(doc: Pick<SceneDocument, 'render' | 'camera'>): Record<string, number | boolean | number[]> {
   return { ...optionUniforms(normalizeOptions(optionsFromSettings(doc.render).options)), ...cameraUniforms(cameraFromDocument(doc)) };

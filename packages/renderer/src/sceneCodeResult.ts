@@ -13,7 +13,9 @@ export interface SceneCodeInput {
 
 /**
  * Wraps hand-written scene code as a CompileResult so the renderer (and the template tests) can run
- * it without a graph. lineMap maps every line to null.
+ * it without a graph. lineMap maps every line to null. Its shadertoy shader keeps the code's own
+ * declarations (shadertoy has no uniforms, so a scene for it must declare its inputs as constants,
+ * as shadertoySceneInputs writes them).
  */
 export function sceneCodeResult(input: SceneCodeInput): CompileResult {
   const packed: PackedUniforms = {

@@ -3,7 +3,8 @@ import { compileGraph } from '../compile.js';
 import { sampleDocument } from '../sample.js';
 import { glslangErrors, wrapShadertoy } from '../testing/glslang.js';
 import { DEFAULT_FEATURES, type ShaderFeatures } from '../types.js';
-import { assembleShader, parseTemplateUniforms, TEMPLATE_UNIFORMS } from './assemble.js';
+import { assembleShader, parseTemplateUniforms, shadertoySceneInputs, TEMPLATE_UNIFORMS } from './assemble.js';
+import { glslFloat } from './format.js';
 import { normalizeFeatures } from './variant.js';
 
 // A hand-written scene that follows the CompileResult.sceneCode contract: a sphere and a box over a plane.
@@ -20,11 +21,16 @@ float sdScene(vec3 p) {
 vec4 sceneMaterial(vec3 p) { return vec4(0.8, 0.8, 0.8, 0.3); }
 `;
 const INFO = { paramVec4Count: 2, boundVec4Count: 1, bounded: false };
-const TOY_VALUES = { params: new Float32Array([0, 1, 0, 1, 2, 0.5, 0, 0.5]), bounds: new Float32Array(4), sceneBound: null, stepFactor: 1 };
+const TOY_VALUES = { sceneBound: null, stepFactor: 1 };
+// The scene as the shadertoy target takes it: its inputs as constants, line for line.
+const TOY_SCENE = SCENE.split('\n')
+  .map((line, i) => (i >= 1 && i <= 3 ? shadertoySceneInputs(2, 1, new Float32Array([0, 1, 0, 1, 2, 0.5, 0, 0.5]), new Float32Array(4))[i - 1] : line))
+  .join('\n');
 
 const shadertoyHarness = wrapShadertoy;
 
 function check(target: 'webgl1' | 'webgl2' | 'shadertoy', features: ShaderFeatures, scene = SCENE, info: typeof INFO & { ground?: boolean } = INFO) {
+  if (target === 'shadertoy' && scene === SCENE) scene = TOY_SCENE;
   const { code, sceneLineOffset } = assembleShader(scene, info, target, features, target === 'shadertoy' ? TOY_VALUES : undefined);
   expect(glslangErrors(target === 'shadertoy' ? shadertoyHarness(code) : code), `${target} ${JSON.stringify(features)}`).toBeNull();
   // Ends with a newline (drivers warn about a directive at end of file otherwise).
@@ -105,7 +111,7 @@ describe('assembleShader', () => {
   });
 
   it('bakes every uniform as a constant for shadertoy', () => {
-    const code = assembleShader(SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowK: 8 } });
+    const code = assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowK: 8 } });
     expect(code.code).not.toMatch(/^\s*uniform /m);
     expect(code.code).toContain('const vec4 sg_P[2] = vec4[2](vec4(0.0, 1.0, 0.0, 1.0), vec4(2.0, 0.5, 0.0, 0.5));');
     expect(code.code).toContain('const vec3 sg_eye = vec3(1.0, 2.0, 3.0);');
@@ -118,10 +124,10 @@ describe('assembleShader', () => {
 
   it('marches inside the bound only for bounded scenes (bounds auto) or bounds on', () => {
     const startsAtEntry = 'tmin = tEnter;';
-    const bounded = assembleShader(SCENE, { ...INFO, bounded: true }, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, sceneBound: [0, 1, 0, 3] }).code;
+    const bounded = assembleShader(TOY_SCENE, { ...INFO, bounded: true }, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, sceneBound: [0, 1, 0, 3] }).code;
     expect(bounded).toContain(startsAtEntry);
     expect(bounded).toContain('const vec4 sg_sceneBound = vec4(0.0, 1.0, 0.0, 3.0);');
-    expect(assembleShader(SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, TOY_VALUES).code).not.toContain(startsAtEntry);
+    expect(assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, TOY_VALUES).code).not.toContain(startsAtEntry);
     expect(assembleShader(SCENE, INFO, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'on' }).code).toContain(startsAtEntry);
     expect(assembleShader(SCENE, { ...INFO, bounded: true }, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'off' }).code).not.toContain(startsAtEntry);
   });
@@ -140,6 +146,23 @@ describe('assembleShader', () => {
         expect(a.code.split('\n')[a.sceneLineOffset - 1]).toBe(r.sceneCode.split('\n')[0]);
       }
     }
+  });
+
+  it('emits the shadertoy scene with its inputs as constants, line for line with the uniform scene', () => {
+    const doc = sampleDocument('op.smoothUnion');
+    const r = compileGraph(doc, { target: 'webgl2' });
+    const a = r.assemble('shadertoy');
+    expect(a.code).not.toMatch(/^\s*uniform /m);
+    const toy = a.code.split('\n').slice(a.sceneLineOffset - 1);
+    const lines = r.sceneCode.split('\n').slice(0, -1);
+    // Only the three input lines differ, so the scene's lineMap holds for both.
+    lines.forEach((line, i) => {
+      if (i < 1 || i > 3) expect(toy[i], `line ${i + 1}`).toBe(line);
+    });
+    const params = r.packUniforms(doc, 0).params;
+    expect(toy[1]).toBe(`const vec4 sg_P[${r.paramVec4Count}] = vec4[${r.paramVec4Count}](${Array.from({ length: r.paramVec4Count }, (_, i) => `vec4(${Array.from(params.subarray(4 * i, 4 * i + 4), glslFloat).join(', ')})`).join(', ')});`);
+    expect(toy[2]).toMatch(new RegExp(`^const vec4 sg_B\\[${r.boundVec4Count}\\] = vec4\\[${r.boundVec4Count}\\]\\(vec4\\(`));
+    expect(toy[3]).toBe('#define sg_time iTime');
   });
 });
 
