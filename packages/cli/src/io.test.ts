@@ -1,8 +1,8 @@
 import { spawnSync } from 'node:child_process';
-import { closeSync, mkdtempSync, openSync, ftruncateSync, writeFileSync } from 'node:fs';
+import { closeSync, ftruncateSync, mkdtempSync, openSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import { sampleDocument } from '@sdfgraph/compiler';
 import { LIMITS, serializeDocument } from '@sdfgraph/graph';
 
@@ -23,6 +23,8 @@ function sparse(name: string, bytes: number): string {
 }
 
 describe('reading scene files', () => {
+  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
   it('refuses a 1.9 GB file from its size, before reading it', () => {
     const big = sparse('big.sdfgraph.json', 1900 * 1024 * 1024);
     const t0 = performance.now();
