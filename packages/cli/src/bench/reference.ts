@@ -31,7 +31,10 @@ export interface ReferenceRow {
   msPerFrame: number;
   /** Every round's median frame, ms. */
   roundMs: number[];
-  /** The lowest over the rounds of a new shader's first frame minus the same frame again, ms. */
+  /**
+   * A new shader's first frame minus the same frame again, ms: the median over the rounds (not the
+   * lowest: on a loaded machine one slow frame can bring a round's difference to 0).
+   */
   compileMs: number;
   roundCompileMs: number[];
   /** Mean absolute difference from the reference's picture per RGB byte (0..255); 0 for the reference. */
@@ -152,7 +155,7 @@ export async function benchReference(h: Harness, presets: readonly { id: string;
         size: sizeName(s.size),
         msPerFrame: Math.min(...ms.map((m) => m.ms)),
         roundMs: ms.map((m) => m.ms),
-        compileMs: Math.min(...ms.map((m) => m.compileMs)),
+        compileMs: median(ms.map((m) => m.compileMs)),
         roundCompileMs: ms.map((m) => m.compileMs),
         meanAbsError: meanAbsError(images.get(`${p.id}/${kind}`)!, reference),
       });

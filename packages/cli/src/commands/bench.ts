@@ -36,7 +36,7 @@ export function registerBench(program: Command, setCode: (code: number) => void)
     .option('--cull-styles [dir]', 'only write the scaling scenes in every culling style for bench/gpu (default bench/gpu/cull)')
     .option('--counts', 'with --cull-styles: also the builds that count evaluations, primitives and culling spheres')
     .option('--only <section>', 'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and hand-written shaders)')
-    .option('--rounds <n>', 'interleaved rounds of the reference comparison, best taken (default 3; --quick 1)')
+    .option('--rounds <n>', 'interleaved rounds of the reference comparison: best frame, median compile (default 3; --quick 1)')
     .description('benchmark marching: evaluations per pixel, frame and compile times, error against a reference')
     .action(async (opts: BenchCommandOptions) => {
       // The benchmark loads the browser side, the presets and the bench modules: only when it runs.
