@@ -7,7 +7,7 @@ import { contextAttributes, type Backend, type BackendProgram, type CompileOutco
 import type { CameraState } from './camera.js';
 import { Emitter } from './events.js';
 import { frameUniforms } from './frameUniforms.js';
-import { DEFAULT_RENDER_OPTIONS, featuresDiffer, featuresOf, normalizeOptions, type RenderOptions } from './options.js';
+import { DEFAULT_RENDER_OPTIONS, featuresDiffer, featuresOf, normalizeOptions, withCodeOptionsOf, type RenderOptions } from './options.js';
 import { Pass } from './pass.js';
 import { Picker, type PickResult } from './picking.js';
 import { Programs } from './programs.js';
@@ -263,7 +263,7 @@ export class RaymarchRenderer {
       this.shader = shader;
       return true;
     }
-    const shown = this.shader && this.result ? featuresOf(prev) : null;
+    const shown = this.shader && this.result ? prev : null;
     return this.want(shader, scene.result, scene.doc, shown) !== false;
   }
 
@@ -333,14 +333,15 @@ export class RaymarchRenderer {
       return false;
     }
     this.backend.draw(this.program, pass.uniforms, pass.size, pass.weight);
-    this.endPass(pass);
+    this.endPass(pass, false);
     return true;
   }
 
   /**
    * Draws `frames` still passes tile by tile, yielding to the event loop between tiles (each tile
    * waits for the GPU through a fence polled from later tasks), so that a long export never blocks
-   * the page; `signal` cancels (the promise rejects with an AbortError). The last pass is presented.
+   * the page; `signal` cancels (the promise rejects with an AbortError). Waits for a compile in
+   * flight first. The last pass is presented.
    */
   async renderFrames(frames: number, { signal, onProgress }: RenderFramesOptions = {}): Promise<void> {
     const check = () => {
@@ -354,6 +355,8 @@ export class RaymarchRenderer {
     if (!this.program) throw new Error(this.error?.log || 'The scene shader did not compile.');
     this.pass = null;
     this.inFlight = null;
+    // From the first sample, whatever an earlier (cancelled) call accumulated.
+    this.dirty = true;
     for (let i = 0; i < frames; i++) {
       const pass = this.beginPass(true);
       if (!pass) break;
@@ -385,7 +388,7 @@ export class RaymarchRenderer {
     this.dirty = false;
     const keep = progressive && this.accumulated > 0;
     if (!adaptive) this.scale = 1;
-    else if (!keep) this.scale = this.cost.scale({ interactive, width: this.width, height: this.height, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, current: this.scale });
+    else if (!keep || this.sharperFits()) this.scale = this.scaleFor(interactive);
     const size = this.scaledSize(this.scale);
     if (size.width !== this.lastSize.width || size.height !== this.lastSize.height) this.accumulated = 0;
     if (progressive && this.accumulated >= this.options.maxFrames) return null;
@@ -395,6 +398,20 @@ export class RaymarchRenderer {
     return pass;
   }
 
+  private scaleFor(interactive: boolean, current = this.scale): number {
+    return this.cost.scale({ interactive, width: this.width, height: this.height, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, current });
+  }
+
+  /**
+   * Whether a still view drawn below full scale could now be drawn sharper: the cost is known
+   * better than when its scale was chosen. Only ever upwards (each step restarts accumulation, at
+   * most one per 1/16 of scale), so the view cannot cycle between sharp and blurry.
+   */
+  private sharperFits(): boolean {
+    if (!this.options.adaptiveResolution || this.options.countEvals || this.scale >= 1 || !this.cost.trusted) return false;
+    return this.scaleFor(false) > this.scale;
+  }
+
   /** Draws the pass's next tile (sized by FrameCost) and fences it; a completed pass is shown at once (the GPU runs it in order). */
   private drawTile(pass: Pass): void {
     const startedAt = now();
@@ -402,28 +419,35 @@ export class RaymarchRenderer {
     this.backend.draw(this.program!, pass.uniforms, pass.size, pass.weight, tile);
     const pixels = tile.width * tile.height;
     this.inFlight = { fence: this.backend.fence(), pass, pixels, whole: pixels === pass.pixels, startedAt, epoch: this.costEpoch };
-    if (pass.done) this.endPass(pass);
+    if (pass.done) this.endPass(pass, true);
   }
 
-  /** The tile in flight finished: time it, and restart a provisional pass whose scale turned out wrong. */
+  /**
+   * The tile in flight finished: time it; a pass's last tile means its picture is on screen (the
+   * `frame` event); a provisional pass whose scale turned out wrong begins again.
+   */
   private tileFinished(): void {
     const f = this.inFlight!;
     this.inFlight = null;
-    if (f.epoch !== this.costEpoch) return;
     const ms = now() - f.startedAt;
     f.pass.ms += ms;
-    this.cost.observe(f.pixels, ms, f.whole);
-    if (f.pass.done) this.frameMs = f.pass.ms;
-    if (this.pass !== f.pass || !f.pass.provisional || !this.cost.trusted) return;
+    const current = f.epoch === this.costEpoch;
+    if (current) this.cost.observe(f.pixels, ms, f.whole);
+    if (f.pass.done) {
+      this.frameMs = f.pass.ms;
+      this.events.emit('frame', this.stats);
+      return;
+    }
+    if (!current || this.pass !== f.pass || !f.pass.provisional || !this.cost.trusted) return;
     f.pass.provisional = false;
-    const scale = this.cost.scale({ interactive: f.pass.interactive, width: this.width, height: this.height, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, current: f.pass.scale });
-    if (scale === f.pass.scale) return;
+    if (this.scaleFor(f.pass.interactive, f.pass.scale) === f.pass.scale) return;
     // Begun at a scale the cost does not allow: begin again (the frame not yet shown).
     this.pass = null;
     this.dirty = true;
   }
 
-  private endPass(pass: Pass): void {
+  /** Shows a complete pass; `tiled`: its last tile is still in flight, and tileFinished sends the `frame` event. */
+  private endPass(pass: Pass, tiled: boolean): void {
     this.backend.endPass();
     this.backend.present(pass.size);
     this.lastSize = pass.size;
@@ -431,7 +455,7 @@ export class RaymarchRenderer {
     this.lastInteractive = pass.interactive;
     this.frames++;
     if (this.pass === pass) this.pass = null;
-    this.events.emit('frame', this.stats);
+    if (!tiled) this.events.emit('frame', this.stats);
   }
 
   private scaledSize(scale: number): DrawSize {
@@ -447,7 +471,9 @@ export class RaymarchRenderer {
     if (this.lost) return false;
     if (this.programs.compilingSince !== null || this.pass || this.inFlight) return true;
     if (!this.program) return false;
-    if (this.dirty || this.isInteractive(now()) || this.lastInteractive) return true;
+    const t = now();
+    if (this.dirty || this.isInteractive(t) || this.lastInteractive) return true;
+    if (this.sharperFits()) return true;
     return this.options.accumulate && !this.options.countEvals && this.accumulated < this.options.maxFrames;
   }
 
@@ -569,17 +595,17 @@ export class RaymarchRenderer {
 
   /**
    * Asks for the program of `shader` and, once it is there, draws `result` with it. `revert`: the
-   * features to go back to if the compile fails (an option change). Returns what Programs.request
+   * options whose code-choosing values to go back to if the compile fails (an option change). Returns what Programs.request
    * does: true or false when settled now, null while compiling.
    */
-  private want(shader: AssembledShader, result: CompileResult, doc: SceneDocument, revert: ReturnType<typeof featuresOf> | null): boolean {
+  private want(shader: AssembledShader, result: CompileResult, doc: SceneDocument, revert: RenderOptions | null): boolean {
     this.incoming = { result, doc };
     const settle = (outcome: CompileOutcome, info: { ms: number; cached: boolean }): boolean => {
       const scene = this.incoming ?? { result, doc };
       this.incoming = null;
       this.events.emit('compile', { ok: outcome.ok, ms: info.ms, compiles: this.programs.compiles, cached: info.cached });
       if (!outcome.ok) {
-        if (revert) this.options = { ...this.options, ...revert };
+        if (revert) this.options = withCodeOptionsOf(this.options, revert);
         this.fail({ kind: 'driver', log: outcome.log, problems: mapShaderLog(outcome.log, outcome.lineShift, shader.sceneLineOffset, scene.result.lineMap) });
         return false;
       }

@@ -1,4 +1,4 @@
-import type { Backend, BackendProgram, CompileOutcome, PendingCompile } from './backend/types.js';
+import type { Backend, BackendProgram, CompileOutcome, GpuFence, PendingCompile } from './backend/types.js';
 import { ProgramCache } from './programCache.js';
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
@@ -21,7 +21,7 @@ export class Programs {
   /** Shader programs handed to the driver since construction (cache answers do not count). */
   compiles = 0;
   private readonly cache: ProgramCache;
-  private pending: { job: ProgramJob; handle: PendingCompile; since: number; polls: number } | null = null;
+  private pending: { job: ProgramJob; handle: PendingCompile; since: number; polls: number; linked?: { outcome: CompileOutcome; warm: GpuFence } } | null = null;
 
   constructor(
     private readonly backend: Backend,
@@ -54,15 +54,27 @@ export class Programs {
     const p = this.pending;
     if (!p) return;
     p.polls++;
+    if (p.linked) {
+      if (p.linked.warm.done()) this.settle(p.linked.outcome);
+      return;
+    }
     if (p.polls < 2 || !this.backend.compileDone(p.handle)) return;
-    this.finish(inUse);
+    const outcome = this.backend.finishCompile(p.handle);
+    this.cache.put(p.job.code, outcome, inUse);
+    const warm = outcome.ok ? this.backend.warmUp(outcome.program) : null;
+    if (warm) p.linked = { outcome, warm };
+    else this.settle(outcome);
   }
 
   private finish(inUse: BackendProgram | null): boolean {
-    const { job, handle, since } = this.pending!;
+    const outcome = this.backend.finishCompile(this.pending!.handle);
+    this.cache.put(this.pending!.job.code, outcome, inUse);
+    return this.settle(outcome);
+  }
+
+  private settle(outcome: CompileOutcome): boolean {
+    const { job, since } = this.pending!;
     this.pending = null;
-    const outcome = this.backend.finishCompile(handle);
-    this.cache.put(job.code, outcome, inUse);
     return job.settle(outcome, { ms: now() - since, cached: false });
   }
 
@@ -73,8 +85,8 @@ export class Programs {
 
   /** Drops the compile in flight, if any. */
   cancel(): void {
-    if (!this.pending) return;
-    this.backend.cancelCompile(this.pending.handle);
+    // A linked program stays in the cache; only a compile still under way is dropped.
+    if (this.pending && !this.pending.linked) this.backend.cancelCompile(this.pending.handle);
     this.pending = null;
   }
 

@@ -3,7 +3,7 @@ import { useEditor } from '../useEditor';
 import { Modal } from '../panels/Modal';
 import { downloadBlob, fileNameFor } from '../store/fileIo';
 import { effectiveOptions } from './renderOptions';
-import { exportImage } from './offscreen';
+import { createExporter, exportImage, type Exporter, type OffscreenJob } from './offscreen';
 
 const SIZES: [number, number][] = [
   [640, 360],
@@ -28,8 +28,27 @@ export function ExportDialog() {
   const [done, setDone] = useState(0);
   const [error, setError] = useState<string | null>(null);
   const abort = useRef<AbortController | null>(null);
-  // Closing the dialog (Cancel, Escape, the close button) stops a render under way.
-  useEffect(() => () => abort.current?.abort(), []);
+  const exporter = useRef<Exporter | null>(null);
+  const jobFor = (w: number, h: number, n: number): OffscreenJob | null => {
+    if (!renderer) return null;
+    const doc = editor.docs.getState().doc;
+    return { doc, options: effectiveOptions(doc, editor.ui.getState().viewer), camera: renderer.getCamera(), width: w, height: h, frames: n };
+  };
+  useEffect(() => {
+    // Compile while the user picks a size; a scene that does not compile says so on export.
+    const job = jobFor(width, height, frames);
+    try {
+      if (job) exporter.current = createExporter(job);
+    } catch {
+      exporter.current = null;
+    }
+    // Closing the dialog (Cancel, Escape, the close button) stops a render under way.
+    return () => {
+      abort.current?.abort();
+      exporter.current?.renderer.dispose();
+      exporter.current = null;
+    };
+  }, []);
   const close = () => {
     abort.current?.abort();
     editor.ui.getState().openDialog(null);
@@ -37,16 +56,17 @@ export function ExportDialog() {
   const valid = (n: number) => Number.isInteger(n) && n >= 16 && n <= 8192;
 
   const run = async () => {
-    if (!renderer) return setError('The 3D view is not available.');
+    const job = jobFor(width, height, frames);
+    if (!job) return setError('The 3D view is not available.');
     const controller = new AbortController();
     abort.current = controller;
     setBusy(true);
     setDone(0);
     setError(null);
-    const doc = editor.docs.getState().doc;
+    const doc = job.doc;
     try {
-      const job = { doc, options: effectiveOptions(doc, editor.ui.getState().viewer), camera: renderer.getCamera(), width, height, frames };
-      const canvas = await exportImage(job, { signal: controller.signal, onProgress: setDone });
+      exporter.current ??= createExporter(job);
+      const canvas = await exportImage(exporter.current, job, { signal: controller.signal, onProgress: setDone });
       const blob = await new Promise<Blob | null>((resolve) => canvas.toBlob(resolve, 'image/png'));
       if (controller.signal.aborted) return;
       if (!blob) throw new Error('The browser could not encode the image (it may be too large).');

@@ -29,21 +29,40 @@ export function renderOffscreen(job: OffscreenJob, reuse?: { canvas: HTMLCanvasE
   return canvas;
 }
 
+/** A renderer on a canvas of its own for Export PNG, made when the dialog opens (see exportImage). */
+export interface Exporter {
+  canvas: HTMLCanvasElement;
+  renderer: RaymarchRenderer;
+}
+
+/**
+ * Makes the export's renderer and starts compiling the job's scene in the background, so that
+ * while the user picks a size the driver links the program (without KHR_parallel_shader_compile
+ * the first use of a program waits for its link). Throws when the scene does not compile.
+ */
+export function createExporter(job: OffscreenJob): Exporter {
+  const canvas = document.createElement('canvas');
+  // Live: compiles run in the background (renderFrames waits for them).
+  const renderer = new RaymarchRenderer(canvas, { preserveDrawingBuffer: true, live: true });
+  try {
+    prepare(renderer, canvas, job);
+  } catch (e) {
+    renderer.dispose();
+    throw e;
+  }
+  return { canvas, renderer };
+}
+
 /**
  * renderOffscreen for big images (Export PNG): samples one at a time, in tiles, yielding to the
  * event loop between them, so the page keeps answering, `onProgress` can move a bar and `signal`
- * can cancel (the promise then rejects with an AbortError). Resolves to the finished canvas.
+ * can cancel (the promise then rejects with an AbortError). The program compiled by createExporter
+ * comes from the renderer's cache when the scene is unchanged. Resolves to the finished canvas.
  */
-export async function exportImage(job: OffscreenJob, progress: RenderFramesOptions = {}): Promise<HTMLCanvasElement> {
-  const canvas = document.createElement('canvas');
-  const renderer = new RaymarchRenderer(canvas, { preserveDrawingBuffer: true });
-  try {
-    prepare(renderer, canvas, job);
-    await renderer.renderFrames(job.frames, progress);
-  } finally {
-    renderer.dispose();
-  }
-  return canvas;
+export async function exportImage(exporter: Exporter, job: OffscreenJob, progress: RenderFramesOptions = {}): Promise<HTMLCanvasElement> {
+  prepare(exporter.renderer, exporter.canvas, job);
+  await exporter.renderer.renderFrames(job.frames, progress);
+  return exporter.canvas;
 }
 
 /** Sizes the canvas, sets options and camera, and compiles the job's scene (throws when it does not compile). */

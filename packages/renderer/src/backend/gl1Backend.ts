@@ -159,6 +159,11 @@ export class Gl1Backend implements Backend {
     this.gl.deleteProgram(program);
   }
 
+  /** WebGL1 has no fence to wait on without blocking: the first real tile (kept small) does it. */
+  warmUp(): null {
+    return null;
+  }
+
   private uniformsOf(program: WebGLProgram): Gl1Program['uniforms'] {
     const gl = this.gl;
     const out: Gl1Program['uniforms'] = [];

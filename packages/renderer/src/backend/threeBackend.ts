@@ -39,6 +39,8 @@ interface ThreeProgram extends BackendProgram {
 
 interface ThreePending extends PendingCompile {
   material: RawShaderMaterial;
+  /** Passed once the GPU process has handled the link (see compileDone). */
+  linked: GpuFence;
 }
 
 /** What three keeps for a material: the program, whose isReady polls COMPLETION_STATUS_KHR. */
@@ -72,10 +74,13 @@ export class ThreeBackend implements Backend {
   /** The last complete pass (what present shows) and the pass being drawn. */
   private shown: WebGLRenderTarget;
   private work: WebGLRenderTarget;
+  /** One pixel of the accumulation format, for first draws of new programs (warmUp). */
+  private scratch: WebGLRenderTarget;
   private width = 1;
   private height = 1;
   private nextId = 1;
   private shaderError: { log: string; source: string } | null = null;
+  private readonly parallel: boolean;
 
   /** `context` is a WebGL2 context already created on `canvas` (see contextAttributes). */
   constructor(canvas: HTMLCanvasElement | OffscreenCanvas, context: WebGL2RenderingContext) {
@@ -89,6 +94,7 @@ export class ThreeBackend implements Backend {
       this.shaderError = { log, source: gl.getShaderSource(fs) ?? '' };
     };
     this.gl = this.renderer.getContext() as WebGL2RenderingContext;
+    this.parallel = !!this.gl.getExtension('KHR_parallel_shader_compile');
     this.timer = new GpuTimer(this.gl);
     this.gpuTimer = this.timer.available;
     this.marchQuad = new Mesh(this.geometry);
@@ -108,6 +114,8 @@ export class ThreeBackend implements Backend {
     this.presentScene.add(presentQuad);
     this.shown = this.makeTarget();
     this.work = this.makeTarget();
+    this.scratch = this.makeTarget();
+    this.scratch.setSize(1, 1);
   }
 
   private makeTarget(): WebGLRenderTarget {
@@ -140,11 +148,19 @@ export class ThreeBackend implements Backend {
     this.marchQuad.material = material;
     // Compiles and links without asking for the status (three checks it on first use).
     this.renderer.compile(this.marchScene, this.camera);
-    return { code, material };
+    return { code, material, linked: syncFence(this.gl) };
   }
 
+  /**
+   * With KHR_parallel_shader_compile, three's isReady (COMPLETION_STATUS_KHR). Without it the
+   * driver links when the GPU process reaches the link command, and a status query waits for that
+   * (the page froze for the whole link); a fence after the link passes once it is done, and is
+   * polled without waiting.
+   */
   compileDone(pending: PendingCompile): boolean {
-    return this.programOf(pending as ThreePending)?.isReady() ?? true;
+    const p = pending as ThreePending;
+    if (!this.parallel) return p.linked.done();
+    return this.programOf(p)?.isReady() ?? true;
   }
 
   finishCompile(pending: PendingCompile): CompileOutcome {
@@ -168,6 +184,18 @@ export class ThreeBackend implements Backend {
 
   cancelCompile(pending: PendingCompile): void {
     (pending as ThreePending).material.dispose();
+  }
+
+  warmUp(program: BackendProgram): GpuFence {
+    const material = (program as ThreeProgram).material;
+    // The same target format and blending as real passes: the driver's code depends on both.
+    material.blendAlpha = 1;
+    this.marchQuad.material = material;
+    this.scratch.viewport.set(0, 0, 1, 1);
+    this.renderer.setRenderTarget(this.scratch);
+    this.renderer.render(this.marchScene, this.camera);
+    this.renderer.setRenderTarget(null);
+    return syncFence(this.gl);
   }
 
   private programOf(pending: ThreePending): MaterialProgram['currentProgram'] {
@@ -267,16 +295,17 @@ export class ThreeBackend implements Backend {
   restore(): void {
     // three.js rebuilt its own state on webglcontextrestored; our target and timer start afresh.
     this.timer = new GpuTimer(this.gl);
-    for (const target of [this.shown, this.work]) target.dispose();
+    for (const target of [this.shown, this.work, this.scratch]) target.dispose();
     this.shown = this.makeTarget();
     this.work = this.makeTarget();
+    this.scratch = this.makeTarget();
+    this.scratch.setSize(1, 1);
     this.shown.setSize(this.width, this.height);
     this.work.setSize(this.width, this.height);
   }
 
   dispose(): void {
-    this.shown.dispose();
-    this.work.dispose();
+    for (const target of [this.shown, this.work, this.scratch]) target.dispose();
     this.presentMaterial.dispose();
     this.geometry.dispose();
     this.renderer.dispose();

@@ -64,6 +64,11 @@ export interface Backend {
   finishCompile(pending: PendingCompile): CompileOutcome;
   /** Drops a compile that is no longer wanted. */
   cancelCompile(pending: PendingCompile): void;
+  /**
+   * Draws one pixel with a new program where nothing is shown, fenced, or returns null where that
+   * would block: drivers (SwiftShader among them) finish compiling on the first draw.
+   */
+  warmUp(program: BackendProgram): GpuFence | null;
   release(program: BackendProgram): void;
   /** Sets the drawing-buffer size in pixels (also the accumulation buffer's full size). */
   setSize(width: number, height: number): void;
