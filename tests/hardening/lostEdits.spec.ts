@@ -170,8 +170,11 @@ test('opening a share link over saved work keeps that work as a draft', async ({
   // In an open editor (a link pasted into the address bar): the same, and the toast says so.
   await page.getByRole('button', { name: 'Box', exact: true }).click();
   const edited = await currentDoc(page);
+  const opened = page.getByRole('status').filter({ hasText: 'Opened the shared scene.' });
+  // (The load's own toast first goes, after its 3 s.)
+  await expect(opened).toHaveCount(0);
   await page.evaluate((hash) => (window.location.hash = hash), encodeShareHash({ ...shared, name: 'Second link' }));
-  await expect(page.getByRole('status').filter({ hasText: 'Opened the shared scene.' })).toContainText('Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.');
+  await expect(opened).toContainText('Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.');
   expect(((await currentDoc(page)) as Doc).name).toBe('Second link');
   await waitSaved(page);
 
