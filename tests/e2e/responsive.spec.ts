@@ -61,6 +61,16 @@ test('an idle preview converges to the sharp accumulated image at full scale, th
   const done = await stats(page);
   expect(done.scale).toBe(1);
   expect(done.accumulatedFrames).toBe(MAX_FRAMES);
+  // The picture on screen is the scene at the canvas's full size (hundreds of shades, not a blank).
+  const shown = await page.evaluate(() => {
+    const r = (window as unknown as { __sdfgraph: { renderer: { canvas: HTMLCanvasElement; readPixels(): { width: number; height: number; data: Uint8Array } } } }).__sdfgraph.renderer;
+    const px = r.readPixels();
+    const colours = new Set<number>();
+    for (let i = 0; i < px.data.length; i += 4) colours.add((px.data[i] << 16) | (px.data[i + 1] << 8) | px.data[i + 2]);
+    return { size: [px.width, px.height], canvas: [r.canvas.width, r.canvas.height], colours: colours.size };
+  });
+  expect(shown.size).toEqual(shown.canvas);
+  expect(shown.colours).toBeGreaterThan(500);
   await page.waitForTimeout(2000);
   const later = await stats(page);
   expect(later.frames, 'frames drawn while idle').toBe(done.frames);

@@ -43,9 +43,10 @@ interface ThreePending extends PendingCompile {
   linked: GpuFence;
 }
 
-/** What three keeps for a material: the program, whose isReady polls COMPLETION_STATUS_KHR. */
+/** What three keeps for a material: the program, whose isReady polls COMPLETION_STATUS_KHR, and the uniforms it uploads. */
 interface MaterialProgram {
   currentProgram?: { getUniforms(): unknown; isReady(): boolean };
+  uniformsList: unknown;
 }
 
 /** Strips the `#version` line: three.js adds its own for glslVersion GLSL3. */
@@ -195,6 +196,8 @@ export class ThreeBackend implements Backend {
     this.renderer.setRenderTarget(this.scratch);
     this.renderer.render(this.marchScene, this.camera);
     this.renderer.setRenderTarget(null);
+    // three lists the uniforms to upload on a material's first draw, and this one had none yet.
+    (this.renderer.properties.get(material) as MaterialProgram).uniformsList = null;
     return syncFence(this.gl);
   }
 
