@@ -11,6 +11,10 @@ type Doc = { nodes: { id: string }[] };
 type R = { stop(): void; getOptions(): Record<string, unknown> };
 type W = { __sdfgraph: { renderer: R } };
 
+/** The page's drawing markers (one key a tab), joined; null when there are none. */
+const markers = (page: import('@playwright/test').Page) =>
+  page.evaluate(() => Object.keys(localStorage).filter((k) => k.startsWith('sdfgraph:drawing:')).map((k) => localStorage.getItem(k)).join('\n') || null);
+
 const SAFE = { maxStepsCap: 64, shadows: false, aoStrength: 0, sssStrength: 0, glowStrength: 0, fogDensity: 0, reflectionBounces: 0, aaSamples: 1, aperture: 0, accumulate: false };
 
 test('a page killed between compiling a scene and drawing it reopens that scene in safe mode, with a way out', async ({ page, context }) => {
@@ -20,7 +24,7 @@ test('a page killed between compiling a scene and drawing it reopens that scene 
   // Holds the page between compile and first frame: no animation loop, so nothing draws.
   await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.stop());
   await page.getByRole('button', { name: 'Torus', exact: true }).click();
-  await expect.poll(() => page.evaluate(() => localStorage.getItem('sdfgraph:drawing'))).toContain('torus1');
+  await expect.poll(() => markers(page)).toContain('torus1');
   const drawing = (await currentDoc(page)) as Doc;
   await crashPage(page);
 
@@ -45,7 +49,7 @@ test('a page killed between compiling a scene and drawing it reopens that scene 
   expect(normal.shadows).toBe(true);
 
   // Drawing worked this time, so the marker is gone and a reload opens normally.
-  await expect.poll(() => next.evaluate(() => localStorage.getItem('sdfgraph:drawing'))).toBeNull();
+  await expect.poll(() => markers(next)).toBeNull();
   await next.reload();
   await openEditor(next);
   await expect(next.getByTestId('safe-mode-banner')).toHaveCount(0);
@@ -55,9 +59,21 @@ test('a normal reload while a scene is still being confirmed is not a crash', as
   await openEditor(page);
   await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.stop());
   await page.getByRole('button', { name: 'Torus', exact: true }).click();
-  await expect.poll(() => page.evaluate(() => localStorage.getItem('sdfgraph:drawing'))).not.toBeNull();
+  await expect.poll(() => markers(page)).not.toBeNull();
   // pagehide clears the marker: only a page that dies keeps it.
   await page.reload();
   await openEditor(page);
   await expect(page.getByTestId('safe-mode-banner')).toHaveCount(0);
+});
+
+test('a tab opened while another tab is still drawing a new scene is not a crash, and the marker stays that tab\'s', async ({ page, context }) => {
+  await openEditor(page);
+  await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.stop());
+  await page.getByRole('button', { name: 'Torus', exact: true }).click();
+  await expect.poll(() => markers(page)).toContain('torus1');
+  const other = await context.newPage();
+  await openEditor(other);
+  await expect(other.getByTestId('safe-mode-banner')).toHaveCount(0);
+  const tab = await page.evaluate(() => (window as unknown as { __sdfgraph: { editor: { crashGuard: { tab: string } } } }).__sdfgraph.editor.crashGuard.tab);
+  expect(await other.evaluate((key) => localStorage.getItem(key), `sdfgraph:drawing:${tab}`)).toContain('torus1');
 });

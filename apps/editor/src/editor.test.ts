@@ -6,6 +6,7 @@ import { emptyScene } from './defaultScene';
 import { AUTOSAVE_KEY, type AsyncStorage } from './store/autosave';
 import { DRAFTS_KEY, type Draft } from './store/drafts';
 import { openDocument } from './actions';
+import { DRAWING_PREFIX } from './viewport/crashGuard';
 
 function memory(): AsyncStorage & { data: Map<string, unknown> } {
   const data = new Map<string, unknown>();
@@ -52,5 +53,46 @@ describe('opening a scene over the work in the editor', () => {
     expect(await storedDrafts(storage)).toEqual([['opened', 'Another']]);
     expect(editor.ui.getState().toasts.at(-1)?.text).toBe('Opened "work.sdfgraph.json". The previous scene is kept under Drafts, and Undo returns to it.');
     vi.unstubAllGlobals();
+  });
+});
+
+/** A localStorage stand-in. */
+function local(entries: [string, string][] = []) {
+  const data = new Map(entries);
+  return {
+    data,
+    getItem: (k: string) => data.get(k) ?? null,
+    setItem: (k: string, v: string) => void data.set(k, v),
+    removeItem: (k: string) => void data.delete(k),
+    key: (i: number) => [...data.keys()][i] ?? null,
+    get length() {
+      return data.size;
+    },
+  };
+}
+
+// A third tab took a second tab's marker for a crash and autosaved that tab's scene over the saved one.
+describe('reopening after a page died while drawing', () => {
+  it('opens the scene it was drawing in safe mode and keeps the different saved scene as a draft', async () => {
+    const storage = memory();
+    storage.data.set(AUTOSAVE_KEY, { text: serializeDocument(work()), savedAt: 1, rev: 1 });
+    const kv = local([[`${DRAWING_PREFIX}dead`, JSON.stringify({ at: 2, text: serializeDocument(shared) })]]);
+    const editor = createEditor({ storage, kv });
+    await bootEditor(editor, '');
+    expect(editor.ui.getState().safeMode).toBe(true);
+    expect(editor.docs.getState().doc.name).toBe('Shared scene');
+    expect(await storedDrafts(storage)).toEqual([['crash', 'My work']]);
+    expect([...kv.data.keys()].filter((k) => k.startsWith(DRAWING_PREFIX))).toEqual([]);
+  });
+
+  it('keeps no draft when the saved scene is the one it was drawing', async () => {
+    const storage = memory();
+    storage.data.set(AUTOSAVE_KEY, { text: serializeDocument(work()), savedAt: 1, rev: 1 });
+    const kv = local([[`${DRAWING_PREFIX}dead`, JSON.stringify({ at: 2, text: serializeDocument(work()) })]]);
+    const editor = createEditor({ storage, kv });
+    await bootEditor(editor, '');
+    expect(editor.ui.getState().safeMode).toBe(true);
+    expect(editor.docs.getState().doc.name).toBe('My work');
+    expect(await storedDrafts(storage)).toEqual([]);
   });
 });

@@ -8,14 +8,14 @@ import { createLibrary, type Library } from './store/library';
 import { decodeShareHash } from './store/share';
 import type { SyncStorage } from './store/lastEdit';
 import { openOver } from './keepWork';
-import { parseSaved } from './store/savedText';
+import { parseSaved, serializeForSave } from './store/savedText';
 import { createUiStore, type KeyValueStorage, type UiState } from './store/uiStore';
 import { createStore, type StoreApi } from 'zustand/vanilla';
 import { createLiveView, type LiveView } from './viewport/liveView';
 import type { ViewportRenderer } from './viewport/rendererTypes';
 import { defaultScene } from './defaultScene';
 import { createThumbnailCache, type ThumbnailCache } from './viewport/thumbnailCache';
-import { createCrashGuard, type CrashGuard, type MarkerStorage } from './viewport/crashGuard';
+import { createCrashGuard, type CrashGuard, type DrawingMarker, type MarkerStorage } from './viewport/crashGuard';
 import { createShaderFaults, type ShaderFaults } from './debug/shaderFaults';
 
 /**
@@ -109,13 +109,13 @@ function safeLocalStorage(): BrowserStorage | null {
 }
 
 /**
- * Brings back the last autosaved scene (in safe mode, when the page died while drawing last time),
- * then opens a share link from the URL hash on top of it (as an undoable step, and with the restored
- * work kept as a draft). A bad link changes nothing.
+ * Brings back the last autosaved scene (in safe mode, when a page died while drawing), then opens a
+ * share link from the URL hash on top of it (as an undoable step, and with the restored work kept as
+ * a draft). A bad link changes nothing.
  */
 export async function bootEditor(editor: Editor, hash: string): Promise<void> {
-  const restored = await editor.autosave.restore();
-  const start = editor.crashGuard.leftover ? crashedScene(editor, restored) : restored;
+  const [restored, leftover] = await Promise.all([editor.autosave.restore(), editor.crashGuard.takeLeftover()]);
+  const start = leftover ? await crashedScene(editor, leftover, restored) : restored;
   if (start) editor.docs.getState().replaceDocument(start, { undoable: false });
   editor.live.compileNow();
   void editor.library.load();
@@ -124,17 +124,29 @@ export async function bootEditor(editor: Editor, hash: string): Promise<void> {
 }
 
 /**
- * The page died while drawing last time: open in safe mode, with the scene it was drawing when that
- * is newer than the autosave (the marker is written synchronously, the autosave a moment later).
+ * A page died while drawing: open in safe mode, with the scene it was drawing when that is newer
+ * than the autosave (the marker is written synchronously, the autosave a moment later). That scene
+ * becomes this tab's and so the autosave; the saved scene it replaces may be another tab's work, so
+ * it is kept as a draft first.
  */
-function crashedScene(editor: Editor, restored: SceneDocument | null): SceneDocument | null {
-  const marker = editor.crashGuard.leftover!;
+async function crashedScene(editor: Editor, marker: DrawingMarker, restored: SceneDocument | null): Promise<SceneDocument | null> {
   editor.ui.getState().setSafeMode(true);
-  // Read once: from here on the marker belongs to what this page draws.
-  editor.crashGuard.disarm();
   const savedAt = editor.autosave.state.getState().lastSavedAt ?? 0;
   const fromMarker = marker.text ? parseSaved(marker.text, CATALOG) : null;
-  return fromMarker?.ok && (!restored || marker.at >= savedAt) ? fromMarker.value : restored;
+  if (!fromMarker?.ok || (restored && marker.at < savedAt)) return restored;
+  if (restored) await keepSavedAsDraft(editor, restored, fromMarker.value);
+  return fromMarker.value;
+}
+
+/** Keeps the saved scene as a 'crash' draft unless the crashed scene is the same. */
+async function keepSavedAsDraft(editor: Editor, saved: SceneDocument, crashed: SceneDocument, now = Date.now()): Promise<void> {
+  const text = serializeForSave(saved);
+  if (text === serializeForSave(crashed)) return;
+  try {
+    await editor.autosave.drafts.put({ id: `crash-${now.toString(36)}`, name: saved.name ?? '', text, savedAt: now, reason: 'crash' });
+  } catch {
+    editor.ui.getState().toast('The saved scene could not be kept under Drafts (browser storage refused it); the next autosave replaces it with the scene opened now.', 'error');
+  }
 }
 
 /**

@@ -9,6 +9,7 @@ const REASON = {
   unreadable: 'the autosaved scene, which could not be opened',
   opened: 'kept when another scene was opened over it',
   unload: 'last changes of a closed tab, kept when another tab had saved since',
+  crash: 'the saved scene, kept when the scene of a page that stopped while drawing was reopened',
 } as const satisfies Record<DraftReason, string>;
 
 /** Versions of the scene kept aside so that nothing is lost; each can be opened, downloaded or deleted. */

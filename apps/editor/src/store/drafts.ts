@@ -5,7 +5,8 @@ import type { AsyncStorage } from './autosave';
  * A version of a scene kept aside so that nothing is lost: this tab's version when another tab saved
  * first ('conflict'); the other tab's version when this tab chose to keep its own ('replaced'); a
  * saved scene that no longer opens ('unreadable'); the work a file, preset or share link was opened
- * over ('opened'); the last changes of a closed tab that another tab's save had overtaken ('unload').
+ * over ('opened'); the last changes of a closed tab that another tab's save had overtaken ('unload');
+ * the saved scene, when the scene of a page that died while drawing was reopened over it ('crash').
  */
 export interface Draft {
   id: string;
@@ -16,7 +17,7 @@ export interface Draft {
   reason: DraftReason;
 }
 
-export const DRAFT_REASONS = ['conflict', 'replaced', 'unreadable', 'opened', 'unload'] as const;
+export const DRAFT_REASONS = ['conflict', 'replaced', 'unreadable', 'opened', 'unload', 'crash'] as const;
 export type DraftReason = (typeof DRAFT_REASONS)[number];
 
 export interface DraftsState {
