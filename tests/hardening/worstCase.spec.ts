@@ -1,5 +1,5 @@
 import { readFileSync } from 'node:fs';
-import { GUARD_SCALE } from '../../packages/renderer/src/adaptive';
+import { GUARD_SCALE, STILL_PASS_MS } from '../../packages/renderer/src/adaptive';
 import { expect, openEditor, test } from '../fixtures';
 import { shot } from './support';
 
@@ -12,7 +12,7 @@ import { shot } from './support';
  * scale drops to what fits and the page answers clicks within seconds while it keeps rendering.
  */
 
-type R = { stats: { frames: number; scale: number; frameTimeMs: number | null }; getOptions(): Record<string, unknown> };
+type R = { stats: { frames: number; scale: number; frameTimeMs: number | null; compilingMs: number | null }; getOptions(): Record<string, unknown> };
 type W = { __sdfgraph: { renderer: R; store: { getState(): { doc: { name?: string } } } } };
 
 function worstScene(): string {
@@ -40,7 +40,7 @@ function worstScene(): string {
 }
 
 test('worst-case settings keep the page responsive: the render scale drops instead of the page freezing', async ({ page }) => {
-  test.setTimeout(300_000);
+  test.setTimeout(480_000);
   // This browser's viewer preferences at their heaviest (adaptive resolution is on by default).
   await page.addInitScript(() => localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer: { pixelRatio: 4, maxFrames: 4096 } })));
   await openEditor(page);
@@ -51,6 +51,9 @@ test('worst-case settings keep the page responsive: the render scale drops inste
   expect(options).toMatchObject({ maxSteps: 4096, maxStepsCap: 4096, shadows: true, reflectionBounces: 3, aaSamples: 9, pixelRatio: 4, adaptiveResolution: true });
 
   const stats = () => page.evaluate(() => ({ ...(window as unknown as W).__sdfgraph.renderer.stats }));
+  // The shader compiles in the background (the old scene stays); SwiftShader finishes it on its
+  // first draw, which keeps the GPU process, but not the page, busy for a long while.
+  await expect.poll(async () => (await stats()).compilingMs, { timeout: 240_000 }).toBeNull();
   await expect.poll(async () => (await stats()).scale, { timeout: 60_000 }).toBeLessThan(0.35);
   const before = await stats();
 
@@ -70,11 +73,12 @@ test('worst-case settings keep the page responsive: the render scale drops inste
   console.log(`worst case: ${summary}`);
   // Before the fix a click here waited over a minute; seconds are the floor on a busy SwiftShader.
   for (const t of times) expect(t).toBeLessThan(10_000);
-  expect(after.frames, 'rendering went on during the clicks').toBeGreaterThan(before.frames);
+  // Rendering goes on through the clicks (a pass, drawn in tiles, may take up to STILL_PASS_MS).
+  await expect.poll(async () => (await stats()).frames, { message: 'rendering went on during the clicks', timeout: 2 * STILL_PASS_MS + 20_000 }).toBeGreaterThan(before.frames);
   expect(after.scale).toBeLessThan(0.35);
-  // Frames fit the still-view limit (4 x the 33 ms budget), or the scale is at its floor (1/64:
-  // on SwiftShader this scene costs a millisecond or more a pixel). Either way a frame is 4096
+  // Passes (drawn in short tiles) fit the still-view limit, or the scale is at its floor (1/64: on
+  // SwiftShader this scene costs a millisecond or more a pixel). Either way a frame is 256 to 4096
   // times cheaper than the full-resolution one that took minutes.
-  expect(after.scale === GUARD_SCALE || after.frameTimeMs! <= 4 * 33).toBe(true);
+  expect(after.scale === GUARD_SCALE || after.frameTimeMs! <= STILL_PASS_MS).toBe(true);
   await shot(page, 'worst-case');
 });

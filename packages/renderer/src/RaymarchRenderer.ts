@@ -1,6 +1,6 @@
 import type { AssembledShader, CompileResult, PackedUniforms } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { FrameCost } from './adaptive.js';
+import { FrameCost, STILL_PASS_MS } from './adaptive.js';
 import { Gl1Backend } from './backend/gl1Backend.js';
 import { ThreeBackend } from './backend/threeBackend.js';
 import { contextAttributes, type Backend, type BackendProgram, type CompileOutcome, type DrawSize, type GpuFence, type Pixels } from './backend/types.js';
@@ -137,6 +137,8 @@ export class RaymarchRenderer {
   private costEpoch = 0;
   private frames = 0;
   private frameMs: number | null = null;
+  /** Scale and time of the last pass drawn in tiles. */
+  private lastPass: { scale: number; ms: number } | null = null;
   private rafId: number | null = null;
   private pollId: ReturnType<typeof setTimeout> | null = null;
   private lastTick: number | null = null;
@@ -404,12 +406,15 @@ export class RaymarchRenderer {
 
   /**
    * Whether a still view drawn below full scale could now be drawn sharper: the cost is known
-   * better than when its scale was chosen. Only ever upwards (each step restarts accumulation, at
+   * better than when its scale was chosen, and the last whole pass, scaled up, fits. Only ever upwards (each step restarts accumulation, at
    * most one per 1/16 of scale), so the view cannot cycle between sharp and blurry.
    */
   private sharperFits(): boolean {
-    if (!this.options.adaptiveResolution || this.options.countEvals || this.scale >= 1 || !this.cost.trusted) return false;
-    return this.scaleFor(false) > this.scale;
+    const last = this.lastPass;
+    if (!this.options.adaptiveResolution || this.options.countEvals || this.scale >= 1 || !this.cost.trusted || !last) return false;
+    const next = this.scaleFor(false);
+    // Judged by the last whole pass too, scaled by area: the tiles' average can be flattered by cheap regions.
+    return next > this.scale && last.ms * (next / last.scale) ** 2 <= STILL_PASS_MS;
   }
 
   /** Draws the pass's next tile (sized by FrameCost) and fences it; a completed pass is shown at once (the GPU runs it in order). */
@@ -435,6 +440,7 @@ export class RaymarchRenderer {
     if (current) this.cost.observe(f.pixels, ms, f.whole);
     if (f.pass.done) {
       this.frameMs = f.pass.ms;
+      this.lastPass = { scale: f.pass.scale, ms: f.pass.ms };
       this.events.emit('frame', this.stats);
       return;
     }
@@ -631,6 +637,7 @@ export class RaymarchRenderer {
       this.cost.reset();
       this.costEpoch++;
       this.pass = null;
+      this.lastPass = null;
     }
     this.changed();
   }
