@@ -92,114 +92,140 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneS
   float prevD = 1e10;
   float stepLength = 0.0;
   float sampleT = t;
+  float threshold = sg_epsilon;
+  // The last approach (below) probes the field between march samples. Its probes are iterations of
+  // this loop, so that the loop holds one evaluation of the scene: every call of sg_marchMap is a copy
+  // of the scene in the compiled program, and a software rasterizer (SwiftShader) runs a loop whose
+  // body holds three copies about a third slower per step even where no probe is taken. probe: 0 for
+  // a march sample, k for the k-th probe; probes do not count against sg_maxSteps (at most 4 a march).
+  int probe = 0;
+  int probes = 0;
+  float tq = t;
+  float ta = t;
+  float ga = 0.0;
+  float tb = t;
+  float fb = 0.0;
+  float gb = 0.0;
+  float marchD = 0.0;
+  float marchRadius = 0.0;
 #if SG_BOUNDS
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
-    if (i >= sg_maxSteps) break;
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP + 4; i++) {
+    if (probe == 0 && i - probes >= sg_maxSteps) break;
 #else
   // Samples before tEnter do not count against sg_maxSteps (so both ways have the same budget inside).
   int outside = 0;
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
-    if (i - outside >= sg_maxSteps) break;
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP + 4; i++) {
+    if (probe == 0 && i - probes - outside >= sg_maxSteps) break;
 #endif
-    vec3 p = ro + rd * t;
-    // Hit when |f| is under the threshold at t (Keinert et al. 2014, section 3.2).
-    float threshold = sg_threshold(cone, coneStart + t);
-    sg_marchFloor = sg_marchFloorAt(threshold);
+    vec3 p = ro + rd * (probe > 0 ? tq : t);
+    if (probe == 0) {
+      // Hit when |f| is under the threshold at t (Keinert et al. 2014, section 3.2).
+      threshold = sg_threshold(cone, coneStart + t);
+      sg_marchFloor = sg_marchFloorAt(threshold);
+    }
     float d = sg_marchMap(p, split);
     h.steps += 1.0;
-    h.d = d;
-    sampleT = t;
-    // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
-    // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
-    // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
-    // (f < epsilon): stepping back along the ray would march behind its start to no end.
-    if (d < 0.0 && t <= tmin) {
-      if (i == 0 && coneStart == 0.0) {
-        sg_fieldSign = -sg_fieldSign;
-        d = -d;
+    float radius = 0.0;
+    if (probe > 0) {
+      // A probe of the last approach: a sample outside the surface within the threshold is the hit;
+      // else the bracket [ta, tb] shrinks (Illinois: the end that stays has its value halved).
+      probes++;
+      if (d >= 0.0 && d < sg_threshold(cone, coneStart + tq)) {
+        h.t = tq;
         h.d = d;
+        h.hit = true;
+        return h;
+      }
+      if (probe == 1) {
+        fb = d;
+        gb = d;
+      } else if (d < 0.0) {
+        tb = tq;
+        fb = d;
+        gb = d;
+        ga *= 0.5;
       } else {
+        ta = tq;
+        ga = d;
+        gb *= 0.5;
+      }
+      if (fb <= 0.0 && probe < 4) {
+        tq = ta + (tb - ta) * ga / (ga - gb);
+        probe++;
+        continue;
+      }
+      // Discarded: the march goes on from the sample the probes started at, as if they had not been made.
+      probe = 0;
+      secant = false;
+      d = marchD;
+      radius = marchRadius;
+    } else {
+      h.d = d;
+      sampleT = t;
+      // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
+      // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
+      // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
+      // (f < epsilon): stepping back along the ray would march behind its start to no end.
+      if (d < 0.0 && t <= tmin) {
+        if (i == 0 && coneStart == 0.0) {
+          sg_fieldSign = -sg_fieldSign;
+          d = -d;
+          h.d = d;
+        } else {
+          h.t = t;
+          h.hit = true;
+          return h;
+        }
+      }
+      radius = sg_safeRadius(p, abs(d));
+#if SG_BOUNDS
+      // Every sample lies in the bound (the march stops at its exit).
+      bool inside = true;
+#else
+      bool inside = t >= tEnter && t <= tLeave;
+      if (t < tEnter) outside++;
+#endif
+#if SG_GLOW
+      if (inside) h.closest = min(h.closest, abs(d));
+#endif
+      // Keinert et al. 2014: this sphere and the last one no longer overlap, so the relaxed step may have
+      // passed a surface: go back to where a plain step from the last sample lands and try again there.
+      if (relax && radius + prevRadius < stepLength) {
+        t += prevRadius - stepLength;
+        stepLength = prevRadius;
+        if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
+        continue;
+      }
+      if (inside && abs(d) < threshold) {
         h.t = t;
         h.hit = true;
         return h;
       }
-    }
-    float radius = sg_safeRadius(p, abs(d));
+      // The last approach, where sphere tracing closes in on a surface by a constant factor per step
+      // (slowly for grazing rays): a secant step to where the last two samples say f is 0, then regula
+      // falsi while the probe lands inside (the Illinois variant: Dowell and Jarratt 1971), up to 4
+      // probes. Only a sample outside the surface and within the threshold is a hit (inside, f can touch
+      // 0 where two solids share a face, with no surface there); a probe that lands outside (the ray is
+      // passing a silhouette, or the surface curves away) or does not converge is discarded, and the
+      // march goes on from t as if it had not been made: no miss becomes a hit. Not where the field may
+      // overestimate (inside sg_slowBound: fractal estimates), whose slope says little.
+      if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
+        float jump = d * stepLength / (prevD - d);
 #if SG_BOUNDS
-    // Every sample lies in the bound (the march stops at its exit).
-    bool inside = true;
+        if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
 #else
-    bool inside = t >= tEnter && t <= tLeave;
-    if (t < tEnter) outside++;
+        if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
 #endif
-#if SG_GLOW
-    if (inside) h.closest = min(h.closest, abs(d));
-#endif
-    // Keinert et al. 2014: this sphere and the last one no longer overlap, so the relaxed step may have
-    // passed a surface: go back to where a plain step from the last sample lands and try again there.
-    if (relax && radius + prevRadius < stepLength) {
-      t += prevRadius - stepLength;
-      stepLength = prevRadius;
-      if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-      continue;
-    }
-    if (inside && abs(d) < threshold) {
-      h.t = t;
-      h.hit = true;
-      return h;
-    }
-    // The last approach, where sphere tracing closes in on a surface by a constant factor per step
-    // (slowly for grazing rays): a secant step to where the last two samples say f is 0, then regula
-    // falsi while the probe lands inside (the Illinois variant: Dowell and Jarratt 1971). Only a sample
-    // outside the surface and within the threshold is a hit (inside, f can touch 0 where two solids
-    // share a face, with no surface there); a probe that lands outside (the ray is passing a silhouette, or the
-    // surface curves away) or does not converge in a few steps is discarded, and the march goes on from
-    // t as if it had not been made: no miss becomes a hit. Not where the field may overestimate
-    // (inside sg_slowBound: fractal estimates), whose slope says little.
-    if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
-      float jump = d * stepLength / (prevD - d);
-#if SG_BOUNDS
-      if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
-#else
-      if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
-#endif
-        // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses (Illinois halves
-        // the end that stays, so that the chord does not creep from one side).
-        float ta = t;
-        float ga = d;
-        float tb = t + jump;
-        float fb = sg_marchMap(ro + rd * tb, split);
-        float gb = fb;
-        h.steps += 1.0;
-        for (int k = SG_ZERO; k < 4; k++) {
-          if (fb >= 0.0 && fb < sg_threshold(cone, coneStart + tb)) {
-            h.t = tb;
-            h.d = fb;
-            h.hit = true;
-            return h;
-          }
-          if (fb > 0.0 || k == 3) break;
-          float tc = ta + (tb - ta) * ga / (ga - gb);
-          float fc = sg_marchMap(ro + rd * tc, split);
-          h.steps += 1.0;
-          if (fc >= 0.0 && fc < sg_threshold(cone, coneStart + tc)) {
-            h.t = tc;
-            h.d = fc;
-            h.hit = true;
-            return h;
-          }
-          if (fc < 0.0) {
-            tb = tc;
-            fb = fc;
-            gb = fc;
-            ga *= 0.5;
-          } else {
-            ta = tc;
-            ga = fc;
-            gb *= 0.5;
-          }
+          // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses.
+          ta = t;
+          ga = d;
+          tb = t + jump;
+          tq = tb;
+          probe = 1;
+          marchD = d;
+          marchRadius = radius;
+          continue;
         }
-        secant = false;
       }
     }
     float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;

@@ -225,77 +225,96 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneS
   float prevD = 1e10;
   float stepLength = 0.0;
   float sampleT = t;
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
-    if (i >= sg_maxSteps) break;
-    vec3 p = ro + rd * t;
-    float threshold = sg_threshold(cone, coneStart + t);
-    sg_marchFloor = sg_marchFloorAt(threshold);
+  float threshold = sg_epsilon;
+  int probe = 0;
+  int probes = 0;
+  float tq = t;
+  float ta = t;
+  float ga = 0.0;
+  float tb = t;
+  float fb = 0.0;
+  float gb = 0.0;
+  float marchD = 0.0;
+  float marchRadius = 0.0;
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP + 4; i++) {
+    if (probe == 0 && i - probes >= sg_maxSteps) break;
+    vec3 p = ro + rd * (probe > 0 ? tq : t);
+    if (probe == 0) {
+      threshold = sg_threshold(cone, coneStart + t);
+      sg_marchFloor = sg_marchFloorAt(threshold);
+    }
     float d = sg_marchMap(p, split);
     h.steps += 1.0;
-    h.d = d;
-    sampleT = t;
-    if (d < 0.0 && t <= tmin) {
-      if (i == 0 && coneStart == 0.0) {
-        sg_fieldSign = -sg_fieldSign;
-        d = -d;
+    float radius = 0.0;
+    if (probe > 0) {
+      probes++;
+      if (d >= 0.0 && d < sg_threshold(cone, coneStart + tq)) {
+        h.t = tq;
         h.d = d;
+        h.hit = true;
+        return h;
+      }
+      if (probe == 1) {
+        fb = d;
+        gb = d;
+      } else if (d < 0.0) {
+        tb = tq;
+        fb = d;
+        gb = d;
+        ga *= 0.5;
       } else {
+        ta = tq;
+        ga = d;
+        gb *= 0.5;
+      }
+      if (fb <= 0.0 && probe < 4) {
+        tq = ta + (tb - ta) * ga / (ga - gb);
+        probe++;
+        continue;
+      }
+      probe = 0;
+      secant = false;
+      d = marchD;
+      radius = marchRadius;
+    } else {
+      h.d = d;
+      sampleT = t;
+      if (d < 0.0 && t <= tmin) {
+        if (i == 0 && coneStart == 0.0) {
+          sg_fieldSign = -sg_fieldSign;
+          d = -d;
+          h.d = d;
+        } else {
+          h.t = t;
+          h.hit = true;
+          return h;
+        }
+      }
+      radius = sg_safeRadius(p, abs(d));
+      bool inside = true;
+      if (relax && radius + prevRadius < stepLength) {
+        t += prevRadius - stepLength;
+        stepLength = prevRadius;
+        if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
+        continue;
+      }
+      if (inside && abs(d) < threshold) {
         h.t = t;
         h.hit = true;
         return h;
       }
-    }
-    float radius = sg_safeRadius(p, abs(d));
-    bool inside = true;
-    if (relax && radius + prevRadius < stepLength) {
-      t += prevRadius - stepLength;
-      stepLength = prevRadius;
-      if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-      continue;
-    }
-    if (inside && abs(d) < threshold) {
-      h.t = t;
-      h.hit = true;
-      return h;
-    }
-    if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
-      float jump = d * stepLength / (prevD - d);
-      if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
-        float ta = t;
-        float ga = d;
-        float tb = t + jump;
-        float fb = sg_marchMap(ro + rd * tb, split);
-        float gb = fb;
-        h.steps += 1.0;
-        for (int k = SG_ZERO; k < 4; k++) {
-          if (fb >= 0.0 && fb < sg_threshold(cone, coneStart + tb)) {
-            h.t = tb;
-            h.d = fb;
-            h.hit = true;
-            return h;
-          }
-          if (fb > 0.0 || k == 3) break;
-          float tc = ta + (tb - ta) * ga / (ga - gb);
-          float fc = sg_marchMap(ro + rd * tc, split);
-          h.steps += 1.0;
-          if (fc >= 0.0 && fc < sg_threshold(cone, coneStart + tc)) {
-            h.t = tc;
-            h.d = fc;
-            h.hit = true;
-            return h;
-          }
-          if (fc < 0.0) {
-            tb = tc;
-            fb = fc;
-            gb = fc;
-            ga *= 0.5;
-          } else {
-            ta = tc;
-            ga = fc;
-            gb *= 0.5;
-          }
+      if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
+        float jump = d * stepLength / (prevD - d);
+        if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
+          ta = t;
+          ga = d;
+          tb = t + jump;
+          tq = tb;
+          probe = 1;
+          marchD = d;
+          marchRadius = radius;
+          continue;
         }
-        secant = false;
       }
     }
     float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;

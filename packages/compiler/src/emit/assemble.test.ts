@@ -74,7 +74,11 @@ describe('assembleShader', () => {
     const classic = check('webgl2', { ...DEFAULT_FEATURES, classic: true });
     // The fast march over-relaxes and finishes by secant steps; the classic one steps 0.7 f.
     expect(fast).toContain('sg_relax(radius, prevRadius, stepLength)');
-    expect(fast).toContain('float tc = ta + (tb - ta) * ga / (ga - gb);');
+    expect(fast).toContain('tq = ta + (tb - ta) * ga / (ga - gb);');
+    // The secant probes are iterations of the march loop: the march holds one copy of the scene
+    // (each call of sg_marchMap is one; SwiftShader draws a loop with three about a third slower).
+    const march = fast.slice(fast.indexOf('SgHit sg_march('), fast.indexOf('vec4 sg_normal('));
+    expect(march.match(/sg_marchMap\(/g)?.length).toBe(1);
     expect(fast).not.toContain('SG_CLASSIC_STEP * abs(d)');
     expect(classic).toContain('float radius = SG_CLASSIC_STEP * abs(d);');
     expect(classic).not.toContain('sg_relax(radius, prevRadius, stepLength)');
