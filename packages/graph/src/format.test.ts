@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { loadDocument, parseDocument, serializeDocument } from './format.js';
-import { LIMITS } from './limits.js';
+import { LIMITS, MAX_CONTAINERS } from './limits.js';
 import { testCatalog } from './testing.js';
 import type { SceneDocument } from './types.js';
 
@@ -56,6 +56,26 @@ describe('parseDocument on hostile files', () => {
     expect(ms).toBeLessThan(5 * parseMs + 250);
     expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(100 * 1024 * 1024);
     expect(r.ok ? [] : r.errors.map((e) => e.message)).toEqual(['(document) has unknown field "extra".']);
+  });
+
+  it('refuses a file of more lists and objects than a valid scene can hold before parsing it', () => {
+    const base = JSON.stringify(doc());
+    const count = Math.floor((LIMITS.fileBytes - base.length - 20) / 3);
+    const text = base.replace('"output"', `"extra":[${'{},'.repeat(count - 1)}{}],"output"`);
+    expect(count).toBeGreaterThan(MAX_CONTAINERS);
+    let start = performance.now();
+    JSON.parse(text);
+    const parseMs = performance.now() - start;
+    start = performance.now();
+    const r = parseDocument(text, catalog);
+    const ms = performance.now() - start;
+    // Before: JSON.parse and the checks of 1.4 million objects (about 1.3 parses); now a scan that stops
+    // at the limit, a fraction of one parse.
+    expect(ms).toBeLessThan(parseMs);
+    expect(r).toMatchObject({ ok: false, errors: [{ code: 'too-complex', path: '(file)' }] });
+    // Brackets inside strings are not containers: the same count of "{}" in a name is only too long.
+    const inString = base.replace('"output"', `"name":"${'{}'.repeat(count)}","output"`);
+    expect(firstError(parseDocument(inString, catalog))?.code).not.toBe('too-complex');
   });
 
   it('finds a prototype key deep in a large array, with its path', () => {

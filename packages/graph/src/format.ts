@@ -1,4 +1,4 @@
-import { LIMITS } from './limits.js';
+import { LIMITS, MAX_CONTAINERS } from './limits.js';
 import { CURRENT_VERSION, migrateDocument } from './migrate.js';
 import { appendPath } from './path.js';
 import type { Catalog } from './signature.js';
@@ -26,6 +26,9 @@ export function parseDocument(input: string | Uint8Array, catalog: Catalog): Res
       return fail('bad-encoding', '(file)', 'The file is not valid UTF-8 text.');
     }
   }
+  if (holdsMoreContainers(text, MAX_CONTAINERS)) {
+    return fail('too-complex', '(file)', `The file holds more than ${MAX_CONTAINERS} lists and objects, more than any valid scene can hold.`);
+  }
   let raw: unknown;
   try {
     raw = JSON.parse(text);
@@ -33,6 +36,29 @@ export function parseDocument(input: string | Uint8Array, catalog: Catalog): Res
     return fail('bad-json', '(file)', `The file is not valid JSON: ${printable((e as Error).message)}.`);
   }
   return loadValue(raw, catalog, true);
+}
+
+/**
+ * Whether `text` opens more than `limit` lists and objects (brackets outside strings), counted in one
+ * pass that stops at the limit. Text of at most two characters per allowed container cannot exceed it, so
+ * ordinary files skip the pass. Malformed text is left to JSON.parse to report.
+ */
+function holdsMoreContainers(text: string, limit: number): boolean {
+  if (text.length <= 2 * limit) return false;
+  let count = 0;
+  let inString = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (inString) {
+      if (c === 0x5c) i++; // a backslash escapes the next character, a quote included
+      else if (c === 0x22) inString = false;
+    } else if (c === 0x22) {
+      inString = true;
+    } else if ((c === 0x7b || c === 0x5b) && ++count > limit) {
+      return true;
+    }
+  }
+  return false;
 }
 
 /** The engine's JSON error quotes the file: escape its newlines, control characters and byte order marks. */

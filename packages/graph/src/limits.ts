@@ -15,3 +15,12 @@ export const LIMITS = {
   /** Largest magnitude accepted for any number in a document. */
   maxAbsNumber: 1e6,
 } as const;
+
+/**
+ * The most lists and objects a valid document can hold: each node is an object with a params object,
+ * a position object and at most one list per param; each edge is an object with two port objects; the
+ * document, its node and edge lists, the camera and the render block take the rest (64 is ample).
+ * `parseDocument` refuses text with more before JSON.parse builds them (issue 17, item 11): a file of
+ * 1.4 million empty objects fits in 4 MB and would cost seconds to parse and check.
+ */
+export const MAX_CONTAINERS = LIMITS.nodes * (3 + LIMITS.paramsPerNode) + LIMITS.edges * 3 + 64;
