@@ -14,13 +14,13 @@ import {
 } from '@xyflow/react';
 import { CATALOG } from '@sdfgraph/compiler';
 import { useEditor, useSlice } from '../useEditor';
-import { connectionProblem } from './connection';
+import { connectionProblem } from '../shared/connection';
 import { toFlowEdges, toFlowNodes, type SdfFlowNode } from './flowModel';
 import { SdfNode } from './SdfNode';
 import { CanvasToolbar } from './CanvasToolbar';
-import { useProblems } from '../panels/useProblems';
+import { useProblems } from '../shared/useProblems';
 import { insertGroup } from '../actions';
-import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from './dragTypes';
+import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from '../shared/dragTypes';
 
 const nodeTypes: NodeTypes = { sdf: SdfNode };
 

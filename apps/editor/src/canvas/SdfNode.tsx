@@ -2,9 +2,9 @@ import { memo } from 'react';
 import { Handle, Position, type NodeProps } from '@xyflow/react';
 import { paramPortType, type ParamSpec, type PortType } from '@sdfgraph/graph';
 import type { SdfFlowNode } from './flowModel';
-import { formatParam } from './format';
-import { linearToHex } from '../inspector/color';
-import { CATEGORY_COLORS, PORT_COLORS, PORT_TAGS } from './portStyle';
+import { formatParam } from '../shared/format';
+import { linearToHex } from '../shared/color';
+import { CATEGORY_COLORS, PORT_COLORS, PORT_TAGS } from '../shared/portStyle';
 
 interface Row {
   name: string;

@@ -1,7 +1,7 @@
 import type { Edge, Node } from '@xyflow/react';
 import { inputPorts, type Catalog, type Diagnostic, type GraphNode, type KindSignature, type SceneDocument } from '@sdfgraph/graph';
 import { edgeKey } from '../store/edgeKey';
-import { PORT_COLORS } from './portStyle';
+import { PORT_COLORS } from '../shared/portStyle';
 
 /** What a canvas node draws: the document node, its kind, its wiring and its problems. */
 export interface SdfNodeData extends Record<string, unknown> {

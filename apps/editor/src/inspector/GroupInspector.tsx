@@ -1,7 +1,7 @@
 import { CATALOG } from '@sdfgraph/compiler';
 import type { GraphNode } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { ParamField } from './ParamField';
+import { ParamField } from '../shared/fields/ParamField';
 
 /**
  * A multi-selection. When it is exactly one inserted group, the group's exposed params are edited

@@ -1,8 +1,8 @@
 import { CATALOG } from '@sdfgraph/compiler';
 import type { GraphNode, InputSpec } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { connectionProblem } from '../canvas/connection';
-import { PORT_COLORS } from '../canvas/portStyle';
+import { connectionProblem } from '../shared/connection';
+import { PORT_COLORS } from '../shared/portStyle';
 
 /**
  * The shape inputs of the selected node, each with what drives it and a list of nodes that could:

@@ -1,11 +1,11 @@
 import { CATALOG, getKind } from '@sdfgraph/compiler';
 import type { GraphNode } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { ParamField } from './ParamField';
+import { ParamField } from '../shared/fields/ParamField';
 import { InputsSection } from './InputsSection';
 import { GroupInspector } from './GroupInspector';
-import { useProblems } from '../panels/useProblems';
-import { useTextGesture } from './useGesture';
+import { useProblems } from '../shared/useProblems';
+import { useTextGesture } from '../shared/fields/useGesture';
 
 /** Edits the selected node: label, params (controls generated from the catalog) and inputs. */
 export function Inspector() {

@@ -1,7 +1,7 @@
 import { useEditor, useSlice } from '../useEditor';
 import { CodePanel } from './CodePanel';
 import { ProblemsPanel } from './ProblemsPanel';
-import { useProblems } from './useProblems';
+import { useProblems } from '../shared/useProblems';
 
 /** Code and Problems, as tabs under the canvas. */
 export function BottomPanel() {

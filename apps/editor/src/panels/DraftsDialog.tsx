@@ -1,7 +1,7 @@
 import { useEditor, useSlice } from '../useEditor';
 import { downloadDraft, openDraft } from '../actions';
 import type { DraftReason } from '../store/drafts';
-import { Modal } from './Modal';
+import { Modal } from '../shared/Modal';
 
 const REASON = {
   conflict: 'kept when another tab had saved first',

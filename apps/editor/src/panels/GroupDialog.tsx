@@ -2,7 +2,7 @@ import { useMemo, useState } from 'react';
 import { useEditor } from '../useEditor';
 import { exposableParams, makeGroup, type ExposedParam } from '../store/library';
 import { extractFragment } from '../store/fragment';
-import { Modal } from './Modal';
+import { Modal } from '../shared/Modal';
 
 /** Saves the selected nodes as a reusable group in the user's library, with chosen exposed params. */
 export function GroupDialog() {

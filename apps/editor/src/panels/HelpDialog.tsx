@@ -1,5 +1,5 @@
 import { useEditor } from '../useEditor';
-import { Modal } from './Modal';
+import { Modal } from '../shared/Modal';
 
 const SHORTCUTS: [string, string][] = [
   ['Ctrl/Cmd + Z', 'Undo'],

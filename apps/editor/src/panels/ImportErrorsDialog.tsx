@@ -1,5 +1,5 @@
 import { useEditor, useSlice } from '../useEditor';
-import { Modal } from './Modal';
+import { Modal } from '../shared/Modal';
 
 /** Lists every problem of a refused file or link; the current scene was left as it was. */
 export function ImportErrorsDialog() {

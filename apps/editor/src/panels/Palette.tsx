@@ -2,8 +2,8 @@ import { useMemo, useState, type DragEvent } from 'react';
 import { CATEGORIES, KINDS } from '@sdfgraph/compiler';
 import { useEditor, useSlice } from '../useEditor';
 import { addNodeAtCenter, insertGroup } from '../actions';
-import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from '../canvas/dragTypes';
-import { CATEGORY_COLORS } from '../canvas/portStyle';
+import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from '../shared/dragTypes';
+import { CATEGORY_COLORS } from '../shared/portStyle';
 
 const CATEGORY_TITLES: Record<string, string> = {
   primitives: 'Primitives',

@@ -3,7 +3,7 @@ import { PRESETS, type Preset } from '@sdfgraph/presets';
 import { cameraFromDocument, RaymarchRenderer } from '@sdfgraph/renderer';
 import { useEditor } from '../useEditor';
 import { openDocument } from '../actions';
-import { Modal } from './Modal';
+import { Modal } from '../shared/Modal';
 import { renderOffscreen } from '../viewport/offscreen';
 import { effectiveOptions } from '../viewport/renderOptions';
 

@@ -1,5 +1,5 @@
 import { useEditor, useSlice } from '../useEditor';
-import { useProblems } from './useProblems';
+import { useProblems } from '../shared/useProblems';
 
 /** Every compile and shader problem; clicking one selects its node. */
 export function ProblemsPanel() {

@@ -1,7 +1,7 @@
 import { useMemo } from 'react';
 import { useEditor } from '../useEditor';
 import { shareUrl } from '../actions';
-import { Modal } from './Modal';
+import { Modal } from '../shared/Modal';
 
 /** Shows the share link (the scene compressed into the URL hash) with a copy button. */
 export function ShareDialog() {

@@ -1,6 +1,6 @@
 import { useEffect, useRef, useState } from 'react';
 import { useEditor } from '../useEditor';
-import { Modal } from '../panels/Modal';
+import { Modal } from '../shared/Modal';
 import { downloadBlob, fileNameFor } from '../store/fileIo';
 import { effectiveOptions } from './renderOptions';
 import { createExporter, exportImage, type Exporter, type OffscreenJob } from './offscreen';

@@ -1,7 +1,7 @@
 import { DEFAULT_RENDER_OPTIONS, RENDER_OPTION_TABLE, type OptionDescription, type OptionGroup } from '@sdfgraph/renderer';
 import { checkParam, type ParamSpec, type ParamValue, type Vec3 } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { ParamField } from '../inspector/ParamField';
+import { ParamField } from '../shared/fields/ParamField';
 import { effectiveOptions, isViewerOption } from './renderOptions';
 
 const GROUP_TITLES: Record<OptionGroup, string> = {

@@ -3,7 +3,7 @@ import { CATALOG } from '@sdfgraph/compiler';
 import { defaultScene } from '../defaultScene';
 import { connectionProblem } from './connection';
 import { formatParam } from './format';
-import { hexToLinear, linearToHex } from '../inspector/color';
+import { hexToLinear, linearToHex } from './color';
 
 describe('connection checks', () => {
   const doc = defaultScene(CATALOG);

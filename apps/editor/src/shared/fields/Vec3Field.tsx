@@ -1,6 +1,6 @@
 import { useEffect, useState } from 'react';
 import type { Vec3 } from '@sdfgraph/graph';
-import { formatNumber } from '../canvas/format';
+import { formatNumber } from '../format';
 
 interface Props {
   name: string;

@@ -1,5 +1,5 @@
 import { useCallback, useEffect, useRef } from 'react';
-import { useEditor } from '../useEditor';
+import { useEditor } from '../../useEditor';
 
 /**
  * One history entry per continuous edit: `start()` pauses undo tracking (on pointer down), the

@@ -1,6 +1,6 @@
 import { useEffect, useRef } from 'react';
 import type { Vec3 } from '@sdfgraph/graph';
-import { hexToLinear, linearToHex } from './color';
+import { hexToLinear, linearToHex } from '../color';
 import { useGesture } from './useGesture';
 
 interface Props {

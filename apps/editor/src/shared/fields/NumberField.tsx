@@ -1,5 +1,5 @@
 import { useEffect, useState, type KeyboardEvent } from 'react';
-import { formatNumber } from '../canvas/format';
+import { formatNumber } from '../format';
 import { useGesture } from './useGesture';
 
 interface Props {
