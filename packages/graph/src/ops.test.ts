@@ -1,5 +1,19 @@
 import { describe, expect, it } from 'vitest';
-import { addNode, canConnect, connect, disconnect, removeNodes, setParam, topologicalOrder } from './ops.js';
+import { LIMITS } from './limits.js';
+import {
+  addNode,
+  canConnect,
+  clearRenderOptions,
+  connect,
+  disconnect,
+  removeNodes,
+  setCamera,
+  setLabel,
+  setName,
+  setParam,
+  setRenderOption,
+  topologicalOrder,
+} from './ops.js';
 import { testCatalog } from './testing.js';
 import type { SceneDocument } from './types.js';
 import { validateGraph } from './validate.js';
@@ -67,5 +81,30 @@ describe('graph operations', () => {
     const r = must(removeNodes(c, ['sphere1', 'out'])).doc;
     expect(r.nodes.map((n) => n.id)).toEqual(['out']);
     expect(r.edges).toEqual([]);
+  });
+
+  it("labels and names are cut at the format's limits; empty text removes them", () => {
+    const doc = empty();
+    const labelled = must(setLabel(doc, 'out', 'é'.repeat(LIMITS.labelLength + 1))).doc;
+    expect(labelled.nodes[0].label).toBe('é'.repeat(LIMITS.labelLength));
+    expect(doc.nodes[0].label).toBeUndefined();
+    expect('label' in must(setLabel(labelled, 'out', '')).doc.nodes[0]).toBe(false);
+    expect(setLabel(doc, 'missing', 'x')).toEqual({ ok: false, reason: 'No node "missing".' });
+    const named = setName(doc, 'n'.repeat(LIMITS.nameLength + 7));
+    expect(named.name).toHaveLength(LIMITS.nameLength);
+    expect('name' in setName(named, '')).toBe(false);
+    expect(validateGraph(named, catalog).ok).toBe(true);
+  });
+
+  it('sets and removes the camera and render options without touching the input', () => {
+    const doc = empty();
+    const camera = { eye: [1, 2, 3] as [number, number, number], target: [0, 0, 0] as [number, number, number] };
+    const viewed = setCamera(doc, camera);
+    expect(viewed.camera).toEqual(camera);
+    expect('camera' in setCamera(viewed, undefined)).toBe(false);
+    const rendered = setRenderOption(setRenderOption(doc, 'maxSteps', 64), 'shadows', false);
+    expect(rendered.render).toEqual({ maxSteps: 64, shadows: false });
+    expect('render' in clearRenderOptions(rendered)).toBe(false);
+    expect(doc).toEqual(empty());
   });
 });

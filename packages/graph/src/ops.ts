@@ -1,6 +1,7 @@
+import { LIMITS } from './limits.js';
 import { defaultParams, inputPorts, OUTPUT_PORT, type Catalog } from './signature.js';
 import { topoSort } from './topoSort.js';
-import type { GraphEdge, GraphNode, ParamValue, PortRef, SceneDocument } from './types.js';
+import type { CameraSettings, GraphEdge, GraphNode, ParamValue, PortRef, RenderSettings, SceneDocument } from './types.js';
 import { checkParam } from './validate.js';
 
 /**
@@ -91,6 +92,45 @@ export function setParam(doc: SceneDocument, catalog: Catalog, nodeId: string, n
 /** Moves nodes (editor positions only). */
 export function moveNodes(doc: SceneDocument, positions: ReadonlyMap<string, { x: number; y: number }>): SceneDocument {
   return { ...doc, nodes: doc.nodes.map((n) => (positions.has(n.id) ? { ...n, position: { ...positions.get(n.id)! } } : n)) };
+}
+
+/**
+ * Sets a node's display label, cut to the format's `LIMITS.labelLength` so the document stays one a
+ * file may hold; an empty label removes it (the node then shows its id).
+ */
+export function setLabel(doc: SceneDocument, nodeId: string, label: string): OpResult {
+  if (!doc.nodes.some((n) => n.id === nodeId)) return { ok: false, reason: `No node "${nodeId}".` };
+  const kept = label.slice(0, LIMITS.labelLength);
+  const nodes = doc.nodes.map((n) => {
+    if (n.id !== nodeId) return n;
+    const { label: _old, ...rest } = n;
+    return kept ? { ...rest, label: kept } : rest;
+  });
+  return { ok: true, doc: { ...doc, nodes } };
+}
+
+/** Sets the scene's name, cut to `LIMITS.nameLength`; an empty name removes it. */
+export function setName(doc: SceneDocument, name: string): SceneDocument {
+  const { name: _old, ...rest } = doc;
+  const kept = name.slice(0, LIMITS.nameLength);
+  return kept ? { ...rest, name: kept } : rest;
+}
+
+/** Sets the view the scene opens with; `undefined` removes it (the renderer's default view). */
+export function setCamera(doc: SceneDocument, camera: CameraSettings | undefined): SceneDocument {
+  const { camera: _old, ...rest } = doc;
+  return camera ? { ...rest, camera } : rest;
+}
+
+/** Sets one saved render option; the key and value are checked by `checkEdit`, as a file's are. */
+export function setRenderOption(doc: SceneDocument, key: string, value: RenderSettings[string]): SceneDocument {
+  return { ...doc, render: { ...doc.render, [key]: value } };
+}
+
+/** Drops the scene's saved render options (back to the renderer's defaults). */
+export function clearRenderOptions(doc: SceneDocument): SceneDocument {
+  const { render: _old, ...rest } = doc;
+  return rest;
 }
 
 /** Node ids in dependency order (inputs before the nodes that use them). */

@@ -1,5 +1,5 @@
 import { CATALOG, getKind } from '@sdfgraph/compiler';
-import type { GraphNode } from '@sdfgraph/graph';
+import { LIMITS, type GraphNode } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { ParamField } from '../shared/fields/ParamField';
 import { InputsSection } from './InputsSection';
@@ -32,7 +32,7 @@ function SceneInspector() {
             name
           </label>
           <div className="sg-field-control">
-            <input id="sg-scene-name" type="text" value={doc.name ?? ''} maxLength={200} onFocus={typing.start} onBlur={typing.end} onChange={(e) => docs.getState().setName(e.target.value)} />
+            <input id="sg-scene-name" type="text" value={doc.name ?? ''} maxLength={LIMITS.nameLength} onFocus={typing.start} onBlur={typing.end} onChange={(e) => docs.getState().setName(e.target.value)} />
           </div>
         </div>
         <p className="sg-muted">
@@ -73,7 +73,7 @@ function NodeInspector({ node }: { node: GraphNode }) {
             label
           </label>
           <div className="sg-field-control">
-            <input id="sg-node-label" type="text" value={node.label ?? ''} placeholder={node.id} maxLength={200} onFocus={typing.start} onBlur={typing.end} onChange={(e) => docs.getState().setLabel(node.id, e.target.value)} />
+            <input id="sg-node-label" type="text" value={node.label ?? ''} placeholder={node.id} maxLength={LIMITS.labelLength} onFocus={typing.start} onBlur={typing.end} onChange={(e) => docs.getState().setLabel(node.id, e.target.value)} />
           </div>
         </div>
       </section>

@@ -1,5 +1,5 @@
 import { createStore, type StoreApi } from 'zustand/vanilla';
-import { formatDiagnostics, type Catalog, type Diagnostic, type SceneDocument } from '@sdfgraph/graph';
+import { formatDiagnostics, LIMITS, type Catalog, type Diagnostic, type SceneDocument } from '@sdfgraph/graph';
 import type { DocumentStore } from './documentStore';
 import { createDrafts, updateIn, type Draft, type Drafts } from './drafts';
 import { clearLastEdit, dropLastEdit, readLastEdits, reconcileLastEdits, writeLastEdit, type SyncStorage } from './lastEdit';
@@ -90,7 +90,7 @@ export function describeStorageError(e: unknown): string {
 
 const nameIn = (text: string): string => {
   try {
-    return String((JSON.parse(text) as { name?: unknown }).name ?? '').slice(0, 200);
+    return String((JSON.parse(text) as { name?: unknown }).name ?? '').slice(0, LIMITS.nameLength);
   } catch {
     return '';
   }

@@ -1,12 +1,29 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { CATALOG } from '@sdfgraph/compiler';
 import { createDocumentStore } from './documentStore';
 import { emptyScene } from '../defaultScene';
 import { extractFragment } from './fragment';
-import { parseDocument, serializeDocument } from '@sdfgraph/graph';
+import { LIMITS, parseDocument, serializeDocument } from '@sdfgraph/graph';
 import { largeScene } from './testScenes';
 
 const fresh = () => createDocumentStore(emptyScene(), CATALOG);
+
+// Every edit must go through the pure operations of @sdfgraph/graph (the store's contract): each op the
+// store imports is wrapped so a test can see which ones an action called.
+const opCalls = vi.hoisted(() => [] as string[]);
+vi.mock('@sdfgraph/graph', async (importOriginal) => {
+  const real = await importOriginal<typeof import('@sdfgraph/graph')>();
+  const traced = <F extends (...args: never[]) => unknown>(name: string, f: F) =>
+    ((...args: Parameters<F>) => (opCalls.push(name), f(...args))) as F;
+  return {
+    ...real,
+    setLabel: traced('setLabel', real.setLabel),
+    setName: traced('setName', real.setName),
+    setCamera: traced('setCamera', real.setCamera),
+    setRenderOption: traced('setRenderOption', real.setRenderOption),
+    clearRenderOptions: traced('clearRenderOptions', real.clearRenderOptions),
+  };
+});
 
 describe('document store', () => {
   it('adds, connects and removes nodes through the graph ops', () => {
@@ -125,6 +142,30 @@ describe('document store', () => {
     expect(s.getState().doc.camera?.eye).toEqual([1, 2, 3]);
     s.getState().setRenderOption('maxSteps', 64);
     expect(s.getState().doc.render).toEqual({ maxSteps: 64 });
+    s.getState().clearRenderOptions();
+    expect('render' in s.getState().doc).toBe(false);
+    s.getState().setName('');
+    expect('name' in s.getState().doc).toBe(false);
+  });
+
+  it('routes label, name, camera and render option edits through the graph operations', () => {
+    const s = fresh();
+    opCalls.length = 0;
+    s.getState().setLabel('output', 'Out');
+    s.getState().setName('Arch');
+    s.getState().setCamera({ eye: [1, 2, 3], target: [0, 0, 0] });
+    s.getState().setRenderOption('maxSteps', 64);
+    s.getState().clearRenderOptions();
+    expect(opCalls).toEqual(['setLabel', 'setName', 'setCamera', 'setRenderOption', 'clearRenderOptions']);
+    expect(s.getState().setLabel('nope', 'x')).toBe('No node "nope".');
+  });
+
+  it("cuts labels and names at the format's limits", () => {
+    const s = fresh();
+    s.getState().setLabel('output', 'x'.repeat(LIMITS.labelLength + 5));
+    s.getState().setName('y'.repeat(LIMITS.nameLength + 5));
+    expect(s.getState().doc.nodes[0].label).toHaveLength(LIMITS.labelLength);
+    expect(s.getState().doc.name).toHaveLength(LIMITS.nameLength);
   });
 
   // Issue 17, item 1: the editor held values its own validator refused, and lost the scene on reload.

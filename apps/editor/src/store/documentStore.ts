@@ -3,11 +3,16 @@ import { createStore, type StoreApi } from 'zustand/vanilla';
 import {
   addNode,
   checkEdit,
+  clearRenderOptions,
   connect,
   disconnect,
   moveNodes,
   removeNodes,
+  setCamera,
+  setLabel,
+  setName,
   setParam,
+  setRenderOption,
   LIMITS,
   type CameraSettings,
   type Catalog,
@@ -157,35 +162,22 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
           set({ doc: moveNodes(doc, kept) });
         },
         setLabel(nodeId, label) {
-          const doc = get().doc;
-          const trimmed = label.slice(0, LIMITS.labelLength);
-          return accept(
-            {
-              ...doc,
-              nodes: doc.nodes.map((n) => {
-                if (n.id !== nodeId) return n;
-                const { label: _old, ...rest } = n;
-                return trimmed ? { ...rest, label: trimmed } : rest;
-              }),
-            },
-            [nodeId],
-          );
+          const r = setLabel(get().doc, nodeId, label);
+          if (!r.ok) return r.reason;
+          return accept(r.doc, [nodeId]);
         },
         setName(name) {
-          const { name: _old, ...rest } = get().doc;
-          return accept(name ? { ...rest, name: name.slice(0, LIMITS.nameLength) } : rest);
+          return accept(setName(get().doc, name));
         },
         setCamera(camera) {
-          const { camera: _old, ...rest } = get().doc;
-          return accept(camera ? { ...rest, camera } : rest);
+          return accept(setCamera(get().doc, camera));
         },
         setRenderOption(key, value) {
-          const doc = get().doc;
-          return accept({ ...doc, render: { ...doc.render, [key]: value } });
+          return accept(setRenderOption(get().doc, key, value));
         },
         clearRenderOptions() {
-          const { render: _old, ...rest } = get().doc;
-          if (_old) set({ doc: rest });
+          const doc = get().doc;
+          if (doc.render) set({ doc: clearRenderOptions(doc) });
         },
         insertFragment(fragment, offset) {
           const r = insertFragment(get().doc, catalog, fragment, offset);

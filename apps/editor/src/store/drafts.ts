@@ -1,4 +1,5 @@
 import { createStore, type StoreApi } from 'zustand/vanilla';
+import { LIMITS } from '@sdfgraph/graph';
 import type { AsyncStorage } from './autosave';
 
 /**
@@ -40,7 +41,7 @@ function readDrafts(raw: unknown): Draft[] {
   if (!Array.isArray(raw)) return [];
   return raw.filter((d): d is Draft => !!d && typeof d.id === 'string' && typeof d.text === 'string').map((d) => ({
     id: d.id,
-    name: typeof d.name === 'string' ? d.name.slice(0, 200) : '',
+    name: typeof d.name === 'string' ? d.name.slice(0, LIMITS.nameLength) : '',
     text: d.text,
     savedAt: Number(d.savedAt) || 0,
     reason: DRAFT_REASONS.includes(d.reason) ? d.reason : 'conflict',
