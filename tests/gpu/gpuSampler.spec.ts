@@ -84,6 +84,33 @@ test.describe('GPU mesh sampler agrees with the CPU evaluator (Chromium WebGL2, 
     });
   }
 
+  test('scattered points (samplePoints), more than one texture row and one draw', async () => {
+    const doc = preset('csg-showcase');
+    const count = 5000;
+    const pts = Array.from({ length: count }, (_, i) => [Math.sin(i * 1.7) * 2.4, 0.2 + Math.abs(Math.sin(i * 0.37)) * 1.8, Math.cos(i * 2.3) * 2.4] as Vec3);
+    const res = await page.evaluate(
+      ({ doc, flat }) => {
+        const { renderer } = (window as unknown as { sdfgraph: { renderer: typeof import('@sdfgraph/renderer') } }).sdfgraph;
+        // 4096 samples a draw: 5000 points take two draws of 2048-point rows.
+        const sampler = renderer.createGpuSampler(doc, { samplesPerDraw: 4096 }, { objectsOnly: false });
+        const out = new Float64Array(flat.length / 3);
+        sampler.samplePoints(new Float64Array(flat), out);
+        const draws = sampler.draws;
+        sampler.dispose();
+        return { values: Array.from(out), draws };
+      },
+      { doc, flat: pts.flat() },
+    );
+    const ev = createEvaluator(doc, 0);
+    if (!ev.ok) throw new Error('evaluator');
+    // Points are float32 on the GPU: compare with the CPU at the same rounded points.
+    const f = Math.fround;
+    const bad = pts.map((p, i) => [i, res.values[i], ev.value.distance([f(p[0]), f(p[1]), f(p[2])])] as const).filter(([, g, c]) => !agrees(g, c));
+    expect(res.draws).toBe(2);
+    expect(bad.slice(0, 10)).toEqual([]);
+    expect(res.values.some((d) => d < 0) && res.values.some((d) => d > 0)).toBe(true);
+  });
+
   test('a grid split over several draws matches one draw', async () => {
     const grid: Grid = { origin: [-1.2, -0.1, -1.2], step: 0.1, n: [24, 20, 25] };
     const one = await gpuSample(page, preset('paper-menger'), grid, { time: 0, objectsOnly: true });

@@ -21,20 +21,11 @@ void main() {
  * `objectsOnly` samples sdObjects (the scene less its split-off ground plane) instead of sdScene.
  */
 export function fieldFragmentShader(sceneCode: string, objectsOnly: boolean): string {
-  return `#version 300 es
-precision highp float;
-precision highp int;
-out vec4 sg_fieldOut;
+  return `${prelude(sceneCode, objectsOnly)}
 uniform vec3 sg_gridOrigin;
 uniform float sg_gridStep;
 // nx, ny, and the first slice of this draw.
 uniform ivec3 sg_grid;
-// Always ${LANES}; a uniform so that the driver keeps the lane loop a loop (one copy of the scene).
-uniform int sg_lanes;
-${sceneCode}
-float sg_field(vec3 p) {
-  return ${objectsOnly ? 'sdObjects' : 'sdScene'}(p);
-}
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   int y = px.y % sg_grid.y;
@@ -47,4 +38,39 @@ void main() {
   sg_fieldOut = vec4(v[0], v[1], v[2], v[3]);
 }
 `;
+}
+
+/** Points a row of the point texture holds (and LANES times the pixels of an output row): 2048, the least MAX_TEXTURE_SIZE WebGL2 allows. */
+export const POINTS_PER_ROW = 2048;
+
+/**
+ * The fragment shader for scattered points: texel (i, r) of sg_points holds point r * POINTS_PER_ROW
+ * + i (xyz); pixel (j, r) of the output holds the field at the LANES points from texel LANES * j on.
+ */
+export function pointsFragmentShader(sceneCode: string, objectsOnly: boolean): string {
+  return `${prelude(sceneCode, objectsOnly)}
+uniform highp sampler2D sg_points;
+void main() {
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  float v[${LANES}];
+  for (int k = 0; k < sg_lanes; k++) {
+    v[k] = sg_field(texelFetch(sg_points, ivec2(px.x * ${LANES} + k, px.y), 0).xyz);
+  }
+  sg_fieldOut = vec4(v[0], v[1], v[2], v[3]);
+}
+`;
+}
+
+/** What both shaders start with: the output, the lane count, the scene and the field it samples. */
+function prelude(sceneCode: string, objectsOnly: boolean): string {
+  return `#version 300 es
+precision highp float;
+precision highp int;
+out vec4 sg_fieldOut;
+// Always ${LANES}; a uniform so that the driver keeps the lane loop a loop (one copy of the scene).
+uniform int sg_lanes;
+${sceneCode}
+float sg_field(vec3 p) {
+  return ${objectsOnly ? 'sdObjects' : 'sdScene'}(p);
+}`;
 }

@@ -7,7 +7,11 @@
  */
 import { compileGraph } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { fieldFragmentShader, FIELD_VERTEX_SHADER, LANES } from './fieldShader.js';
+import { fieldFragmentShader, FIELD_VERTEX_SHADER, LANES, pointsFragmentShader, POINTS_PER_ROW } from './fieldShader.js';
+import { GpuSamplerError } from './samplerError.js';
+import { contextOn, createTarget, drawAndRead, makeCanvas, sceneProgram } from './webgl.js';
+
+export { GpuSamplerError };
 
 export type Vec3 = [number, number, number];
 
@@ -32,17 +36,6 @@ export interface GpuSamplerOptions {
   samplesPerDraw?: number;
 }
 
-/** Why there is no GPU sampler, or why a sample failed. */
-export class GpuSamplerError extends Error {
-  constructor(
-    readonly code: 'webgl' | 'float-target' | 'shader' | 'invalid' | 'context-lost',
-    message: string,
-  ) {
-    super(message);
-    this.name = 'GpuSamplerError';
-  }
-}
-
 /** A FieldSampler whose samples come from the GPU. */
 export interface GpuFieldSampler {
   /**
@@ -50,6 +43,8 @@ export interface GpuFieldSampler {
    * fastest, then y, then z (out.length >= n[0] * n[1] * n[2]).
    */
   sample(origin: Vec3, step: number, n: Vec3, out: Float32Array): void;
+  /** Distances at scattered points: out[i] at (points[3i], points[3i+1], points[3i+2]), taken as float32. */
+  samplePoints(points: Float64Array, out: Float64Array): void;
   /** How many draws (and readbacks) the sampler has made: for tests and the benchmark. */
   readonly draws: number;
   /** Frees the program and render target (and loses the context it made itself). */
@@ -88,127 +83,95 @@ export function createGpuSampler(scene: SceneDocument | GpuFieldInput, options: 
   const owned = !options.gl;
   const gl = options.gl ?? contextOn(options.canvas ?? makeCanvas());
   if (!gl.getExtension('EXT_color_buffer_float')) throw new GpuSamplerError('float-target', 'This browser cannot render to float targets (EXT_color_buffer_float), which the GPU mesh sampler needs.');
-  const program = linkProgram(gl, FIELD_VERTEX_SHADER, fieldFragmentShader(input.sceneCode, input.objectsOnly));
-  const at = (name: string) => gl.getUniformLocation(program, name);
-  const loc = { origin: at('sg_gridOrigin'), step: at('sg_gridStep'), grid: at('sg_grid'), lanes: at('sg_lanes') };
-  gl.useProgram(program);
-  // The scene's inputs do not change between calls: set them once.
-  const pl = at('sg_P[0]');
-  if (pl) gl.uniform4fv(pl, Float32Array.from(input.params));
-  const bl = at('sg_B[0]');
-  if (bl) gl.uniform4fv(bl, Float32Array.from(input.bounds));
-  const tl = at('sg_time');
-  if (tl) gl.uniform1f(tl, input.time);
-  gl.uniform1i(loc.lanes, LANES);
-
+  const grid = sceneProgram(gl, FIELD_VERTEX_SHADER, fieldFragmentShader(input.sceneCode, input.objectsOnly), input, LANES);
+  const loc = { origin: grid.at('sg_gridOrigin'), step: grid.at('sg_gridStep'), grid: grid.at('sg_grid') };
+  // Linked on the first call: a mesher may never ask for scattered points.
+  let points: { program: WebGLProgram; texture: WebGLTexture } | null = null;
   const target = createTarget(gl);
   const maxRows = Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, (gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array)[1]);
   const budget = options.samplesPerDraw ?? 1 << 20;
   let draws = 0;
   let scratch = new Float32Array(0);
+  const alive = () => {
+    if (gl.isContextLost()) throw new GpuSamplerError('context-lost', 'The GPU context was lost while sampling the field.');
+  };
 
   const sample = (origin: Vec3, step: number, n: Vec3, out: Float32Array) => {
     const [nx, ny, nz] = n;
     if (![nx, ny, nz].every((v) => Number.isInteger(v) && v > 0) || !(step > 0) || out.length < nx * ny * nz) {
       throw new GpuSamplerError('invalid', `Bad sample grid: n = ${n.join('x')}, step ${step}, output of ${out.length} values.`);
     }
-    if (gl.isContextLost()) throw new GpuSamplerError('context-lost', 'The GPU context was lost while sampling the field.');
+    alive();
     // Each pixel holds LANES neighbouring x samples (RGBA), each row one y of one slice.
     const width = Math.ceil(nx / LANES);
     if (ny > maxRows) throw new GpuSamplerError('invalid', `A slice of ${ny} rows exceeds this GPU's render target height (${maxRows}).`);
     const slicesPerDraw = Math.max(1, Math.min(nz, Math.floor(maxRows / ny), Math.floor(budget / (width * LANES * ny))));
     const direct = width * LANES === nx;
-    gl.useProgram(program);
+    gl.useProgram(grid.program);
     gl.uniform3f(loc.origin, origin[0], origin[1], origin[2]);
     gl.uniform1f(loc.step, step);
     for (let z0 = 0; z0 < nz; z0 += slicesPerDraw) {
-      const slices = Math.min(slicesPerDraw, nz - z0);
-      const rows = slices * ny;
-      target.ensure(width, rows);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
-      gl.viewport(0, 0, width, rows);
-      gl.uniform3i(loc.grid, nx, ny, z0);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      draws++;
+      const rows = Math.min(slicesPerDraw, nz - z0) * ny;
       const count = width * LANES * rows;
       const start = z0 * nx * ny;
+      gl.uniform3i(loc.grid, nx, ny, z0);
       // Rows of exactly nx values land in `out` as they are; otherwise through a scratch buffer.
-      if (direct) {
-        gl.readPixels(0, 0, width, rows, gl.RGBA, gl.FLOAT, out.subarray(start, start + count));
-      } else {
+      if (direct) drawAndRead(gl, target, width, rows, out.subarray(start, start + count));
+      else {
         if (scratch.length < count) scratch = new Float32Array(count);
-        gl.readPixels(0, 0, width, rows, gl.RGBA, gl.FLOAT, scratch.subarray(0, count));
+        drawAndRead(gl, target, width, rows, scratch.subarray(0, count));
         for (let r = 0; r < rows; r++) out.set(scratch.subarray(r * width * LANES, r * width * LANES + nx), start + r * nx);
       }
+      draws++;
     }
-    if (gl.isContextLost()) throw new GpuSamplerError('context-lost', 'The GPU context was lost while sampling the field.');
+    alive();
+  };
+
+  const samplePoints = (xyz: Float64Array, out: Float64Array) => {
+    const count = Math.floor(xyz.length / 3);
+    if (out.length < count) throw new GpuSamplerError('invalid', `Output of ${out.length} values for ${count} points.`);
+    if (count === 0) return;
+    alive();
+    if (!points) {
+      const p = sceneProgram(gl, FIELD_VERTEX_SHADER, pointsFragmentShader(input.sceneCode, input.objectsOnly), input, LANES);
+      gl.uniform1i(p.at('sg_points'), 0);
+      points = { program: p.program, texture: gl.createTexture()! };
+    }
+    const rowsPerDraw = Math.max(1, Math.min(maxRows, Math.floor(budget / POINTS_PER_ROW)));
+    const width = POINTS_PER_ROW / LANES;
+    gl.useProgram(points.program);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, points.texture);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    for (let first = 0; first < count; first += rowsPerDraw * POINTS_PER_ROW) {
+      const n = Math.min(count - first, rowsPerDraw * POINTS_PER_ROW);
+      const rows = Math.ceil(n / POINTS_PER_ROW);
+      const texels = new Float32Array(rows * POINTS_PER_ROW * 4);
+      for (let i = 0; i < n; i++) texels.set([xyz[3 * (first + i)], xyz[3 * (first + i) + 1], xyz[3 * (first + i) + 2]], 4 * i);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, POINTS_PER_ROW, rows, 0, gl.RGBA, gl.FLOAT, texels);
+      if (scratch.length < rows * POINTS_PER_ROW) scratch = new Float32Array(rows * POINTS_PER_ROW);
+      drawAndRead(gl, target, width, rows, scratch.subarray(0, rows * POINTS_PER_ROW));
+      for (let i = 0; i < n; i++) out[first + i] = scratch[i];
+      draws++;
+    }
+    alive();
   };
 
   return {
     sample,
+    samplePoints,
     get draws() {
       return draws;
     },
     dispose() {
       target.dispose();
-      gl.deleteProgram(program);
+      gl.deleteProgram(grid.program);
+      if (points) {
+        gl.deleteProgram(points.program);
+        gl.deleteTexture(points.texture);
+      }
       if (owned) gl.getExtension('WEBGL_lose_context')?.loseContext();
-    },
-  };
-}
-
-function makeCanvas(): HTMLCanvasElement | OffscreenCanvas {
-  if (typeof OffscreenCanvas !== 'undefined') return new OffscreenCanvas(1, 1);
-  return document.createElement('canvas');
-}
-
-function contextOn(canvas: HTMLCanvasElement | OffscreenCanvas): WebGL2RenderingContext {
-  // Nothing is shown: no antialiasing, depth or preserved drawing buffer to pay for.
-  const gl = canvas.getContext('webgl2', { antialias: false, depth: false, stencil: false, alpha: true, preserveDrawingBuffer: false }) as WebGL2RenderingContext | null;
-  if (!gl) throw new GpuSamplerError('webgl', 'WebGL2 is not available here, so the field cannot be sampled on the GPU.');
-  return gl;
-}
-
-function linkProgram(gl: WebGL2RenderingContext, vertex: string, fragment: string): WebGLProgram {
-  const shader = (type: number, source: string) => {
-    const s = gl.createShader(type)!;
-    gl.shaderSource(s, source);
-    gl.compileShader(s);
-    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new GpuSamplerError('shader', `The GPU rejected the field shader: ${gl.getShaderInfoLog(s) ?? 'no log'}`);
-    return s;
-  };
-  const program = gl.createProgram()!;
-  const vs = shader(gl.VERTEX_SHADER, vertex);
-  const fs = shader(gl.FRAGMENT_SHADER, fragment);
-  gl.attachShader(program, vs);
-  gl.attachShader(program, fs);
-  gl.linkProgram(program);
-  gl.deleteShader(vs);
-  gl.deleteShader(fs);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new GpuSamplerError('shader', `The GPU could not link the field shader: ${gl.getProgramInfoLog(program) ?? 'no log'}`);
-  return program;
-}
-
-/** An RGBA32F renderbuffer behind a framebuffer, grown as draws need (never shrunk: calls repeat sizes). */
-function createTarget(gl: WebGL2RenderingContext) {
-  const framebuffer = gl.createFramebuffer()!;
-  const buffer = gl.createRenderbuffer()!;
-  let size: [number, number] = [0, 0];
-  return {
-    framebuffer,
-    ensure(width: number, height: number) {
-      if (width <= size[0] && height <= size[1]) return;
-      size = [Math.max(width, size[0]), Math.max(height, size[1])];
-      gl.bindRenderbuffer(gl.RENDERBUFFER, buffer);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA32F, size[0], size[1]);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, buffer);
-      const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-      if (status !== gl.FRAMEBUFFER_COMPLETE) throw new GpuSamplerError('float-target', `The float render target of ${size[0]}x${size[1]} is not usable here (framebuffer status 0x${status.toString(16)}).`);
-    },
-    dispose() {
-      gl.deleteFramebuffer(framebuffer);
-      gl.deleteRenderbuffer(buffer);
     },
   };
 }
