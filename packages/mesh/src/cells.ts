@@ -1,0 +1,126 @@
+import { cellTopology, faceJoins, type CellTopology } from './cube.js';
+import { BLOCK, BLOCK_POINTS, blockIndex, type BlockMap, type Grid } from './grid.js';
+
+/** The cells that the surface crosses, block by block, with their topology and first vertex. */
+export interface SurfaceCells {
+  /** Per block: for each of its BLOCK^3 cells the topology, or null where no edge is crossed. */
+  topology: Map<number, (CellTopology | null)[]>;
+  /** Per block: index of each crossed cell's first loop in a running count of loops (-1: none). */
+  firstLoop: Map<number, Int32Array>;
+  loops: number;
+}
+
+/** Crossed grid edges: each owned by the cell at its low end. */
+export interface Crossings {
+  count: number;
+  /** Global grid point at the edge's low end (3 ints a crossing). */
+  start: Int32Array;
+  axis: Uint8Array;
+  /** Whether the low end is inside (distance < 0). */
+  lowInside: Uint8Array;
+  /** Distances at the two ends. */
+  ends: Float32Array;
+}
+
+const pointIndex = (l: number, j: number, k: number) => l + BLOCK_POINTS * (j + BLOCK_POINTS * k);
+const cellIndex = (l: number, j: number, k: number) => l + BLOCK * (j + BLOCK * k);
+
+/** Works out every crossed cell's loops (cube.ts) and numbers them. */
+export function findSurfaceCells(blocks: BlockMap): SurfaceCells {
+  const topology = new Map<number, (CellTopology | null)[]>();
+  const firstLoop = new Map<number, Int32Array>();
+  const corner = new Float64Array(8);
+  let loops = 0;
+  for (const [index, block] of blocks) {
+    const tops: (CellTopology | null)[] = new Array(BLOCK ** 3).fill(null);
+    const first = new Int32Array(BLOCK ** 3).fill(-1);
+    const v = block.values;
+    for (let k = 0; k < BLOCK; k++)
+      for (let j = 0; j < BLOCK; j++)
+        for (let l = 0; l < BLOCK; l++) {
+          let inside = 0;
+          for (let c = 0; c < 8; c++) {
+            const d = v[pointIndex(l + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))];
+            corner[c] = d;
+            if (d < 0) inside |= 1 << c;
+          }
+          if (inside === 0 || inside === 255) continue;
+          const t = cellTopology(inside, faceJoins(corner, inside));
+          const ci = cellIndex(l, j, k);
+          tops[ci] = t;
+          first[ci] = loops;
+          loops += t.loops.length;
+        }
+    topology.set(index, tops);
+    firstLoop.set(index, first);
+  }
+  return { topology, firstLoop, loops };
+}
+
+/** Lists the crossed edges; each grid edge belongs to the block holding its low end, so none is listed twice. */
+export function findCrossings(blocks: BlockMap): Crossings {
+  const start: number[] = [];
+  const axis: number[] = [];
+  const lowInside: number[] = [];
+  const ends: number[] = [];
+  for (const block of blocks.values()) {
+    const v = block.values;
+    for (let k = 0; k < BLOCK; k++)
+      for (let j = 0; j < BLOCK; j++)
+        for (let l = 0; l < BLOCK; l++) {
+          const d0 = v[pointIndex(l, j, k)];
+          const others = [v[pointIndex(l + 1, j, k)], v[pointIndex(l, j + 1, k)], v[pointIndex(l, j, k + 1)]];
+          for (let a = 0; a < 3; a++) {
+            const d1 = others[a];
+            if (d0 < 0 === d1 < 0) continue;
+            start.push(block.bx * BLOCK + l, block.by * BLOCK + j, block.bz * BLOCK + k);
+            axis.push(a);
+            lowInside.push(d0 < 0 ? 1 : 0);
+            ends.push(d0, d1);
+          }
+        }
+  }
+  return { count: axis.length, start: Int32Array.from(start), axis: Uint8Array.from(axis), lowInside: Uint8Array.from(lowInside), ends: Float32Array.from(ends) };
+}
+
+/** The other two axes of each axis, in right-handed order (u x v = the axis). */
+export const CYCLIC: readonly (readonly [number, number])[] = [
+  [1, 2],
+  [2, 0],
+  [0, 1],
+];
+
+/**
+ * The four cells around crossed edge `n` in counter-clockwise order about its axis, each as the loop
+ * (global loop number) that holds the edge; turning right-handed about the outward normal.
+ */
+export function loopsAround(g: Grid, cells: SurfaceCells, x: Crossings, n: number, out: Int32Array): void {
+  const a = x.axis[n];
+  const [u, v] = CYCLIC[a];
+  const p = [x.start[3 * n], x.start[3 * n + 1], x.start[3 * n + 2]];
+  const around = [
+    [-1, -1],
+    [0, -1],
+    [0, 0],
+    [-1, 0],
+  ];
+  for (let q = 0; q < 4; q++) {
+    const c = [p[0], p[1], p[2]];
+    c[u] += around[q][0];
+    c[v] += around[q][1];
+    const b = blockIndex(g, Math.floor(c[0] / BLOCK), Math.floor(c[1] / BLOCK), Math.floor(c[2] / BLOCK));
+    const ci = cellIndex(c[0] % BLOCK, c[1] % BLOCK, c[2] % BLOCK);
+    // The edge inside that cell: its coordinates along the two other axes (in cube.ts's order).
+    const off = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
+    const [o0, o1] = [0, 1, 2].filter((axis) => axis !== a);
+    const edge = 4 * a + off[o0] + 2 * off[o1];
+    const t = cells.topology.get(b)![ci]!;
+    out[q] = cells.firstLoop.get(b)![ci] + t.loopOf[edge];
+  }
+  // Low end outside: the outward normal points down the axis.
+  if (!x.lowInside[n]) {
+    const t = out[1];
+    out[1] = out[3];
+    out[3] = t;
+  }
+}

@@ -1,0 +1,104 @@
+import { findCrossings, findSurfaceCells, loopsAround } from './cells.js';
+import { BLOCK, type BlockMap, type Grid } from './grid.js';
+import { gradients, hermiteData, type PointField } from './hermite.js';
+import { Qef } from './qef.js';
+
+/** A mesh before normals and colours: float64 positions, triangle corners. */
+export interface RawMesh {
+  positions: Float64Array;
+  indices: Uint32Array;
+}
+
+/**
+ * Dual contouring (Ju et al. 2002, "Dual contouring of Hermite data"): one vertex for each loop in
+ * which the surface crosses a cell (Schaefer, Ju & Warren 2007, "Manifold dual contouring"), placed
+ * by the loop's QEF so that edges and corners stay sharp, and one quad (two triangles) for each
+ * crossed grid edge joining the loops of its four cells. Cells crossed in several loops get several
+ * vertices, so the quads form a closed 2-manifold with the sign grid's topology.
+ */
+export async function dualContour(g: Grid, blocks: BlockMap, field: PointField): Promise<RawMesh> {
+  const cells = findSurfaceCells(blocks);
+  const x = findCrossings(blocks);
+  const h = await hermiteData(g, x, field);
+  const qefs = Array.from({ length: cells.loops }, () => new Qef());
+  const quads = new Int32Array(4 * x.count);
+  const around = new Int32Array(4);
+  for (let n = 0; n < x.count; n++) {
+    loopsAround(g, cells, x, n, around);
+    quads.set(around, 4 * n);
+    const p = 3 * n;
+    for (let q = 0; q < 4; q++) qefs[around[q]].add(h.positions[p], h.positions[p + 1], h.positions[p + 2], h.normals[p], h.normals[p + 1], h.normals[p + 2]);
+  }
+  const positions = placeVertices(g, cells.topology, cells.firstLoop, qefs);
+  await pullOntoSurface(g, positions, cells.topology, cells.firstLoop, field);
+  return { positions, indices: triangulateQuads(quads, positions) };
+}
+
+/** Each loop's QEF minimiser, or its mass point where the minimiser leaves the loop's cell (an ill-conditioned QEF). */
+function placeVertices(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, qefs: Qef[]): Float64Array {
+  const out = new Float64Array(3 * qefs.length);
+  forEachLoop(g, topology, firstLoop, (v, lo) => {
+    const q = qefs[v];
+    let p = q.solve();
+    const slack = 1e-6 * g.step;
+    if (!p.every((c, a) => c >= lo[a] - slack && c <= lo[a] + g.step + slack)) p = q.massPoint();
+    out.set(p, 3 * v);
+  });
+  return out;
+}
+
+/** Calls `f` with every loop's vertex number and the low corner of its cell. */
+function forEachLoop(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, f: (v: number, cellLow: [number, number, number]) => void): void {
+  const [nx, ny] = g.blocks;
+  for (const [b, first] of firstLoop) {
+    const tops = topology.get(b) as ({ loops: number[][] } | null)[];
+    const bx = b % nx;
+    const by = Math.floor(b / nx) % ny;
+    const bz = Math.floor(b / (nx * ny));
+    for (let c = 0; c < first.length; c++) {
+      if (first[c] < 0) continue;
+      const l = c % BLOCK;
+      const j = Math.floor(c / BLOCK) % BLOCK;
+      const k = Math.floor(c / (BLOCK * BLOCK));
+      const lo: [number, number, number] = [g.origin[0] + (bx * BLOCK + l) * g.step, g.origin[1] + (by * BLOCK + j) * g.step, g.origin[2] + (bz * BLOCK + k) * g.step];
+      for (let i = 0; i < tops[c]!.loops.length; i++) f(first[c] + i, lo);
+    }
+  }
+}
+
+/**
+ * Where a field is not an exact distance (fractal estimates, smooth blends) the QEF point of a
+ * curved patch can sit off the surface: one Newton step along the gradient, kept inside the cell,
+ * brings it back. Vertices on the surface already (sharp corners) do not move.
+ */
+async function pullOntoSurface(g: Grid, positions: Float64Array, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, field: PointField): Promise<void> {
+  const d = await field(positions);
+  const far: number[] = [];
+  for (let v = 0; v < d.length; v++) if (Math.abs(d[v]) > 0.02 * g.step) far.push(v);
+  if (far.length === 0) return;
+  const pts = new Float64Array(3 * far.length);
+  far.forEach((v, i) => pts.set(positions.subarray(3 * v, 3 * v + 3), 3 * i));
+  const normals = await gradients(pts, g.step * 1e-3, field);
+  const cellLow = new Float64Array(3 * positions.length / 3);
+  forEachLoop(g, topology, firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
+  far.forEach((v, i) => {
+    for (let c = 0; c < 3; c++) {
+      const moved = positions[3 * v + c] - d[v] * normals[3 * i + c];
+      const lo = cellLow[3 * v + c];
+      positions[3 * v + c] = Math.min(lo + g.step, Math.max(lo, moved));
+    }
+  });
+}
+
+/** Splits each quad along its shorter diagonal (the flatter pair of triangles on a curved surface). */
+function triangulateQuads(quads: Int32Array, p: Float64Array): Uint32Array {
+  const n = quads.length / 4;
+  const out = new Uint32Array(6 * n);
+  const dist2 = (a: number, b: number) => (p[3 * a] - p[3 * b]) ** 2 + (p[3 * a + 1] - p[3 * b + 1]) ** 2 + (p[3 * a + 2] - p[3 * b + 2]) ** 2;
+  for (let i = 0; i < n; i++) {
+    const [a, b, c, d] = quads.subarray(4 * i, 4 * i + 4);
+    if (dist2(a, c) <= dist2(b, d)) out.set([a, b, c, a, c, d], 6 * i);
+    else out.set([a, b, d, b, c, d], 6 * i);
+  }
+  return out;
+}

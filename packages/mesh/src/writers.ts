@@ -1,0 +1,71 @@
+import { BufferAttribute, BufferGeometry, Mesh, MeshStandardMaterial, Scene } from 'three';
+import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
+import { OBJExporter } from 'three/examples/jsm/exporters/OBJExporter.js';
+import { PLYExporter } from 'three/examples/jsm/exporters/PLYExporter.js';
+import { STLExporter } from 'three/examples/jsm/exporters/STLExporter.js';
+import type { MeshData, MeshFormat } from './types.js';
+
+/** The mesh as a three.js object for the exporters. */
+function toObject(data: MeshData): Mesh {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(data.positions, 3));
+  geometry.setAttribute('normal', new BufferAttribute(data.normals, 3));
+  if (data.colors) geometry.setAttribute('color', new BufferAttribute(data.colors, 3));
+  geometry.setIndex(new BufferAttribute(data.indices, 1));
+  const mesh = new Mesh(geometry, new MeshStandardMaterial({ vertexColors: !!data.colors }));
+  mesh.name = 'sdfgraph';
+  return mesh;
+}
+
+/**
+ * Writes a mesh with three.js's exporters: binary STL (geometry only), OBJ with the common
+ * "v x y z r g b" vertex colours, binary little-endian PLY with vertex colours, binary glTF
+ * (COLOR_0). Colours are linear rgb in the mesh and written as each format expects them.
+ */
+export async function writeMesh(mesh: MeshData, format: MeshFormat): Promise<Uint8Array> {
+  const object = toObject(mesh);
+  switch (format) {
+    case 'stl': {
+      const view = new STLExporter().parse(object, { binary: true }) as DataView;
+      return new Uint8Array(view.buffer, view.byteOffset, view.byteLength);
+    }
+    case 'obj':
+      return new TextEncoder().encode(new OBJExporter().parse(object));
+    case 'ply':
+      return new Promise((resolve) => {
+        new PLYExporter().parse(object, (result) => resolve(new Uint8Array(result as ArrayBuffer)), { binary: true, littleEndian: true, excludeAttributes: mesh.colors ? [] : ['color'] });
+      });
+    case 'glb': {
+      installFileReader();
+      const scene = new Scene();
+      scene.add(object);
+      const result = await new GLTFExporter().parseAsync(scene, { binary: true });
+      return new Uint8Array(result as ArrayBuffer);
+    }
+  }
+}
+
+/**
+ * GLTFExporter reads its Blobs with FileReader, which Node lacks (it has Blob): a minimal one
+ * over Blob.arrayBuffer, only where there is none (browsers and workers keep theirs).
+ */
+function installFileReader(): void {
+  const g = globalThis as { FileReader?: unknown };
+  if (g.FileReader) return;
+  g.FileReader = class {
+    result: ArrayBuffer | string | null = null;
+    onload: ((e: unknown) => void) | null = null;
+    onloadend: ((e: unknown) => void) | null = null;
+    readAsArrayBuffer(blob: Blob): void {
+      void blob.arrayBuffer().then((buffer) => this.done(buffer));
+    }
+    readAsDataURL(blob: Blob): void {
+      void blob.arrayBuffer().then((buffer) => this.done(`data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(buffer).toString('base64')}`));
+    }
+    private done(result: ArrayBuffer | string): void {
+      this.result = result;
+      this.onload?.({ target: this });
+      this.onloadend?.({ target: this });
+    }
+  };
+}
