@@ -59,28 +59,42 @@ export function findSurfaceCells(blocks: BlockMap): SurfaceCells {
 
 /** Lists the crossed edges; each grid edge belongs to the block holding its low end, so none is listed twice. */
 export function findCrossings(blocks: BlockMap): Crossings {
-  const start: number[] = [];
-  const axis: number[] = [];
-  const lowInside: number[] = [];
-  const ends: number[] = [];
+  let cap = 1024;
+  let x: Crossings = { count: 0, start: new Int32Array(3 * cap), axis: new Uint8Array(cap), lowInside: new Uint8Array(cap), ends: new Float32Array(2 * cap) };
   for (const block of blocks.values()) {
     const v = block.values;
     for (let k = 0; k < BLOCK; k++)
       for (let j = 0; j < BLOCK; j++)
         for (let l = 0; l < BLOCK; l++) {
           const d0 = v[pointIndex(l, j, k)];
-          const others = [v[pointIndex(l + 1, j, k)], v[pointIndex(l, j + 1, k)], v[pointIndex(l, j, k + 1)]];
           for (let a = 0; a < 3; a++) {
-            const d1 = others[a];
+            const d1 = v[pointIndex(l + (a === 0 ? 1 : 0), j + (a === 1 ? 1 : 0), k + (a === 2 ? 1 : 0))];
             if (d0 < 0 === d1 < 0) continue;
-            start.push(block.bx * BLOCK + l, block.by * BLOCK + j, block.bz * BLOCK + k);
-            axis.push(a);
-            lowInside.push(d0 < 0 ? 1 : 0);
-            ends.push(d0, d1);
+            if (x.count === cap) x = grow(x, (cap *= 2));
+            const n = x.count++;
+            x.start[3 * n] = block.bx * BLOCK + l;
+            x.start[3 * n + 1] = block.by * BLOCK + j;
+            x.start[3 * n + 2] = block.bz * BLOCK + k;
+            x.axis[n] = a;
+            x.lowInside[n] = d0 < 0 ? 1 : 0;
+            x.ends[2 * n] = d0;
+            x.ends[2 * n + 1] = d1;
           }
         }
   }
-  return { count: axis.length, start: Int32Array.from(start), axis: Uint8Array.from(axis), lowInside: Uint8Array.from(lowInside), ends: Float32Array.from(ends) };
+  return x;
+}
+
+function grow(x: Crossings, cap: number): Crossings {
+  const start = new Int32Array(3 * cap);
+  start.set(x.start);
+  const axis = new Uint8Array(cap);
+  axis.set(x.axis);
+  const lowInside = new Uint8Array(cap);
+  lowInside.set(x.lowInside);
+  const ends = new Float32Array(2 * cap);
+  ends.set(x.ends);
+  return { count: x.count, start, axis, lowInside, ends };
 }
 
 /** The other two axes of each axis, in right-handed order (u x v = the axis). */

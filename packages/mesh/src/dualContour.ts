@@ -1,7 +1,8 @@
 import { findCrossings, findSurfaceCells, loopsAround } from './cells.js';
 import { BLOCK, type BlockMap, type Grid } from './grid.js';
 import { gradients, hermiteData, type PointField } from './hermite.js';
-import { Qef } from './qef.js';
+import { splitMultiEdges } from './multiEdges.js';
+import { QefSet } from './qef.js';
 
 /** A mesh before normals and colours: float64 positions, triangle corners. */
 export interface RawMesh {
@@ -20,28 +21,32 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
   const cells = findSurfaceCells(blocks);
   const x = findCrossings(blocks);
   const h = await hermiteData(g, x, field);
-  const qefs = Array.from({ length: cells.loops }, () => new Qef());
+  const qefs = new QefSet(cells.loops);
   const quads = new Int32Array(4 * x.count);
   const around = new Int32Array(4);
   for (let n = 0; n < x.count; n++) {
     loopsAround(g, cells, x, n, around);
     quads.set(around, 4 * n);
     const p = 3 * n;
-    for (let q = 0; q < 4; q++) qefs[around[q]].add(h.positions[p], h.positions[p + 1], h.positions[p + 2], h.normals[p], h.normals[p + 1], h.normals[p + 2]);
+    for (let q = 0; q < 4; q++) qefs.add(around[q], h.positions[p], h.positions[p + 1], h.positions[p + 2], h.normals[p], h.normals[p + 1], h.normals[p + 2]);
   }
-  const positions = placeVertices(g, cells.topology, cells.firstLoop, qefs);
-  await pullOntoSurface(g, positions, cells.topology, cells.firstLoop, field);
-  return { positions, indices: triangulateQuads(quads, positions) };
+  const placed = placeVertices(g, cells.topology, cells.firstLoop, qefs);
+  await pullOntoSurface(g, placed, cells.topology, cells.firstLoop, field);
+  const { polygons, extra } = splitMultiEdges(g, cells, x, quads, h.positions);
+  if (extra.length === 0) return { positions: placed, indices: triangulateQuads(quads, placed) };
+  const positions = new Float64Array(placed.length + extra.length);
+  positions.set(placed);
+  positions.set(extra, placed.length);
+  return { positions, indices: triangulatePolygons(polygons, quads, positions, placed.length / 3) };
 }
 
 /** Each loop's QEF minimiser, or its mass point where the minimiser leaves the loop's cell (an ill-conditioned QEF). */
-function placeVertices(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, qefs: Qef[]): Float64Array {
-  const out = new Float64Array(3 * qefs.length);
+function placeVertices(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, qefs: QefSet): Float64Array {
+  const out = new Float64Array(3 * qefs.size);
   forEachLoop(g, topology, firstLoop, (v, lo) => {
-    const q = qefs[v];
-    let p = q.solve();
+    let p = qefs.solve(v);
     const slack = 1e-6 * g.step;
-    if (!p.every((c, a) => c >= lo[a] - slack && c <= lo[a] + g.step + slack)) p = q.massPoint();
+    if (!p.every((c, a) => c >= lo[a] - slack && c <= lo[a] + g.step + slack)) p = qefs.massPoint(v);
     out.set(p, 3 * v);
   });
   return out;
@@ -101,4 +106,20 @@ function triangulateQuads(quads: Int32Array, p: Float64Array): Uint32Array {
     else out.set([a, b, d, b, c, d], 6 * i);
   }
   return out;
+}
+
+/** Quads as triangulateQuads does; a longer polygon (a quad through new vertices) fanned from its first new vertex. */
+function triangulatePolygons(polygons: number[][], quads: Int32Array, p: Float64Array, firstNew: number): Uint32Array {
+  const plain = triangulateQuads(quads, p);
+  const out: number[] = [];
+  polygons.forEach((poly, i) => {
+    if (poly.length === 4) {
+      for (let k = 0; k < 6; k++) out.push(plain[6 * i + k]);
+      return;
+    }
+    const s = poly.findIndex((v) => v >= firstNew);
+    const ring = [...poly.slice(s), ...poly.slice(0, s)];
+    for (let k = 1; k + 1 < ring.length; k++) out.push(ring[0], ring[k], ring[k + 1]);
+  });
+  return Uint32Array.from(out);
 }

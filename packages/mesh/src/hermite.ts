@@ -33,31 +33,62 @@ export interface Hermite {
   normals: Float64Array;
 }
 
+/** Rounds of root refinement at most; most crossings of an exact distance stop after one or two. */
+const ROUNDS = 6;
+
 /**
- * Locates each crossing by linear interpolation of the end distances, then one false-position step
- * (one more distance a crossing) for fields that are not linear along the edge; normals are the
- * field's gradient by the tetrahedral difference (Quilez, "normals for an SDF"), four distances a
+ * Locates each crossing by false position with the Illinois step (Dowell & Jarratt 1971, "A
+ * modified regula falsi method") from the edge's end distances, one batch of distances a round for
+ * the crossings not yet within 1e-4 cell: a field with a kink along the edge (a box's edge, a
+ * union) is not linear there, and interpolating once puts the crossing off the surface. Normals are
+ * the field's gradient by the tetrahedral difference (Quilez, "normals for an SDF"), four distances a
  * point, at a small fraction of a cell so that a point near a box edge sees only its own face.
  */
 export async function hermiteData(g: Grid, x: Crossings, field: PointField, withNormals = true): Promise<Hermite> {
   const n = x.count;
   const positions = new Float64Array(3 * n);
-  const t0 = new Float64Array(n);
+  // Bracket [lo, hi] along the edge (0..1) with distances of opposite signs, and the last estimate.
+  const lo = new Float64Array(n);
+  const hi = new Float64Array(n).fill(1);
+  const flo = new Float64Array(n);
+  const fhi = new Float64Array(n);
+  const t = new Float64Array(n);
+  /** Which end the last round moved (-1 lo, 1 hi, 0 none), for the Illinois halving. */
+  const side = new Int8Array(n);
+  let open: number[] = [];
   for (let i = 0; i < n; i++) {
-    const d0 = x.ends[2 * i];
-    const d1 = x.ends[2 * i + 1];
-    t0[i] = d0 / (d0 - d1);
-    placeOnEdge(g, x, i, t0[i], positions);
+    flo[i] = x.ends[2 * i];
+    fhi[i] = x.ends[2 * i + 1];
+    t[i] = flo[i] / (flo[i] - fhi[i]);
+    placeOnEdge(g, x, i, t[i], positions);
+    open.push(i);
   }
-  const mid = await field(positions);
-  for (let i = 0; i < n; i++) {
-    const d0 = x.ends[2 * i];
-    const d1 = x.ends[2 * i + 1];
-    const dm = mid[i];
-    const t = t0[i];
-    // Keep the half of the edge whose ends differ in sign, and interpolate in it again.
-    const refined = dm < 0 === d0 < 0 ? t + (1 - t) * (dm / (dm - d1)) : t * (d0 / (d0 - dm));
-    if (Number.isFinite(refined)) placeOnEdge(g, x, i, Math.min(1, Math.max(0, refined)), positions);
+  const tolerance = 1e-4 * g.step;
+  for (let round = 0; round < ROUNDS && open.length > 0; round++) {
+    const pts = new Float64Array(3 * open.length);
+    open.forEach((i, k) => pts.set(positions.subarray(3 * i, 3 * i + 3), 3 * k));
+    const d = await field(pts);
+    const next: number[] = [];
+    open.forEach((i, k) => {
+      const dm = d[k];
+      if (!(Math.abs(dm) > tolerance)) return;
+      if (dm < 0 === flo[i] < 0) {
+        lo[i] = t[i];
+        flo[i] = dm;
+        if (side[i] === -1) fhi[i] /= 2;
+        side[i] = -1;
+      } else {
+        hi[i] = t[i];
+        fhi[i] = dm;
+        if (side[i] === 1) flo[i] /= 2;
+        side[i] = 1;
+      }
+      const guess = lo[i] + (hi[i] - lo[i]) * (flo[i] / (flo[i] - fhi[i]));
+      t[i] = Number.isFinite(guess) ? Math.min(hi[i], Math.max(lo[i], guess)) : (lo[i] + hi[i]) / 2;
+      placeOnEdge(g, x, i, t[i], positions);
+      next.push(i);
+    });
+    open = next;
   }
   return { positions, normals: withNormals ? await gradients(positions, g.step * 1e-3, field) : new Float64Array(0) };
 }

@@ -2,52 +2,56 @@
  * The quadratic error function of dual contouring (Ju, Losasso, Schaefer & Warren 2002, "Dual
  * contouring of Hermite data"): the point minimising the squared distances to the tangent planes
  * (n_i . (x - p_i) = 0) at a cell's crossing points, solved about their mass point with a truncated
- * pseudo-inverse so that directions the planes do not pin down stay at the mass point.
+ * pseudo-inverse so that directions the planes do not pin down stay at the mass point. One flat
+ * array holds every cell's QEF (objects for a million cells keep the collector busy).
  */
-export class Qef {
-  /** Upper triangle of A^T A: xx, xy, xz, yy, yz, zz. */
-  private ata = new Float64Array(6);
-  /** A^T b with b_i = n_i . p_i. */
-  private atb = new Float64Array(3);
-  private mass = new Float64Array(3);
-  count = 0;
+export class QefSet {
+  /** Per QEF: A^T A upper triangle (xx, xy, xz, yy, yz, zz), A^T b (b_i = n_i . p_i), point sum, count. */
+  private data: Float64Array;
 
-  add(px: number, py: number, pz: number, nx: number, ny: number, nz: number): void {
-    const a = this.ata;
-    a[0] += nx * nx;
-    a[1] += nx * ny;
-    a[2] += nx * nz;
-    a[3] += ny * ny;
-    a[4] += ny * nz;
-    a[5] += nz * nz;
-    const b = nx * px + ny * py + nz * pz;
-    this.atb[0] += nx * b;
-    this.atb[1] += ny * b;
-    this.atb[2] += nz * b;
-    this.mass[0] += px;
-    this.mass[1] += py;
-    this.mass[2] += pz;
-    this.count++;
+  constructor(readonly size: number) {
+    this.data = new Float64Array(STRIDE * size);
   }
 
-  /** The mass point: the mean of the crossing points. */
-  massPoint(): [number, number, number] {
-    const n = Math.max(1, this.count);
-    return [this.mass[0] / n, this.mass[1] / n, this.mass[2] / n];
+  /** Adds the plane through (px, py, pz) with unit normal (nx, ny, nz) to QEF `q`. */
+  add(q: number, px: number, py: number, pz: number, nx: number, ny: number, nz: number): void {
+    const a = this.data;
+    const o = STRIDE * q;
+    a[o] += nx * nx;
+    a[o + 1] += nx * ny;
+    a[o + 2] += nx * nz;
+    a[o + 3] += ny * ny;
+    a[o + 4] += ny * nz;
+    a[o + 5] += nz * nz;
+    const b = nx * px + ny * py + nz * pz;
+    a[o + 6] += nx * b;
+    a[o + 7] += ny * b;
+    a[o + 8] += nz * b;
+    a[o + 9] += px;
+    a[o + 10] += py;
+    a[o + 11] += pz;
+    a[o + 12]++;
+  }
+
+  /** QEF `q`'s mass point: the mean of its points. */
+  massPoint(q: number): [number, number, number] {
+    const o = STRIDE * q;
+    const n = Math.max(1, this.data[o + 12]);
+    return [this.data[o + 9] / n, this.data[o + 10] / n, this.data[o + 11] / n];
   }
 
   /**
-   * The minimiser, eigenvalues below `relative` times the largest dropped (the rank a flat patch,
-   * an edge or a corner give: 1, 2, 3).
+   * QEF `q`'s minimiser, eigenvalues below `relative` times the largest dropped (the rank a flat
+   * patch, an edge or a corner give: 1, 2, 3).
    */
-  solve(relative = 0.02): [number, number, number] {
-    const m = this.massPoint();
-    const a = this.ata;
+  solve(q: number, relative = 0.02): [number, number, number] {
+    const m = this.massPoint(q);
+    const a = this.data.subarray(STRIDE * q, STRIDE * q + 9);
     // Residual right-hand side about the mass point: A^T b - A^T A m.
     const r = [
-      this.atb[0] - (a[0] * m[0] + a[1] * m[1] + a[2] * m[2]),
-      this.atb[1] - (a[1] * m[0] + a[3] * m[1] + a[4] * m[2]),
-      this.atb[2] - (a[2] * m[0] + a[4] * m[1] + a[5] * m[2]),
+      a[6] - (a[0] * m[0] + a[1] * m[1] + a[2] * m[2]),
+      a[7] - (a[1] * m[0] + a[3] * m[1] + a[4] * m[2]),
+      a[8] - (a[2] * m[0] + a[4] * m[1] + a[5] * m[2]),
     ];
     const { values, vectors } = symmetricEigen(a);
     const top = Math.max(values[0], values[1], values[2]);
@@ -63,6 +67,8 @@ export class Qef {
     return x as [number, number, number];
   }
 }
+
+const STRIDE = 13;
 
 /**
  * Eigen-decomposition of a symmetric 3x3 matrix (upper triangle xx, xy, xz, yy, yz, zz) by cyclic
