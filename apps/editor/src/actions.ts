@@ -3,7 +3,7 @@ import { formatDiagnostics, LIMITS, parseDocument, type SceneDocument } from '@s
 import type { Editor } from './editor';
 import { emptyScene } from './defaultScene';
 import { autoLayout } from './canvas/autoLayout';
-import { freeSpot } from './canvas/placement';
+import { estimatedNodeSize, placeNewNode } from './canvas/placement';
 import { extractFragment, parseFragment } from './store/fragment';
 import { encodeShareHash } from './store/share';
 import { downloadText, fileNameFor } from './store/fileIo';
@@ -60,11 +60,21 @@ export function duplicateSelection(e: Editor): void {
   if (typeof r === 'string') e.ui.getState().toast(r, 'error');
 }
 
-/** Adds a node of `kind` at the centre of the canvas view (palette click, Enter on a palette entry). */
+/**
+ * Adds a node of `kind` where the user can see it (palette click, Enter on a palette entry): beside
+ * the selected node, or in the free spot nearest the centre of the visible canvas; when the visible
+ * canvas is full, the view zooms out to show it with the rest.
+ */
 export function addNodeAtCenter(e: Editor, kind: string): void {
-  const at = freeSpot(e.docs.getState().doc, e.canvasActions.center(), e.canvasActions.sizes());
-  const r = e.docs.getState().addNode(kind, at);
+  const { doc, selection } = e.docs.getState();
+  const size = estimatedNodeSize(kind);
+  // Nodes not measured yet (the one clicked in just before) count at their estimated size.
+  const measured = e.canvasActions.sizes();
+  const sizes = new Map(doc.nodes.map((n) => [n.id, measured.get(n.id) ?? estimatedNodeSize(n.kind)]));
+  const at = placeNewNode(doc, e.canvasActions.view(), sizes, selection, size);
+  const r = e.docs.getState().addNode(kind, { x: Math.round(at.x), y: Math.round(at.y) });
   if ('reason' in r) e.ui.getState().toast(r.reason, 'error');
+  else if (!at.inView) e.canvasActions.reveal({ ...at, ...size });
 }
 
 export function layoutGraph(e: Editor): void {

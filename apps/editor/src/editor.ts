@@ -17,6 +17,7 @@ import { defaultScene } from './defaultScene';
 import { createThumbnailCache, type ThumbnailCache } from './viewport/thumbnailCache';
 import { createCrashGuard, type CrashGuard, type DrawingMarker, type MarkerStorage } from './viewport/crashGuard';
 import { createShaderFaults, type ShaderFaults } from './debug/shaderFaults';
+import type { Rect } from './canvas/placement';
 
 /**
  * Everything the editor's components share, created once per page: the document store (with undo),
@@ -28,7 +29,15 @@ export interface Editor {
   autosave: Autosave;
   library: Library;
   /** Registered by the canvas so toolbar and shortcuts can frame the graph. */
-  canvasActions: { frameAll(): void; center(): { x: number; y: number }; sizes(): Map<string, { width: number; height: number }> };
+  canvasActions: {
+    frameAll(): void;
+    center(): { x: number; y: number };
+    /** The part of the canvas the user can see and reach (toolbar and zoom controls taken off), in flow coordinates. */
+    view(): Rect;
+    /** Pans the canvas so that `rect` (flow coordinates) is in sight. */
+    reveal(rect: Rect): void;
+    sizes(): Map<string, { width: number; height: number }>;
+  };
   /** Compiles the graph as it changes and feeds the renderer (whenever one is attached). */
   live: LiveView;
   /** Preset thumbnails already shown this visit (preset id -> PNG data URL; '' when it failed). */
@@ -82,7 +91,7 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStor
     ui: createUiStore(kv),
     autosave: createAutosave(docs, storage, CATALOG, { lastEdit: kv }),
     library: createLibrary(storage),
-    canvasActions: { frameAll: () => {}, center: () => ({ x: 0, y: 0 }), sizes: () => new Map() },
+    canvasActions: { frameAll: () => {}, center: () => ({ x: 0, y: 0 }), view: () => ({ x: -400, y: -300, width: 800, height: 600 }), reveal: () => {}, sizes: () => new Map() },
     live,
     view,
     thumbnails: new Map(),

@@ -20,6 +20,7 @@ import { SdfNode } from './SdfNode';
 import { CanvasToolbar } from './CanvasToolbar';
 import { useProblems } from '../shared/useProblems';
 import { insertGroup } from '../actions';
+import type { Rect } from './placement';
 import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from '../shared/dragTypes';
 
 const nodeTypes: NodeTypes = { sdf: SdfNode };
@@ -46,6 +47,16 @@ export function GraphCanvas() {
     editor.canvasActions.center = () => {
       const r = wrapper.current?.getBoundingClientRect();
       return r ? flow.screenToFlowPosition({ x: r.left + r.width / 2, y: r.top + r.height / 2 }) : { x: 0, y: 0 };
+    };
+    editor.canvasActions.view = () => visibleFlowRect(wrapper.current, flow.screenToFlowPosition);
+    // Zooms out just enough to show every node and `r` (never in: the user chose the zoom).
+    editor.canvasActions.reveal = (r) => {
+      const all = [r, ...flow.getNodes().map((n) => ({ ...n.position, width: n.measured?.width ?? 0, height: n.measured?.height ?? 0 }))];
+      const x = Math.min(...all.map((b) => b.x));
+      const y = Math.min(...all.map((b) => b.y));
+      const width = Math.max(...all.map((b) => b.x + b.width)) - x;
+      const height = Math.max(...all.map((b) => b.y + b.height)) - y;
+      void flow.fitBounds({ x, y, width, height }, { padding: 0.12, duration: 0 });
     };
     editor.canvasActions.sizes = () => new Map(measured);
   }, [editor, flow, measured]);
@@ -181,4 +192,26 @@ export function GraphCanvas() {
       <CanvasToolbar />
     </div>
   );
+}
+
+/** Margin kept between a placed node and the edge of what is visible, in screen pixels. */
+const VIEW_MARGIN = 12;
+
+/**
+ * The canvas area the user can see and reach, in flow coordinates: the canvas element less the
+ * toolbar over its top and the zoom controls in its bottom-left corner (which would hide a handle
+ * and take its clicks), less a margin.
+ */
+function visibleFlowRect(el: HTMLElement | null, toFlow: (p: { x: number; y: number }) => { x: number; y: number }): Rect {
+  if (!el) return { x: -400, y: -300, width: 800, height: 600 };
+  const r = el.getBoundingClientRect();
+  let top = r.top;
+  let left = r.left;
+  const bar = el.querySelector('.sg-canvas-bar')?.getBoundingClientRect();
+  if (bar && bar.height > 0) top = Math.max(top, bar.bottom);
+  const controls = el.querySelector('.react-flow__controls')?.getBoundingClientRect();
+  if (controls && controls.width > 0) left = Math.max(left, controls.right);
+  const a = toFlow({ x: left + VIEW_MARGIN, y: top + VIEW_MARGIN });
+  const b = toFlow({ x: Math.max(left + VIEW_MARGIN, r.right - VIEW_MARGIN), y: Math.max(top + VIEW_MARGIN, r.bottom - VIEW_MARGIN) });
+  return { x: a.x, y: a.y, width: b.x - a.x, height: b.y - a.y };
 }
