@@ -18,6 +18,7 @@ import { connectionProblem } from '../shared/connection';
 import { toFlowEdges, toFlowNodes, type SdfFlowNode } from './flowModel';
 import { SdfNode } from './SdfNode';
 import { CanvasToolbar } from './CanvasToolbar';
+import { EmptySceneHint } from '../shared/EmptySceneHint';
 import { useProblems } from '../shared/useProblems';
 import { insertGroup } from '../actions';
 import type { Rect } from './placement';
@@ -190,6 +191,7 @@ export function GraphCanvas() {
         <Controls showInteractive={false} position="bottom-left" />
       </ReactFlow>
       <CanvasToolbar />
+      <EmptySceneHint place="canvas" />
     </div>
   );
 }
