@@ -1,5 +1,5 @@
 // `npm run fuzz -- [--cases N] [--seed S] ...`: the long fuzz run of the format validator and the compiler
-// (packages/compiler/src/fuzz). Bundles the TypeScript sources with esbuild (no build needed), runs the cases
+// (packages/compiler/fuzz). Bundles the TypeScript sources with esbuild (no build needed), runs the cases
 // in a supervised worker thread (a hang or crash is reported, not waited on), and saves each failing case
 // under tests/fixtures/fuzz/, which the vitest fuzz suite replays.
 import { build } from 'esbuild';
@@ -11,12 +11,12 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const out = mkdtempSync(join(tmpdir(), 'sdfgraph-fuzz-'));
 const common = { bundle: true, platform: 'node', format: 'esm', target: 'node20', conditions: ['source'], logLevel: 'warning' };
-const fuzzDir = join(root, 'packages/compiler/src/fuzz');
+const fuzzDir = join(root, 'packages/compiler/fuzz');
 try {
   await build({ ...common, entryPoints: [join(fuzzDir, 'worker.ts')], outfile: join(out, 'worker.mjs') });
   await build({
     ...common,
-    stdin: { contents: `export { PRESETS } from '@sdfgraph/presets';\nexport { runFuzzCli } from './packages/compiler/src/fuzz/cli.ts';\n`, resolveDir: root, loader: 'ts' },
+    stdin: { contents: `export { PRESETS } from '@sdfgraph/presets';\nexport { runFuzzCli } from './packages/compiler/fuzz/cli.ts';\n`, resolveDir: root, loader: 'ts' },
     outfile: join(out, 'main.mjs'),
   });
   const { PRESETS, runFuzzCli } = await import(pathToFileURL(join(out, 'main.mjs')).href);

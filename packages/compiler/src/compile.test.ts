@@ -4,8 +4,8 @@ import { validateGraph, type SceneDocument } from '@sdfgraph/graph';
 import { compileGraph } from './compile.js';
 import { CATALOG, getKind } from './kinds/registry.js';
 import { sampleDocument } from './sample.js';
-import { documentArb, paramArb } from './testing/arbitraries.js';
-import { glslangErrors, wrapScene } from './testing/glslang.js';
+import { documentArb, paramArb } from '../testing/arbitraries.js';
+import { glslangErrors, wrapScene } from '../testing/glslang.js';
 
 describe('compileGraph properties', () => {
   it('random valid graphs compile, deterministically, to GLSL that glslangValidator accepts', () => {

@@ -1,19 +1,19 @@
 import { validateGraph, type Diagnostic, type SceneDocument } from '@sdfgraph/graph';
-import { boundVec4s, DEFAULT_CULL_STYLE, planCulling, type CullingPlan } from './emit/cullPlan.js';
+import { boundVec4s, planCulling, type CullingPlan } from './plan/cullPlan.js';
 import { emitGlsl, MAX_SCENE_LINES, SceneTooLarge, type EmittedScene, type Line } from './emit/glsl.js';
 import { collectLibrary, librarySource } from './emit/library.js';
 import { assembleShader, shadertoySceneInputs } from './emit/assemble.js';
-import { envFrom } from './eval/env.js';
-import { findGround } from './ground.js';
-import { shapeBound } from './eval/shapeInfo.js';
+import { envFrom } from './plan/env.js';
+import { findGround } from './plan/ground.js';
+import { shapeBound } from './plan/shapeInfo.js';
 import { lowerGraph } from './ir/lower.js';
 import { dropDead } from './ir/passes/dropDead.js';
 import { foldConstants } from './ir/passes/foldConstants.js';
 import { shareCommon } from './ir/passes/shareCommon.js';
 import type { IrScene } from './ir/types.js';
 import { CATALOG } from './kinds/registry.js';
-import { packBounds, packUniforms } from './pack.js';
-import { DEFAULT_FEATURES, type CompileOptions, type CompileResult, type PackedUniforms, type ShaderFeatures } from './types.js';
+import { packBounds, packUniforms } from './plan/pack.js';
+import { DEFAULT_CULL_STYLE, DEFAULT_FEATURES, type CompileOptions, type CompileResult, type PackedUniforms, type ShaderFeatures } from './types.js';
 
 /** A compiled scene plus the IR the CPU evaluator and uniform packer need. */
 export interface CompiledProgram {

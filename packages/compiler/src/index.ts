@@ -1,9 +1,9 @@
 export * from './types.js';
 export { compileGraph, compileProgram, type CompiledProgram } from './compile.js';
-export { createEvaluator, type SceneEvaluator } from './eval/evaluator.js';
+export { createEvaluator, type SceneEvaluator } from './evaluator.js';
+export { findHiddenResults, type HiddenResult, type HiddenResultKind, type HiddenResultOptions } from './hiddenResults.js';
 export { createSceneField, type SceneField, type SceneFieldOptions, type Material } from './field.js';
 export { KINDS, CATALOG, getKind, signatureOf, outputType } from './kinds/registry.js';
-export { DEFAULT_CULL_STYLE, type CullStyle } from './emit/cullPlan.js';
 export { CATEGORIES, type KindDef, type Category, type Bound, type Sphere } from './kinds/types.js';
 export { glslFloat } from './emit/format.js';
 export { kindsMarkdown } from './docs.js';

@@ -1,4 +1,3 @@
-import type { CullStyle } from './emit/cullPlan.js';
 import type { Diagnostic, SceneDocument } from '@sdfgraph/graph';
 
 /** What the compiler can produce. */
@@ -63,6 +62,29 @@ export const DEFAULT_FEATURES: ShaderFeatures = {
   countEvals: false,
   maxStepsCap: 1024,
 };
+
+/** How unions are culled (plan/cullPlan.ts; the default is what sdfgraph ships; the others are for the benchmark). */
+export interface CullStyle {
+  /** No culling bounds at all: every child is evaluated (the paper's plain union). */
+  enabled: boolean;
+  /** nearest: visit children nearest bound first; fixed: in their order, each behind its own test. */
+  order: 'nearest' | 'fixed';
+  /** Children per group. */
+  fanout: number;
+  /** Children per lowest-level group (then `fanout` per level above). */
+  leafGroup: number;
+  /** Children at least this costly get their own bounding-sphere test. */
+  leafCost: number;
+  /** Groups bounded by rounded boxes (else spheres). */
+  boxes: boolean;
+  /**
+   * Lazy: in the outer unions, a group far enough away (by sg_lazy and sg_lazyFloor, which the
+   * ray-march template sets for marching and shadows) counts as its bound's distance (see emitGlsl).
+   */
+  lazy: boolean;
+}
+
+export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, boxes: true, lazy: true };
 
 export interface CompileOptions {
   target?: Target;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { serializeDocument, validateGraph } from '@sdfgraph/graph';
 import { CATALOG, compileGraph, createEvaluator, DEFAULT_FEATURES, type ShaderFeatures } from '@sdfgraph/compiler';
-import { glslangErrors, wrapScene, wrapShadertoy } from '../../compiler/src/testing/glslang.js';
+import { glslangErrors, wrapScene, wrapShadertoy } from '@sdfgraph/compiler/testing/glslang';
 import { PRESETS } from './index.js';
 
 /** Variants that together take every branch of the template's conditionals. */

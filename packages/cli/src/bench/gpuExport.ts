@@ -110,7 +110,7 @@ export function writeGpuScenes(dir: string, presets: readonly { id: string; docu
 }
 
 /**
- * Culling styles to compare on a GPU (packages/compiler/src/emit/cullPlan.ts): the shipped one
+ * Culling styles to compare on a GPU (packages/compiler/src/plan/cullPlan.ts): the shipped one
  * (nearest), none (the paper's plain union) and alternatives whose cost depends on how a GPU
  * branches, which a software renderer cannot show (it runs both sides of every branch).
  */

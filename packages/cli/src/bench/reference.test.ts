@@ -3,7 +3,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { PRESETS } from '@sdfgraph/presets';
-import { glslangErrors } from '../../../compiler/src/testing/glslang.js';
+import { glslangErrors } from '@sdfgraph/compiler/testing/glslang';
 import { referenceSceneText, writeReferenceScenes } from './gpuExport.js';
 import { shadertoyWebgl2 } from './rawShader.js';
 import { REFERENCE_PRESETS, referenceSource, shadertoyExport } from './reference.js';

@@ -2,7 +2,7 @@ import type { GraphEdge, GraphNode, SceneDocument, Vec3 } from '@sdfgraph/graph'
 
 /**
  * Generated scenes for the benchmark: unions of many small shapes (to measure how the culling
- * bounds of packages/compiler/src/emit/cullPlan.ts scale) and a large graph for compile time.
+ * bounds of packages/compiler/src/plan/cullPlan.ts scale) and a large graph for compile time.
  */
 
 /** Interleaves the bits of x and y (each < 2^16): the Morton (Z-order) index of a grid cell. */

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { compileGraph } from '../compile.js';
 import { sampleDocument } from '../sample.js';
-import { glslangErrors, wrapShadertoy } from '../testing/glslang.js';
+import { glslangErrors, wrapShadertoy } from '../../testing/glslang.js';
 import { DEFAULT_FEATURES, type ShaderFeatures } from '../types.js';
 import { assembleShader, parseTemplateUniforms, shadertoySceneInputs, TEMPLATE_UNIFORMS } from './assemble.js';
 import { glslFloat } from './format.js';

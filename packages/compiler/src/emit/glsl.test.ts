@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { compileGraph } from '../compile.js';
-import { diamond } from '../fuzz/hostile.js';
+import { diamond } from '../../fuzz/hostile.js';
 import { MAX_SCENE_LINES } from './glsl.js';
 
 describe('emitGlsl size budget', () => {

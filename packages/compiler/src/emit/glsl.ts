@@ -1,7 +1,7 @@
 import type { IrScene, IrShape, IrUnion, IrValue, IrValueNode } from '../ir/types.js';
 import { glslFloat, glslLiteral } from './format.js';
-import type { CullItem, CullingPlan, CullSlot } from './cullPlan.js';
-import type { GroundSplit } from '../ground.js';
+import type { CullItem, CullingPlan, CullSlot } from '../plan/cullPlan.js';
+import type { GroundSplit } from '../plan/ground.js';
 
 /** A line of generated code and the graph node it came from. */
 export interface Line {

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import type { GraphEdge, GraphNode, SceneDocument, Vec3 } from '@sdfgraph/graph';
 import { opSmoothUnion } from '../kinds/combine/ops.js';
-import { length, sub } from './glslMath.js';
-import { createEvaluator } from './evaluator.js';
+import { length, sub } from '../math/glslMath.js';
+import { createEvaluator } from '../evaluator.js';
 
 const node = (id: string, kind: string, params: GraphNode['params'] = {}): GraphNode => ({ id, kind, params, position: { x: 0, y: 0 } });
 const edge = (from: string, to: string, port: string): GraphEdge => ({ from: { node: from, port: 'out' }, to: { node: to, port } });

@@ -1,8 +1,8 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { boxDistance, length, mix, sub } from './glslMath.js';
-import type { CullItem, CullingPlan } from '../emit/cullPlan.js';
+import { boxDistance, length, mix, sub } from '../math/glslMath.js';
+import type { CullItem, CullingPlan } from '../plan/cullPlan.js';
 import type { IrShape } from '../ir/types.js';
-import { resolveArgs, type Env } from './env.js';
+import { resolveArgs, type Env } from '../plan/env.js';
 
 /** The default material (rgb, reflectivity) of shapes without a Material node; matches the GLSL. */
 export const DEFAULT_MATERIAL: [number, number, number, number] = [0.8, 0.8, 0.8, 0];

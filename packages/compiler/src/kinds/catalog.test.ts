@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { validateGraph } from '@sdfgraph/graph';
 import { compileGraph } from '../compile.js';
 import { sampleDocument } from '../sample.js';
-import { glslangErrors, wrapScene } from '../testing/glslang.js';
+import { glslangErrors, wrapScene } from '../../testing/glslang.js';
 import { CATALOG, KINDS } from './registry.js';
 
 describe('node catalog', () => {

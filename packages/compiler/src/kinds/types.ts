@@ -1,16 +1,13 @@
 import type { InputSpec, ParamSpec, PortType, Vec3 } from '@sdfgraph/graph';
+import type { Bound } from '../math/bounds.js';
 
 /**
  * A node kind is data: its ports, params, doc line, GLSL, CPU evaluation, bounds and exactness.
  * The validator, the compiler, the CPU evaluator, the inspector UI and docs/kinds.md all read it.
  */
 
-/** A bounding sphere in the node's own (input-point) frame; `null` means unbounded. */
-export interface Sphere {
-  center: Vec3;
-  radius: number;
-}
-export type Bound = Sphere | null;
+// Bounds are maths (math/bounds.ts); kinds name them in their `bounds` functions.
+export type { Bound, Sphere } from '../math/bounds.js';
 
 /** Palette groups, in the order the editor shows them. */
 export const CATEGORIES = ['primitives', 'fractals', 'combine', 'domain', 'material', 'values', 'output'] as const;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { compileGraph } from '../../compile.js';
-import { diamond } from '../../fuzz/hostile.js';
+import { diamond } from '../../../fuzz/hostile.js';
 
 describe('shareCommon', () => {
   it('keys a value reused on every level by structure, not by its spelled-out expression', () => {

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
 import { collectLibrary, librarySource } from '../../emit/library.js';
-import { length, sub } from '../../eval/glslMath.js';
+import { length, sub } from '../../math/glslMath.js';
 import { LIBRARY } from '../../generated/shaderSources.js';
-import { glslangErrors } from '../../testing/glslang.js';
+import { glslangErrors } from '../../../testing/glslang.js';
 import type { Bound, CombineDef, KindDef } from '../types.js';
 import { combineKinds } from './index.js';
 

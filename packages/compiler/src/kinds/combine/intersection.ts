@@ -1,6 +1,6 @@
-import { step } from '../../eval/glslMath.js';
+import { step } from '../../math/glslMath.js';
 import { combine } from '../types.js';
-import { smaller } from '../../bounds.js';
+import { smaller } from '../../math/bounds.js';
 import { blendRamp, blendRampGlsl, fOpIntersectionChamfer, fOpIntersectionRound, opSmoothIntersection } from './ops.js';
 import { CHAMFER_PARAM, HG_SDF_SOURCE, K_PARAM, ROUND_PARAM, SMIN_SOURCE, SQRT2_LIPSCHITZ } from './params.js';
 

@@ -1,4 +1,4 @@
-import { clamp, length2, mix } from '../../eval/glslMath.js';
+import { clamp, length2, mix } from '../../math/glslMath.js';
 
 /*
  * CPU twins of the shaders/lib/combine functions, operation for operation, so the CPU evaluator and the

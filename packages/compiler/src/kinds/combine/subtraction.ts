@@ -1,4 +1,4 @@
-import { step } from '../../eval/glslMath.js';
+import { step } from '../../math/glslMath.js';
 import { combine } from '../types.js';
 import { blendRamp, blendRampGlsl, fOpDifferenceChamfer, fOpDifferenceRound, opSmoothSubtraction } from './ops.js';
 import { CHAMFER_PARAM, HG_SDF_SOURCE, K_PARAM, ROUND_PARAM, SMIN_SOURCE, SQRT2_LIPSCHITZ } from './params.js';

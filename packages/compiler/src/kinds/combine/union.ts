@@ -1,6 +1,6 @@
-import { clamp, step } from '../../eval/glslMath.js';
+import { clamp, step } from '../../math/glslMath.js';
 import { combine, type KindDef } from '../types.js';
-import { enclose, grow } from '../../bounds.js';
+import { enclose, grow } from '../../math/bounds.js';
 import { blendRamp, blendRampGlsl, fOpUnionChamfer, fOpUnionRound, opSmoothUnion } from './ops.js';
 import { CHAMFER_PARAM, HG_SDF_SOURCE, K_PARAM, ROUND_PARAM, SMIN_SOURCE, SQRT2_LIPSCHITZ } from './params.js';
 

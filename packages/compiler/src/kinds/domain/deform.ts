@@ -1,8 +1,8 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, sub, vclamp, vmax } from '../../eval/glslMath.js';
-import { aroundAxis } from '../../bounds.js';
+import { length, sub, vclamp, vmax } from '../../math/glslMath.js';
+import { aroundAxis } from '../../math/bounds.js';
 import { domain } from '../types.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 /** CPU twin of shaders/lib/domain/opTwist. */
 export function opTwist(p: Vec3, k: number): Vec3 {

@@ -1,9 +1,9 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { grow } from '../../bounds.js';
-import { scale } from '../../eval/glslMath.js';
+import { grow } from '../../math/bounds.js';
+import { scale } from '../../math/glslMath.js';
 import { domain } from '../types.js';
 import { VALUE_NOISE_MAX_GRADIENT, valueNoise3 } from './noise.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 /** CPU twin of shaders/lib/domain/opDisplaceSine. */
 export const opDisplaceSine = (d: number, p: Vec3, a: number, f: number): number =>

@@ -2,12 +2,12 @@ import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
 import { collectLibrary, librarySource } from '../../emit/library.js';
 import { LIBRARY } from '../../generated/shaderSources.js';
-import { length, maxComp, sub, vabs, vmax } from '../../eval/glslMath.js';
-import { glslangErrors } from '../../testing/glslang.js';
+import { length, maxComp, sub, vabs, vmax } from '../../math/glslMath.js';
+import { glslangErrors } from '../../../testing/glslang.js';
 import type { Bound, DomainDef, KindDef } from '../types.js';
 import { domainKinds } from './index.js';
 import { noiseMod289, noisePermute, VALUE_NOISE_MAX_GRADIENT, valueNoise3 } from './noise.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 type Sdf = (p: Vec3) => number;
 type Args = Record<string, number | Vec3>;

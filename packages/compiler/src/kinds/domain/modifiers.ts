@@ -1,4 +1,4 @@
-import { grow } from '../../bounds.js';
+import { grow } from '../../math/bounds.js';
 import { domain } from '../types.js';
 
 export const round = domain({

@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { mix, step } from '../../eval/glslMath.js';
+import { mix, step } from '../../math/glslMath.js';
 
 /*
  * CPU twins of shaders/lib/noise. The hash works on integers below 2^24 only, which float32 and float64

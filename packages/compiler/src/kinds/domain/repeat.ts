@@ -1,8 +1,8 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, length2, mod, mul, sub, vclamp, vfloor, vmax } from '../../eval/glslMath.js';
-import { aroundAxis } from '../../bounds.js';
+import { length, length2, mod, mul, sub, vclamp, vfloor, vmax } from '../../math/glslMath.js';
+import { aroundAxis } from '../../math/bounds.js';
 import { domain } from '../types.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 /*
  * Repetition evaluates only the copy in the point's own cell and ignores its neighbours: never exact, and

@@ -1,7 +1,7 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { add, cross, dot, length, radians, scale } from '../../eval/glslMath.js';
+import { add, cross, dot, length, radians, scale } from '../../math/glslMath.js';
 import { domain } from '../types.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 /** CPU twin of shaders/lib/domain/opRotateAxis: turns p by -angle (degrees) about axis (Rodrigues). */
 export function opRotateAxis(p: Vec3, axis: Vec3, angle: number): Vec3 {

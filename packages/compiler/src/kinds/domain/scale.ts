@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, scale as vscale, vabs, vmix } from '../../eval/glslMath.js';
+import { length, scale as vscale, vabs, vmix } from '../../math/glslMath.js';
 import { domain } from '../types.js';
 
 export const scale = domain({

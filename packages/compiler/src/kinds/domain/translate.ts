@@ -1,4 +1,4 @@
-import { add, sub } from '../../eval/glslMath.js';
+import { add, sub } from '../../math/glslMath.js';
 import { domain } from '../types.js';
 
 export const translate = domain({

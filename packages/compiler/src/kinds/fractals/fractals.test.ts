@@ -5,7 +5,7 @@ import { box } from '../primitives/box.js';
 import type { KindDef, PrimitiveDef } from '../types.js';
 import { fractalKinds } from './index.js';
 import { juliaRadius } from './julia.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 import { tetraPlanes } from './tetra.js';
 
 type Args = Record<string, number | Vec3>;

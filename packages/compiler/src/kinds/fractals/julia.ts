@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { clamp, length } from '../../eval/glslMath.js';
+import { clamp, length } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 /**

@@ -1,7 +1,7 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, maxComp, vabs, vmax } from '../../eval/glslMath.js';
+import { length, maxComp, vabs, vmax } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 import { foldTetra, tetraPlanes } from './tetra.js';
 
 /** Fold options; the index reaches GLSL and the CPU as a float. */

@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { dot, length, maxComp, vabs, vmax } from '../../eval/glslMath.js';
+import { dot, length, maxComp, vabs, vmax } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 /**

@@ -1,7 +1,7 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, length2 } from '../../eval/glslMath.js';
+import { length, length2 } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 /**
  * Lipschitz factor of the Mandelbulb DE, empirical: marching rays with 1.0 overstepped the zero set on ~0.5% of rays

@@ -1,4 +1,4 @@
-import { length, maxComp, mod, vabs, vmax } from '../../eval/glslMath.js';
+import { length, maxComp, mod, vabs, vmax } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 /** Quilez's Menger DE: each level carves the cross of square holes at three times the frequency. */

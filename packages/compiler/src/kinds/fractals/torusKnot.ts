@@ -1,6 +1,6 @@
-import { clamp, length2 } from '../../eval/glslMath.js';
+import { clamp, length2 } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
-import { polySinCos } from '../../eval/trig.js';
+import { polySinCos } from '../../math/trig.js';
 
 const TAU = 6.283185307179586;
 /** 4 sin^2(x/2) (1 + CF sin^2(x/2)) equals x^2 at x = pi (used where a family has a single crossing). */

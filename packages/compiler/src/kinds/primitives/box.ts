@@ -1,4 +1,4 @@
-import { boxDistance, length } from '../../eval/glslMath.js';
+import { boxDistance, length } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const box = primitive({

@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { length, maxComp, minComp, sub, vabs, vmax } from '../../eval/glslMath.js';
+import { length, maxComp, minComp, sub, vabs, vmax } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 /** Exact distance to a box of half extents -q (sdBox's tail), one bar of the frame. */

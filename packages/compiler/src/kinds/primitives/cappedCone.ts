@@ -1,4 +1,4 @@
-import { clamp, length2 } from '../../eval/glslMath.js';
+import { clamp, length2 } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const cappedCone = primitive({

@@ -1,4 +1,4 @@
-import { length2 } from '../../eval/glslMath.js';
+import { length2 } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const cappedCylinder = primitive({

@@ -1,5 +1,5 @@
-import { length, length2, radians } from '../../eval/glslMath.js';
-import { polySinCos } from '../../eval/trig.js';
+import { length, length2, radians } from '../../math/glslMath.js';
+import { polySinCos } from '../../math/trig.js';
 import { primitive } from '../types.js';
 
 export const cappedTorus = primitive({

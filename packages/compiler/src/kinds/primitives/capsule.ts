@@ -1,5 +1,5 @@
-import { clamp, dot, length, scale, sub } from '../../eval/glslMath.js';
-import { enclose, sphereAt } from '../../bounds.js';
+import { clamp, dot, length, scale, sub } from '../../math/glslMath.js';
+import { enclose, sphereAt } from '../../math/bounds.js';
 import { primitive } from '../types.js';
 
 export const capsule = primitive({

@@ -1,4 +1,4 @@
-import { length, maxComp, minComp } from '../../eval/glslMath.js';
+import { length, maxComp, minComp } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const ellipsoid = primitive({

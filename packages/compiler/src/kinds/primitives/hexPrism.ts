@@ -1,4 +1,4 @@
-import { clamp, length2, sign } from '../../eval/glslMath.js';
+import { clamp, length2, sign } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 /** sdHexPrism's constants, as written in the GLSL: -cos 30, sin 30, tan 30. */

@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { clamp, length, vabs } from '../../eval/glslMath.js';
+import { clamp, length, vabs } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const octahedron = primitive({

@@ -1,4 +1,4 @@
-import { dot, length } from '../../eval/glslMath.js';
+import { dot, length } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const plane = primitive({

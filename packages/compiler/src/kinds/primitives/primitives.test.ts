@@ -2,8 +2,8 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { ParamSpec, Vec3 } from '@sdfgraph/graph';
 import { describe, expect, it } from 'vitest';
-import { add, dot, length, scale, sub } from '../../eval/glslMath.js';
-import { glslangErrors } from '../../testing/glslang.js';
+import { add, dot, length, scale, sub } from '../../math/glslMath.js';
+import { glslangErrors } from '../../../testing/glslang.js';
 import type { PrimitiveDef, Sphere } from '../types.js';
 import { primitiveKinds } from './index.js';
 

@@ -1,4 +1,4 @@
-import { clamp, length2, sign } from '../../eval/glslMath.js';
+import { clamp, length2, sign } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 /** sdPyramid: unit square base on y = 0, apex at (0, h, 0); Quilez's sloped faces plus the base. */

@@ -1,4 +1,4 @@
-import { add, length, maxComp, minComp, sub, vabs, vmax } from '../../eval/glslMath.js';
+import { add, length, maxComp, minComp, sub, vabs, vmax } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const roundBox = primitive({

@@ -1,5 +1,5 @@
-import { length, length2 } from '../../eval/glslMath.js';
-import { enclose, sphereAt } from '../../bounds.js';
+import { length, length2 } from '../../math/glslMath.js';
+import { enclose, sphereAt } from '../../math/bounds.js';
 import { primitive } from '../types.js';
 
 export const roundCone = primitive({

@@ -1,5 +1,5 @@
-import { clamp, length2, radians, sign } from '../../eval/glslMath.js';
-import { polySinCos } from '../../eval/trig.js';
+import { clamp, length2, radians, sign } from '../../math/glslMath.js';
+import { polySinCos } from '../../math/trig.js';
 import { primitive } from '../types.js';
 
 export const solidAngle = primitive({

@@ -1,4 +1,4 @@
-import { length } from '../../eval/glslMath.js';
+import { length } from '../../math/glslMath.js';
 import { primitive } from '../types.js';
 
 export const sphere = primitive({

@@ -1,5 +1,5 @@
-import { mix as glslMix } from '../../eval/glslMath.js';
-import { polySinCos } from '../../eval/trig.js';
+import { mix as glslMix } from '../../math/glslMath.js';
+import { polySinCos } from '../../math/trig.js';
 import { value } from '../types.js';
 
 /*

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
 import { collectLibrary, librarySource } from '../../emit/library.js';
-import { glslangErrors } from '../../testing/glslang.js';
+import { glslangErrors } from '../../../testing/glslang.js';
 import type { KindDef, ValueDef } from '../types.js';
 import { valueKinds } from './index.js';
 

@@ -1,5 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { add, mix as glslMix, mul, scale, sub } from '../../eval/glslMath.js';
+import { add, mix as glslMix, mul, scale, sub } from '../../math/glslMath.js';
 import { value } from '../types.js';
 
 /** Builders and component-wise arithmetic for vec3 and colour values. */

@@ -1,9 +1,9 @@
 import type { SceneDocument, Vec3 } from '@sdfgraph/graph';
-import { compileProgram } from '../compile.js';
-import { packBounds } from '../pack.js';
-import { envFrom } from './env.js';
-import { evaluateIr, type CpuSample } from './cpu.js';
-import { add, normalize, scale } from './glslMath.js';
+import { compileProgram } from './compile.js';
+import { packBounds } from './plan/pack.js';
+import { envFrom } from './plan/env.js';
+import { evaluateIr, type CpuSample } from './eval/cpu.js';
+import { add, normalize, scale } from './math/glslMath.js';
 
 /** Evaluates a scene on the CPU with the same maths as its GLSL. */
 export interface SceneEvaluator {

@@ -15,7 +15,7 @@ import { bundleWorker, superviseFuzz, type JobResult } from './supervise.js';
  */
 
 const here = dirname(fileURLToPath(import.meta.url));
-const FIXTURES = join(here, '../../../../tests/fixtures/fuzz');
+const FIXTURES = join(here, '../../../tests/fixtures/fuzz');
 const SEED = 20250611;
 const CASES = 200;
 const seeds = PRESETS.map((p) => ({ id: p.id, document: p.document }));

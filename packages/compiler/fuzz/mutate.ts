@@ -1,5 +1,5 @@
 import { defaultParams, inputPorts, type GraphEdge, type GraphNode, type ParamSpec, type SceneDocument } from '@sdfgraph/graph';
-import { CATALOG, KINDS } from '../kinds/registry.js';
+import { CATALOG, KINDS } from '@sdfgraph/compiler';
 import type { Rng } from './random.js';
 
 /*

@@ -1,5 +1,5 @@
 import { defaultParams, type GraphEdge, type GraphNode } from '@sdfgraph/graph';
-import { CATALOG, KINDS } from '../kinds/registry.js';
+import { CATALOG, KINDS } from '@sdfgraph/compiler';
 import { locations, setAt, type Doc } from './mutate.js';
 import type { Rng } from './random.js';
 

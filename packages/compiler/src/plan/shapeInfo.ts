@@ -1,4 +1,4 @@
-import { encloseAll } from '../bounds.js';
+import { encloseAll } from '../math/bounds.js';
 import type { IrShape } from '../ir/types.js';
 import type { Bound } from '../kinds/types.js';
 import { resolveArgs, type Env } from './env.js';

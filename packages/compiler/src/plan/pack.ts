@@ -1,12 +1,12 @@
 import type { SceneDocument } from '@sdfgraph/graph';
-import { encloseAll, roundedBoxAround } from './bounds.js';
-import { boundVec4s, type CullingPlan } from './emit/cullPlan.js';
-import { envFrom, resolveValue, type Env } from './eval/env.js';
-import { shapeBound, shapeLipschitz } from './eval/shapeInfo.js';
+import { encloseAll, roundedBoxAround } from '../math/bounds.js';
+import { boundVec4s, type CullingPlan } from './cullPlan.js';
+import { envFrom, resolveValue, type Env } from './env.js';
+import { shapeBound, shapeLipschitz } from './shapeInfo.js';
 import { findGround } from './ground.js';
-import type { IrScene, IrShape } from './ir/types.js';
-import type { Bound, Sphere } from './kinds/types.js';
-import type { PackedUniforms } from './types.js';
+import type { IrScene, IrShape } from '../ir/types.js';
+import type { Bound, Sphere } from '../kinds/types.js';
+import type { PackedUniforms } from '../types.js';
 
 /** Largest Lipschitz bound honoured; beyond it the march would crawl, so it is clamped. */
 const MAX_LIPSCHITZ = 20;

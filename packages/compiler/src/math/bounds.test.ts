@@ -2,8 +2,8 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
 import { enclose, encloseAll, roundedBoxAround } from './bounds.js';
-import { add, boxDistance, length, normalize, scale, sub } from './eval/glslMath.js';
-import type { Sphere } from './kinds/types.js';
+import { add, boxDistance, length, normalize, scale, sub } from './glslMath.js';
+import type { Sphere } from '../kinds/types.js';
 
 const vec3 = fc.tuple(fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }));
 const sphere = fc.record({ center: vec3, radius: fc.double({ min: 0, max: 2, noNaN: true }) });

@@ -1,4 +1,4 @@
-import type { IrPrimitive, IrShape, IrUnion } from './ir/types.js';
+import type { IrPrimitive, IrShape, IrUnion } from '../ir/types.js';
 
 /**
  * The ground split: a plane among the root union's children (as in every scene of the paper, section

@@ -1,8 +1,6 @@
 import { LIMITS, loadDocument, parseDocument, type Diagnostic, type Result, type SceneDocument } from '@sdfgraph/graph';
-import { compileGraph } from '../compile.js';
-import { CATALOG } from '../kinds/registry.js';
+import { CATALOG, compileGraph, type CompileResult } from '@sdfgraph/compiler';
 import { glslangErrors } from '../testing/glslang.js';
-import type { CompileResult } from '../types.js';
 import type { FuzzCase, FuzzInput } from './cases.js';
 
 /*

@@ -1,4 +1,5 @@
 import type { IrShape, IrUnion } from '../ir/types.js';
+import { DEFAULT_CULL_STYLE, type CullStyle } from '../types.js';
 
 /**
  * A static plan for culling a union's children by bounds. It depends only on structure (child order
@@ -28,29 +29,6 @@ export function boundVec4s(slots: readonly CullSlot[]): number {
   const last = slots[slots.length - 1];
   return last ? last.index + (last.box ? 2 : 1) : 0;
 }
-
-/** How unions are culled (the default is what sdfgraph ships; the others are for the benchmark). */
-export interface CullStyle {
-  /** No culling bounds at all: every child is evaluated (the paper's plain union). */
-  enabled: boolean;
-  /** nearest: visit children nearest bound first; fixed: in their order, each behind its own test. */
-  order: 'nearest' | 'fixed';
-  /** Children per group. */
-  fanout: number;
-  /** Children per lowest-level group (then `fanout` per level above). */
-  leafGroup: number;
-  /** Children at least this costly get their own bounding-sphere test. */
-  leafCost: number;
-  /** Groups bounded by rounded boxes (else spheres). */
-  boxes: boolean;
-  /**
-   * Lazy: in the outer unions, a group far enough away (by sg_lazy and sg_lazyFloor, which the
-   * ray-march template sets for marching and shadows) counts as its bound's distance (see emitGlsl).
-   */
-  lazy: boolean;
-}
-
-export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, boxes: true, lazy: true };
 
 /** Rough cost of one evaluation in units of a primitive, used to decide where a bound test pays. */
 export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): number {

@@ -1,7 +1,6 @@
 import fc from 'fast-check';
 import type { GraphEdge, GraphNode, ParamSpec, ParamValue, SceneDocument, Vec3 } from '@sdfgraph/graph';
-import { KINDS } from '../kinds/registry.js';
-import type { KindDef } from '../kinds/types.js';
+import { KINDS, type KindDef } from '@sdfgraph/compiler';
 
 /** A random value for a param, inside its spec (fast-check arbitrary). */
 export function paramArb(spec: ParamSpec): fc.Arbitrary<ParamValue> {

@@ -1,6 +1,12 @@
 import type { Vec3 } from '@sdfgraph/graph';
-import { add, length, scale, sub } from './eval/glslMath.js';
-import type { Bound, Sphere } from './kinds/types.js';
+import { add, length, scale, sub } from './glslMath.js';
+
+/** A bounding sphere in the node's own (input-point) frame; `null` means unbounded. */
+export interface Sphere {
+  center: Vec3;
+  radius: number;
+}
+export type Bound = Sphere | null;
 
 /** The smallest sphere enclosing two spheres; unbounded if either is. */
 export function enclose(a: Bound, b: Bound): Bound {

@@ -1,5 +1,5 @@
 import { parentPort, workerData } from 'node:worker_threads';
-import { compileGraph } from '../compile.js';
+import { compileGraph } from '@sdfgraph/compiler';
 import { fuzzCase, type FuzzCase, type SeedDocument } from './cases.js';
 import { fixtureCase, readFixture } from './fixtures.js';
 import { runCase, type CaseReport } from './oracle.js';
