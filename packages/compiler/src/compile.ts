@@ -4,7 +4,7 @@ import { emitGlsl, MAX_SCENE_LINES, SceneTooLarge, type EmittedScene, type Line 
 import { collectLibrary, librarySource } from './emit/library.js';
 import { assembleShader, shadertoySceneInputs } from './emit/assemble.js';
 import { envFrom } from './plan/env.js';
-import { findGround } from './plan/ground.js';
+import { findGround, groundPlaneOf } from './plan/ground.js';
 import { shapeBound } from './plan/shapeInfo.js';
 import { lowerGraph } from './ir/lower.js';
 import { dropDead } from './ir/passes/dropDead.js';
@@ -116,6 +116,7 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
       return assembleShader(shadertoySceneCode(packed), info, t, all, { ...packed, uniforms: { ...cameraUniforms(doc), ...templateUniforms } });
     },
     packUniforms: (d, time) => packUniforms(ir, culling, d, time),
+    groundPlane: (d, time) => (ground ? groundPlaneOf(ground, envFrom(d, time)) : null),
   };
   result.code = target === 'snippet' ? snippet(sceneCode, bake, ir.usesTime) : result.assemble(target, options.features, options.templateUniforms).code;
   return { result, ir, culling };

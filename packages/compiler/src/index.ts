@@ -1,5 +1,6 @@
 export * from './types.js';
 export { compileGraph, compileProgram, type CompiledProgram } from './compile.js';
+export type { GroundPlane } from './plan/ground.js';
 export { createEvaluator, type SceneEvaluator } from './evaluator.js';
 export { findHiddenResults, type HiddenResult, type HiddenResultKind, type HiddenResultOptions } from './hiddenResults.js';
 export { createSceneField, type SceneField, type SceneFieldOptions, type Material } from './field.js';

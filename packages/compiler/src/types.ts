@@ -1,4 +1,5 @@
 import type { Diagnostic, SceneDocument } from '@sdfgraph/graph';
+import type { GroundPlane } from './plan/ground.js';
 
 /** What the compiler can produce. */
 export type Target = 'webgl2' | 'webgl1' | 'snippet' | 'shadertoy';
@@ -168,4 +169,9 @@ export interface CompileResult {
   assemble(target: 'webgl1' | 'webgl2' | 'shadertoy', features?: Partial<ShaderFeatures>, templateUniforms?: CompileOptions['templateUniforms']): AssembledShader;
   /** Computes every uniform for the given document values and time (params may change; structure may not). */
   packUniforms(doc: SceneDocument, time: number): PackedUniforms;
+  /**
+   * The ground plane split off from the scene (ground.ts) with the document's values at `time`, or
+   * null when there is none; the viewport keeps its camera above it. Absent on hand-made results.
+   */
+  groundPlane?(doc: SceneDocument, time: number): GroundPlane | null;
 }

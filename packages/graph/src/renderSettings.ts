@@ -67,7 +67,7 @@ export const RENDER_SETTINGS = {
   minScale: float(0.125, 1),
   frameBudgetMs: float(1, 1000),
   pixelRatio: float(0.25, 4),
-  controls: { type: 'enum', options: ['trackball', 'orbit', 'none'] },
+  controls: { type: 'enum', options: ['turntable', 'trackball', 'orbit', 'none'] },
 } as const satisfies Record<string, RenderSettingSpec>;
 
 /** The name of a render option. */

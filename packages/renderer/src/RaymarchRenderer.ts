@@ -1,4 +1,4 @@
-import type { AssembledShader, CompileResult, PackedUniforms } from '@sdfgraph/compiler';
+import type { AssembledShader, CompileResult, GroundPlane, PackedUniforms } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import { FrameCost, STILL_PASS_MS } from './adaptive.js';
 import { Gl1Backend } from './backend/gl1Backend.js';
@@ -281,6 +281,11 @@ export class RaymarchRenderer {
 
   getCamera(): CameraState {
     return this.view.get();
+  }
+
+  /** The ground plane of the scene drawn (split off by the compiler), which the turntable keeps the eye above; null when there is none. */
+  getGround(): GroundPlane | null {
+    return this.view.getGround();
   }
 
   /** Drawing-buffer size from a CSS size (times the pixelRatio option). */
@@ -654,6 +659,8 @@ export class RaymarchRenderer {
    * values stay and the error is reported.
    */
   private pack(): PackedUniforms {
+    // The ground plane's values are params too: the controls keep the eye above where it is now.
+    this.view.setGround(this.result && this.doc ? (this.result.groundPlane?.(this.doc, this.time) ?? null) : null);
     if (!this.result) return EMPTY_PACKED;
     try {
       return this.result.packUniforms(this.doc as SceneDocument, this.time);

@@ -58,7 +58,7 @@ export interface RenderOptions {
   minScale: number;
   frameBudgetMs: number;
   pixelRatio: number;
-  controls: 'trackball' | 'orbit' | 'none';
+  controls: 'turntable' | 'trackball' | 'orbit' | 'none';
 }
 
 export type OptionGroup = 'view' | 'march' | 'lighting' | 'effects' | 'lens' | 'quality' | 'renderer';
@@ -147,7 +147,7 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
   minScale: { type: 'float', min: 0.125, max: 1, step: 0.0625, default: 0.35, label: 'Minimum scale', group: 'renderer', doc: 'Lowest render scale adaptive resolution trades for speed; only a scene whose frames would still take over four times the budget goes lower (to 1/16).' },
   frameBudgetMs: { type: 'float', min: 1, max: 1000, default: 33, label: 'Frame budget (ms)', group: 'renderer', doc: 'Target frame time for adaptive resolution.' },
   pixelRatio: { type: 'float', min: 0.25, max: 4, step: 0.25, default: 1, label: 'Pixel ratio', group: 'renderer', doc: 'Drawing-buffer pixels per CSS pixel (setSize).' },
-  controls: { type: 'enum', options: ['trackball', 'orbit', 'none'], default: 'trackball', label: 'Camera controls', group: 'renderer', doc: "three's TrackballControls (paper 3.2), OrbitControls, or none." },
+  controls: { type: 'enum', options: ['turntable', 'trackball', 'orbit', 'none'], default: 'turntable', label: 'Camera controls', group: 'renderer', doc: "Turntable: up stays up and the camera stays above the ground plane; trackball: the paper's free rotation (3.2), which can roll and go under the ground; three's OrbitControls; or none." },
 };
 
 function uniformDefault(name: string): number[] {

@@ -1,13 +1,16 @@
 import { PerspectiveCamera } from 'three';
+import type { GroundPlane } from '@sdfgraph/compiler';
 import { DEFAULT_CAMERA, normalizeCamera, type CameraState } from './camera.js';
-import { createControls, type ViewControls } from './controls.js';
+import { createControls, type ControlsKind, type ViewControls } from './controls.js';
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
  * The view: the camera state the shader reads, mirrored on a three.js camera that the mouse
- * controls (TrackballControls by default, paper 3.2) drive. Remembers when the user last moved it,
- * so the renderer knows when the view is still.
+ * controls (the turntable by default; the paper's trackball, 3.2, on request) drive. Remembers when
+ * the user last moved it, so the renderer knows when the view is still. Views set from outside
+ * (a document's camera) are kept exactly, even below the ground: only the user's moves are held
+ * above it.
  */
 export class ViewController {
   /** performance.now() of the last user movement. */
@@ -15,6 +18,7 @@ export class ViewController {
   private readonly view = new PerspectiveCamera();
   private controls: ViewControls | null = null;
   private state: CameraState = normalizeCamera(DEFAULT_CAMERA);
+  private ground: GroundPlane | null = null;
 
   constructor(
     private readonly element: HTMLCanvasElement | OffscreenCanvas,
@@ -34,7 +38,7 @@ export class ViewController {
   }
 
   /** Switches controls; 'none' (and an OffscreenCanvas, which has no pointer events) means none. */
-  setControls(kind: 'trackball' | 'orbit' | 'none'): void {
+  setControls(kind: ControlsKind | 'none'): void {
     this.controls?.dispose();
     this.controls = null;
     const el = this.element;
@@ -46,8 +50,18 @@ export class ViewController {
       this.state = normalizeCamera({ eye: [p.x, p.y, p.z], up: [u.x, u.y, u.z], target: [t.x, t.y, t.z] }, this.state);
       this.lastMove = now();
       this.onMove(this.get());
-    });
+    }, () => this.ground);
     this.controls.target.set(...this.state.target);
+  }
+
+  /** The scene's ground plane (or null): the turntable keeps the eye above it. */
+  setGround(ground: GroundPlane | null): void {
+    this.ground = ground;
+  }
+
+  /** The scene's ground plane, as last set. */
+  getGround(): GroundPlane | null {
+    return this.ground;
   }
 
   /** Per-frame controls update (damping). */

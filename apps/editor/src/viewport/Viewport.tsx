@@ -3,12 +3,17 @@ import { RaymarchRenderer } from '@sdfgraph/renderer';
 import { useEditor, useSlice } from '../useEditor';
 import { attachRenderer } from './attachRenderer';
 import { StatsOverlay } from './StatsOverlay';
+import { ResultNotice } from './ResultNotice';
+import { EmptySceneHint } from '../shared/EmptySceneHint';
+import { emptySceneHint } from '../shared/emptyScene';
 import { ViewportBar } from './ViewportBar';
 import { orbitByKey } from './keyboardOrbit';
 
 /**
- * The live 3D view. Drag orbits (trackball), click selects the node under the pointer, double-click
- * focuses depth of field there. The last good image stays while a new shader compiles or fails.
+ * The live 3D view. Drag orbits (a turntable by default: up stays up, the camera stays above the
+ * ground; the paper's trackball on request, in the viewport bar), click selects the node under the
+ * pointer, double-click focuses depth of field there. The last good image stays while a new shader
+ * compiles or fails.
  */
 export function Viewport() {
   const editor = useEditor();
@@ -22,6 +27,8 @@ export function Viewport() {
   const failing = useSlice(editor.live.state, (s) => s.diagnostics.find((d) => d.severity === 'error')?.message ?? null);
   const shaderFailure = useSlice(editor.live.state, (s) => s.shaderErrors[0] ?? null);
   const hasImage = useSlice(editor.live.state, (s) => s.result !== null);
+  // Nothing reaches the output: the hint says what to do, instead of the compile error over the old image.
+  const empty = useSlice(editor.docs, (s) => emptySceneHint(s.doc) !== null);
   const down = useRef<{ x: number; y: number } | null>(null);
 
   useEffect(() => {
@@ -99,7 +106,7 @@ export function Viewport() {
           onContextMenu={(e) => e.preventDefault()}
           onKeyDown={(e) => {
             if (!renderer || e.ctrlKey || e.metaKey || e.altKey) return;
-            const next = orbitByKey(renderer.getCamera(), e.key);
+            const next = orbitByKey(renderer.getCamera(), e.key, renderer.getOptions().controls, renderer.getGround());
             if (!next) return;
             e.preventDefault();
             e.stopPropagation();
@@ -107,12 +114,14 @@ export function Viewport() {
           }}
         />
         <StatsOverlay />
+        <ResultNotice suppressed={empty || !!error || !!failing} />
+        {empty && !error && <EmptySceneHint place="viewport" />}
         {error && (
           <div className="sg-viewport-message" role="alert">
             The 3D view is unavailable: {error}
           </div>
         )}
-        {failing && !error && (
+        {failing && !error && !empty && (
           <div className="sg-viewport-message is-stale" role="status">
             {hasImage ? 'Showing the last good image — the graph does not compile: ' : 'Nothing to draw yet — '}
             {failing}

@@ -1,7 +1,11 @@
 import { useEffect, useState } from 'react';
-import { cameraFromDocument, RENDER_MODES } from '@sdfgraph/renderer';
+import { cameraFromDocument, RENDER_MODES, RENDER_OPTION_TABLE } from '@sdfgraph/renderer';
 import { useEditor, useSlice } from '../useEditor';
 import { effectiveOptions } from './renderOptions';
+
+/** The pointer controls a viewer can pick here (the `controls` option, less 'none', which the options panel offers). */
+const CAMERA_CONTROLS: Record<string, string> = { turntable: 'Turntable', trackball: 'Trackball', orbit: 'Orbit' };
+const CONTROLS_DEFAULT = String(RENDER_OPTION_TABLE.find((d) => d.key === 'controls')?.default ?? 'turntable');
 
 const round = (v: number[]) => v.map((c) => Math.round(c * 1000) / 1000) as [number, number, number];
 
@@ -12,6 +16,7 @@ export function ViewportBar() {
   const renderer = useSlice(editor.view, (s) => s.renderer);
   const usesTime = useSlice(editor.live.state, (s) => !!s.result?.usesTime);
   const mode = useSlice(docs, (s) => effectiveOptions(s.doc, {}).mode);
+  const controls = useSlice(ui, (s) => String(s.viewer.controls ?? CONTROLS_DEFAULT));
   const [playing, setPlaying] = useState(false);
   useEffect(() => {
     if (!renderer) return;
@@ -41,6 +46,21 @@ export function ViewportBar() {
           {playing ? 'Pause' : 'Play'}
         </button>
       )}
+      <label className="sg-inline">
+        <select
+          aria-label="Camera controls"
+          title="Turntable: up stays up and the camera stays above the ground plane. Trackball: the paper's free rotation, which can roll and go below the ground. Kept in this browser."
+          value={controls}
+          onChange={(e) => ui.getState().setViewerOption('controls', e.target.value)}
+        >
+          {Object.entries(CAMERA_CONTROLS).map(([value, label]) => (
+            <option key={value} value={value}>
+              {label}
+            </option>
+          ))}
+          {!(controls in CAMERA_CONTROLS) && <option value={controls}>{controls}</option>}
+        </select>
+      </label>
       <label className="sg-inline">
         <select aria-label="View mode" value={mode} onChange={(e) => docs.getState().setRenderOption('mode', e.target.value)}>
           {RENDER_MODES.map((m) => (

@@ -22,3 +22,19 @@ describe('keyboard orbit', () => {
     expect(v.eye[1] / dist(v)).toBeLessThan(0.9951);
   });
 });
+
+describe('keyboard turntable', () => {
+  const floor = { normal: [0, 1, 0] as [number, number, number], offset: -0.8 };
+  it('keeps world up and a level horizon, and stops above the ground', () => {
+    const rolled = { ...view, up: [0.2, 0.98, 0] as [number, number, number] };
+    const left = orbitByKey(rolled, 'ArrowLeft', 'turntable', floor)!;
+    expect(left.up).toEqual([0, 1, 0]);
+    expect(left.eye[1]).toBeCloseTo(0, 10);
+    expect(dist(left)).toBeCloseTo(5, 10);
+    let v = view;
+    for (let i = 0; i < 40; i++) v = orbitByKey(v, 'ArrowDown', 'turntable', floor) ?? v;
+    // The margin above the ground at y = -0.8: 2 % of the distance, 5.
+    expect(v.eye[1]).toBeCloseTo(-0.8 + 0.1, 10);
+    expect(orbitByKey(view, 'x', 'turntable', floor)).toBeNull();
+  });
+});

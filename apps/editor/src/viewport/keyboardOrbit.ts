@@ -1,4 +1,5 @@
 import type { Vec3 } from '@sdfgraph/graph';
+import { dollyTurntable, orbitTurntable, type ControlsKind, type GroundPlane } from '@sdfgraph/renderer';
 
 interface View {
   eye: Vec3;
@@ -25,9 +26,12 @@ const STEP = (5 * Math.PI) / 180;
 
 /**
  * The keyboard path for the viewport camera: arrows orbit around the target (5 degrees a press),
- * + and - move closer and further. Returns the new view, or null for keys it does not handle.
+ * + and - move closer and further. With the turntable (the default) the orbit keeps world up and
+ * the eye above `ground`, as the pointer does; otherwise it turns about the view's own axes.
+ * Returns the new view, or null for keys it does not handle.
  */
-export function orbitByKey(view: View, key: string): View | null {
+export function orbitByKey(view: View, key: string, controls: ControlsKind | 'none' = 'trackball', ground: GroundPlane | null = null): View | null {
+  if (controls === 'turntable') return turntableByKey(view, key, ground);
   const offset = sub(view.eye, view.target);
   const up = norm(view.up);
   const right = norm(cross(norm(scale(offset, -1)), up));
@@ -59,4 +63,26 @@ export function orbitByKey(view: View, key: string): View | null {
   // Never pass over the poles, where the up vector would flip.
   if (Math.abs(dot(norm(next), up)) > 0.995) return null;
   return { ...view, eye: add(view.target, next) };
+}
+
+/** The turntable's keys: left and right yaw about world Y, up and down pitch, + and - dolly. */
+function turntableByKey(view: View, key: string, ground: GroundPlane | null): View | null {
+  switch (key) {
+    case 'ArrowLeft':
+      return orbitTurntable(view, -STEP, 0, ground);
+    case 'ArrowRight':
+      return orbitTurntable(view, STEP, 0, ground);
+    case 'ArrowUp':
+      return orbitTurntable(view, 0, STEP, ground);
+    case 'ArrowDown':
+      return orbitTurntable(view, 0, -STEP, ground);
+    case '+':
+    case '=':
+      return dollyTurntable(view, 0.9, ground);
+    case '-':
+    case '_':
+      return dollyTurntable(view, 1 / 0.9, ground);
+    default:
+      return null;
+  }
 }

@@ -1,3 +1,5 @@
+import type { Vec3 } from '@sdfgraph/graph';
+import { resolveArgs, type Env } from './env.js';
 import type { IrPrimitive, IrShape, IrUnion } from '../ir/types.js';
 
 /**
@@ -30,4 +32,18 @@ export function findGround(root: IrShape): GroundSplit | null {
   if (!child) return null;
   const objects: IrUnion = { op: 'union', id: union.id, children: union.children.filter((c) => c !== child) };
   return { union, child, plane: unwrap(child) as IrPrimitive, objects };
+}
+
+/** The ground plane's current values: the plane is dot(p, normal) = offset, solid below. */
+export interface GroundPlane {
+  /** Unit normal, pointing out of the solid (up, for a floor). */
+  normal: Vec3;
+  offset: number;
+}
+
+/** The split-off plane's unit normal and offset for the given param values (as its CPU evaluation reads them). */
+export function groundPlaneOf(split: GroundSplit, env: Env): GroundPlane {
+  const { normal, offset } = resolveArgs(split.plane.args, env) as { normal: Vec3; offset: number };
+  const l = Math.max(Math.hypot(normal[0], normal[1], normal[2]), 1e-12);
+  return { normal: [normal[0] / l, normal[1] / l, normal[2] / l], offset };
 }
