@@ -47,9 +47,9 @@ export function boundsOf(f: SceneField): Box {
         });
       }
   if (lo[0] > hi[0]) throw new MeshError('bounds', 'The scene\'s objects are empty: there is no surface to mesh.');
-  // A hair larger, so that a face of the shape never lies on the clipping box itself.
-  const pad = 1e-3 * Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-  return { min: lo.map((x) => x - pad) as Box['min'], max: hi.map((x) => x + pad) as Box['max'] };
+  // One scan cell larger on each side (within the sphere's cube): the Lipschitz factors of fractal
+  // estimates are empirical, and a thin part beyond a kept cell would otherwise be cut by the box.
+  return { min: lo.map((x, a) => Math.max(cube.min[a], x - step)) as Box['min'], max: hi.map((x, a) => Math.min(cube.max[a], x + step)) as Box['max'] };
 }
 
 /** Checks a user's box: finite corners, positive size on every axis; returns it or throws MeshError('bounds'). */

@@ -40,6 +40,8 @@ export interface CellTopology {
   loopOf: Int8Array;
   /** Each loop's edges in order; right-handed about the outward normal (towards positive distance). */
   loops: number[][];
+  /** Whether a loop runs across one face twice (see multiEdges.ts). */
+  crossesFaceTwice: boolean;
 }
 
 /** Whether each face's inside corners are joined across it (bit f): the asymptotic decider's answer. */
@@ -110,7 +112,12 @@ function traceLoops(inside: number, joins: number): CellTopology {
     }
     loops.push(loop);
   }
-  return { loopOf, loops };
+  // A face with four crossed edges carries two segments; one loop may hold both.
+  const crossesFaceTwice = FACE_EDGES.some((edges) => {
+    const on = edges.filter((e) => loopOf[e] >= 0);
+    return on.length === 4 && new Set(on.map((e) => loopOf[e])).size === 1;
+  });
+  return { loopOf, loops, crossesFaceTwice };
 }
 
 /** Pairs a face's crossed edges into segments: two make one; four make two, cutting off the corners that are not joined. */

@@ -1,6 +1,6 @@
 import { findCrossings, findSurfaceCells, loopsAround } from './cells.js';
 import { BLOCK, type BlockMap, type Grid } from './grid.js';
-import { gradients, hermiteData, type PointField } from './hermite.js';
+import { gradientsWithLength, hermiteData, type Hermite, type PointField } from './hermite.js';
 import { splitMultiEdges } from './multiEdges.js';
 import { QefSet } from './qef.js';
 
@@ -31,9 +31,10 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
     for (let q = 0; q < 4; q++) qefs.add(around[q], h.positions[p], h.positions[p + 1], h.positions[p + 2], h.normals[p], h.normals[p + 1], h.normals[p + 2]);
   }
   const placed = placeVertices(g, cells.topology, cells.firstLoop, qefs);
-  await pullOntoSurface(g, placed, cells.topology, cells.firstLoop, field);
-  const { polygons, extra } = splitMultiEdges(g, cells, x, quads, h.positions);
+  await pullOntoSurface(g, placed, cells.topology, cells.firstLoop, field, quads, h);
+  const { polygons, extra, faces } = splitMultiEdges(g, cells, x, quads, h.positions);
   if (extra.length === 0) return { positions: placed, indices: triangulateQuads(quads, placed) };
+  await pullOntoFaces(g, extra, faces, field);
   const positions = new Float64Array(placed.length + extra.length);
   positions.set(placed);
   positions.set(extra, placed.length);
@@ -71,28 +72,82 @@ function forEachLoop(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<n
   }
 }
 
+/** Newton rounds of pullOntoSurface; what is still off afterwards moves to its nearest crossing. */
+const PULL_ROUNDS = 4;
+
 /**
  * Where a field is not an exact distance (fractal estimates, smooth blends) the QEF point of a
- * curved patch can sit off the surface: one Newton step along the gradient, kept inside the cell,
- * brings it back. Vertices on the surface already (sharp corners) do not move.
+ * curved patch, or the mass point that replaced it, can sit off the surface: Newton steps along
+ * the gradient (x - f grad / |grad|^2), kept inside the cell, bring it back; a vertex still more
+ * than 0.05 cell off takes the nearest of its loop's crossings, which lie on the surface. Vertices
+ * on the surface already (sharp corners) do not move.
  */
-async function pullOntoSurface(g: Grid, positions: Float64Array, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, field: PointField): Promise<void> {
-  const d = await field(positions);
-  const far: number[] = [];
-  for (let v = 0; v < d.length; v++) if (Math.abs(d[v]) > 0.02 * g.step) far.push(v);
-  if (far.length === 0) return;
-  const pts = new Float64Array(3 * far.length);
-  far.forEach((v, i) => pts.set(positions.subarray(3 * v, 3 * v + 3), 3 * i));
-  const normals = await gradients(pts, g.step * 1e-3, field);
-  const cellLow = new Float64Array(3 * positions.length / 3);
+async function pullOntoSurface(g: Grid, positions: Float64Array, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, field: PointField, quads: Int32Array, h: Hermite): Promise<void> {
+  const crossings = h.positions;
+  const cellLow = new Float64Array(positions.length);
   forEachLoop(g, topology, firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
+  let far = Array.from({ length: positions.length / 3 }, (_, v) => v);
+  const gather = (vs: number[]) => {
+    const pts = new Float64Array(3 * vs.length);
+    vs.forEach((v, i) => pts.set(positions.subarray(3 * v, 3 * v + 3), 3 * i));
+    return pts;
+  };
+  for (let round = 0; round <= PULL_ROUNDS && far.length > 0; round++) {
+    const d = await field(gather(far));
+    const off = far.filter((_, i) => Math.abs(d[i]) > 0.02 * g.step);
+    const dOff = far.flatMap((_, i) => (Math.abs(d[i]) > 0.02 * g.step ? [d[i]] : []));
+    far = off;
+    if (round === PULL_ROUNDS || far.length === 0) break;
+    const { normals, lengths } = await gradientsWithLength(gather(far), g.step * 1e-3, field);
+    far.forEach((v, i) => {
+      const step = lengths[i] > 1e-6 ? dOff[i] / lengths[i] : 0;
+      for (let c = 0; c < 3; c++) {
+        const lo = cellLow[3 * v + c];
+        positions[3 * v + c] = Math.min(lo + g.step, Math.max(lo, positions[3 * v + c] - step * normals[3 * i + c]));
+      }
+    });
+  }
+  if (far.length === 0) return;
+  const d = await field(gather(far));
+  // The best of its loop's crossings: least |distance| (a fractal estimate may not converge), then nearest.
+  const stuck = new Map<number, { n: number; score: number }>();
   far.forEach((v, i) => {
-    for (let c = 0; c < 3; c++) {
-      const moved = positions[3 * v + c] - d[v] * normals[3 * i + c];
-      const lo = cellLow[3 * v + c];
-      positions[3 * v + c] = Math.min(lo + g.step, Math.max(lo, moved));
-    }
+    if (Math.abs(d[i]) > 0.05 * g.step) stuck.set(v, { n: -1, score: Infinity });
   });
+  if (stuck.size === 0) return;
+  for (let n = 0; n < quads.length / 4; n++)
+    for (let q = 0; q < 4; q++) {
+      const best = stuck.get(quads[4 * n + q]);
+      if (!best) continue;
+      const v = quads[4 * n + q];
+      const near = Math.hypot(crossings[3 * n] - positions[3 * v], crossings[3 * n + 1] - positions[3 * v + 1], crossings[3 * n + 2] - positions[3 * v + 2]);
+      const score = h.residuals[n] * 1e3 + near;
+      if (score < best.score) stuck.set(v, { n, score });
+    }
+  for (const [v, { n }] of stuck) if (n >= 0) positions.set(crossings.subarray(3 * n, 3 * n + 3), 3 * v);
+}
+
+/** Newton steps for the vertices splitMultiEdges adds, each kept on its cell face. */
+async function pullOntoFaces(g: Grid, extra: number[], faces: number[], field: PointField): Promise<void> {
+  const p = Float64Array.from(extra);
+  for (let round = 0; round < PULL_ROUNDS; round++) {
+    const d = await field(p);
+    const { normals, lengths } = await gradientsWithLength(p, g.step * 1e-3, field);
+    for (let v = 0; v < d.length; v++) {
+      const axis = faces[4 * v];
+      // The gradient within the face: its component along the face's axis is dropped.
+      const n = [normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]];
+      n[axis] = 0;
+      const inPlane = Math.hypot(n[0], n[1], n[2]) * lengths[v];
+      if (!(Math.abs(d[v]) > 0.02 * g.step) || !(inPlane > 1e-6)) continue;
+      for (let c = 0; c < 3; c++) {
+        if (c === axis) continue;
+        const lo = faces[4 * v + 1 + c];
+        p[3 * v + c] = Math.min(lo + g.step, Math.max(lo, p[3 * v + c] - (d[v] * n[c] * lengths[v]) / (inPlane * inPlane)));
+      }
+    }
+  }
+  for (let i = 0; i < p.length; i++) extra[i] = p[i];
 }
 
 /** Splits each quad along its shorter diagonal (the flatter pair of triangles on a curved surface). */

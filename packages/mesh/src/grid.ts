@@ -89,9 +89,7 @@ export async function sampleBlocks(g: Grid, sampler: FieldSampler, lipschitz: nu
         if (!(Math.abs(d) > reach)) active.push(i);
       }
   let sampled = centres.length;
-  for (let n = 0; n < active.length; n++) {
-    checkAborted(signal);
-    const i = active[n];
+  const sampleBlock = async (i: number): Promise<Block> => {
     const bx = i % nx;
     const by = Math.floor(i / nx) % ny;
     const bz = Math.floor(i / (nx * ny));
@@ -99,11 +97,63 @@ export async function sampleBlocks(g: Grid, sampler: FieldSampler, lipschitz: nu
     const values = new Float32Array(BLOCK_POINTS ** 3);
     await sampler.sample(o, g.step, [BLOCK_POINTS, BLOCK_POINTS, BLOCK_POINTS], values);
     clip(g, o, values);
-    if (hasSignChange(values)) blocks.set(i, { bx, by, bz, values });
     sampled += values.length;
+    return { bx, by, bz, values };
+  };
+  for (let n = 0; n < active.length; n++) {
+    checkAborted(signal);
+    const block = await sampleBlock(active[n]);
+    if (hasSignChange(block.values)) blocks.set(active[n], block);
     if ((n & 15) === 0) progress(n / active.length);
   }
+  // The Lipschitz factors of fractal estimates are empirical: where one is exceeded a block beside
+  // a crossing was skipped. Every block that holds a cell around a crossing is sampled, until none is missing.
+  let missing = missingBlocks(g, blocks, blocks.keys());
+  while (missing.size > 0) {
+    checkAborted(signal);
+    const added: number[] = [];
+    for (const i of missing) {
+      blocks.set(i, await sampleBlock(i));
+      added.push(i);
+    }
+    missing = missingBlocks(g, blocks, added);
+  }
   return { blocks, sampled };
+}
+
+/** Blocks not in `blocks` that hold one of the four cells around a crossed edge on the boundary of one of `from`. */
+function missingBlocks(g: Grid, blocks: BlockMap, from: Iterable<number>): Set<number> {
+  const missing = new Set<number>();
+  const at = (l: number, j: number, k: number) => l + BLOCK_POINTS * (j + BLOCK_POINTS * k);
+  const edge = (c: number) => c === 0 || c === BLOCK;
+  for (const index of from) {
+    const b = blocks.get(index)!;
+    for (let k = 0; k <= BLOCK; k++)
+      for (let j = 0; j <= BLOCK; j++)
+        for (let l = 0; l <= BLOCK; l++) {
+          const p = [l, j, k];
+          for (let a = 0; a < 3; a++) {
+            if (p[a] === BLOCK) continue;
+            const [u, v] = [0, 1, 2].filter((x) => x !== a);
+            // Edges with both other coordinates inside the block have all four cells in it.
+            if (!edge(p[u]) && !edge(p[v])) continue;
+            const q = [l, j, k];
+            q[a]++;
+            if (b.values[at(l, j, k)] < 0 === b.values[at(q[0], q[1], q[2])] < 0) continue;
+            const global = [b.bx * BLOCK + l, b.by * BLOCK + j, b.bz * BLOCK + k];
+            for (const [du, dv] of [[-1, -1], [0, -1], [0, 0], [-1, 0]]) {
+              const c = [global[0], global[1], global[2]];
+              c[u] += du;
+              c[v] += dv;
+              const bc = c.map((x) => Math.floor(x / BLOCK));
+              if (bc.some((x, axis) => x < 0 || x >= g.blocks[axis])) continue;
+              const i = blockIndex(g, bc[0], bc[1], bc[2]);
+              if (!blocks.has(i)) missing.add(i);
+            }
+          }
+        }
+  }
+  return missing;
 }
 
 /** Intersects the sampled field with the box, and makes points beyond the grid's last cell outside. */

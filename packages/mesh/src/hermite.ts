@@ -31,6 +31,8 @@ export function pointField(g: Grid, sampler: FieldSampler): PointField {
 export interface Hermite {
   positions: Float64Array;
   normals: Float64Array;
+  /** |distance| at each crossing (0 where it converged, the last one measured otherwise). */
+  residuals: Float64Array;
 }
 
 /** Rounds of root refinement at most; most crossings of an exact distance stop after one or two. */
@@ -64,6 +66,7 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
     open.push(i);
   }
   const tolerance = 1e-4 * g.step;
+  const residuals = new Float64Array(n);
   for (let round = 0; round < ROUNDS && open.length > 0; round++) {
     const pts = new Float64Array(3 * open.length);
     open.forEach((i, k) => pts.set(positions.subarray(3 * i, 3 * i + 3), 3 * k));
@@ -71,7 +74,11 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
     const next: number[] = [];
     open.forEach((i, k) => {
       const dm = d[k];
-      if (!(Math.abs(dm) > tolerance)) return;
+      residuals[i] = Math.abs(dm);
+      if (!(Math.abs(dm) > tolerance)) {
+        residuals[i] = 0;
+        return;
+      }
       if (dm < 0 === flo[i] < 0) {
         lo[i] = t[i];
         flo[i] = dm;
@@ -90,7 +97,14 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
     });
     open = next;
   }
-  return { positions, normals: withNormals ? await gradients(positions, g.step * 1e-3, field) : new Float64Array(0) };
+  // Those still open moved after their last distance: measure them where they are.
+  if (open.length > 0) {
+    const pts = new Float64Array(3 * open.length);
+    open.forEach((i, k) => pts.set(positions.subarray(3 * i, 3 * i + 3), 3 * k));
+    const d = await field(pts);
+    open.forEach((i, k) => (residuals[i] = Math.abs(d[k])));
+  }
+  return { positions, normals: withNormals ? await gradients(positions, g.step * 1e-3, field) : new Float64Array(0), residuals };
 }
 
 function placeOnEdge(g: Grid, x: Crossings, i: number, t: number, out: Float64Array): void {
@@ -107,12 +121,18 @@ const TETRA = [
 
 /** Unit gradients at the points (zero where the field is flat there). */
 export async function gradients(points: Float64Array, h: number, field: PointField): Promise<Float64Array> {
+  return (await gradientsWithLength(points, h, field)).normals;
+}
+
+/** Unit gradients and the gradients' lengths. */
+export async function gradientsWithLength(points: Float64Array, h: number, field: PointField): Promise<{ normals: Float64Array; lengths: Float64Array }> {
   const n = points.length / 3;
   const probes = new Float64Array(12 * n);
   for (let i = 0; i < n; i++)
     for (let k = 0; k < 4; k++) for (let c = 0; c < 3; c++) probes[12 * i + 3 * k + c] = points[3 * i + c] + TETRA[k][c] * h;
   const d = await field(probes);
   const out = new Float64Array(3 * n);
+  const lengths = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     let gx = 0;
     let gy = 0;
@@ -124,11 +144,13 @@ export async function gradients(points: Float64Array, h: number, field: PointFie
       gz += TETRA[k][2] * v;
     }
     const len = Math.hypot(gx, gy, gz);
+    // The tetrahedral sum is 4 h times the gradient.
+    lengths[i] = len / (4 * h);
     if (len > 0) {
       out[3 * i] = gx / len;
       out[3 * i + 1] = gy / len;
       out[3 * i + 2] = gz / len;
     }
   }
-  return out;
+  return { normals: out, lengths };
 }

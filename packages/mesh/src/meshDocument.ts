@@ -6,14 +6,14 @@ import { pointField } from './hermite.js';
 import { marchingCubes } from './marchingCubes.js';
 import { cpuSampler } from './sampler.js';
 import { isClosedManifold, vertexNormals } from './topology.js';
-import { DEFAULT_RESOLUTION, type MeshData, type MeshOptions, type MeshStats } from './types.js';
+import { DEFAULT_RESOLUTION, MeshError, type MeshData, type MeshOptions, type MeshStats } from './types.js';
 
 /**
  * Meshes a scene's objects (the ground plane left out) inside `bounds` (default sceneBounds):
  * samples the field on the blocks that can hold surface, then contours it by dual contouring
  * (sharp edges, default) or marching cubes. The mesh is closed wherever the box cuts the shape.
  * Rejects with MeshError: 'invalid' (does not compile), 'unbounded' (no bound and no `bounds`),
- * 'resolution', 'bounds', 'cancelled' (the signal was aborted).
+ * 'resolution' (out of range, or no surface found at it), 'bounds', 'cancelled' (the signal was aborted).
  *
  * @example
  * const { mesh, stats } = await meshDocument(doc, { resolution: 64 });
@@ -34,6 +34,10 @@ export async function meshDocument(doc: SceneDocument, options: MeshOptions = {}
   const points = pointField(grid, sampler);
   const raw: RawMesh = options.method === 'marching-cubes' ? await marchingCubes(grid, blocks, points) : await dualContour(grid, blocks, points);
   checkAborted(options.signal);
+  if (raw.indices.length === 0) {
+    const cell = grid.step.toPrecision(3);
+    throw new MeshError('resolution', `No surface was found at resolution ${resolution} (cells of ${cell}): the shape's parts are thinner than a cell, or the bounds hold none of it. Raise the resolution or give smaller bounds.`);
+  }
   progress(0.9);
   const mesh = finish(raw, options.colors === false ? null : field.material);
   progress(1);

@@ -19,7 +19,7 @@ function toObject(data: MeshData): Mesh {
 
 /**
  * Writes a mesh with three.js's exporters: binary STL (geometry only), OBJ with the common
- * "v x y z r g b" vertex colours, binary little-endian PLY with vertex colours, binary glTF
+ * "v x y z r g b" vertex colours, binary little-endian PLY with float vertex colours, binary glTF
  * (COLOR_0). Colours are linear rgb in the mesh and written as each format expects them.
  */
 export async function writeMesh(mesh: MeshData, format: MeshFormat): Promise<Uint8Array> {
@@ -31,10 +31,11 @@ export async function writeMesh(mesh: MeshData, format: MeshFormat): Promise<Uin
     }
     case 'obj':
       return new TextEncoder().encode(new OBJExporter().parse(object));
-    case 'ply':
-      return new Promise((resolve) => {
-        new PLYExporter().parse(object, (result) => resolve(new Uint8Array(result as ArrayBuffer)), { binary: true, littleEndian: true, excludeAttributes: mesh.colors ? [] : ['color'] });
-      });
+    case 'ply': {
+      // parse returns the file too; a callback would go through requestAnimationFrame, which Node lacks.
+      const result = new PLYExporter().parse(object, undefined as unknown as (res: ArrayBuffer) => void, { binary: true, littleEndian: true, excludeAttributes: mesh.colors ? [] : ['color'] });
+      return new Uint8Array(result as ArrayBuffer);
+    }
     case 'glb': {
       installFileReader();
       const scene = new Scene();
