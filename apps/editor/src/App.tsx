@@ -2,6 +2,7 @@ import { useCallback, type CSSProperties, type DragEvent } from 'react';
 import { ReactFlowProvider } from '@xyflow/react';
 import { useEditor, useSlice } from './useEditor';
 import { useShortcuts } from './useShortcuts';
+import { useDocumentTitle } from './documentTitle';
 import { importFile } from './actions';
 import { Toolbar } from './panels/Toolbar';
 import { Palette } from './panels/Palette';
@@ -20,6 +21,7 @@ export function App() {
   const layout = useSlice(editor.ui, (s) => s.layout);
   const openFile = useCallback(() => document.querySelector<HTMLInputElement>('.sg-toolbar input[type=file]')?.click(), []);
   useShortcuts(editor, openFile);
+  useDocumentTitle();
 
   const onDragOver = (e: DragEvent) => {
     if (e.dataTransfer.types.includes('Files')) {

@@ -32,8 +32,24 @@ export function copySelection(e: Editor): string | null {
 
 export function cutSelection(e: Editor): string | null {
   const text = copySelection(e);
-  if (text) e.docs.getState().deleteSelection();
+  if (text) deleteSelection(e);
   return text;
+}
+
+/**
+ * Deletes the selected nodes and edges (Delete key, the canvas toolbar, cut). The scene's output node
+ * stays, since a scene always has exactly one; when it was selected a toast names it and says why, so
+ * Delete never does nothing silently (issue 19, item 4).
+ */
+export function deleteSelection(e: Editor): void {
+  const { doc, selection, selectedEdges } = e.docs.getState();
+  const output = doc.nodes.find((n) => n.id === doc.output);
+  const others = selection.filter((id) => id !== doc.output).length + selectedEdges.length;
+  e.docs.getState().deleteSelection();
+  if (!output || !selection.includes(output.id)) return;
+  const name = output.label || (CATALOG.get(output.kind)?.title ?? 'Scene Output');
+  const why = `${name} stays: every scene has one output, and it draws whatever is connected to it.`;
+  e.ui.getState().toast(others > 0 ? `${why} The rest of the selection was deleted.` : `${why} To clear the scene, delete the nodes connected to it.`);
 }
 
 /** Pastes clipboard text (a fragment or a whole scene) next to where it was copied from. */

@@ -1,6 +1,6 @@
 import { useEffect } from 'react';
 import type { Editor } from './editor';
-import { copySelection, cutSelection, duplicateSelection, layoutGraph, pasteText, saveToFile } from './actions';
+import { copySelection, cutSelection, deleteSelection, duplicateSelection, layoutGraph, pasteText, saveToFile } from './actions';
 
 /** True when keys typed now belong to a text field (or CodeMirror), not to the graph. */
 function typingInField(target: EventTarget | null): boolean {
@@ -54,7 +54,7 @@ export function useShortcuts(editor: Editor, openFile: () => void): void {
         return;
       } else if (key === 'delete' || key === 'backspace') {
         e.preventDefault();
-        docs.getState().deleteSelection();
+        deleteSelection(editor);
       } else if (key === 'f') {
         editor.canvasActions.frameAll();
       } else if (key === 'l') {

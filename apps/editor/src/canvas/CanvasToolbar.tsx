@@ -1,5 +1,5 @@
 import { useEditor, useSlice } from '../useEditor';
-import { duplicateSelection, layoutGraph } from '../actions';
+import { deleteSelection, duplicateSelection, layoutGraph } from '../actions';
 
 /** Buttons over the canvas for the graph actions that also have shortcuts. */
 export function CanvasToolbar() {
@@ -18,7 +18,7 @@ export function CanvasToolbar() {
       <button type="button" disabled={nodeCount === 0} onClick={() => duplicateSelection(editor)} title="Duplicate the selected nodes (Ctrl+D)">
         Duplicate
       </button>
-      <button type="button" disabled={count === 0} onClick={() => editor.docs.getState().deleteSelection()} title="Delete the selection (Delete)">
+      <button type="button" disabled={count === 0} onClick={() => deleteSelection(editor)} title="Delete the selection (Delete)">
         Delete
       </button>
       <button type="button" disabled={nodeCount === 0} onClick={() => editor.ui.getState().openDialog('group')} title="Save the selected nodes as a reusable group (Ctrl+G)">

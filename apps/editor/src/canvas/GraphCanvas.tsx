@@ -4,6 +4,7 @@ import {
   BackgroundVariant,
   Controls,
   ReactFlow,
+  useNodesInitialized,
   useReactFlow,
   type Connection,
   type EdgeChange,
@@ -18,6 +19,7 @@ import { connectionProblem } from '../shared/connection';
 import { toFlowEdges, toFlowNodes, type SdfFlowNode } from './flowModel';
 import { SdfNode } from './SdfNode';
 import { CanvasToolbar } from './CanvasToolbar';
+import { FRAME_PADDING, READABLE_ZOOM, startViewNodes } from './startView';
 import { EmptySceneHint } from '../shared/EmptySceneHint';
 import { useProblems } from '../shared/useProblems';
 import { insertGroup } from '../actions';
@@ -61,6 +63,19 @@ export function GraphCanvas() {
     };
     editor.canvasActions.sizes = () => new Map(measured);
   }, [editor, flow, measured]);
+
+  // The first view: readable node text (READABLE_ZOOM or closer) around the Scene Output, or the whole
+  // graph where it fits at that zoom. Runs once the nodes have their measured sizes.
+  const nodesMeasured = useNodesInitialized();
+  const framed = useRef(false);
+  useEffect(() => {
+    const el = wrapper.current;
+    if (!nodesMeasured || framed.current || !el) return;
+    framed.current = true;
+    const boxes = new Map(flow.getNodes().map((n) => [n.id, { ...n.position, width: n.measured?.width ?? 0, height: n.measured?.height ?? 0 }]));
+    const ids = startViewNodes(docs.getState().doc, boxes, { width: el.clientWidth, height: el.clientHeight });
+    void flow.fitView({ nodes: ids.map((id) => ({ id })), padding: FRAME_PADDING, minZoom: READABLE_ZOOM, maxZoom: 1.1 });
+  }, [nodesMeasured, flow, docs]);
 
   const onNodesChange = useCallback(
     (changes: NodeChange<SdfFlowNode>[]) => {
@@ -182,8 +197,6 @@ export function GraphCanvas() {
         connectionRadius={22}
         minZoom={0.15}
         maxZoom={2.5}
-        fitView
-        fitViewOptions={{ padding: 0.15, maxZoom: 1.1 }}
         colorMode="dark"
         defaultEdgeOptions={{ interactionWidth: 14 }}
       >

@@ -70,7 +70,7 @@ export function PresetsDialog() {
           return (
             <li key={p.id}>
               <button type="button" className="sg-gallery-item" onClick={() => open(p)} aria-label={p.title}>
-                {src ? <img src={src} alt="" width={THUMB.width} height={THUMB.height} /> : <span className="sg-thumb-wait" style={THUMB}>{src === '' ? 'no preview' : 'rendering…'}</span>}
+                {src ? <img src={src} alt="" width={THUMB.width} height={THUMB.height} /> : <span className="sg-thumb-wait">{src === '' ? 'no preview' : 'rendering…'}</span>}
                 <span className="sg-gallery-title">
                   {p.title}
                   {p.paper && <span className="sg-tag">paper</span>}
