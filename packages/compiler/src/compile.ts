@@ -7,7 +7,7 @@ import { envFrom } from './plan/env.js';
 import { findGround, groundPlaneOf } from './plan/ground.js';
 import { shapeBound } from './plan/shapeInfo.js';
 import { lowerGraph } from './ir/lower.js';
-import { dropDead } from './ir/passes/dropDead.js';
+import { flattenUnions } from './ir/passes/flattenUnions.js';
 import { foldConstants } from './ir/passes/foldConstants.js';
 import { shareCommon } from './ir/passes/shareCommon.js';
 import type { IrScene } from './ir/types.js';
@@ -23,8 +23,8 @@ export interface CompiledProgram {
 }
 
 /**
- * Compiles a scene graph to GLSL: validate -> lower to IR -> passes (fold constants, drop dead
- * inputs and flatten unions, share common subtrees) -> plan culling -> emit -> assemble the target.
+ * Compiles a scene graph to GLSL: validate -> lower to IR -> passes (fold constants, flatten
+ * unions and drop their empty inputs, share common subtrees) -> plan culling -> emit -> assemble the target.
  * Never throws for bad input: problems come back in `diagnostics` with `ok: false`.
  *
  * @example
@@ -46,7 +46,7 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
   const lowered = lowerGraph(doc, { bake });
   const diagnostics: Diagnostic[] = [...lowered.diagnostics];
   if (diagnostics.some((d) => d.severity === 'error')) return failed(target, diagnostics);
-  const ir = shareCommon(dropDead(foldConstants(lowered.scene)));
+  const ir = shareCommon(flattenUnions(foldConstants(lowered.scene)));
 
   const env = envFrom(doc, 0);
   const boundMemo = new Map();

@@ -63,14 +63,3 @@ export function holes(a: Uint8Array, b: Uint8Array): number {
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) n++;
   return n;
 }
-
-/** A difference image for eyes: |a - b| summed over channels, times `gain`, as grey. */
-export function diffImage(a: Rgba, b: Rgba, gain = 8): Rgba {
-  const data = new Uint8Array(a.data.length);
-  for (let o = 0; o < data.length; o += 4) {
-    const e = Math.min(255, gain * (Math.abs(a.data[o] - b.data[o]) + Math.abs(a.data[o + 1] - b.data[o + 1]) + Math.abs(a.data[o + 2] - b.data[o + 2])));
-    data[o] = data[o + 1] = data[o + 2] = e;
-    data[o + 3] = 255;
-  }
-  return { width: a.width, height: a.height, data };
-}

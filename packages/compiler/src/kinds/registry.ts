@@ -3,11 +3,12 @@ import { combineKinds } from './combine/index.js';
 import { domainKinds } from './domain/index.js';
 import { fractalKinds } from './fractals/index.js';
 import { primitiveKinds } from './primitives/index.js';
+import { sceneKinds } from './scene/index.js';
 import { roleInputs, type KindDef } from './types.js';
 import { valueKinds } from './values/index.js';
 
 /** Every node kind, in palette order. */
-export const KINDS: readonly KindDef[] = [...primitiveKinds, ...fractalKinds, ...combineKinds, ...domainKinds, ...valueKinds];
+export const KINDS: readonly KindDef[] = [...primitiveKinds, ...fractalKinds, ...combineKinds, ...domainKinds, ...valueKinds, ...sceneKinds];
 
 const byId = new Map<string, KindDef>();
 for (const k of KINDS) {

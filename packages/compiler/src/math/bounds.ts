@@ -113,11 +113,6 @@ export function smaller(a: Bound, b: Bound): Bound {
   return a.radius <= b.radius ? a : b;
 }
 
-/** A sphere around the origin enclosing the child sphere wherever it is rotated about the origin. */
-export function aroundOrigin(b: Bound): Bound {
-  return b ? { center: [0, 0, 0], radius: length(b.center) + b.radius } : null;
-}
-
 /** Sphere centred at `center` with radius `radius`. */
 export const sphereAt = (center: Vec3, radius: number): Sphere => ({ center, radius });
 

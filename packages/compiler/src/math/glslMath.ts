@@ -7,16 +7,10 @@ import type { Vec3 } from '@sdfgraph/graph';
 export const clamp = (x: number, lo: number, hi: number): number => Math.min(Math.max(x, lo), hi);
 export const mix = (a: number, b: number, t: number): number => a * (1 - t) + b * t;
 export const step = (edge: number, x: number): number => (x < edge ? 0 : 1);
-export const smoothstep = (e0: number, e1: number, x: number): number => {
-  const t = clamp((x - e0) / (e1 - e0), 0, 1);
-  return t * t * (3 - 2 * t);
-};
 /** GLSL mod: x - y * floor(x / y) (sign follows y, unlike JavaScript's %). */
 export const mod = (x: number, y: number): number => x - y * Math.floor(x / y);
-export const fract = (x: number): number => x - Math.floor(x);
 export const sign = (x: number): number => (x > 0 ? 1 : x < 0 ? -1 : 0);
 
-export const v3 = (x: number, y: number, z: number): Vec3 => [x, y, z];
 export const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 export const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 export const mul = (a: Vec3, b: Vec3): Vec3 => [a[0] * b[0], a[1] * b[1], a[2] * b[2]];
@@ -28,11 +22,9 @@ export const length2 = (x: number, y: number): number => Math.hypot(x, y);
 export const normalize = (a: Vec3): Vec3 => scale(a, 1 / length(a));
 export const vabs = (a: Vec3): Vec3 => [Math.abs(a[0]), Math.abs(a[1]), Math.abs(a[2])];
 export const vmax = (a: Vec3, s: number): Vec3 => [Math.max(a[0], s), Math.max(a[1], s), Math.max(a[2], s)];
-export const vmin = (a: Vec3, s: number): Vec3 => [Math.min(a[0], s), Math.min(a[1], s), Math.min(a[2], s)];
 export const vclamp = (a: Vec3, lo: Vec3, hi: Vec3): Vec3 => [clamp(a[0], lo[0], hi[0]), clamp(a[1], lo[1], hi[1]), clamp(a[2], lo[2], hi[2])];
 export const maxComp = (a: Vec3): number => Math.max(a[0], a[1], a[2]);
 export const minComp = (a: Vec3): number => Math.min(a[0], a[1], a[2]);
-export const vmod = (a: Vec3, c: Vec3): Vec3 => [mod(a[0], c[0]), mod(a[1], c[1]), mod(a[2], c[2])];
 export const radians = (deg: number): number => (deg * Math.PI) / 180;
 export const vfloor = (a: Vec3): Vec3 => [Math.floor(a[0]), Math.floor(a[1]), Math.floor(a[2])];
 /** Component-wise GLSL mix(a, b, t) with a vec3 t. */

@@ -1,9 +1,9 @@
 import type { KindDef } from '../types.js';
 import { add, mix, multiply, remap, sine, subtract } from './arith.js';
-import { materialKind, number, output, time } from './values.js';
+import { number, time } from './values.js';
 import { addVec3, color, mixColor, mixVec3, multiplyVec3, scaleVec3, subtractVec3, vec3 } from './vectors.js';
 
-/** Values that drive params through ports, plus material and the scene output. */
+/** Values that drive params through ports. */
 export const valueKinds: KindDef[] = [
   number,
   time,
@@ -21,6 +21,4 @@ export const valueKinds: KindDef[] = [
   scaleVec3,
   mixVec3,
   mixColor,
-  materialKind,
-  output,
 ];

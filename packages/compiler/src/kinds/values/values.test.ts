@@ -11,11 +11,10 @@ const ctx = { time: 2.5 };
 const ev = (id: string, a: Record<string, number | Vec3>) => get(id).cpu(a as never, ctx);
 
 describe('value kinds', () => {
-  it('has the float and vector kinds and keeps number, time, material and output', () => {
+  it('has the float and vector kinds, number and time', () => {
     expect(values.map((k) => k.id.slice(6)).sort()).toEqual(
       ['number', 'time', 'add', 'subtract', 'multiply', 'sin', 'mix', 'remap', 'vec3', 'color', 'addVec3', 'subtractVec3', 'multiplyVec3', 'scaleVec3', 'mixVec3', 'mixColor'].sort(),
     );
-    expect(valueKinds.map((k) => k.id)).toEqual(expect.arrayContaining(['mat.material', 'scene.output']));
     expect(get('time').glsl({ speed: 's' } as never)).toBe('(sg_time * s)');
     expect(ev('time', { speed: 2 })).toBe(5);
     expect(ev('number', { value: 3 })).toBe(3);

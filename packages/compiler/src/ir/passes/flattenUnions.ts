@@ -2,11 +2,12 @@ import type { IrScene } from '../types.js';
 import { mapShapes } from '../walk.js';
 
 /**
- * Removes empty (unconnected) inputs from unions, collapses unions of one child, and unions of
- * unions into one n-ary union so its children can be culled together.
- * Nodes unreachable from the output never enter the IR (lowering starts at the output).
+ * Flattens unions: unions of unions become one n-ary union so that its children can be culled
+ * together; empty (unconnected) inputs drop out, and a union left with one child is that child.
+ * (No dead-code pass is needed: nodes unreachable from the output never enter the IR, since lowering
+ * starts at the output.)
  */
-export function dropDead(scene: IrScene): IrScene {
+export function flattenUnions(scene: IrScene): IrScene {
   const root = mapShapes(scene.root, (node) => {
     if (node.op !== 'union') return node;
     const children = node.children.flatMap((c) => (c.op === 'union' ? c.children : c.op === 'empty' ? [] : [c]));
