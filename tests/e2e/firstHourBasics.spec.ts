@@ -36,6 +36,9 @@ test.describe('deleting the Scene Output', () => {
     const doc = (await currentDoc(page)) as Doc;
     expect(doc.nodes.map((n) => n.id)).toEqual([output]);
     expect(doc.edges).toEqual([]);
+    // The scene is now empty, and the canvas says what to do first.
+    await expect(page.getByTestId('empty-scene-hint')).toBeVisible();
+    await page.screenshot({ path: test.info().outputPath('after-delete-all.png') });
   });
 });
 
