@@ -24,7 +24,26 @@ export async function bundleHarness({ outfile = join(root, 'packages/renderer/di
   return outfile;
 }
 
+/** Builds the GPU mesh page (packages/cli/src/gpuMesh/page.ts) into packages/cli/dist/meshPage.js; returns the path. */
+export async function bundleMeshPage({ outfile = join(root, 'packages/cli/dist/meshPage.js'), minify = false } = {}) {
+  await build({
+    entryPoints: [join(root, 'packages/cli/src/gpuMesh/page.ts')],
+    outfile,
+    bundle: true,
+    format: 'iife',
+    platform: 'browser',
+    target: 'es2022',
+    conditions: ['source'],
+    sourcemap: false,
+    minify,
+    legalComments: 'none',
+    logLevel: 'warning',
+  });
+  return outfile;
+}
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const out = await bundleHarness();
   console.log(`bundled ${out}`);
+  console.log(`bundled ${await bundleMeshPage()}`);
 }

@@ -3,9 +3,10 @@ import { ImportErrorsDialog } from './ImportErrorsDialog';
 import { ShareDialog } from './ShareDialog';
 import { GroupDialog } from './GroupDialog';
 import { HelpDialog } from './HelpDialog';
-import { PresetsDialog } from './PresetsDialog';
+import { PresetsDialog } from '../viewport/PresetsDialog';
 import { DraftsDialog } from './DraftsDialog';
 import { ExportDialog } from '../viewport/ExportDialog';
+import { MeshDialog } from '../mesh/MeshDialog';
 
 /** The one open dialog, if any. */
 export function Dialogs() {
@@ -24,6 +25,8 @@ export function Dialogs() {
       return <PresetsDialog />;
     case 'export':
       return <ExportDialog />;
+    case 'mesh':
+      return <MeshDialog />;
     case 'drafts':
       return <DraftsDialog />;
     default:

@@ -52,6 +52,9 @@ export function Toolbar() {
         <button type="button" onClick={() => ui.getState().openDialog('export')} title="Export the current view as a PNG image">
           Export PNG
         </button>
+        <button type="button" onClick={() => ui.getState().openDialog('mesh')} title="Export the scene as a mesh (STL, OBJ, PLY or glTF) for printing or other 3D tools">
+          Export mesh
+        </button>
         <button type="button" onClick={() => ui.getState().openDialog('help')} title="Keyboard shortcuts (?)">
           Shortcuts
         </button>
