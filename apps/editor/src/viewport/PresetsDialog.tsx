@@ -4,8 +4,8 @@ import { cameraFromDocument, RaymarchRenderer } from '@sdfgraph/renderer';
 import { useEditor } from '../useEditor';
 import { openDocument } from '../actions';
 import { Modal } from '../shared/Modal';
-import { renderOffscreen } from '../viewport/offscreen';
-import { effectiveOptions } from '../viewport/renderOptions';
+import { renderOffscreen } from './offscreen';
+import { effectiveOptions } from './renderOptions';
 
 const THUMB = { width: 192, height: 108 };
 
