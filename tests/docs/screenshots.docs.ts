@@ -9,7 +9,10 @@ import { expect, test, type Page } from '@playwright/test';
 
 const OUT = 'docs/images';
 
-type Doc = { nodes: { id: string; kind: string }[]; edges: { from: { node: string }; to: { node: string; port: string } }[] };
+type Doc = {
+  nodes: { id: string; kind: string }[];
+  edges: { from: { node: string }; to: { node: string; port: string } }[];
+};
 type W = {
   __sdfgraph: {
     store: { getState(): { doc: Doc } };
@@ -43,7 +46,10 @@ async function shot(page: Page, name: string): Promise<void> {
 /** Clicks a palette entry and returns the id of the node it added. */
 async function add(page: Page, title: string): Promise<string> {
   const before = new Set((await doc(page)).nodes.map((n) => n.id));
-  await page.getByRole('navigation', { name: 'Node palette' }).getByRole('button', { name: title, exact: true }).click();
+  await page
+    .getByRole('navigation', { name: 'Node palette' })
+    .getByRole('button', { name: title, exact: true })
+    .click();
   await expect.poll(async () => (await doc(page)).nodes.filter((n) => !before.has(n.id)).length).toBe(1);
   return (await doc(page)).nodes.find((n) => !before.has(n.id))!.id;
 }
@@ -60,12 +66,18 @@ async function connect(page: Page, from: string, to: string, port: string): Prom
   const old = page.getByRole('button', { name: new RegExp(`^Disconnect \\S+ from ${port}$`) });
   if (await old.count()) await old.click();
   await page.getByRole('combobox', { name: `Connect to ${port}`, exact: true }).selectOption(from);
-  await expect.poll(async () => (await doc(page)).edges.some((e) => e.from.node === from && e.to.node === to && e.to.port === port)).toBe(true);
+  await expect
+    .poll(async () =>
+      (await doc(page)).edges.some((e) => e.from.node === from && e.to.node === to && e.to.port === port),
+    )
+    .toBe(true);
 }
 
 /** Types a number into the selected node's field `name` (a float param's entry box, or one axis of a vec3). */
 async function setNumber(page: Page, label: string, value: number): Promise<void> {
-  const box = page.getByRole('textbox', { name: `${label} value`, exact: true }).or(page.getByRole('spinbutton', { name: label, exact: true }));
+  const box = page
+    .getByRole('textbox', { name: `${label} value`, exact: true })
+    .or(page.getByRole('spinbutton', { name: label, exact: true }));
   await box.first().fill(String(value));
   await box.first().press('Enter');
 }
@@ -101,7 +113,11 @@ async function tidy(page: Page): Promise<void> {
 
 test('getting-started screenshots', async ({ page, context }) => {
   await context.addInitScript(() => {
-    if (!localStorage.getItem('sdfgraph:layout')) localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer: { pixelRatio: 1, accumulate: true, maxFrames: 12, adaptiveResolution: false } }));
+    if (!localStorage.getItem('sdfgraph:layout'))
+      localStorage.setItem(
+        'sdfgraph:layout',
+        JSON.stringify({ viewer: { pixelRatio: 1, accumulate: true, maxFrames: 12, adaptiveResolution: false } }),
+      );
   });
   await page.goto('/');
   await shot(page, '01-editor');

@@ -3,7 +3,12 @@ import { currentDoc, expect, openEditor, test } from '../fixtures';
 
 type V3 = [number, number, number];
 type Camera = { eye: V3; target: V3; up: V3; fov: number };
-type W = { __sdfgraph: { renderer: { getCamera(): Camera; getGround(): { normal: V3; offset: number } | null }; store: { getState(): { setCamera(c: Camera): string | null } } } };
+type W = {
+  __sdfgraph: {
+    renderer: { getCamera(): Camera; getGround(): { normal: V3; offset: number } | null };
+    store: { getState(): { setCamera(c: Camera): string | null } };
+  };
+};
 
 const camera = (page: Page) => page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.getCamera());
 const dist = (c: Camera) => Math.hypot(...c.eye.map((e, i) => e - c.target[i]));
@@ -22,11 +27,17 @@ async function drag(page: Page, dx: number, dy: number): Promise<void> {
 /** The vertical part of the image's right axis: 0 for a level horizon (the template's basis: right = normalize(fw x up)). */
 function horizonTilt(c: Camera): number {
   const fw = c.target.map((t, i) => t - c.eye[i]);
-  const right = [fw[1] * c.up[2] - fw[2] * c.up[1], fw[2] * c.up[0] - fw[0] * c.up[2], fw[0] * c.up[1] - fw[1] * c.up[0]];
+  const right = [
+    fw[1] * c.up[2] - fw[2] * c.up[1],
+    fw[2] * c.up[0] - fw[0] * c.up[2],
+    fw[0] * c.up[1] - fw[1] * c.up[0],
+  ];
   return right[1] / Math.hypot(...right);
 }
 
-test('the default turntable keeps the horizon level and the camera above the ground; saved views open as saved; the trackball stays available', async ({ page }) => {
+test('the default turntable keeps the horizon level and the camera above the ground; saved views open as saved; the trackball stays available', async ({
+  page,
+}) => {
   await openEditor(page);
   // The first-visit scene opens with its saved camera, exactly.
   const saved = ((await currentDoc(page)) as { camera: Camera }).camera;
@@ -69,7 +80,9 @@ test('the default turntable keeps the horizon level and the camera above the gro
 
   // The paper's trackball stays one choice away, kept in this browser, and is free: it rolls.
   await page.getByRole('combobox', { name: 'Camera controls' }).selectOption('trackball');
-  await expect.poll(() => page.evaluate(() => JSON.parse(localStorage.getItem('sdfgraph:layout') ?? '{}').viewer?.controls)).toBe('trackball');
+  await expect
+    .poll(() => page.evaluate(() => JSON.parse(localStorage.getItem('sdfgraph:layout') ?? '{}').viewer?.controls))
+    .toBe('trackball');
   await page.evaluate((c) => (window as unknown as W).__sdfgraph.store.getState().setCamera(c), saved);
   await expect.poll(() => camera(page)).toEqual({ up: [0, 1, 0], fov: 45, ...saved });
   await drag(page, 40, 0);

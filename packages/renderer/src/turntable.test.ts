@@ -2,7 +2,15 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Vec3 } from '@sdfgraph/graph';
 import { cameraBasis, type CameraState } from './camera.js';
-import { dollyTurntable, groundMargin, heightAbove, keepAboveGround, MAX_PITCH, orbitTurntable, panTurntable } from './turntable.js';
+import {
+  dollyTurntable,
+  groundMargin,
+  heightAbove,
+  keepAboveGround,
+  MAX_PITCH,
+  orbitTurntable,
+  panTurntable,
+} from './turntable.js';
 
 const start: CameraState = { eye: [3.2, 2.2, 4.2], target: [0.3, 0, 0], up: [0, 1, 0], fov: 45 };
 const floor = { normal: [0, 1, 0] as Vec3, offset: -0.8 };
@@ -10,12 +18,28 @@ const dist = (c: CameraState) => Math.hypot(c.eye[0] - c.target[0], c.eye[1] - c
 
 /** A drag: orbit (yaw, pitch in radians), dolly (factor) or pan (pixels). */
 const move = fc.oneof(
-  fc.record({ k: fc.constant('orbit' as const), a: fc.double({ min: -4, max: 4, noNaN: true }), b: fc.double({ min: -4, max: 4, noNaN: true }) }),
+  fc.record({
+    k: fc.constant('orbit' as const),
+    a: fc.double({ min: -4, max: 4, noNaN: true }),
+    b: fc.double({ min: -4, max: 4, noNaN: true }),
+  }),
   fc.record({ k: fc.constant('dolly' as const), a: fc.double({ min: 0.2, max: 5, noNaN: true }), b: fc.constant(0) }),
-  fc.record({ k: fc.constant('pan' as const), a: fc.double({ min: -400, max: 400, noNaN: true }), b: fc.double({ min: -400, max: 400, noNaN: true }) }),
+  fc.record({
+    k: fc.constant('pan' as const),
+    a: fc.double({ min: -400, max: 400, noNaN: true }),
+    b: fc.double({ min: -400, max: 400, noNaN: true }),
+  }),
 );
-const apply = (c: CameraState, m: fc.RecordValue<{ k: string; a: number; b: number }>, g: typeof floor | null): CameraState =>
-  m.k === 'orbit' ? orbitTurntable(c, m.a, m.b, g) : m.k === 'dolly' ? dollyTurntable(c, m.a, g) : panTurntable(c, m.a, m.b, 600, g);
+const apply = (
+  c: CameraState,
+  m: fc.RecordValue<{ k: string; a: number; b: number }>,
+  g: typeof floor | null,
+): CameraState =>
+  m.k === 'orbit'
+    ? orbitTurntable(c, m.a, m.b, g)
+    : m.k === 'dolly'
+      ? dollyTurntable(c, m.a, g)
+      : panTurntable(c, m.a, m.b, 600, g);
 
 describe('turntable', () => {
   it('a sideways orbit turns about world Y at the same distance and height, with a level horizon', () => {

@@ -48,7 +48,11 @@ export function sphericalOf(c: CameraState): { yaw: number; pitch: number; dista
 /** The view from the target, yaw, pitch and distance: up is world up. */
 function fromSpherical(c: CameraState, yaw: number, pitch: number, distance: number): CameraState {
   const flat = Math.cos(pitch) * distance;
-  const eye: Vec3 = [c.target[0] + Math.sin(yaw) * flat, c.target[1] + Math.sin(pitch) * distance, c.target[2] + Math.cos(yaw) * flat];
+  const eye: Vec3 = [
+    c.target[0] + Math.sin(yaw) * flat,
+    c.target[1] + Math.sin(pitch) * distance,
+    c.target[2] + Math.cos(yaw) * flat,
+  ];
   return { ...c, eye, up: [...WORLD_UP] as Vec3 };
 }
 
@@ -83,7 +87,12 @@ export function keepAboveGround(c: CameraState, ground: GroundPlane | null): Cam
  * pitch clamped to +-MAX_PITCH and, over a level ground, to where the eye stays above it. Up becomes
  * world up.
  */
-export function orbitTurntable(c: CameraState, dYaw: number, dPitch: number, ground: GroundPlane | null = null): CameraState {
+export function orbitTurntable(
+  c: CameraState,
+  dYaw: number,
+  dPitch: number,
+  ground: GroundPlane | null = null,
+): CameraState {
   const s = sphericalOf(c);
   const low = Math.min(MAX_PITCH, Math.max(-MAX_PITCH, lowestPitch(c.target, s.distance, ground)));
   // A view already under the lowest pitch (a saved one, or the ground moved) rises to it, never further down.
@@ -103,7 +112,13 @@ export function dollyTurntable(c: CameraState, factor: number, ground: GroundPla
  * Slides eye and target together across the view: `dx`, `dy` in pixels of a view `height` pixels
  * tall, so that the point at the target's depth follows the pointer.
  */
-export function panTurntable(c: CameraState, dx: number, dy: number, height: number, ground: GroundPlane | null = null): CameraState {
+export function panTurntable(
+  c: CameraState,
+  dx: number,
+  dy: number,
+  height: number,
+  ground: GroundPlane | null = null,
+): CameraState {
   const o = sub(c.target, c.eye);
   const d = length(o) || 1;
   const fw = scale(o, 1 / d);
@@ -111,9 +126,16 @@ export function panTurntable(c: CameraState, dx: number, dy: number, height: num
   const rightRaw: Vec3 = [-fw[2], 0, fw[0]];
   const rl = length(rightRaw);
   const right: Vec3 = rl > 1e-9 ? scale(rightRaw, 1 / rl) : [1, 0, 0];
-  const upv: Vec3 = [right[1] * fw[2] - right[2] * fw[1], right[2] * fw[0] - right[0] * fw[2], right[0] * fw[1] - right[1] * fw[0]];
+  const upv: Vec3 = [
+    right[1] * fw[2] - right[2] * fw[1],
+    right[2] * fw[0] - right[0] * fw[2],
+    right[0] * fw[1] - right[1] * fw[0],
+  ];
   // One pixel at the target's depth spans 2 d tan(fov / 2) / height.
   const perPixel = (2 * d * Math.tan((c.fov * Math.PI) / 360)) / Math.max(1, height);
   const move = add(scale(right, -dx * perPixel), scale(upv, dy * perPixel));
-  return keepAboveGround({ ...c, eye: add(c.eye, move), target: add(c.target, move), up: [...WORLD_UP] as Vec3 }, ground);
+  return keepAboveGround(
+    { ...c, eye: add(c.eye, move), target: add(c.target, move), up: [...WORLD_UP] as Vec3 },
+    ground,
+  );
 }

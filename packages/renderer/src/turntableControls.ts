@@ -71,7 +71,11 @@ export class TurntableControls implements ViewControls {
     const h = this.element.clientHeight || 1;
     const view = this.view();
     // Dragging right turns the scene to the right (the eye goes left); dragging down raises the eye.
-    this.apply(this.mode === 'orbit' ? orbitTurntable(view, (-dx / h) * ORBIT_PER_HEIGHT, (dy / h) * ORBIT_PER_HEIGHT, this.ground()) : panTurntable(view, dx, dy, h, this.ground()));
+    this.apply(
+      this.mode === 'orbit'
+        ? orbitTurntable(view, (-dx / h) * ORBIT_PER_HEIGHT, (dy / h) * ORBIT_PER_HEIGHT, this.ground())
+        : panTurntable(view, dx, dy, h, this.ground()),
+    );
   };
 
   /** Two pointers: the change in their spread dollies, the move of their midpoint pans. */
@@ -84,7 +88,9 @@ export class TurntableControls implements ViewControls {
     const mid = { x: (c.x + d.x) / 2, y: (c.y + d.y) / 2 };
     let view = this.view();
     if (spread > 0 && before.spread > 0) view = dollyTurntable(view, before.spread / spread, this.ground());
-    this.apply(panTurntable(view, mid.x - before.mid.x, mid.y - before.mid.y, this.element.clientHeight || 1, this.ground()));
+    this.apply(
+      panTurntable(view, mid.x - before.mid.x, mid.y - before.mid.y, this.element.clientHeight || 1, this.ground()),
+    );
   }
 
   private readonly onUp = (e: PointerEvent): void => {

@@ -13,7 +13,11 @@ export function EmptySceneHint({ place }: { place: 'canvas' | 'viewport' }) {
   const hint = useMemo(() => emptySceneHint(doc), [doc]);
   if (!hint) return null;
   const note = (
-    <div className={`sg-empty-hint is-${place}`} role="note" data-testid={place === 'canvas' ? 'empty-scene-hint' : 'viewport-empty-hint'}>
+    <div
+      className={`sg-empty-hint is-${place}`}
+      role="note"
+      data-testid={place === 'canvas' ? 'empty-scene-hint' : 'viewport-empty-hint'}
+    >
       <strong>{hint.title}</strong>
       <span>{hint.text}</span>
       <span className="sg-empty-how">{hint.how}</span>

@@ -8,7 +8,9 @@ describe('empty scene hint', () => {
   it('after New: add a shape from the palette, then connect it to Scene Output', () => {
     const hint = emptySceneHint({ nodes: [output], edges: [], output: 'output' });
     expect(hint?.title).toBe('Empty scene');
-    expect(hint?.text).toBe('Add a shape from the palette on the left (Sphere or Box, under Primitives), then connect it to Scene Output.');
+    expect(hint?.text).toBe(
+      'Add a shape from the palette on the left (Sphere or Box, under Primitives), then connect it to Scene Output.',
+    );
   });
   it('with shapes but no wire to the output: connect one', () => {
     const wired = { from: { node: 'sphere1', port: 'out' }, to: { node: 'other', port: 'a' } };
