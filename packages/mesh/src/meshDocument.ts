@@ -1,7 +1,8 @@
 import type { SceneDocument } from '@sdfgraph/graph';
 import { boundsOf, checkBounds, checkResolution, objectsField } from './bounds.js';
 import { dualContour, type RawMesh } from './dualContour.js';
-import { checkAborted, makeGrid, sampleBlocks } from './grid.js';
+import { checkAborted, makeGrid } from './grid.js';
+import { sampleBlocks } from './sampling.js';
 import { pointField } from './hermite.js';
 import { marchingCubes } from './marchingCubes.js';
 import { cpuSampler } from './sampler.js';

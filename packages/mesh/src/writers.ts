@@ -1,12 +1,12 @@
-import { BufferAttribute, BufferGeometry, Mesh, MeshStandardMaterial, Scene } from 'three';
-import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { OBJExporter } from 'three/examples/jsm/exporters/OBJExporter.js';
-import { PLYExporter } from 'three/examples/jsm/exporters/PLYExporter.js';
-import { STLExporter } from 'three/examples/jsm/exporters/STLExporter.js';
+import type { Mesh } from 'three';
 import type { MeshData, MeshFormat } from './types.js';
 
+// three.js loads only when a file is written: meshing itself needs none of it, and a command that
+// fails on its flags, or a worker that is cancelled, never pays for it.
+
 /** The mesh as a three.js object for the exporters. */
-function toObject(data: MeshData): Mesh {
+async function toObject(data: MeshData): Promise<Mesh> {
+  const { BufferAttribute, BufferGeometry, Mesh, MeshStandardMaterial } = await import('three');
   const geometry = new BufferGeometry();
   geometry.setAttribute('position', new BufferAttribute(data.positions, 3));
   geometry.setAttribute('normal', new BufferAttribute(data.normals, 3));
@@ -23,21 +23,26 @@ function toObject(data: MeshData): Mesh {
  * (COLOR_0). Colours are linear rgb in the mesh and written as each format expects them.
  */
 export async function writeMesh(mesh: MeshData, format: MeshFormat): Promise<Uint8Array> {
-  const object = toObject(mesh);
+  const object = await toObject(mesh);
   switch (format) {
     case 'stl': {
+      const { STLExporter } = await import('three/examples/jsm/exporters/STLExporter.js');
       const view = new STLExporter().parse(object, { binary: true }) as DataView;
       return new Uint8Array(view.buffer, view.byteOffset, view.byteLength);
     }
-    case 'obj':
+    case 'obj': {
+      const { OBJExporter } = await import('three/examples/jsm/exporters/OBJExporter.js');
       return new TextEncoder().encode(new OBJExporter().parse(object));
+    }
     case 'ply': {
+      const { PLYExporter } = await import('three/examples/jsm/exporters/PLYExporter.js');
       // parse returns the file too; a callback would go through requestAnimationFrame, which Node lacks.
       const result = new PLYExporter().parse(object, undefined as unknown as (res: ArrayBuffer) => void, { binary: true, littleEndian: true, excludeAttributes: mesh.colors ? [] : ['color'] });
       return new Uint8Array(result as ArrayBuffer);
     }
     case 'glb': {
       installFileReader();
+      const [{ Scene }, { GLTFExporter }] = await Promise.all([import('three'), import('three/examples/jsm/exporters/GLTFExporter.js')]);
       const scene = new Scene();
       scene.add(object);
       const result = await new GLTFExporter().parseAsync(scene, { binary: true });
