@@ -1,7 +1,7 @@
 import type { Vec3 } from '@sdfgraph/graph';
 import { boxDistance, length, mix, sub } from '../math/glslMath.js';
-import type { CullItem, CullingPlan } from '../plan/cullPlan.js';
-import type { IrShape } from '../ir/types.js';
+import type { CullingPlan, CullSlot, CullStep, CullTest } from '../plan/cullPlan.js';
+import type { IrShape, IrValue } from '../ir/types.js';
 import { resolveArgs, type Env } from '../plan/env.js';
 
 /** The default material (rgb, reflectivity) of shapes without a Material node; matches the GLSL. */
@@ -15,20 +15,23 @@ export interface CpuSample {
   node: string | null;
 }
 
+/** What an empty input or a union before its first child gives: far away, default material. */
+const nothing = (): CpuSample => ({ d: 1e10, material: DEFAULT_MATERIAL, node: null });
+
 /**
  * Evaluates a lowered scene at a point with the same maths, branches and culling as the emitted GLSL.
  * `bounds` holds the culling bounds (packBounds: 4 floats a sphere, 8 a rounded box) for the same environment; `counter`, when
  * given, counts the primitive evaluations the culling let through (each shape once per point it is evaluated at).
  */
 export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32Array, env: Env, p: Vec3, counter?: { primitives: number }): CpuSample {
-  const argsMemo = new Map<IrShape, Record<string, unknown>>();
-  const argsOf = (s: IrShape & { args: Record<string, unknown> }) => {
+  const argsMemo = new Map<IrShape, Record<string, number | Vec3>>();
+  const argsOf = (s: IrShape & { args: Record<string, IrValue> }) => {
     let a = argsMemo.get(s);
     if (!a) {
-      a = resolveArgs(s.args as never, env);
+      a = resolveArgs(s.args, env);
       argsMemo.set(s, a);
     }
-    return a as never;
+    return a;
   };
   // The IR is a DAG: a shape shared by several parents (a smooth union taking one node on both
   // inputs) would be evaluated once per path, 2^n for a chain of n. A shared shape is evaluated once
@@ -47,7 +50,7 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
   const evalUncached = (s: IrShape, q: Vec3): CpuSample => {
     switch (s.op) {
       case 'empty':
-        return { d: 1e10, material: DEFAULT_MATERIAL, node: null };
+        return nothing();
       case 'primitive':
         if (counter) counter.primitives++;
         return { d: s.def.cpu(q, argsOf(s)), material: DEFAULT_MATERIAL, node: s.id };
@@ -69,42 +72,46 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
         return { d: s.def.cpu(a.d, b.d, args), material, node: t > 0.5 ? b.node : a.node };
       }
       case 'union': {
-        const plan = culling.plans.get(s)!;
-        let best: CpuSample = { d: 1e10, material: DEFAULT_MATERIAL, node: null };
-        const take = (child: IrShape) => {
-          const r = evalShape(child, q);
-          if (r.d < best.d) best = r;
-        };
-        // The distance to the bound at `slot`: a sphere, or for a group a rounded box (see cullPlan.ts).
-        const bound = (item: CullItem) => {
-          const { index, box } = item.slot!;
-          const o = index * 4;
-          const rel = sub(q, [bounds[o], bounds[o + 1], bounds[o + 2]]);
-          if (!box) return length(rel) - bounds[o + 3];
-          return boxDistance(rel, [bounds[o + 4], bounds[o + 5], bounds[o + 6]]) - bounds[o + 3];
-        };
-        // As emitGlsl writes it: children without a bound in order, then the rest nearest bound
-        // first (the first of equal ones), while the nearest is closer than the best so far.
-        const visit = (items: CullItem[]) => {
-          for (const item of items) if (item.slot === null && item.kind === 'leaf') take(item.shape);
-          const tested = items.filter((item) => item.slot !== null).map((item) => ({ item, near: bound(item) }));
-          for (let k = 0; k < tested.length; k++) {
-            let next = 0;
-            for (let i = 1; i < tested.length; i++) if (tested[i].near < tested[next].near) next = i;
-            if (!(tested[next].near < best.d)) break;
-            const { item } = tested[next];
-            tested[next].near = Infinity;
-            if (item.kind === 'leaf') take(item.shape);
-            else visit(item.items);
-          }
-        };
-        plan.always.forEach(take);
-        visit(plan.items);
-        return best;
+        const best = { sample: nothing() };
+        runSteps(culling.plans.get(s)!.steps, q, bounds, best, (child) => evalShape(child, q));
+        return best.sample;
       }
     }
   };
   return evalShape(root, p);
+}
+
+/**
+ * Runs a union's culling steps at `q` as emitGlsl writes them (plan/cullPlan.ts): each child taken
+ * where it is nearer than the best so far, bound tests nearest first (the first of equal ones) while
+ * the nearest is closer than the best, or in their order for the fixed style.
+ */
+function runSteps(steps: readonly CullStep[], q: Vec3, bounds: Float32Array, best: { sample: CpuSample }, evaluate: (s: IrShape) => CpuSample): void {
+  for (const step of steps) {
+    if (step.kind === 'take') {
+      const r = evaluate(step.shape);
+      if (r.d < best.sample.d) best.sample = r;
+    } else if (step.order === 'fixed') {
+      for (const test of step.tests) if (boundDistance(q, bounds, test.slot) < best.sample.d) runSteps(test.steps, q, bounds, best, evaluate);
+    } else {
+      const tested = step.tests.map((test): { test: CullTest; near: number } => ({ test, near: boundDistance(q, bounds, test.slot) }));
+      for (let k = 0; k < tested.length; k++) {
+        let next = 0;
+        for (let i = 1; i < tested.length; i++) if (tested[i].near < tested[next].near) next = i;
+        if (!(tested[next].near < best.sample.d)) break;
+        tested[next].near = Infinity;
+        runSteps(tested[next].test.steps, q, bounds, best, evaluate);
+      }
+    }
+  }
+}
+
+/** The distance from `q` to a slot's bound in `bounds`: a sphere, or for a group a rounded box (see cullPlan.ts). */
+function boundDistance(q: Vec3, bounds: Float32Array, { index, box }: CullSlot): number {
+  const o = index * 4;
+  const rel = sub(q, [bounds[o], bounds[o + 1], bounds[o + 2]]);
+  if (!box) return length(rel) - bounds[o + 3];
+  return boxDistance(rel, [bounds[o + 4], bounds[o + 5], bounds[o + 6]]) - bounds[o + 3];
 }
 
 /** The shapes of each lowered scene that more than one parent refers to (worked out once per scene). */

@@ -1,20 +1,45 @@
 import type { IrShape, IrUnion } from '../ir/types.js';
 import { DEFAULT_CULL_STYLE, type CullStyle } from '../types.js';
 
-/**
+/*
  * A static plan for culling a union's children by bounds. It depends only on structure (child order
  * and kinds), never on param values, so a value change never changes the shader. A costly child
  * alone is bounded by a sphere (one `sg_B` vec4: centre, radius); a group of children by a rounded
  * box (two: centre and rounding radius, then half extents), which hugs flat or long layouts that a
  * sphere would enclose with mostly empty space. Bound values live in `sg_B`, recomputed on the CPU
- * by `packUniforms`. `slot` is the item's bound.
+ * by `packUniforms`.
+ *
+ * The plan is the order of evaluation itself, as data: the GLSL emitter writes its steps and the CPU
+ * evaluator runs them, so the two cannot drift apart.
  */
-export type CullItem = { kind: 'leaf'; shape: IrShape; slot: CullSlot | null } | { kind: 'group'; slot: CullSlot; items: CullItem[] };
 
+/** One step of a union's evaluation, in the order both the GLSL and the CPU evaluator take it. */
+export type CullStep =
+  /** Evaluate `shape` and keep it where it is nearer than the best so far. */
+  | { kind: 'take'; shape: IrShape }
+  /**
+   * Bound tests. `nearest`: visit the tests nearest bound first (the first of equal ones), while
+   * the nearest left is closer than the best distance so far. `fixed`: each in turn, behind its own
+   * test against the best so far (a culling style for comparison).
+   */
+  | { kind: 'tests'; order: CullStyle['order']; tests: CullTest[] };
+
+/** Steps that run only where the distance to `slot`'s bound is below the best distance so far. */
+export interface CullTest {
+  slot: CullSlot;
+  steps: CullStep[];
+}
+
+/** How one union is evaluated. */
 export interface UnionPlan {
-  /** Children without a bound (planes, infinite repetition): always evaluated, first. */
-  always: IrShape[];
-  items: CullItem[];
+  /** Children without a bound (planes, infinite repetition) first, in order; then the bounded ones. */
+  steps: CullStep[];
+  /**
+   * Whether lazy culling applies: the style asks for it and the union's value reaches the scene's
+   * distance unchanged (through unions and materials only), where a group's bound distance may stand
+   * for the group's (a lower bound stays one through a minimum, not through a subtraction or a rounding).
+   */
+  lazy: boolean;
 }
 
 /** One bound in `sg_B` from vec4 `index`: the sphere (or, with `box`, rounded box) enclosing `members` (in the union's frame). */
@@ -57,8 +82,11 @@ export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): num
   return c;
 }
 
-/** Builds the culling plan of one union, allocating slots from `slots`. */
-export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: CullSlot[], style: CullStyle = DEFAULT_CULL_STYLE): UnionPlan {
+/** A child or a group of children on the way to a plan: a cheap child (`open`) has no bound of its own. */
+type Item = { kind: 'open'; shape: IrShape } | { kind: 'leaf'; shape: IrShape; slot: CullSlot } | { kind: 'group'; slot: CullSlot; items: Item[] };
+
+/** Builds the culling plan of one union, allocating slots from `slots`; `direct`: see UnionPlan.lazy. */
+function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: CullSlot[], style: CullStyle, direct: boolean): UnionPlan {
   const always: IrShape[] = [];
   const bounded: IrShape[] = [];
   for (const c of node.children) (style.enabled && isBounded(c) ? bounded : always).push(c);
@@ -67,10 +95,10 @@ export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slo
     slots.push(slot);
     return slot;
   };
-  let items: CullItem[] = bounded.map((shape) => ({ kind: 'leaf', shape, slot: shapeCost(shape) >= style.leafCost ? alloc([shape], false) : null }));
+  let items: Item[] = bounded.map((shape) => (shapeCost(shape) >= style.leafCost ? { kind: 'leaf', shape, slot: alloc([shape], false) } : { kind: 'open', shape }));
   // Group consecutive children under shared bounds (leafGroup, then fanout at a time) until few enough remain.
   for (let group = style.leafGroup; items.length > style.fanout; group = style.fanout) {
-    const next: CullItem[] = [];
+    const next: Item[] = [];
     for (let i = 0; i < items.length; i += group) {
       const chunk = items.slice(i, i + group);
       if (chunk.length === 1) next.push(chunk[0]);
@@ -78,11 +106,24 @@ export function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slo
     }
     items = next;
   }
-  return { always, items };
+  const steps: CullStep[] = [...always.map((shape): CullStep => ({ kind: 'take', shape })), ...stepsOf(items, style.order)];
+  return { steps, lazy: style.lazy && direct };
 }
 
-function membersOf(item: CullItem): IrShape[] {
-  return item.kind === 'leaf' ? [item.shape] : item.items.flatMap(membersOf);
+/** The items' steps: the cheap children without a bound in order, then one step testing the others. */
+function stepsOf(items: Item[], order: CullStyle['order']): CullStep[] {
+  const steps: CullStep[] = [];
+  const tests: CullTest[] = [];
+  for (const item of items) {
+    if (item.kind === 'open') steps.push({ kind: 'take', shape: item.shape });
+    else tests.push({ slot: item.slot, steps: item.kind === 'leaf' ? [{ kind: 'take', shape: item.shape }] : stepsOf(item.items, order) });
+  }
+  if (tests.length > 0) steps.push({ kind: 'tests', order, tests });
+  return steps;
+}
+
+function membersOf(item: Item): IrShape[] {
+  return item.kind === 'group' ? item.items.flatMap(membersOf) : [item.shape];
 }
 
 /** Culling plans for every union in a scene, with their shared slot list. */
@@ -96,12 +137,13 @@ export interface CullingPlan {
 export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean, style: CullStyle = DEFAULT_CULL_STYLE): CullingPlan {
   const plans = new Map<IrUnion, UnionPlan>();
   const slots: CullSlot[] = [];
+  const direct = directUnions(root);
   const seen = new Set<IrShape>();
   const walk = (s: IrShape) => {
     if (seen.has(s)) return;
     seen.add(s);
     if (s.op === 'union') {
-      plans.set(s, planUnion(s, isBounded, slots, style));
+      plans.set(s, planUnion(s, isBounded, slots, style, direct.has(s)));
       s.children.forEach(walk);
     } else if (s.op === 'domain' || s.op === 'material') walk(s.child);
     else if (s.op === 'combine') {
@@ -111,4 +153,18 @@ export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean, s
   };
   walk(root);
   return { plans, slots, style };
+}
+
+/** The unions whose value reaches the scene's distance unchanged: through unions and materials only. */
+function directUnions(root: IrShape): Set<IrUnion> {
+  const direct = new Set<IrUnion>();
+  const mark = (s: IrShape) => {
+    if (s.op === 'material') mark(s.child);
+    else if (s.op === 'union' && !direct.has(s)) {
+      direct.add(s);
+      s.children.forEach(mark);
+    }
+  };
+  mark(root);
+  return direct;
 }
