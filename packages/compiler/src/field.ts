@@ -108,12 +108,12 @@ function buildDistance(s: IrShape, env: Env, made: Made<Dist>): Dist {
     case 'empty':
       return () => 1e10;
     case 'primitive': {
-      const a = resolveArgs(s.args, env) as never;
+      const a = resolveArgs(s.args, env);
       const cpu = s.def.cpu;
       return (x, y, z) => cpu([x, y, z], a);
     }
     case 'domain': {
-      const a = resolveArgs(s.args, env) as never;
+      const a = resolveArgs(s.args, env);
       const child = distanceOf(s.child, env, made);
       const point = s.def.point?.cpu;
       const dist = s.def.distance?.cpu;
@@ -128,7 +128,7 @@ function buildDistance(s: IrShape, env: Env, made: Made<Dist>): Dist {
     case 'material':
       return distanceOf(s.child, env, made);
     case 'combine': {
-      const a = resolveArgs(s.args, env) as never;
+      const a = resolveArgs(s.args, env);
       const da = distanceOf(s.a, env, made);
       const db = distanceOf(s.b, env, made);
       const cpu = s.def.cpu;
@@ -187,7 +187,7 @@ function buildMaterial(s: IrShape, env: Env, made: Made<Mat>): Mat {
       return (x, y, z) => ({ d: d(x, y, z), m: DEFAULT_MATERIAL });
     }
     case 'domain': {
-      const a = resolveArgs(s.args, env) as never;
+      const a = resolveArgs(s.args, env);
       const child = materialOf(s.child, env, made);
       const point = s.def.point?.cpu;
       const dist = s.def.distance?.cpu;
@@ -198,12 +198,12 @@ function buildMaterial(s: IrShape, env: Env, made: Made<Mat>): Mat {
       };
     }
     case 'material': {
-      const m = s.def.cpu(resolveArgs(s.args, env) as never);
+      const m = s.def.cpu(resolveArgs(s.args, env));
       const child = distanceOf(s.child, env, { fns: new Map(), shared: sharedShapes(s.child) });
       return (x, y, z) => ({ d: child(x, y, z), m });
     }
     case 'combine': {
-      const a = resolveArgs(s.args, env) as never;
+      const a = resolveArgs(s.args, env);
       const ma = materialOf(s.a, env, made);
       const mb = materialOf(s.b, env, made);
       const { cpu, blend } = s.def;

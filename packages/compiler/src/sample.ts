@@ -1,5 +1,5 @@
 import { defaultParams, type GraphEdge, type GraphNode, type ParamSpec, type ParamValue, type SceneDocument, type Vec3 } from '@sdfgraph/graph';
-import { getKind } from './kinds/registry.js';
+import { getKind, signatureOf } from './kinds/registry.js';
 import type { KindDef } from './kinds/types.js';
 
 /** How far from the defaults the sample's params sit: 0 = defaults, 1 = a varied set. */
@@ -35,7 +35,7 @@ function varied(spec: ParamSpec): ParamValue {
 export function sampleDocument(kindId: string, variant: SampleVariant = 0): SceneDocument {
   const def = getKind(kindId);
   if (!def) throw new Error(`unknown kind ${kindId}`);
-  const params = (k: KindDef) => (variant === 0 ? defaultParams(k as never) : Object.fromEntries(k.params.map((p) => [p.name, varied(p)])));
+  const params = (k: KindDef) => (variant === 0 ? defaultParams(signatureOf(k)) : Object.fromEntries(k.params.map((p) => [p.name, varied(p)])));
   const nodes: GraphNode[] = [];
   const edges: GraphEdge[] = [];
   const out = node('out', 'scene.output', {}, 4);

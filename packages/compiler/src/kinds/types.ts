@@ -51,11 +51,11 @@ export interface PrimitiveDef<P extends readonly ParamSpec[] = readonly ParamSpe
   /** True when the function is an exact Euclidean distance; false when it is only a bound. */
   exact: boolean;
   /** Upper bound of |grad f| (1 for exact distances); the march divides its step by it. */
-  lipschitz: (a: CpuArgs<P>) => number;
+  lipschitz(a: CpuArgs<P>): number;
   /** The distance at point expression `p` (a GLSL vec3 expression); returns a float expression. */
-  glsl: (p: string, a: GlslArgs<P>) => string;
-  cpu: (p: Vec3, a: CpuArgs<P>) => number;
-  bounds: (a: CpuArgs<P>) => Bound;
+  glsl(p: string, a: GlslArgs<P>): string;
+  cpu(p: Vec3, a: CpuArgs<P>): number;
+  bounds(a: CpuArgs<P>): Bound;
 }
 
 /** A node that changes the point its one child (`shape`) is evaluated at, and/or the child's distance. */
@@ -63,13 +63,13 @@ export interface DomainDef<P extends readonly ParamSpec[] = readonly ParamSpec[]
   role: 'domain';
   exact: boolean;
   /** Factor this node multiplies its child's Lipschitz bound by. */
-  lipschitz: (a: CpuArgs<P>) => number;
+  lipschitz(a: CpuArgs<P>): number;
   /** Maps the node's input point to the child's point. */
-  point?: { glsl: (p: string, a: GlslArgs<P>) => string; cpu: (p: Vec3, a: CpuArgs<P>) => Vec3 };
+  point?: { glsl(p: string, a: GlslArgs<P>): string; cpu(p: Vec3, a: CpuArgs<P>): Vec3 };
   /** Maps the child's distance `d`; `p` is the node's input point (before `point`). */
-  distance?: { glsl: (d: string, p: string, a: GlslArgs<P>) => string; cpu: (d: number, p: Vec3, a: CpuArgs<P>) => number };
+  distance?: { glsl(d: string, p: string, a: GlslArgs<P>): string; cpu(d: number, p: Vec3, a: CpuArgs<P>): number };
   /** The node's bound from its child's bound (both in their own frames). */
-  bounds: (child: Bound, a: CpuArgs<P>) => Bound;
+  bounds(child: Bound, a: CpuArgs<P>): Bound;
 }
 
 /** A binary combinator of shapes `a` and `b` (CSG). */
@@ -77,12 +77,12 @@ export interface CombineDef<P extends readonly ParamSpec[] = readonly ParamSpec[
   role: 'combine';
   exact: boolean;
   /** Factor applied on top of max(L_a, L_b). */
-  lipschitz: (a: CpuArgs<P>) => number;
-  glsl: (da: string, db: string, a: GlslArgs<P>) => string;
-  cpu: (da: number, db: number, a: CpuArgs<P>) => number;
+  lipschitz(a: CpuArgs<P>): number;
+  glsl(da: string, db: string, a: GlslArgs<P>): string;
+  cpu(da: number, db: number, a: CpuArgs<P>): number;
   /** Weight (0..1) of b's material in the result; hard variants use a step, smooth ones blend. */
-  blend: { glsl: (da: string, db: string, a: GlslArgs<P>) => string; cpu: (da: number, db: number, a: CpuArgs<P>) => number };
-  bounds: (ba: Bound, bb: Bound, a: CpuArgs<P>) => Bound;
+  blend: { glsl(da: string, db: string, a: GlslArgs<P>): string; cpu(da: number, db: number, a: CpuArgs<P>): number };
+  bounds(ba: Bound, bb: Bound, a: CpuArgs<P>): Bound;
   /** Marks the plain hard union, which the compiler flattens into n-ary unions with bounding-volume culling. */
   hardUnion?: boolean;
 }
@@ -96,16 +96,16 @@ export interface UnionDef<P extends readonly ParamSpec[] = readonly ParamSpec[]>
 export interface MaterialDef<P extends readonly ParamSpec[] = readonly ParamSpec[]> extends BaseDef<P> {
   role: 'material';
   /** A vec4 expression: rgb colour and reflectivity. */
-  glsl: (a: GlslArgs<P>) => string;
-  cpu: (a: CpuArgs<P>) => [number, number, number, number];
+  glsl(a: GlslArgs<P>): string;
+  cpu(a: CpuArgs<P>): [number, number, number, number];
 }
 
 /** A value (float, vec3 or colour) computed from params, driving edges and time; no point dependence. */
 export interface ValueDef<P extends readonly ParamSpec[] = readonly ParamSpec[]> extends BaseDef<P> {
   role: 'value';
   output: Exclude<PortType, 'sdf'>;
-  glsl: (a: GlslArgs<P>) => string;
-  cpu: (a: CpuArgs<P>, ctx: ValueContext) => number | Vec3;
+  glsl(a: GlslArgs<P>): string;
+  cpu(a: CpuArgs<P>, ctx: ValueContext): number | Vec3;
   /** True when the value changes with time (the renderer then re-packs uniforms every frame). */
   usesTime?: boolean;
 }
@@ -147,11 +147,15 @@ export function roleInputs(role: Role): InputSpec[] {
 }
 
 /*
- * Typed constructors: `const P` infers the param tuple so `a.radius` is typed in glsl/cpu/bounds.
- * Each returns the definition unchanged, widened to KindDef for the registry.
+ * Typed constructors: `const P` infers the param tuple, so `a.radius` is typed in glsl/cpu/bounds and
+ * the definition keeps that type for whoever imports it (`sphere.cpu(p, { radius: 1 })` is checked).
+ * The registry holds them all as KindDef, whose args are records by name. That needs no cast: the
+ * functions above are declared as methods, whose parameters TypeScript compares both ways, so a
+ * definition for `{ radius }` stands where one for any record of args is expected, which is the one
+ * unchecked step: the compiler passes each kind the args lowered from that kind's own params.
  */
-export const primitive = <const P extends readonly ParamSpec[]>(d: Omit<PrimitiveDef<P>, 'role'>): KindDef => ({ role: 'primitive', ...d }) as unknown as KindDef;
-export const domain = <const P extends readonly ParamSpec[]>(d: Omit<DomainDef<P>, 'role'>): KindDef => ({ role: 'domain', ...d }) as unknown as KindDef;
-export const combine = <const P extends readonly ParamSpec[]>(d: Omit<CombineDef<P>, 'role'>): KindDef => ({ role: 'combine', ...d }) as unknown as KindDef;
-export const material = <const P extends readonly ParamSpec[]>(d: Omit<MaterialDef<P>, 'role'>): KindDef => ({ role: 'material', ...d }) as unknown as KindDef;
-export const value = <const P extends readonly ParamSpec[]>(d: Omit<ValueDef<P>, 'role'>): KindDef => ({ role: 'value', ...d }) as unknown as KindDef;
+export const primitive = <const P extends readonly ParamSpec[]>(d: Omit<PrimitiveDef<P>, 'role'>): PrimitiveDef<P> => ({ role: 'primitive', ...d });
+export const domain = <const P extends readonly ParamSpec[]>(d: Omit<DomainDef<P>, 'role'>): DomainDef<P> => ({ role: 'domain', ...d });
+export const combine = <const P extends readonly ParamSpec[]>(d: Omit<CombineDef<P>, 'role'>): CombineDef<P> => ({ role: 'combine', ...d });
+export const material = <const P extends readonly ParamSpec[]>(d: Omit<MaterialDef<P>, 'role'>): MaterialDef<P> => ({ role: 'material', ...d });
+export const value = <const P extends readonly ParamSpec[]>(d: Omit<ValueDef<P>, 'role'>): ValueDef<P> => ({ role: 'value', ...d });

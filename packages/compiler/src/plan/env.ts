@@ -27,7 +27,7 @@ export function resolveValue(v: IrValue, env: Env): number | Vec3 {
   }
   const hit = env.memo.get(v.node);
   if (hit !== undefined) return hit;
-  const value = v.node.def.cpu(resolveArgs(v.node.args, env) as never, { time: env.time });
+  const value = v.node.def.cpu(resolveArgs(v.node.args, env), { time: env.time });
   env.memo.set(v.node, value);
   return value;
 }

@@ -18,11 +18,11 @@ export function shapeBound(node: IrShape, env: Env, memo = new Map<IrShape, Boun
       b = EMPTY_BOUND;
       break;
     case 'primitive':
-      b = node.def.bounds(resolveArgs(node.args, env) as never);
+      b = node.def.bounds(resolveArgs(node.args, env));
       break;
     case 'domain': {
       const child = shapeBound(node.child, env, memo);
-      b = isEmpty(child) ? EMPTY_BOUND : node.def.bounds(child, resolveArgs(node.args, env) as never);
+      b = isEmpty(child) ? EMPTY_BOUND : node.def.bounds(child, resolveArgs(node.args, env));
       break;
     }
     case 'material':
@@ -36,7 +36,7 @@ export function shapeBound(node: IrShape, env: Env, memo = new Map<IrShape, Boun
       // subtraction: less), so the other side's bound stays conservative.
       else if (isEmpty(ba)) b = bb;
       else if (isEmpty(bb)) b = ba;
-      else b = node.def.bounds(ba, bb, resolveArgs(node.args, env) as never);
+      else b = node.def.bounds(ba, bb, resolveArgs(node.args, env));
       break;
     }
     case 'union': {
@@ -60,16 +60,16 @@ export function shapeLipschitz(node: IrShape, env: Env, memo = new Map<IrShape, 
       l = 1;
       break;
     case 'primitive':
-      l = node.def.lipschitz(resolveArgs(node.args, env) as never);
+      l = node.def.lipschitz(resolveArgs(node.args, env));
       break;
     case 'domain':
-      l = node.def.lipschitz(resolveArgs(node.args, env) as never) * shapeLipschitz(node.child, env, memo);
+      l = node.def.lipschitz(resolveArgs(node.args, env)) * shapeLipschitz(node.child, env, memo);
       break;
     case 'material':
       l = shapeLipschitz(node.child, env, memo);
       break;
     case 'combine':
-      l = node.def.lipschitz(resolveArgs(node.args, env) as never) * Math.max(shapeLipschitz(node.a, env, memo), shapeLipschitz(node.b, env, memo));
+      l = node.def.lipschitz(resolveArgs(node.args, env)) * Math.max(shapeLipschitz(node.a, env, memo), shapeLipschitz(node.b, env, memo));
       break;
     case 'union':
       l = Math.max(1, ...node.children.map((c) => shapeLipschitz(c, env, memo)));

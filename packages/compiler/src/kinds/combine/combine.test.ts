@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
 import { collectLibrary, librarySource } from '../../emit/library.js';
+import { encodeParam } from '../../ir/encode.js';
 import { length, sub } from '../../math/glslMath.js';
 import { LIBRARY } from '../../generated/shaderSources.js';
 import { glslangErrors } from '../../../testing/glslang.js';
@@ -15,8 +16,8 @@ const get = (id: string) => {
   return k as CombineDef;
 };
 const combinators = combineKinds.filter((k): k is KindDef & CombineDef => k.role === 'combine');
-const defaults = (k: CombineDef) => Object.fromEntries(k.params.map((p) => [p.name, p.default])) as never;
-const withBlend = (k: CombineDef, v: number) => Object.fromEntries(k.params.map((p) => [p.name, v])) as never;
+const defaults = (k: CombineDef) => Object.fromEntries(k.params.map((p) => [p.name, encodeParam(p, p.default)]));
+const withBlend = (k: CombineDef, v: number) => Object.fromEntries(k.params.map((p) => [p.name, v]));
 
 let seed = 12345;
 const rnd = (lo = -1, hi = 1) => {
@@ -42,7 +43,7 @@ describe('combinator catalog', () => {
       const uniforms: string[] = [];
       const body: string[] = [];
       combinators.forEach((k, i) => {
-        const ga = Object.fromEntries(k.params.map((p) => [p.name, `u${i}_${p.name}`])) as never;
+        const ga = Object.fromEntries(k.params.map((p) => [p.name, `u${i}_${p.name}`]));
         for (const p of k.params) uniforms.push(`uniform float u${i}_${p.name};`);
         body.push(`  s += ${k.glsl('da', 'db', ga)} + ${k.blend.glsl('da', 'db', ga)};`);
       });
@@ -55,8 +56,8 @@ describe('combinator catalog', () => {
   }
 
   it('keeps the existing kinds unchanged', () => {
-    expect(get('op.union').glsl('a', 'b', {} as never)).toBe('min(a, b)');
-    expect(get('op.smoothUnion').glsl('a', 'b', { k: 'k' } as never)).toBe('opSmoothUnion(a, b, k)');
+    expect(get('op.union').glsl('a', 'b', {})).toBe('min(a, b)');
+    expect(get('op.smoothUnion').glsl('a', 'b', { k: 'k' })).toBe('opSmoothUnion(a, b, k)');
     expect(get('op.smoothUnion').params.map((p) => p.name)).toEqual(['k']);
   });
 });
@@ -72,19 +73,19 @@ describe('combinator values', () => {
         for (const [a, b] of pairs) {
           const insideBoth = v !== 'smooth' && (op === 'Union' ? a < 0 && b < 0 : op === 'Intersection' ? a > 0 && b > 0 : a > 0 && b < 0);
           if (insideBoth) continue;
-          expect(soft.cpu(a, b, withBlend(soft, 0)), `${soft.id}(${a}, ${b})`).toBeCloseTo(hard.cpu(a, b, {} as never), 5);
+          expect(soft.cpu(a, b, withBlend(soft, 0)), `${soft.id}(${a}, ${b})`).toBeCloseTo(hard.cpu(a, b, {}), 5);
         }
       }
     }
   });
 
   it('matches known values', () => {
-    expect(get('op.smoothUnion').cpu(0, 0, { k: 0.4 } as never)).toBeCloseTo(-0.1, 12); // bulge k/4
-    expect(get('op.smoothIntersection').cpu(0, 0, { k: 0.4 } as never)).toBeCloseTo(0.1, 12);
-    expect(get('op.chamferUnion').cpu(0, 0, { k: 0.4 } as never)).toBeCloseTo(-0.4 * Math.SQRT1_2, 12);
-    expect(get('op.roundUnion').cpu(0, 0, { r: 0.4 } as never)).toBeCloseTo(0.4 - 0.4 * Math.SQRT2, 12);
-    expect(get('op.subtraction').cpu(0.5, -0.2, {} as never)).toBe(0.5);
-    expect(get('op.subtraction').cpu(-0.5, -0.2, {} as never)).toBe(0.2);
+    expect(get('op.smoothUnion').cpu(0, 0, { k: 0.4 })).toBeCloseTo(-0.1, 12); // bulge k/4
+    expect(get('op.smoothIntersection').cpu(0, 0, { k: 0.4 })).toBeCloseTo(0.1, 12);
+    expect(get('op.chamferUnion').cpu(0, 0, { k: 0.4 })).toBeCloseTo(-0.4 * Math.SQRT1_2, 12);
+    expect(get('op.roundUnion').cpu(0, 0, { r: 0.4 })).toBeCloseTo(0.4 - 0.4 * Math.SQRT2, 12);
+    expect(get('op.subtraction').cpu(0.5, -0.2, {})).toBe(0.5);
+    expect(get('op.subtraction').cpu(-0.5, -0.2, {})).toBe(0.2);
     // far from the seam the soft variants are the hard ones
     for (const v of ['smooth', 'chamfer', 'round']) expect(get(`op.${v}Union`).cpu(0.1, 5, withBlend(get(`op.${v}Union`), 0.3))).toBeCloseTo(0.1, 12);
   });
@@ -101,11 +102,11 @@ describe('combinator values', () => {
   });
 
   it('blends b by a step for hard variants and a continuous ramp for soft ones', () => {
-    expect(get('op.union').blend.cpu(1, 0, {} as never)).toBe(1);
-    expect(get('op.union').blend.cpu(0, 1, {} as never)).toBe(0);
-    expect(get('op.intersection').blend.cpu(0, 1, {} as never)).toBe(1);
-    expect(get('op.subtraction').blend.cpu(0.1, -0.5, {} as never)).toBe(1); // on the carved face: b's
-    expect(get('op.subtraction').blend.cpu(0.1, 0.5, {} as never)).toBe(0);
+    expect(get('op.union').blend.cpu(1, 0, {})).toBe(1);
+    expect(get('op.union').blend.cpu(0, 1, {})).toBe(0);
+    expect(get('op.intersection').blend.cpu(0, 1, {})).toBe(1);
+    expect(get('op.subtraction').blend.cpu(0.1, -0.5, {})).toBe(1); // on the carved face: b's
+    expect(get('op.subtraction').blend.cpu(0.1, 0.5, {})).toBe(0);
     for (const k of combinators) {
       for (const [a, b] of pairs) {
         const w = k.blend.cpu(a, b, defaults(k));
@@ -119,10 +120,10 @@ describe('combinator values', () => {
   it('smooth blend weights are the smin weights, so colour follows the blended surface', () => {
     const k = 0.5;
     for (const [a, b] of pairs) {
-      const w = get('op.smoothUnion').blend.cpu(a, b, { k } as never);
-      expect(get('op.smoothUnion').cpu(a, b, { k } as never)).toBeCloseTo(a * (1 - w) + b * w - k * w * (1 - w), 9);
-      const wi = get('op.smoothIntersection').blend.cpu(a, b, { k } as never);
-      expect(get('op.smoothIntersection').cpu(a, b, { k } as never)).toBeCloseTo(a * (1 - wi) + b * wi + k * wi * (1 - wi), 9);
+      const w = get('op.smoothUnion').blend.cpu(a, b, { k });
+      expect(get('op.smoothUnion').cpu(a, b, { k })).toBeCloseTo(a * (1 - w) + b * w - k * w * (1 - w), 9);
+      const wi = get('op.smoothIntersection').blend.cpu(a, b, { k });
+      expect(get('op.smoothIntersection').cpu(a, b, { k })).toBeCloseTo(a * (1 - wi) + b * wi + k * wi * (1 - wi), 9);
     }
   });
 });

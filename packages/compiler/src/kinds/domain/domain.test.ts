@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
 import { collectLibrary, librarySource } from '../../emit/library.js';
+import { encodeParam } from '../../ir/encode.js';
 import { LIBRARY } from '../../generated/shaderSources.js';
 import { length, maxComp, sub, vabs, vmax } from '../../math/glslMath.js';
 import { glslangErrors } from '../../../testing/glslang.js';
@@ -14,11 +15,11 @@ type Args = Record<string, number | Vec3>;
 
 const kinds = domainKinds.filter((k): k is KindDef & DomainDef => k.role === 'domain');
 const get = (id: string) => kinds.find((k) => k.id === `domain.${id}`) ?? (() => { throw new Error(id); })();
-const args = (k: DomainDef, over: Args = {}): Args => ({ ...Object.fromEntries(k.params.map((p) => [p.name, typeof p.default === 'boolean' ? Number(p.default) : p.default])), ...over });
+const args = (k: DomainDef, over: Args = {}): Args => ({ ...Object.fromEntries(k.params.map((p) => [p.name, encodeParam(p, p.default)])), ...over });
 /** The node's distance over child `f`, as the compiler composes it. */
 const apply = (k: DomainDef, a: Args, f: Sdf): Sdf => (p) => {
-  const d = f(k.point ? k.point.cpu(p, a as never) : p);
-  return k.distance ? k.distance.cpu(d, p, a as never) : d;
+  const d = f(k.point ? k.point.cpu(p, a) : p);
+  return k.distance ? k.distance.cpu(d, p, a) : d;
 };
 
 let seed = 99;
@@ -52,8 +53,8 @@ describe('domain catalog', () => {
 
   it('keeps translate unchanged', () => {
     const t = get('translate');
-    expect(t.point!.glsl('p', { offset: 'o' } as never)).toBe('(p - o)');
-    expect(t.bounds({ center: [1, 2, 3], radius: 1 }, { offset: [1, 1, 1] } as never)).toEqual({ center: [2, 3, 4], radius: 1 });
+    expect(t.point!.glsl('p', { offset: 'o' })).toBe('(p - o)');
+    expect(t.bounds({ center: [1, 2, 3], radius: 1 }, { offset: [1, 1, 1] })).toEqual({ center: [2, 3, 4], radius: 1 });
   });
 
   for (const version of ['100', '300'] as const) {
@@ -68,8 +69,8 @@ describe('domain catalog', () => {
           uniforms.push(`uniform ${p.type === 'vec3' || p.type === 'color' ? 'vec3' : 'float'} ${name};`);
           ga[p.name] = name;
         }
-        const q = k.point ? k.point.glsl('p', ga as never) : 'p';
-        const d = k.distance ? k.distance.glsl(`length(q${i})`, 'p', ga as never) : `length(q${i})`;
+        const q = k.point ? k.point.glsl('p', ga) : 'p';
+        const d = k.distance ? k.distance.glsl(`length(q${i})`, 'p', ga) : `length(q${i})`;
         body.push(`  vec3 q${i} = ${q};`, `  s += ${d};`);
       });
       const lib = librarySource(collectLibrary(kinds.flatMap((k) => k.lib)));
@@ -88,18 +89,18 @@ describe('domain operators: known values', () => {
       const p = rndPoint(5);
       expect(f(p)).toBeCloseTo(length(p) - 2, 12);
     }
-    expect(get('scale').bounds({ center: [1, 0, 0], radius: 1 }, { s: 2 } as never)).toEqual({ center: [2, 0, 0], radius: 2 });
+    expect(get('scale').bounds({ center: [1, 0, 0], radius: 1 }, { s: 2 })).toEqual({ center: [2, 0, 0], radius: 2 });
   });
 
   it('rotate turns the shape counter-clockwise about the axis (right-hand rule)', () => {
     const r = get('rotate');
-    const a = { axis: [0, 0, 2], angle: 90 };
+    const a: Args = { axis: [0, 0, 2], angle: 90 };
     const f = apply(r, a, sphere([1, 0, 0], 0.25));
     expect(f([0, 1, 0])).toBeCloseTo(-0.25, 12);
-    const b = r.bounds({ center: [1, 0, 0], radius: 0.25 }, a as never)!;
+    const b = r.bounds({ center: [1, 0, 0], radius: 0.25 }, a)!;
     b.center.forEach((c, i) => expect(c).toBeCloseTo([0, 1, 0][i], 12));
     // a zero axis falls back to y rather than scaling the point
-    expect(r.point!.cpu([1, 0, 0], { axis: [0, 0, 0], angle: 90 } as never).map((c) => +c.toFixed(12))).toEqual([0, 0, 1]);
+    expect(r.point!.cpu([1, 0, 0], { axis: [0, 0, 0], angle: 90 }).map((c) => +c.toFixed(12))).toEqual([0, 0, 1]);
   });
 
   it('rotateEuler is R = Rx * Ry * Rz (three.js XYZ), inverted on the point', () => {
@@ -115,8 +116,8 @@ describe('domain operators: known values', () => {
       const R = mm(mm(Rx(rad(ang[0])), Ry(rad(ang[1]))), Rz(rad(ang[2])));
       const Rt = [0, 1, 2].map((i2) => [0, 1, 2].map((j) => R[j][i2]));
       const p = rndPoint(3);
-      e.point!.cpu(p, { angles: ang } as never).forEach((c, j) => expect(c).toBeCloseTo(mv(Rt, p)[j], 7));
-      e.bounds({ center: p, radius: 1 }, { angles: ang } as never)!.center.forEach((c, j) => expect(c).toBeCloseTo(mv(R, p)[j], 7));
+      e.point!.cpu(p, { angles: ang }).forEach((c, j) => expect(c).toBeCloseTo(mv(Rt, p)[j], 7));
+      e.bounds({ center: p, radius: 1 }, { angles: ang })!.center.forEach((c, j) => expect(c).toBeCloseTo(mv(R, p)[j], 7));
     }
   });
 
@@ -127,7 +128,7 @@ describe('domain operators: known values', () => {
       expect(f([-x, y, -z])).toBe(f([x, y, z]));
       if (x > 0 && z > 0) expect(f([x, y, z])).toBe(sphere([0.6, 0.3, 0.2], 0.5)([x, y, z]));
     }
-    expect(get('mirror').point!.glsl('p', { x: '1.0', y: '0.0', z: 'u' } as never)).toBe('mix(p, abs(p), vec3(1.0, 0.0, u))');
+    expect(get('mirror').point!.glsl('p', { x: '1.0', y: '0.0', z: 'u' })).toBe('mix(p, abs(p), vec3(1.0, 0.0, u))');
   });
 
   it('repeat is periodic and unbounded; a period of 0 leaves an axis alone', () => {
@@ -139,8 +140,8 @@ describe('domain operators: known values', () => {
       expect(f([p[0], p[1] - 3, p[2]])).toBeCloseTo(f(p), 9);
     }
     expect(f([0, 0, 5])).toBeCloseTo(4, 12);
-    expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period } as never)).toBeNull();
-    expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period: [0, 0, 0] } as never)).toEqual({ center: [0, 0, 0], radius: 1 });
+    expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period })).toBeNull();
+    expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period: [0, 0, 0] })).toEqual({ center: [0, 0, 0], radius: 1 });
   });
 
   it('repeatLimited repeats 2 * count + 1 times and stops', () => {
@@ -167,7 +168,7 @@ describe('domain operators: known values', () => {
   it('twist and bend with k = 0 are the identity', () => {
     for (const id of ['twist', 'bend']) for (let i = 0; i < 20; i++) {
       const p = rndPoint(3);
-      expect(get(id).point!.cpu(p, { k: 0, extent: 1 } as never)).toEqual(p);
+      expect(get(id).point!.cpu(p, { k: 0, extent: 1 })).toEqual(p);
     }
   });
 
@@ -222,7 +223,7 @@ describe('domain operators: bounds and Lipschitz factors', () => {
     it(`${c.id} ${JSON.stringify(c.a)}: bound encloses the shape`, () => {
       const k = get(c.id);
       const a = args(k, c.a);
-      const b = k.bounds(c.child.b, a as never);
+      const b = k.bounds(c.child.b, a);
       const f = apply(k, a, c.child.f);
       let hits = 0;
       for (let i = 0; i < 6000; i++) {
@@ -239,7 +240,7 @@ describe('domain operators: bounds and Lipschitz factors', () => {
     it(`${c.id} ${JSON.stringify(c.a)}: |grad| <= declared Lipschitz factor`, () => {
       const k = get(c.id);
       const a = args(k, c.a);
-      const L = k.lipschitz(a as never);
+      const L = k.lipschitz(a);
       const f = apply(k, a, c.child.f);
       let worst = 0;
       for (let n = 0; n < 3000; ) {
@@ -254,12 +255,12 @@ describe('domain operators: bounds and Lipschitz factors', () => {
 
   it('the twist factor is the Jacobian norm, above sqrt(1 + (k r)^2)', () => {
     const k = get('twist');
-    expect(k.lipschitz({ k: 2, extent: 1 } as never)).toBeCloseTo(1 + Math.SQRT2, 12);
-    expect(k.lipschitz({ k: 2, extent: 1 } as never)).toBeGreaterThan(Math.sqrt(5));
+    expect(k.lipschitz({ k: 2, extent: 1 })).toBeCloseTo(1 + Math.SQRT2, 12);
+    expect(k.lipschitz({ k: 2, extent: 1 })).toBeGreaterThan(Math.sqrt(5));
     // The twist's point map alone attains it: stretch of a unit step along the worst direction.
     const b = 2;
     const smax = b / 2 + Math.sqrt(1 + (b * b) / 4);
-    const map = (p: Vec3) => k.point!.cpu(p, { k: 2, extent: 1 } as never);
+    const map = (p: Vec3) => k.point!.cpu(p, { k: 2, extent: 1 });
     // at (1, 0, 0): columns are e_x, e_z and (0, 1, -2) (up to rotation); worst direction in the y/x-z plane
     let worst = 0;
     for (let t = 0; t < Math.PI; t += 0.001) {
