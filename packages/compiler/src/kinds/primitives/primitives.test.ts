@@ -162,8 +162,8 @@ describe('primitive definitions', () => {
 
 /** [kind, param overrides, point, expected distance]. */
 const KNOWN: [string, Args, Vec3, number][] = [
-  ['sdf.sphere', {}, [2, 0, 0], 1],
-  ['sdf.sphere', {}, [0, 0, 0], -1],
+  ['sdf.sphere', {}, [2, 0, 0], 1.35],
+  ['sdf.sphere', {}, [0, 0, 0], -0.65],
   ['sdf.box', {}, [1, 1, 0], Math.SQRT1_2],
   ['sdf.box', {}, [0, 0, 0], -0.5],
   ['sdf.roundBox', {}, [1, 0, 0], 0.5],

@@ -7,7 +7,7 @@ export const sphere = primitive({
   category: 'primitives',
   doc: 'A sphere of the given radius centred on the origin.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
-  params: [{ name: 'radius', type: 'float', default: 1, min: 0.001, max: 100, step: 0.01 }],
+  params: [{ name: 'radius', type: 'float', default: 0.65, min: 0.001, max: 100, step: 0.01 }],
   lib: ['sdSphere'],
   exact: true,
   lipschitz: () => 1,
