@@ -1,10 +1,13 @@
 // Whether `npm run build` has nothing to do: `npm start` on a fresh clone follows `npm ci`, whose
 // `prepare` script has just built everything, and building again cost a second full build (issue 19, item 8).
-import { existsSync, readdirSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 
-/** The packages `tsc -b` builds (the root tsconfig's references). */
-export const BUILT_PACKAGES = ['graph', 'compiler', 'renderer', 'presets', 'cli'];
+/** The package folders `tsc -b` builds: the root tsconfig's references, such as `packages/graph`. */
+export function builtPackages(root) {
+  const config = JSON.parse(readFileSync(join(root, 'tsconfig.json'), 'utf8'));
+  return (config.references ?? []).map((r) => r.path);
+}
 
 /** What the build reads, besides the packages: the shader library and the build's own scripts and config. */
 const INPUTS = ['shaders', 'tsconfig.json', 'package.json', 'scripts/embedShaders.mjs', 'scripts/bundleRenderer.mjs'];
@@ -32,7 +35,8 @@ export function newestMtime(path) {
 export function buildIsCurrent(root) {
   const stamp = statSync(join(root, BUILD_STAMP), { throwIfNoEntry: false });
   if (!stamp) return false;
-  if (BUILT_PACKAGES.some((p) => !existsSync(join(root, 'packages', p, 'dist')))) return false;
-  const inputs = [...INPUTS, ...BUILT_PACKAGES.map((p) => join('packages', p))];
+  const packages = builtPackages(root);
+  if (packages.some((p) => !existsSync(join(root, p, 'dist')))) return false;
+  const inputs = [...INPUTS, ...packages];
   return inputs.every((p) => newestMtime(join(root, p)) <= stamp.mtimeMs);
 }

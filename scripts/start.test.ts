@@ -6,7 +6,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterEach, describe, expect, it } from 'vitest';
 // @ts-expect-error: a plain .mjs build script, without type declarations
-import { BUILD_STAMP, BUILT_PACKAGES, buildIsCurrent } from './buildState.mjs';
+import { BUILD_STAMP, buildIsCurrent } from './buildState.mjs';
 
 // Issue 19, item 8: stopping `npm start` left scripts/start.mjs and Vite running, still answering on the port.
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -95,10 +95,13 @@ describe('the build runs once', () => {
         writeFileSync(join(dir, path), '');
         utimesSync(join(dir, path), seconds, seconds);
       };
-      for (const p of BUILT_PACKAGES) at(`packages/${p}/src/index.ts`, 1000);
+      const packages = ['graph', 'compiler', 'cli'];
+      writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ files: [], references: packages.map((p) => ({ path: `packages/${p}` })) }));
+      utimesSync(join(dir, 'tsconfig.json'), 1000, 1000);
+      for (const p of packages) at(`packages/${p}/src/index.ts`, 1000);
       at('shaders/lib/sdSphere.glsl', 1000);
       expect(buildIsCurrent(dir)).toBe(false); // never built
-      for (const p of BUILT_PACKAGES) at(`packages/${p}/dist/index.js`, 2000);
+      for (const p of packages) at(`packages/${p}/dist/index.js`, 2000);
       at(BUILD_STAMP, 2000);
       expect(buildIsCurrent(dir)).toBe(true); // as after `npm ci` ran `prepare`
       at('shaders/lib/sdSphere.glsl', 3000);
