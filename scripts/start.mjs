@@ -70,6 +70,8 @@ await run(process.execPath, [vite, '--host', '127.0.0.1', '--port', port, '--byp
     c.stdout.on('data', (chunk) => {
       const text = chunk.toString();
       process.stdout.write(text);
+      // Vite colours its URL line with ANSI escapes (ESC [ ... m); they are removed before matching.
+      // eslint-disable-next-line no-control-regex
       const m = /(http:\/\/127\.0\.0\.1:\d+\/?)/.exec(text.replace(/\x1b\[[0-9;]*m/g, ''));
       if (m) console.log(`\nsdfgraph editor: ${m[1]}  (default scene loaded; Ctrl+C to stop)\n`);
     });

@@ -129,7 +129,7 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         deleteSelection() {
           const { doc, selection, selectedEdges } = get();
           const gone = new Set(selectedEdges);
-          let next = removeNodes(doc, selection);
+          const next = removeNodes(doc, selection);
           if (!next.ok) return;
           const edges = next.doc.edges.filter((e) => !gone.has(edgeKey(e)));
           if (next.doc.nodes.length === doc.nodes.length && edges.length === doc.edges.length) return;
