@@ -3,6 +3,7 @@ import { registerBench } from './commands/bench.js';
 import { compileCommand } from './commands/compile.js';
 import { evalCommand } from './commands/eval.js';
 import { kindsCommand } from './commands/kinds.js';
+import { registerMesh } from './commands/mesh.js';
 import { registerRender } from './commands/render.js';
 import { validateCommand } from './commands/validate.js';
 import { UserError } from './io.js';
@@ -16,7 +17,7 @@ export async function main(argv: string[]): Promise<number> {
   let code = 0;
   const program = new Command()
     .name('sdfgraph')
-    .description('Validate, compile, evaluate and render sdfgraph scene files.')
+    .description('Validate, compile, evaluate, render and mesh sdfgraph scene files.')
     .exitOverride()
     .configureOutput({ writeErr: (s) => process.stderr.write(s) });
   program.command('validate').argument('<file>', 'scene file (.sdfgraph.json)').description('check a scene file; print every problem').action((file: string) => {
@@ -45,6 +46,7 @@ export async function main(argv: string[]): Promise<number> {
     code = kindsCommand(opts);
   });
   registerRender(program, (c) => (code = c));
+  registerMesh(program, (c) => (code = c));
   registerBench(program, (c) => (code = c));
   try {
     await program.parseAsync(pointsAsOperands(argv), { from: 'user' });

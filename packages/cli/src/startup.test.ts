@@ -41,6 +41,7 @@ describe('CLI start-up', () => {
     ['compile', ['compile', scene, '--target', 'shadertoy', '-o', join(dir, 'out.glsl')]],
     ['eval', ['eval', scene, '0,0,0']],
     ['kinds', ['kinds']],
+    ['mesh --help', ['mesh', '--help']],
   ];
   for (const [name, args] of commands) {
     it(`${name} loads no three.js, renderer entry, presets or browser code`, () => {
@@ -51,6 +52,19 @@ describe('CLI start-up', () => {
       expect(urls.filter((u) => HEAVY.test(u))).toEqual([]);
     });
   }
+
+  it('mesh refuses bad flags before loading three.js, and loads only three\'s core and exporters to write', () => {
+    const refused = loaded('mesh-refused', ['mesh', scene, '-o', join(dir, 'x.stl'), '--resolution', '0']);
+    expect(refused.status).toBe(1);
+    expect(refused.urls.filter((u) => HEAVY.test(u))).toEqual([]);
+    const wrote = loaded('mesh', ['mesh', scene, '-o', join(dir, 'x.glb'), '--resolution', '8']);
+    expect(wrote.status).toBe(0);
+    const three = wrote.urls.filter((u) => /\/node_modules\/three\//.test(u));
+    expect(three.some((u) => /exporters\/GLTFExporter\.js$/.test(u))).toBe(true);
+    // three's build (its renderer code is part of three.module.js, never run) and the exporters only.
+    expect(three.filter((u) => !/\/three\/(build\/three\.(module|core)\.js|examples\/jsm\/(exporters|utils)\/)/.test(u))).toEqual([]);
+    expect(wrote.urls.filter((u) => HEAVY.test(u) && !/\/node_modules\/three\//.test(u))).toEqual([]);
+  });
 
   it('the same check sees bench load them (it can fail), and render refuse bad flags before loading them', () => {
     // --export-gpu only writes shader files, but bench loads its modules and the browser side to run.
