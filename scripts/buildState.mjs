@@ -3,10 +3,14 @@
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 
-/** The package folders `tsc -b` builds: the root tsconfig's references, such as `packages/graph`. */
+/**
+ * The package folders `tsc -b` builds: the root tsconfig's references, such as `packages/graph`. A
+ * reference may name a config file (packages/compiler/tsconfig.support.json, which only type-checks):
+ * its folder is the package, already listed.
+ */
 export function builtPackages(root) {
   const config = JSON.parse(readFileSync(join(root, 'tsconfig.json'), 'utf8'));
-  return (config.references ?? []).map((r) => r.path);
+  return [...new Set((config.references ?? []).map((r) => r.path.replace(/\/[^/]+\.json$/, '')))];
 }
 
 /** What the build reads, besides the packages: the shader library and the build's own scripts and config. */
