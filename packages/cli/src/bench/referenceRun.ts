@@ -25,7 +25,7 @@ export interface ReferenceRunOptions {
 type Image = { width: number; height: number; data: Uint8Array };
 
 /** Sections that `--only` runs alone. */
-export const SECTIONS = ['reference'] as const;
+export const SECTIONS = ['reference', 'mesh'] as const;
 
 /**
  * The reference comparison's settings from the bench command's flags: the first of --sizes (at most

@@ -35,7 +35,7 @@ export function registerBench(program: Command, setCode: (code: number) => void)
     .option('--export-gpu [dir]', 'only write the per-preset shader and uniform files for bench/gpu (default bench/gpu/scenes)')
     .option('--cull-styles [dir]', 'only write the scaling scenes in every culling style for bench/gpu (default bench/gpu/cull)')
     .option('--counts', 'with --cull-styles: also the builds that count evaluations, primitives and culling spheres')
-    .option('--only <section>', 'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and hand-written shaders)')
+    .option('--only <section>', 'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and hand-written shaders), mesh (mesh export at resolution 256, CPU path)')
     .option('--rounds <n>', 'interleaved rounds of the reference comparison: best frame, median compile (default 3; --quick 1)')
     .description('benchmark marching: evaluations per pixel, frame and compile times, error against a reference')
     .action(async (opts: BenchCommandOptions) => {

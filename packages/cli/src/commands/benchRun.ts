@@ -5,6 +5,7 @@ import { PRESETS } from '@sdfgraph/presets';
 import { encodePng, launchHarness } from '../headless.js';
 import { UserError } from '../io.js';
 import { writeCullStyleScenes, writeGpuScenes, writeReferenceScenes } from '../bench/gpuExport.js';
+import { meshMarkdown, meshOnly, runMeshBench, spliceMeshSection } from '../bench/meshBench.js';
 import { referenceOnly, referencePresets, referenceRunOptions, runReference, writeReference } from '../bench/referenceRun.js';
 import { gpuStrings } from '../bench/page.js';
 import { resultsMarkdown, summarize, type BenchResults } from '../bench/report.js';
@@ -60,6 +61,7 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
   }
   const reference = referenceRunOptions(opts, out);
   if (opts.only === 'reference') return referenceOnly(reference, (line) => process.stdout.write(line + '\n'));
+  if (opts.only === 'mesh') return meshOnly(out, (line) => process.stdout.write(line + '\n'), quick);
   const sizes = parseSizes(opts.sizes ?? (quick ? '250x200' : '500x400,1920x1080'));
   const qualitySizes = opts.qualitySizes !== undefined ? opts.qualitySizes.split(',').map((x) => x.trim()).filter(Boolean) : [`${sizes[0][0]}x${sizes[0][1]}`];
   const wanted = opts.presets ? opts.presets.split(',').map((x) => x.trim()) : null;
@@ -139,6 +141,9 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     const cull = { counts: optional(join('bench', 'gpu', 'cull-counts.md')), times: optional(join('bench', 'gpu', 'cull.md')) };
     let markdown = resultsMarkdown(results, optional(gpuTable), cull);
     if (referencePresets(reference.wanted).length) markdown = writeReference(reference, await runReference(harness, reference, log), markdown);
+    const mesh = await runMeshBench(log, quick ? 64 : undefined);
+    writeFileSync(join(out, 'mesh.json'), JSON.stringify(mesh, null, 1) + '\n');
+    markdown = spliceMeshSection(markdown, meshMarkdown(mesh));
     writeFileSync(join(out, 'RESULTS.md'), markdown);
     for (const z of results.summary.sizes) log(`${z.size}, bounds ${z.bounds ? "on" : "off"}: fast/paper evaluations ${z.evalsRatio.toFixed(3)} (paper ${z.paperEvalsMean.toFixed(1)}, fast ${z.fastEvalsMean.toFixed(1)})${z.paperHoles === null ? '' : `, holes ${z.paperHoles}/${z.fastHoles}, error ${z.paperMeanAbsError?.toFixed(3)}/${z.fastMeanAbsError?.toFixed(3)}`}`);
     log(`wrote ${join(out, 'results.json')} and ${join(out, 'RESULTS.md')}`);
