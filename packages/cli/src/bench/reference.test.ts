@@ -88,7 +88,7 @@ describe('referenceRunOptions', () => {
     expect(referenceRunOptions({ quick: true }, 'o')).toMatchObject({ size: [200, 160], rounds: 1, frames: 1 });
   });
   it('refuses an unknown section and counts out of range, naming the flag', () => {
-    expect(() => referenceRunOptions({ only: 'scaling' }, 'o')).toThrow('--only takes one of: reference (got "scaling")');
+    expect(() => referenceRunOptions({ only: 'scaling' }, 'o')).toThrow('--only takes one of: reference, mesh (got "scaling")');
     expect(() => referenceRunOptions({ rounds: '0' }, 'o')).toThrow('--rounds must be a whole number 1..100 (got "0")');
     expect(() => referenceRunOptions({ frames: '2.5' }, 'o')).toThrow('--frames must be a whole number 1..1000 (got "2.5")');
   });
