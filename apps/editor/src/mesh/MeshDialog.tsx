@@ -1,11 +1,11 @@
-import { useEffect, useMemo, useRef, useState } from 'react';
-import { estimateTriangles, sceneBounds, type MeshFormat } from '@sdfgraph/mesh';
+import { useEffect, useRef, useState } from 'react';
+import type { Box, MeshFormat } from '@sdfgraph/mesh';
 import { useEditor, useSlice } from '../useEditor';
 import { Modal } from '../shared/Modal';
 import { downloadBlob, fileNameFor } from '../store/fileIo';
 import { BoundsFields, boundsText, parseBounds, type BoundsText } from './BoundsFields';
 import { BoundsOverlay } from './BoundsOverlay';
-import { runMeshExport, type MeshExport } from './meshClient';
+import { MeshWorkerClient, type MeshExport } from './meshClient';
 
 const FORMATS: { id: MeshFormat; label: string; mime: string }[] = [
   { id: 'stl', label: 'STL (printing, geometry only)', mime: 'model/stl' },
@@ -30,34 +30,48 @@ export function MeshDialog() {
   const [format, setFormat] = useState<MeshFormat>('stl');
   const [resolution, setResolution] = useState(128);
   const [colors, setColors] = useState(true);
-  // The scene's own bound; null with the reason when it has none (an infinite repeat, a lone plane).
-  const initial = useMemo(() => {
-    try {
-      return { box: sceneBounds(doc), problem: null };
-    } catch (e) {
-      return { box: null, problem: (e as Error).message };
-    }
-  }, []);
-  const [text, setText] = useState<BoundsText>(() => boundsText(initial.box));
+  // One worker for the dialog: the bounds and estimates take CPU distances that must stay off this thread.
+  const client = useRef<MeshWorkerClient | null>(null);
+  client.current ??= new MeshWorkerClient();
+  // The scene's own bound, or why it has none (an infinite repeat, a lone plane); null while it is computed.
+  const [initial, setInitial] = useState<{ box: Box | null; problem: string | null } | null>(null);
+  const [text, setText] = useState<BoundsText>(() => boundsText(null));
+  const [estimate, setEstimate] = useState<number | null>(null);
   const [busy, setBusy] = useState(false);
   const [progress, setProgress] = useState(0);
   const [error, setError] = useState<string | null>(null);
   const [result, setResult] = useState<(MeshExport & { fileName: string }) | null>(null);
   const abort = useRef<AbortController | null>(null);
-  // Closing the dialog (Escape, the close button) stops an export under way.
-  useEffect(() => () => abort.current?.abort(), []);
+  useEffect(() => {
+    const worker = client.current!;
+    let live = true;
+    void worker.bounds(doc, 0).then((b) => {
+      if (!live) return;
+      setInitial(b);
+      if (b.box) setText(boundsText(b.box));
+    });
+    // Closing the dialog (Escape, the close button) stops an export under way, and the worker.
+    return () => {
+      live = false;
+      abort.current?.abort();
+      worker.stop();
+    };
+  }, []);
 
   const parsed = parseBounds(text);
   const box = 'box' in parsed ? parsed.box : null;
   const resolutionOk = Number.isInteger(resolution) && resolution >= MIN_RES && resolution <= MAX_RES;
-  const estimate = useMemo(() => {
-    if (!box || !resolutionOk) return null;
-    try {
-      return estimateTriangles(doc, resolution, box);
-    } catch {
-      return null;
-    }
-  }, [doc, resolution, text.join(' ')]);
+  const boxKey = box ? [...box.min, ...box.max].join(' ') : '';
+  useEffect(() => {
+    if (!box || !resolutionOk) return setEstimate(null);
+    let live = true;
+    // After a pause in typing: each estimate is thousands of distances.
+    const timer = setTimeout(() => void client.current!.estimate(doc, resolution, box).then((n) => live && setEstimate(n)), 150);
+    return () => {
+      live = false;
+      clearTimeout(timer);
+    };
+  }, [doc, resolution, boxKey]);
 
   const close = () => {
     abort.current?.abort();
@@ -72,7 +86,7 @@ export function MeshDialog() {
     setError(null);
     setResult(null);
     try {
-      const out = await runMeshExport({ doc, format, resolution, bounds: box, time: 0, colors, gpu: true }, { signal: controller.signal, onProgress: setProgress });
+      const out = await client.current!.export({ doc, format, resolution, bounds: box, time: 0, colors, gpu: true }, { signal: controller.signal, onProgress: setProgress });
       const fileName = fileNameFor(doc.name, `.${format}`);
       downloadBlob(fileName, new Blob([out.bytes as Uint8Array<ArrayBuffer>], { type: FORMATS.find((f) => f.id === format)!.mime }));
       setResult({ ...out, fileName });
@@ -108,13 +122,21 @@ export function MeshDialog() {
           <input type="number" min={MIN_RES} max={MAX_RES} value={resolution} disabled={busy} onChange={(e) => setResolution(Math.round(Number(e.target.value)))} aria-label="Resolution (cells along the longest side)" />
         </label>
         <p className="sg-muted" data-testid="mesh-estimate">
-          {!resolutionOk ? `Resolution must be a whole number from ${MIN_RES} to ${MAX_RES}.` : estimate !== null ? `About ${estimate.toLocaleString('en')} triangles.` : 'Give the bounds to see the triangle count.'}
+          {!resolutionOk
+            ? `Resolution must be a whole number from ${MIN_RES} to ${MAX_RES}.`
+            : !initial
+              ? 'Finding the scene\'s bounds…'
+              : estimate !== null
+                ? `About ${estimate.toLocaleString('en')} triangles.`
+                : box
+                  ? 'Estimating the triangle count…'
+                  : 'Give the bounds to see the triangle count.'}
         </p>
         <BoundsFields value={text} onChange={setText} disabled={busy} />
-        {initial.problem && !box && <p className="sg-error-text" role="alert">{initial.problem}</p>}
-        {'error' in parsed && (initial.box || text.some((t) => t !== '')) && <p className="sg-error-text">{parsed.error}</p>}
+        {initial?.problem && !box && <p className="sg-error-text" role="alert">{initial.problem}</p>}
+        {'error' in parsed && text.some((t) => t !== '') && <p className="sg-error-text">{parsed.error}</p>}
         <div className="sg-dialog-actions is-left">
-          <button type="button" disabled={busy || !initial.box} onClick={() => setText(boundsText(initial.box))} title="The bound of the scene's objects (the ground plane left out)">
+          <button type="button" disabled={busy || !initial?.box} onClick={() => setText(boundsText(initial?.box ?? null))} title="The bound of the scene's objects (the ground plane left out)">
             Scene bounds
           </button>
           <label className="sg-inline">

@@ -1,5 +1,6 @@
-import type { MeshStats } from '@sdfgraph/mesh';
-import type { MeshReply, MeshRequest, SamplerUsed } from './protocol';
+import type { SceneDocument } from '@sdfgraph/graph';
+import type { Box, MeshStats } from '@sdfgraph/mesh';
+import type { ExportRequest, MeshReply, MeshRequest, SamplerUsed } from './protocol';
 
 /** A finished export: the file's bytes and what the mesher reports. */
 export interface MeshExport {
@@ -18,35 +19,92 @@ export class MeshExportError extends Error {
   }
 }
 
+type Answer = Extract<MeshReply, { type: 'bounds' | 'estimate' }>;
+interface ExportJob {
+  resolve(e: MeshExport): void;
+  reject(e: Error): void;
+  onProgress?(fraction: number): void;
+}
+
 /**
- * Runs one export in a fresh worker (meshWorker.ts). Aborting `signal` terminates the worker at once,
- * whatever it is doing, and rejects with an AbortError; a worker is never reused, so a cancelled
- * export leaves nothing behind.
+ * The dialog's link to its mesh worker (meshWorker.ts): quick answers by request id, and one export
+ * at a time. Aborting an export terminates the worker at once, whatever it is doing (the next
+ * request starts a fresh one), so a cancelled export leaves nothing running.
  */
-export function runMeshExport(req: Omit<MeshRequest, 'type'>, options: { onProgress?(fraction: number): void; signal?: AbortSignal } = {}): Promise<MeshExport> {
-  return new Promise((resolve, reject) => {
-    if (options.signal?.aborted) return reject(new DOMException('The export was cancelled.', 'AbortError'));
+export class MeshWorkerClient {
+  private worker: Worker | null = null;
+  private seq = 0;
+  private readonly answers = new Map<number, (a: Answer) => void>();
+  private job: ExportJob | null = null;
+
+  /** The scene's bound, or the reason it has none. */
+  bounds(doc: SceneDocument, time: number): Promise<{ box: Box | null; problem: string | null }> {
+    return this.ask<Extract<Answer, { type: 'bounds' }>>({ type: 'bounds', id: ++this.seq, doc, time });
+  }
+
+  /** The mesher's triangle estimate, or null where it has none. */
+  async estimate(doc: SceneDocument, resolution: number, bounds: Box): Promise<number | null> {
+    return (await this.ask<Extract<Answer, { type: 'estimate' }>>({ type: 'estimate', id: ++this.seq, doc, resolution, bounds })).triangles;
+  }
+
+  /** Meshes and writes the file; rejects with MeshExportError, or an AbortError once `signal` aborts. */
+  export(req: Omit<ExportRequest, 'type'>, options: { onProgress?(fraction: number): void; signal?: AbortSignal } = {}): Promise<MeshExport> {
+    const { signal } = options;
+    return new Promise((resolve, reject) => {
+      if (signal?.aborted) return reject(cancelled());
+      const onAbort = () => {
+        this.stop();
+        reject(cancelled());
+      };
+      signal?.addEventListener('abort', onAbort, { once: true });
+      const settle = (f: () => void) => {
+        signal?.removeEventListener('abort', onAbort);
+        this.job = null;
+        f();
+      };
+      this.job = { resolve: (e) => settle(() => resolve(e)), reject: (e) => settle(() => reject(e)), onProgress: options.onProgress };
+      this.post({ type: 'export', ...req });
+    });
+  }
+
+  /** Terminates the worker; pending answers and an export under way are dropped. */
+  stop(): void {
+    this.worker?.terminate();
+    this.worker = null;
+    this.answers.clear();
+    this.job = null;
+  }
+
+  private ask<A extends Answer>(req: Extract<MeshRequest, { id: number }>): Promise<A> {
+    return new Promise((resolve) => {
+      this.answers.set(req.id, resolve as (a: Answer) => void);
+      this.post(req);
+    });
+  }
+
+  private post(req: MeshRequest): void {
+    this.worker ??= this.start();
+    this.worker.postMessage(req);
+  }
+
+  private start(): Worker {
     const worker = new Worker(new URL('./meshWorker.ts', import.meta.url), { type: 'module', name: 'sdfgraph-mesh' });
-    const finish = () => {
-      worker.terminate();
-      options.signal?.removeEventListener('abort', onAbort);
-    };
-    const onAbort = () => {
-      finish();
-      reject(new DOMException('The export was cancelled.', 'AbortError'));
-    };
-    options.signal?.addEventListener('abort', onAbort);
     worker.onmessage = (e: MessageEvent<MeshReply>) => {
       const m = e.data;
-      if (m.type === 'progress') return options.onProgress?.(m.fraction);
-      finish();
-      if (m.type === 'done') resolve({ bytes: m.bytes, stats: m.stats, sampler: m.sampler });
-      else reject(new MeshExportError(m.code, m.message));
+      if (m.type === 'bounds' || m.type === 'estimate') {
+        this.answers.get(m.id)?.(m);
+        this.answers.delete(m.id);
+      } else if (m.type === 'progress') this.job?.onProgress?.(m.fraction);
+      else if (m.type === 'done') this.job?.resolve({ bytes: m.bytes, stats: m.stats, sampler: m.sampler });
+      else this.job?.reject(new MeshExportError(m.code, m.message));
     };
     worker.onerror = (e) => {
-      finish();
-      reject(new MeshExportError('internal', `The mesh worker failed: ${e.message || 'it could not start'}`));
+      e.preventDefault();
+      this.job?.reject(new MeshExportError('internal', `The mesh worker failed: ${e.message || 'it could not start'}`));
+      this.stop();
     };
-    worker.postMessage({ type: 'mesh', ...req } satisfies MeshRequest);
-  });
+    return worker;
+  }
 }
+
+const cancelled = () => new DOMException('The export was cancelled.', 'AbortError');
