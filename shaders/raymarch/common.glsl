@@ -10,10 +10,12 @@ float sg_lazy = 1e20;
 float sg_lazyFloor = 0.0;
 #endif
 
-// Every scene distance evaluation of the template goes through sg_map so that countEvals is exact.
+// Distance evaluations of this pixel (SG_COUNT_EVALS: the benchmark's count, main.glsl).
 float sg_evals = 0.0;
 // -1 while a camera sample starts inside a solid (sg_march): the sample then sees the complement.
 float sg_fieldSign = 1.0;
+// The scene's distance as the template sees it: every evaluation of the template goes through here
+// (or sg_marchMap), so that countEvals is exact.
 float sg_map(vec3 p) {
 #ifdef SG_COUNT_EVALS
   sg_evals += 1.0;

@@ -55,7 +55,11 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
     path += h.t;
     vec3 p = ro + rd * h.t;
     float hitEps = sg_threshold(cone, path);
+#if SG_CLASSIC
     vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
+#else
+    vec3 n = sg_surfaceNormal(p, max(0.5 * hitEps, 1e-4), h);
+#endif
     float lift = max(4.0 * hitEps, 0.002);
 #if SG_CLASSIC
     float d0 = h.d;
@@ -127,6 +131,9 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
 // only); returns the colour of the current mode (linear; gamma is applied per pixel).
 vec3 sg_sample(vec2 px, vec2 lens) {
   sg_fieldSign = 1.0;
+#if !SG_CLASSIC
+  sg_loadFast();
+#endif
   // Pinhole camera from eye, target and up (paper 3.3: a ray from the camera through the pixel).
   vec3 fw = normalize(sg_target - sg_eye);
   vec3 right = normalize(cross(fw, sg_up));

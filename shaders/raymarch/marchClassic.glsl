@@ -10,7 +10,7 @@ float sg_threshold(float cone, float path) {
 // epsilon of 0.001, no cone, no over-relaxation, and the scene's one bounding sphere (paper 3.3.3).
 // path is the length of the path before ro (0 for the camera ray).
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float path) {
-  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
+  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10, false);
   float tFar = tmax;
 
   // A ground plane split off by the compiler (SG_GROUND) is met by ray intersection (tPlane) only

@@ -1,4 +1,21 @@
-// ---- The fast march: local step factor, over-relaxation, secant finish (README.md) ----------------
+// ---- The fast march: local step factor, over-relaxation (README.md) -----------------------------
+
+// The step constants of this sample, read from their uniforms once by sg_loadFast (sg_sample): a
+// software rasterizer (SwiftShader) loads a uniform from its buffer, with a bounds check, at every
+// read, which in the march loop cost a tenth of the frame (paper-menger, 250x200); a global is a
+// plain load, and on a GPU the copy is free.
+float sg_stepScale = 1.0;
+float sg_stepLip = 1.0;
+vec4 sg_slow = vec4(0.0);
+float sg_relaxMax = 1.0;
+int sg_stepLimit = 0;
+void sg_loadFast() {
+  sg_stepScale = clamp(sg_smoothing, 0.1, 1.0);
+  sg_stepLip = sg_stepScale * sg_stepFactor;
+  sg_slow = sg_slowBound;
+  sg_relaxMax = clamp(sg_overRelax, 1.0, 2.0);
+  sg_stepLimit = sg_maxSteps;
+}
 
 // How far a march may step from p where the field is d (d >= 0). Hart 1994: d / Lipschitz bound
 // (sg_stepFactor for the whole scene) times the smoothing coefficient of paper 3.3.1 (1 = none). The
@@ -6,9 +23,8 @@
 // min(d, distance to that sphere) is safe too: marches away from those parts take full steps
 // (PackedUniforms.slowBound).
 float sg_safeRadius(vec3 p, float d) {
-  float s = clamp(sg_smoothing, 0.1, 1.0);
-  float outside = length(p - sg_slowBound.xyz) - sg_slowBound.w;
-  return s * max(d * sg_stepFactor, min(d, outside));
+  float outside = length(p - sg_slow.xyz) - sg_slow.w;
+  return max(d * sg_stepLip, sg_stepScale * min(d, outside));
 }
 
 // The over-relaxation factor for the next step from the last two samples (Balint and Valasek 2018,
@@ -17,7 +33,7 @@ float sg_safeRadius(vec3 p, float d) {
 // overlap test in the march catches surfaces that are not planes; sg_overRelax caps the factor.
 float sg_relax(float radius, float prevRadius, float stepLength) {
   float slope = stepLength > 0.0 ? clamp((prevRadius - radius) / stepLength, 0.0, 1.0) : 1.0;
-  return min(2.0 / (1.0 + slope), clamp(sg_overRelax, 1.0, 2.0));
+  return min(2.0 / (1.0 + slope), sg_relaxMax);
 }
 
 // The hit threshold at path length `path`: epsilon, or the cone's radius there where that is larger
@@ -34,10 +50,13 @@ float sg_threshold(float cone, float path) {
 // (Keinert et al. 2014, "Enhanced Sphere Tracing", Algorithm 2), the factor chosen per step by
 // sg_relax. cone is the footprint of one pixel per unit distance; coneStart is the path length before
 // ro (reflected rays keep the footprint the primary ray had).
+// The loop holds only what every step needs: a software rasterizer (SwiftShader) runs the code of a
+// loop's body at every step whether a branch takes it or not (a branch never taken that evaluates
+// the scene made a loop a third slower), so the body has one evaluation and no rare paths. (A secant
+// finish near the surface, probes as iterations of this loop, saved 4 % of the evaluations and cost
+// a quarter of the frame.)
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneStart) {
-  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
-  bool relax = sg_overRelax > 1.0;
-  bool secant = true;
+  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10, false);
   float tFar = tmax;
 
   // A ground plane split off by the compiler (SG_GROUND): the march samples only the objects
@@ -87,158 +106,84 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneS
 #endif
   }
 
+  // A relaxed step that would end past the plane or the far limit (or, below, the bound's exit) is
+  // taken plain: the march stops there, where no fallback could take the step back, and a plain step
+  // skips nothing.
+  float limit = min(tPlane, tmax);
   float t = tmin;
   float prevRadius = 0.0;
-  float prevD = 1e10;
   float stepLength = 0.0;
   float sampleT = t;
-  float threshold = sg_epsilon;
-  // The last approach (below) probes the field between march samples. Its probes are iterations of
-  // this loop, so that the loop holds one evaluation of the scene: every call of sg_marchMap is a copy
-  // of the scene in the compiled program, and a software rasterizer (SwiftShader) runs a loop whose
-  // body holds three copies about a third slower per step even where no probe is taken. probe: 0 for
-  // a march sample, k for the k-th probe; probes do not count against sg_maxSteps (at most 4 a march).
-  int probe = 0;
-  int probes = 0;
-  float tq = t;
-  float ta = t;
-  float ga = 0.0;
-  float tb = t;
-  float fb = 0.0;
-  float gb = 0.0;
-  float marchD = 0.0;
-  float marchRadius = 0.0;
-#if SG_BOUNDS
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP + 4; i++) {
-    if (probe == 0 && i - probes >= sg_maxSteps) break;
-#else
+  // Hit when |f| is under the threshold at t (Keinert et al. 2014, section 3.2); without the cone it
+  // is the same at every step.
+  float threshold = sg_threshold(cone, coneStart + t);
+  sg_marchFloor = sg_marchFloorAt(threshold);
+#if !SG_BOUNDS
   // Samples before tEnter do not count against sg_maxSteps (so both ways have the same budget inside).
   int outside = 0;
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP + 4; i++) {
-    if (probe == 0 && i - probes - outside >= sg_maxSteps) break;
 #endif
-    vec3 p = ro + rd * (probe > 0 ? tq : t);
-    if (probe == 0) {
-      // Hit when |f| is under the threshold at t (Keinert et al. 2014, section 3.2).
-      threshold = sg_threshold(cone, coneStart + t);
-      sg_marchFloor = sg_marchFloorAt(threshold);
-    }
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
+#if SG_BOUNDS
+    if (i >= sg_stepLimit) break;
+#else
+    if (i - outside >= sg_stepLimit) break;
+#endif
+    vec3 p = ro + rd * t;
+#if SG_CONE
+    threshold = sg_threshold(cone, coneStart + t);
+    sg_marchFloor = sg_marchFloorAt(threshold);
+#endif
     float d = sg_marchMap(p, split);
     h.steps += 1.0;
-    float radius = 0.0;
-    if (probe > 0) {
-      // A probe of the last approach: a sample outside the surface within the threshold is the hit;
-      // else the bracket [ta, tb] shrinks (Illinois: the end that stays has its value halved).
-      probes++;
-      if (d >= 0.0 && d < sg_threshold(cone, coneStart + tq)) {
-        h.t = tq;
+    h.d = d;
+    sampleT = t;
+    // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
+    // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
+    // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
+    // (f < epsilon): stepping back along the ray would march behind its start to no end.
+    if (d < 0.0 && t <= tmin) {
+      if (i == 0 && coneStart == 0.0) {
+        sg_fieldSign = -sg_fieldSign;
+        d = -d;
         h.d = d;
-        h.hit = true;
-        return h;
-      }
-      if (probe == 1) {
-        fb = d;
-        gb = d;
-      } else if (d < 0.0) {
-        tb = tq;
-        fb = d;
-        gb = d;
-        ga *= 0.5;
       } else {
-        ta = tq;
-        ga = d;
-        gb *= 0.5;
-      }
-      if (fb <= 0.0 && probe < 4) {
-        tq = ta + (tb - ta) * ga / (ga - gb);
-        probe++;
-        continue;
-      }
-      // Discarded: the march goes on from the sample the probes started at, as if they had not been made.
-      probe = 0;
-      secant = false;
-      d = marchD;
-      radius = marchRadius;
-    } else {
-      h.d = d;
-      sampleT = t;
-      // A camera ray that starts inside a solid (the camera is in a shape): from here on the sample sees
-      // the solid's complement (sg_fieldSign), so the march, the normal and every effect find its inner
-      // walls. Any other ray that starts inside is a hit where it starts, as in the paper's loop
-      // (f < epsilon): stepping back along the ray would march behind its start to no end.
-      if (d < 0.0 && t <= tmin) {
-        if (i == 0 && coneStart == 0.0) {
-          sg_fieldSign = -sg_fieldSign;
-          d = -d;
-          h.d = d;
-        } else {
-          h.t = t;
-          h.hit = true;
-          return h;
-        }
-      }
-      radius = sg_safeRadius(p, abs(d));
-#if SG_BOUNDS
-      // Every sample lies in the bound (the march stops at its exit).
-      bool inside = true;
-#else
-      bool inside = t >= tEnter && t <= tLeave;
-      if (t < tEnter) outside++;
-#endif
-#if SG_GLOW
-      if (inside) h.closest = min(h.closest, abs(d));
-#endif
-      // Keinert et al. 2014: this sphere and the last one no longer overlap, so the relaxed step may have
-      // passed a surface: go back to where a plain step from the last sample lands and try again there.
-      if (relax && radius + prevRadius < stepLength) {
-        t += prevRadius - stepLength;
-        stepLength = prevRadius;
-        if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-        continue;
-      }
-      if (inside && abs(d) < threshold) {
         h.t = t;
         h.hit = true;
         return h;
       }
-      // The last approach, where sphere tracing closes in on a surface by a constant factor per step
-      // (slowly for grazing rays): a secant step to where the last two samples say f is 0, then regula
-      // falsi while the probe lands inside (the Illinois variant: Dowell and Jarratt 1971), up to 4
-      // probes. Only a sample outside the surface and within the threshold is a hit (inside, f can touch
-      // 0 where two solids share a face, with no surface there); a probe that lands outside (the ray is
-      // passing a silhouette, or the surface curves away) or does not converge is discarded, and the
-      // march goes on from t as if it had not been made: no miss becomes a hit. Not where the field may
-      // overestimate (inside sg_slowBound: fractal estimates), whose slope says little.
-      if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
-        float jump = d * stepLength / (prevD - d);
-#if SG_BOUNDS
-        if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
-#else
-        if (jump < 8.0 * d && t + jump <= min(tLeave, tPlane)) {
-#endif
-          // f(ta) > 0 > fb once bracketing; ga and gb are the values the chord uses.
-          ta = t;
-          ga = d;
-          tb = t + jump;
-          tq = tb;
-          probe = 1;
-          marchD = d;
-          marchRadius = radius;
-          continue;
-        }
-      }
     }
-    float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;
-    // A relaxed step that would end past the plane, the bound's exit or the far limit is taken plain:
-    // the march stops there, where no fallback could take the step back, and a plain step skips nothing.
-    float limit = min(tPlane, tmax);
-#if !SG_BOUNDS
-    if (tLeave >= t) limit = min(limit, tLeave);
+    float radius = sg_safeRadius(p, abs(d));
+#if SG_BOUNDS
+    // Every sample lies in the bound (the march stops at its exit).
+    bool inside = true;
+#else
+    bool inside = t >= tEnter && t <= tLeave;
+    if (t < tEnter) outside++;
 #endif
+#if SG_GLOW
+    if (inside) h.closest = min(h.closest, abs(d));
+#endif
+    // Keinert et al. 2014: this sphere and the last one no longer overlap, so the relaxed step may have
+    // passed a surface: go back to where a plain step from the last sample lands and try again there.
+    // (Only a relaxed step can fail this: a plain one is at most the last radius.)
+    if (radius + prevRadius < stepLength) {
+      t += prevRadius - stepLength;
+      stepLength = prevRadius;
+      continue;
+    }
+    if (inside && abs(d) < threshold) {
+      h.t = t;
+      h.hit = true;
+      return h;
+    }
+    float omega = sg_relax(radius, prevRadius, stepLength);
+#if SG_BOUNDS
     if (t + radius * omega > limit) omega = 1.0;
+#else
+    if (t + radius * omega > (tLeave >= t ? min(limit, tLeave) : limit)) omega = 1.0;
+#endif
     stepLength = (d < 0.0 ? -radius : radius) * omega;
     prevRadius = radius;
-    prevD = d;
     // The plane before the next sample (or before the entry): it is the hit.
     if (split && t + stepLength >= tPlane) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
 #if !SG_BOUNDS
@@ -246,7 +191,6 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneS
       // Land on the entry and start afresh, as the march with the bounds option starts there.
       t = tEnter;
       prevRadius = 0.0;
-      prevD = 1e10;
       stepLength = 0.0;
       continue;
     }

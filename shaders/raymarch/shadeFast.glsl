@@ -16,6 +16,16 @@ vec4 sg_normal(vec3 p, float h) {
   return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / (4.0 * h));
 }
 
+// The normal where a march hit: on the split-off ground plane (sg_groundHit) the plane's, which is
+// the field's gradient there, four evaluations fewer for every ground pixel (as a shader written by
+// hand does it); elsewhere sg_normal's.
+vec3 sg_surfaceNormal(vec3 p, float h, SgHit hit) {
+#ifdef SG_GROUND
+  if (hit.ground) return sg_fieldSign * sceneGround().xyz;
+#endif
+  return sg_normal(p, h).xyz;
+}
+
 // The field at p + R n, R = 5 delta (the outermost AO sample): a ball of its safe radius around that
 // point holds no surface, which lets AO stop early and the soft shadow and the reflected ray skip
 // their start. A ball is vec2(R, field at p + R n).
@@ -33,16 +43,19 @@ float sg_ambientOcclusion(vec3 p, vec3 n, float outer) {
   float fj = outer;
   float xj = 5.0 * sg_aoStep;
   float sum = (xj - fj) / 32.0;
+  // w = 2^-i, doubled per sample instead of exp2 (a polynomial in a software rasterizer).
+  float w = 1.0 / 16.0;
   for (int j = SG_ZERO; j < 4; j++) {
-    int i = 4 - j;
+    float i = float(4 - j);
     // Sums over the inner samples m = 1..i of 2^-m and of 2^-m x_m.
-    float wi = 1.0 - exp2(-float(i));
-    float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
+    float wi = 1.0 - w;
+    float wx = sg_aoStep * (2.0 - (i + 2.0) * w);
     if (sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
-    float x = float(i) * sg_aoStep;
+    float x = i * sg_aoStep;
     fj = sg_map(p + n * x);
     xj = x;
-    sum += exp2(-float(i)) * (x - fj);
+    sum += w * (x - fj);
+    w *= 2.0;
   }
   return clamp(1.0 - sg_aoStrength * sum, 0.0, 1.0);
 }

@@ -165,17 +165,22 @@ test('every culling style draws the 64-shape scaling scene as the plain union (e
     if (!baked.ok) throw new Error('the scaling scene does not compile');
     return baked;
   };
+  // A march stops anywhere within epsilon of the surface, and lazy culling takes other steps than the
+  // plain union, so at the default 0.0005 two styles shade points up to that far apart: at the
+  // boxes' edges, where the normal turns within that distance, 5 levels apart. A tenth of it keeps
+  // the comparison about culling.
+  const HIT_BAND = 5e-5;
   const draw = (culling: Partial<CullStyle>, counting = false) => {
     const baked = compiled(culling);
     const scene = counting ? countingScene(baked, scaling, 0) : bakedScene(baked, scaling);
-    return harness.render({ scene, camera: scaling.camera, size, time: 0, options: counting ? { countEvals: true } : {} });
+    return harness.render({ scene, camera: scaling.camera, size, time: 0, options: counting ? { countEvals: true } : { epsilon: HIT_BAND } });
   };
   const plain = await draw(CULL_STYLES.none);
   // The scene is in view: most of the picture is shapes, not sky.
   expect(new Set(pixels.map(([x, y]) => rgb(plain, x, y).join())).size).toBeGreaterThan(200);
   // Exact culling gives the plain union's distances, so the same picture; lazy culling (the default:
   // the march takes a far group's bound for its distance) takes other steps, so hits land elsewhere
-  // within the threshold: a channel level at most, in few pixels.
+  // within the threshold (HIT_BAND): a channel level at most, in few pixels.
   for (const [name, style] of Object.entries(CULL_STYLES)) {
     if (name === 'none') continue;
     const d = diffStats(await draw(style), plain, pixels);

@@ -162,6 +162,7 @@ struct SgHit {
   float steps;
   float closest;
   float d;
+  bool ground;
 };
 
 SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float tFar) {
@@ -169,6 +170,7 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
   h.t = tPlane;
   h.d = dot(ro + rd * tPlane, ground.xyz) - ground.w;
   h.hit = true;
+  h.ground = true;
   return h;
 }
 
@@ -187,15 +189,27 @@ float sg_marchFloorAt(float threshold) {
   return 16.0 * threshold;
 }
 
+float sg_stepScale = 1.0;
+float sg_stepLip = 1.0;
+vec4 sg_slow = vec4(0.0);
+float sg_relaxMax = 1.0;
+int sg_stepLimit = 0;
+void sg_loadFast() {
+  sg_stepScale = clamp(sg_smoothing, 0.1, 1.0);
+  sg_stepLip = sg_stepScale * sg_stepFactor;
+  sg_slow = sg_slowBound;
+  sg_relaxMax = clamp(sg_overRelax, 1.0, 2.0);
+  sg_stepLimit = sg_maxSteps;
+}
+
 float sg_safeRadius(vec3 p, float d) {
-  float s = clamp(sg_smoothing, 0.1, 1.0);
-  float outside = length(p - sg_slowBound.xyz) - sg_slowBound.w;
-  return s * max(d * sg_stepFactor, min(d, outside));
+  float outside = length(p - sg_slow.xyz) - sg_slow.w;
+  return max(d * sg_stepLip, sg_stepScale * min(d, outside));
 }
 
 float sg_relax(float radius, float prevRadius, float stepLength) {
   float slope = stepLength > 0.0 ? clamp((prevRadius - radius) / stepLength, 0.0, 1.0) : 1.0;
-  return min(2.0 / (1.0 + slope), clamp(sg_overRelax, 1.0, 2.0));
+  return min(2.0 / (1.0 + slope), sg_relaxMax);
 }
 
 float sg_threshold(float cone, float path) {
@@ -203,9 +217,7 @@ float sg_threshold(float cone, float path) {
 }
 
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneStart) {
-  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
-  bool relax = sg_overRelax > 1.0;
-  bool secant = true;
+  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10, false);
   float tFar = tmax;
   bool split = false;
   vec4 ground = vec4(0.0, 1.0, 0.0, 0.0);
@@ -224,109 +236,47 @@ SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float cone, float coneS
     tmin = tEnter;
     tmax = tLeave;
   }
+  float limit = min(tPlane, tmax);
   float t = tmin;
   float prevRadius = 0.0;
-  float prevD = 1e10;
   float stepLength = 0.0;
   float sampleT = t;
-  float threshold = sg_epsilon;
-  int probe = 0;
-  int probes = 0;
-  float tq = t;
-  float ta = t;
-  float ga = 0.0;
-  float tb = t;
-  float fb = 0.0;
-  float gb = 0.0;
-  float marchD = 0.0;
-  float marchRadius = 0.0;
-  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP + 4; i++) {
-    if (probe == 0 && i - probes >= sg_maxSteps) break;
-    vec3 p = ro + rd * (probe > 0 ? tq : t);
-    if (probe == 0) {
-      threshold = sg_threshold(cone, coneStart + t);
-      sg_marchFloor = sg_marchFloorAt(threshold);
-    }
+  float threshold = sg_threshold(cone, coneStart + t);
+  sg_marchFloor = sg_marchFloorAt(threshold);
+  for (int i = SG_ZERO; i < SG_MAX_STEPS_CAP; i++) {
+    if (i >= sg_stepLimit) break;
+    vec3 p = ro + rd * t;
     float d = sg_marchMap(p, split);
     h.steps += 1.0;
-    float radius = 0.0;
-    if (probe > 0) {
-      probes++;
-      if (d >= 0.0 && d < sg_threshold(cone, coneStart + tq)) {
-        h.t = tq;
+    h.d = d;
+    sampleT = t;
+    if (d < 0.0 && t <= tmin) {
+      if (i == 0 && coneStart == 0.0) {
+        sg_fieldSign = -sg_fieldSign;
+        d = -d;
         h.d = d;
-        h.hit = true;
-        return h;
-      }
-      if (probe == 1) {
-        fb = d;
-        gb = d;
-      } else if (d < 0.0) {
-        tb = tq;
-        fb = d;
-        gb = d;
-        ga *= 0.5;
       } else {
-        ta = tq;
-        ga = d;
-        gb *= 0.5;
-      }
-      if (fb <= 0.0 && probe < 4) {
-        tq = ta + (tb - ta) * ga / (ga - gb);
-        probe++;
-        continue;
-      }
-      probe = 0;
-      secant = false;
-      d = marchD;
-      radius = marchRadius;
-    } else {
-      h.d = d;
-      sampleT = t;
-      if (d < 0.0 && t <= tmin) {
-        if (i == 0 && coneStart == 0.0) {
-          sg_fieldSign = -sg_fieldSign;
-          d = -d;
-          h.d = d;
-        } else {
-          h.t = t;
-          h.hit = true;
-          return h;
-        }
-      }
-      radius = sg_safeRadius(p, abs(d));
-      bool inside = true;
-      if (relax && radius + prevRadius < stepLength) {
-        t += prevRadius - stepLength;
-        stepLength = prevRadius;
-        if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
-        continue;
-      }
-      if (inside && abs(d) < threshold) {
         h.t = t;
         h.hit = true;
         return h;
       }
-      if (secant && inside && d > 0.0 && d < 16.0 * threshold && prevD > d && stepLength > 0.0 && length(p - sg_slowBound.xyz) > sg_slowBound.w) {
-        float jump = d * stepLength / (prevD - d);
-        if (jump < 8.0 * d && t + jump <= min(tmax, tPlane)) {
-          ta = t;
-          ga = d;
-          tb = t + jump;
-          tq = tb;
-          probe = 1;
-          marchD = d;
-          marchRadius = radius;
-          continue;
-        }
-      }
     }
-    float omega = relax ? sg_relax(radius, prevRadius, stepLength) : 1.0;
-    float limit = min(tPlane, tmax);
+    float radius = sg_safeRadius(p, abs(d));
+    bool inside = true;
+    if (radius + prevRadius < stepLength) {
+      t += prevRadius - stepLength;
+      stepLength = prevRadius;
+      continue;
+    }
+    if (inside && abs(d) < threshold) {
+      h.t = t;
+      h.hit = true;
+      return h;
+    }
+    float omega = sg_relax(radius, prevRadius, stepLength);
     if (t + radius * omega > limit) omega = 1.0;
     stepLength = (d < 0.0 ? -radius : radius) * omega;
     prevRadius = radius;
-    prevD = d;
     if (split && t + stepLength >= tPlane) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
     t += stepLength;
     if (t > tmax) return sg_groundHit(h, ro, rd, tPlane, ground, tFar);
@@ -346,6 +296,11 @@ vec4 sg_normal(vec3 p, float h) {
   return vec4(len > 0.0 ? g / len : vec3(0.0, 1.0, 0.0), len / (4.0 * h));
 }
 
+vec3 sg_surfaceNormal(vec3 p, float h, SgHit hit) {
+  if (hit.ground) return sg_fieldSign * sceneGround().xyz;
+  return sg_normal(p, h).xyz;
+}
+
 float sg_normalBall(vec3 p, vec3 n) {
   return sg_map(p + n * (5.0 * sg_aoStep));
 }
@@ -355,15 +310,17 @@ float sg_ambientOcclusion(vec3 p, vec3 n, float outer) {
   float fj = outer;
   float xj = 5.0 * sg_aoStep;
   float sum = (xj - fj) / 32.0;
+  float w = 1.0 / 16.0;
   for (int j = SG_ZERO; j < 4; j++) {
-    int i = 4 - j;
-    float wi = 1.0 - exp2(-float(i));
-    float wx = sg_aoStep * (2.0 - float(i + 2) * exp2(-float(i)));
+    float i = float(4 - j);
+    float wi = 1.0 - w;
+    float wx = sg_aoStep * (2.0 - (i + 2.0) * w);
     if (sg_aoStrength * ((lip * xj - fj) * wi + (1.0 - lip) * wx) < 0.002) break;
-    float x = float(i) * sg_aoStep;
+    float x = i * sg_aoStep;
     fj = sg_map(p + n * x);
     xj = x;
-    sum += exp2(-float(i)) * (x - fj);
+    sum += w * (x - fj);
+    w *= 2.0;
   }
   return clamp(1.0 - sg_aoStrength * sum, 0.0, 1.0);
 }
@@ -467,7 +424,7 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
     path += h.t;
     vec3 p = ro + rd * h.t;
     float hitEps = sg_threshold(cone, path);
-    vec3 n = sg_normal(p, max(0.5 * hitEps, 1e-4)).xyz;
+    vec3 n = sg_surfaceNormal(p, max(0.5 * hitEps, 1e-4), h);
     float lift = max(4.0 * hitEps, 0.002);
     float onto = min(sg_safeRadius(p, abs(h.d)), hitEps);
     if (h.d < 0.0) onto = -onto;
@@ -495,6 +452,7 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
 
 vec3 sg_sample(vec2 px, vec2 lens) {
   sg_fieldSign = 1.0;
+  sg_loadFast();
   vec3 fw = normalize(sg_target - sg_eye);
   vec3 right = normalize(cross(fw, sg_up));
   vec3 up = cross(right, fw);

@@ -155,6 +155,7 @@ struct SgHit {
   float steps;
   float closest;
   float d;
+  bool ground;
 };
 
 SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float tFar) {
@@ -162,6 +163,7 @@ SgHit sg_groundHit(SgHit h, vec3 ro, vec3 rd, float tPlane, vec4 ground, float t
   h.t = tPlane;
   h.d = dot(ro + rd * tPlane, ground.xyz) - ground.w;
   h.hit = true;
+  h.ground = true;
   return h;
 }
 
@@ -185,7 +187,7 @@ float sg_threshold(float cone, float path) {
 }
 
 SgHit sg_march(vec3 ro, vec3 rd, float tmin, float tmax, float path) {
-  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10);
+  SgHit h = SgHit(tmax, false, 0.0, 1e10, 1e10, false);
   float tFar = tmax;
   bool split = false;
   vec4 ground = vec4(0.0, 1.0, 0.0, 0.0);

@@ -72,13 +72,16 @@ describe('assembleShader', () => {
   it('holds only the code of its variant', () => {
     const fast = check('webgl2', DEFAULT_FEATURES);
     const classic = check('webgl2', { ...DEFAULT_FEATURES, classic: true });
-    // The fast march over-relaxes and finishes by secant steps; the classic one steps 0.7 f.
+    // The fast march over-relaxes; the classic one steps 0.7 f.
     expect(fast).toContain('sg_relax(radius, prevRadius, stepLength)');
-    expect(fast).toContain('tq = ta + (tb - ta) * ga / (ga - gb);');
-    // The secant probes are iterations of the march loop: the march holds one copy of the scene
-    // (each call of sg_marchMap is one; SwiftShader draws a loop with three about a third slower).
+    // The march holds one copy of the scene (each call of sg_marchMap is one) and no secant finish
+    // (SwiftShader runs a loop's whole body at every step: it cost a quarter of the frame).
     const march = fast.slice(fast.indexOf('SgHit sg_march('), fast.indexOf('vec4 sg_normal('));
     expect(march.match(/sg_marchMap\(/g)?.length).toBe(1);
+    expect(march).not.toContain('probe');
+    // Uniforms the loops read are copied to globals once a sample (sg_loadFast).
+    expect(fast).toContain('sg_stepLip = sg_stepScale * sg_stepFactor;');
+    expect(march).not.toContain('sg_maxSteps');
     expect(fast).not.toContain('SG_CLASSIC_STEP * abs(d)');
     expect(classic).toContain('float radius = SG_CLASSIC_STEP * abs(d);');
     expect(classic).not.toContain('sg_relax(radius, prevRadius, stepLength)');
