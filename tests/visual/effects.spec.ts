@@ -164,7 +164,10 @@ function band(kind: Hit['kind'], r: number, keep: (x: number, y: number) => bool
     if (x < r || y < r || x >= W - r || y >= H - r || !keep(x, y)) return false;
     let inside = false;
     let outside = false;
-    for (let dy = -r; dy <= r; dy++) for (let dx = -r; dx <= r; dx++) (at(x + dx, y + dy).kind === kind ? (inside = true) : (outside = true));
+    for (let dy = -r; dy <= r; dy++) for (let dx = -r; dx <= r; dx++) {
+      if (at(x + dx, y + dy).kind === kind) inside = true;
+      else outside = true;
+    }
     return inside && outside;
   });
 }

@@ -101,7 +101,7 @@ export const FAULTS: readonly Fault[] = [
     make: (ctx) => {
       const { doc, from } = base(ctx);
       if (ctx.rng.chance(0.5)) return { note: `${from}: ${m.nonFinite(ctx.rng, doc)} (object)`, input: { type: 'object', value: doc }, expect: { ok: false } };
-      const path = ctx.rng.pick(m.locations(doc).filter((p) => typeof p.reduce<any>((o, k) => o[k], doc) === 'number'));
+      const path = ctx.rng.pick(m.locations(doc).filter((p) => typeof p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) === 'number'));
       m.setAt(doc, path, '__fuzz_marker_number__');
       const text = JSON.stringify(doc).replace('"__fuzz_marker_number__"', ctx.rng.pick(['1e999', '-1e999']));
       return { note: `${from}: ${path.join('.')} written as 1e999 (text)`, input: { type: 'text', text }, expect: { ok: false } };

@@ -4,6 +4,7 @@ import { decodeValue, encodeValue } from './fixtures.js';
 describe('fuzz fixtures', () => {
   it('keep what JSON cannot: NaN, -0, undefined, holes, shared and cyclic references, own __proto__ keys', () => {
     const shared = { x: NaN };
+    // eslint-disable-next-line no-sparse-arrays -- the hole is one of the values under test
     const value: Record<string, unknown> = { a: shared, b: shared, c: [1, , -0], d: undefined, e: Infinity, n: 10n, proto: JSON.parse('{"__proto__": {"p": 1}}') };
     value.self = value;
     const back = decodeValue(JSON.parse(JSON.stringify(encodeValue(value)))) as typeof value;

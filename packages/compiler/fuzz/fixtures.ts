@@ -128,11 +128,11 @@ export function decodeValue(table: Entry[]): unknown {
   });
   table.forEach((e, i) => e[0] === 'boxed' && (values[i] = Object(values[e[1]])));
   table.forEach((e, i) => {
-    const v = values[i] as any;
-    if (e[0] === 'map') for (const [k, x] of e[1]) v.set(values[k], values[x]);
-    else if (e[0] === 'set') for (const x of e[1]) v.add(values[x]);
-    else if (e[0] === 'array') for (const [k, x] of e[2]) v[k] = values[x];
-    else if (e[0] === 'object') fill(v, e[2], values);
+    const v = values[i];
+    if (e[0] === 'map') for (const [k, x] of e[1]) (v as Map<unknown, unknown>).set(values[k], values[x]);
+    else if (e[0] === 'set') for (const x of e[1]) (v as Set<unknown>).add(values[x]);
+    else if (e[0] === 'array') for (const [k, x] of e[2]) (v as unknown[])[k] = values[x];
+    else if (e[0] === 'object') fill(v as object, e[2], values);
   });
   // Freeze last: a frozen object's children must be filled in first.
   table.forEach((e, i) => e[0] === 'object' && e[3] && Object.freeze(values[i]));

@@ -30,7 +30,7 @@ export function shuffleKeys(rng: Rng, value: unknown): unknown {
 }
 
 const objectLocations = (doc: unknown) => [[], ...locations(doc)].filter((p) => {
-  const v = p.reduce<any>((o, k) => o[k], doc);
+  const v = p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc);
   return v !== null && typeof v === 'object' && !Array.isArray(v);
 });
 
@@ -42,7 +42,7 @@ export function withKeyInText(rng: Rng, doc: Doc, key: string): string {
   const marker = '__fuzz_marker_key__';
   const path = rng.pick(objectLocations(doc));
   const value = rng.pick<unknown>([{ polluted: true }, 1, 'x', [1, 2, 3], { x: { polluted: true } }]);
-  const target = path.reduce<any>((o, k) => o[k], doc);
+  const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<string, unknown>;
   target[marker] = value;
   return jsonText(rng, doc).replace(`"${marker}"`, JSON.stringify(key));
 }

@@ -37,6 +37,7 @@ const throwingProxy = () =>
 /** Odd values for one place in a document. */
 const ODD: readonly [string, () => unknown][] = [
   ['undefined', () => undefined],
+  // eslint-disable-next-line no-sparse-arrays -- the hole is the hostile value under test
   ['a sparse array', () => [1, , 3]],
   ['an array of length 10^9 with no elements', () => new Array(1e9)],
   ['a Date', () => new Date(0)],
@@ -57,7 +58,7 @@ const ODD: readonly [string, () => unknown][] = [
 export function jsOnlyValue(rng: Rng, doc: Doc): { note: string; value: unknown; throwsOnRead?: boolean } {
   const paths = locations(doc);
   const objectPaths = paths.filter((p) => {
-    const v = p.reduce<any>((o, k) => o[k], doc);
+    const v = p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc);
     return v !== null && typeof v === 'object' && !Array.isArray(v);
   });
   const r = rng.int(9);
@@ -69,7 +70,7 @@ export function jsOnlyValue(rng: Rng, doc: Doc): { note: string; value: unknown;
   }
   if (r === 3) {
     const path = rng.pick(objectPaths);
-    const v = path.reduce<any>((o, k) => o[k], doc);
+    const v = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc);
     setAt(doc, path, Object.assign(Object.create(null), v));
     return { note: `a null-prototype object at ${path.join('.')}`, value: doc };
   }
@@ -94,7 +95,7 @@ export function jsOnlyValue(rng: Rng, doc: Doc): { note: string; value: unknown;
   }
   if (r === 6) {
     const path = rng.pick(objectPaths.length > 0 ? objectPaths : [[]]);
-    const target = path.reduce<any>((o, k) => o[k], doc);
+    const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<string, unknown>;
     const loop = rng.pick<[string, unknown]>([
       ['the document', doc],
       ['itself', target],
@@ -105,7 +106,7 @@ export function jsOnlyValue(rng: Rng, doc: Doc): { note: string; value: unknown;
   }
   if (r === 7) {
     const path = rng.pick([[], ...objectPaths]);
-    const target = path.reduce<any>((o, k) => o[k], doc);
+    const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<string, unknown>;
     const key = rng.pick([...Object.keys(target), 'extra']);
     throwingGetter(target, key);
     return { note: `a throwing getter for ${[...path, key].join('.')}`, value: doc, throwsOnRead: true };

@@ -27,7 +27,7 @@ export function locations(root: unknown): Path[] {
 }
 
 const parentOf = (root: unknown, path: Path): Record<string | number, unknown> =>
-  path.slice(0, -1).reduce<any>((v, k) => v[k], root) as Record<string | number, unknown>;
+  path.slice(0, -1).reduce<unknown>((v, k) => (v as Record<string | number, unknown>)[k], root) as Record<string | number, unknown>;
 
 /** Sets the value at `path` (which must exist up to its last segment). */
 export function setAt(root: unknown, path: Path, value: unknown): void {

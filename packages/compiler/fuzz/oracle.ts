@@ -132,6 +132,7 @@ export function diagnosticProblems(d: Diagnostic, raw: unknown, inputType: FuzzI
   if (msg.length < 10 || msg.length > 400) out.push(`message of ${msg.length} characters`);
   if (!/^[A-Z"(]/.test(msg) && !msg.startsWith(path)) out.push('message does not start a sentence');
   if (!msg.endsWith('.')) out.push('message does not end with a full stop');
+  // eslint-disable-next-line no-control-regex -- control characters are exactly what this check looks for
   if (/[\u0000-\u001f\u007f-\u009f]/.test(msg) || /[\u0000-\u001f]/.test(path)) out.push('control characters in the message or path');
   // Quoted text comes from the file (a JSON error quotes it), so only the words around it are checked.
   const words = msg.replace(/"(?:[^"\\]|\\.)*"|'[^']*'/g, '""');

@@ -44,6 +44,7 @@ describe('compileGraph properties', () => {
     const mutated = documentArb.chain((doc) =>
       fc.tuple(fc.constant(doc), fc.nat(), json).map(([d, i, v]) => {
         const copy = structuredClone(d) as unknown as Record<string, unknown>;
+        // eslint-disable-next-line @typescript-eslint/no-explicit-any -- each mutation writes anywhere in an untyped copy
         const paths: ((c: Record<string, any>) => void)[] = [
           (c) => (c.nodes[i % c.nodes.length].kind = v),
           (c) => (c.nodes[i % c.nodes.length].params = v),

@@ -63,6 +63,7 @@ function holdsMoreContainers(text: string, limit: number): boolean {
 
 /** The engine's JSON error quotes the file: escape its newlines, control characters and byte order marks. */
 const printable = (message: string): string =>
+  // eslint-disable-next-line no-control-regex -- control characters are what gets escaped
   message.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029\ufeff]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
 
 /** The UTF-8 size of `text`, counted only as far as `limit` (a string of n code units takes n to 3n bytes). */

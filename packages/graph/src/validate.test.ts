@@ -187,6 +187,7 @@ describe('validateGraph on hostile documents', () => {
   });
 
   it('writes messages a user can read for bad keys, long keys, control characters and wrong types', () => {
+    // eslint-disable-next-line @typescript-eslint/no-explicit-any -- the test writes bad values anywhere in the document
     const doc = base() as unknown as Record<string, any>;
     doc.nodes[0].params = { radius: 1, Radius: 2 };
     doc.nodes[1].params['x'.repeat(100)] = 1;

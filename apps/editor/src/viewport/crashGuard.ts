@@ -139,7 +139,7 @@ export function createCrashGuard(storage: MarkerStorage | null, options: CrashGu
     arm(doc) {
       seq++;
       armed = true;
-      let text: string | null = null;
+      let text: string | null;
       try {
         text = serializeForSave(doc);
       } catch {

@@ -22,7 +22,6 @@ const args = (k: Prim, over: Args = {}): Args => ({
 });
 const rng = (seed: number) => () => (seed = (seed * 16807) % 2147483647) / 2147483647;
 const randomIn = (rand: () => number, c: Vec3, r: number): Vec3 => [0, 1, 2].map((j) => c[j] + (rand() * 2 - 1) * r) as Vec3;
-const lerp3 = (a: Vec3, b: Vec3, t: number): Vec3 => [0, 1, 2].map((j) => a[j] + (b[j] - a[j]) * t) as Vec3;
 const glslOf = (fn: string) => readFileSync(new URL(`../../../../../shaders/lib/fractals/${fn}.glsl`, import.meta.url), 'utf8');
 
 /**
