@@ -1,7 +1,8 @@
 import type { IrMaterial, IrScene, IrShape, IrUnion, IrValue, IrValueNode } from '../ir/types.js';
-import { glslFloat, glslLiteral } from './format.js';
-import type { CullingPlan, CullSlot, CullStep, CullTest } from '../plan/cullPlan.js';
+import { glslLiteral } from './format.js';
+import type { CullingPlan, CullSlot } from '../plan/cullPlan.js';
 import type { GroundSplit } from '../plan/ground.js';
+import { writeUnion } from './unionGlsl.js';
 import { SceneWriter, type FunctionWriter, type Line } from './writer.js';
 
 export type { Line } from './writer.js';
@@ -241,111 +242,21 @@ function materialVar(f: FunctionContext, s: IrMaterial): string {
   return name;
 }
 
-/** What the steps of one union's plan write into: its point, result variables and lazy flag. */
-interface UnionContext {
-  f: FunctionContext;
-  u: IrUnion;
-  p: string;
-  d: string;
-  m: string;
-  lazy: boolean;
-}
-
-/** A union as its culling plan's steps (plan/cullPlan.ts; evaluateIr in eval/cpu.ts runs the same steps). */
+/** A union: its plan's steps (emit/unionGlsl.ts), each child written by `shape` at the union's point. */
 function union(f: FunctionContext, u: IrUnion, p: string): Result {
-  const plan = f.scene.options.culling.plans.get(u)!;
-  const d = f.w.fresh('d');
-  const m = f.mode === 'material' ? f.w.fresh('m') : 'sg_defaultMaterial';
-  f.w.line(`float ${d} = 1e10;`, u.id);
-  if (f.mode === 'material') f.w.line(`vec4 ${m} = sg_defaultMaterial;`, u.id);
-  // Lazy (the outer unions' distance functions): a picked group farther than sg_lazyFloor and than
-  // sg_lazy times its size is not entered; its bound distance stands for it, which is no more than
-  // the distance to anything in it, and ends the loop (see common.glsl; off unless a template
-  // sets sg_lazy, so the CPU evaluator and exported snippets are exact).
-  writeSteps({ f, u, p, d, m, lazy: f.mode !== 'material' && plan.lazy }, plan.steps);
-  return { d, m };
-}
-
-function writeSteps(c: UnionContext, steps: readonly CullStep[]): void {
-  for (const step of steps) {
-    if (step.kind === 'take') take(c, step.shape);
-    // A lone bound is a plain test; two or more are visited by a loop that picks the nearest
-    // unvisited one each time, so that every child's code is written once.
-    else if (step.order === 'fixed' || step.tests.length === 1) step.tests.forEach((t) => writeTest(c, t));
-    else writeNearestLoop(c, step.tests);
-  }
-}
-
-/** Keeps `child` where it is nearer than the best so far (sdObjects leaves the ground plane out). */
-function take(c: UnionContext, child: IrShape): void {
-  const { f, u, d, m } = c;
-  const ground = f.scene.options.ground;
-  if (f.mode === 'objects' && u === ground?.union && child === ground.child) return;
-  const r = shape(f, child, c.p);
-  if (f.mode !== 'material') f.w.line(`${d} = min(${d}, ${r.d});`, u.id);
-  else f.w.line(`if (${r.d} < ${d}) { ${d} = ${r.d}; ${m} = ${r.m}; }`, u.id);
-}
-
-/** A test's steps in a scope of their own: what they declare is not visible after the test. */
-function writeBody(c: UnionContext, test: CullTest): void {
-  c.f.w.scope(() => writeSteps(c, test.steps));
-}
-
-function writeTest(c: UnionContext, test: CullTest): void {
-  c.f.w.block(`if (${boundDistance(c, test.slot)} < ${c.d}) {`, c.u.id, () => writeBody(c, test));
-}
-
-/** Visits the tests nearest bound first until the nearest left is no closer than the best so far. */
-function writeNearestLoop(c: UnionContext, tests: readonly CullTest[]): void {
-  const { f, u, d } = c;
-  const w = f.w;
-  const near = tests.map((test) => {
-    const name = w.fresh('c');
-    w.line(`float ${name} = ${boundDistance(c, test.slot)};`, u.id);
-    return name;
-  });
-  const k = w.fresh('k');
-  const nearest = w.fresh('n');
-  w.block(`for (int ${k} = SG_ZERO; ${k} < ${tests.length}; ${k}++) {`, u.id, () => {
-    w.line(`float ${nearest} = ${near.reduce((a, b) => `min(${a}, ${b})`)};`, u.id);
-    w.line(`if (!(${nearest} < ${d})) break;`, u.id);
-    tests.forEach((test, i) => {
-      const last = i === tests.length - 1;
-      w.line(`${i === 0 ? '' : '} else '}${last ? '{' : `if (${nearest} == ${near[i]}) {`}`, u.id);
-      w.indented(() => {
-        w.line(`${near[i]} = 1e20;`, u.id);
-        if (c.lazy) {
-          const far = `${nearest} > sg_lazyFloor && ${nearest} > sg_lazy * ${boundSize(c, test.slot)}`;
-          w.block(`if (${far}) ${d} = min(${d}, ${nearest}); else {`, u.id, () => writeBody(c, test));
-        } else writeBody(c, test);
-      });
-    });
-    w.line('}', u.id);
-  });
-  f.scene.usesCullLoop = true;
-}
-
-/** `sg_B[index]` as GLSL, or its baked value: xyz or w. */
-function bound(c: UnionContext, index: number, part: 'xyz' | 'w'): string {
-  const baked = c.f.scene.baked;
-  if (!baked) return `sg_B[${index}].${part}`;
-  const o = index * 4;
-  return part === 'w'
-    ? glslFloat(baked[o + 3])
-    : `vec3(${glslFloat(baked[o])}, ${glslFloat(baked[o + 1])}, ${glslFloat(baked[o + 2])})`;
-}
-
-/**
- * Distance from the union's point to a slot's bound (a lower bound on the distance to what it
- * encloses): to a sphere, or to a rounded box, as sdBox less the rounding (Quilez, "Distance functions").
- */
-function boundDistance(c: UnionContext, { index: i, box }: CullSlot): string {
-  if (!box) return `length(${c.p} - ${bound(c, i, 'xyz')}) - ${bound(c, i, 'w')}`;
-  c.f.scene.library.add('sdBox');
-  return `sdBox(${c.p} - ${bound(c, i, 'xyz')}, ${bound(c, i + 1, 'xyz')}) - ${bound(c, i, 'w')}`;
-}
-
-/** The size of a slot's bound: a sphere's radius, a rounded box's half diagonal plus rounding. */
-function boundSize(c: UnionContext, { index: i, box }: CullSlot): string {
-  return bound(c, box ? i + 1 : i, 'w');
+  const { options } = f.scene;
+  const ground = options.ground;
+  return writeUnion(
+    {
+      w: f.w,
+      scene: f.scene,
+      plan: options.culling.plans.get(u)!,
+      material: f.mode === 'material',
+      // sdObjects is sdScene without the ground plane.
+      leaveOut: f.mode === 'objects' && u === ground?.union ? ground.child : null,
+      evaluate: (child) => shape(f, child, p),
+    },
+    u,
+    p,
+  );
 }
