@@ -4,8 +4,7 @@
  * with the field sampled by the renderer's GPU sampler (WebGL2 float targets), then the file written.
  * Written against globalThis so that it type-checks with the CLI's Node libraries.
  */
-import { createSceneField } from '@sdfgraph/compiler';
-import { cpuSampler, meshDocument, writeMesh, MeshError, type FieldSampler } from '@sdfgraph/mesh';
+import { meshDocument, writeMesh, MeshError, type FieldSampler } from '@sdfgraph/mesh';
 import { createGpuSampler } from '@sdfgraph/renderer/mesh';
 import type { MeshPageReply, MeshPageRequest } from './protocol.js';
 
@@ -13,18 +12,14 @@ async function sdfMesh(req: MeshPageRequest): Promise<MeshPageReply> {
   const t0 = performance.now();
   let gpu: ReturnType<typeof createGpuSampler> | null = null;
   try {
-    gpu = createGpuSampler(req.doc, {}, { time: req.options.time ?? 0 });
+    // 'cpu': the mesher's own CPU field in this page, a baseline measured under the same conditions.
+    gpu = req.sampler === 'gpu' ? createGpuSampler(req.doc, {}, { time: req.options.time ?? 0 }) : null;
     const setupMs = performance.now() - t0;
-    const sampler: FieldSampler = { sample: gpu.sample, samplePoints: gpu.samplePoints };
-    if (req.points === 'cpu') {
-      // Crossings and normals from the float64 CPU field; the grid (almost all samples) from the GPU.
-      const field = createSceneField(req.doc, req.options.time ?? 0, { objectsOnly: true });
-      if (field.ok) sampler.samplePoints = cpuSampler(field.value).samplePoints;
-    }
-    const timed = timedSampler(sampler);
-    const { mesh, stats } = await meshDocument(req.doc, { ...req.options, sampler: timed.sampler });
+    const sampler: FieldSampler | undefined = gpu ?? undefined;
+    const timed = sampler ? timedSampler(sampler) : null;
+    const { mesh, stats } = await meshDocument(req.doc, { ...req.options, ...(timed ? { sampler: timed.sampler } : {}) });
     const bytes = req.format ? await writeMesh(mesh, req.format) : null;
-    return { ok: true, stats, draws: gpu.draws, setupMs, ...timed.ms, totalMs: performance.now() - t0, bytes: bytes ? base64(bytes) : null };
+    return { ok: true, stats, draws: gpu?.draws ?? 0, setupMs, sampleMs: timed?.ms.sampleMs ?? null, pointsMs: timed?.ms.pointsMs ?? null, totalMs: performance.now() - t0, bytes: bytes ? base64(bytes) : null };
   } catch (e) {
     return { ok: false, code: e instanceof MeshError ? e.code : ((e as { code?: string }).code ?? 'internal'), message: (e as Error).message };
   } finally {

@@ -7,11 +7,11 @@ export interface MeshPageRequest {
   options: Pick<MeshOptions, 'resolution' | 'bounds' | 'time' | 'colors' | 'method'>;
   /** The file to write, or none (the benchmark wants the stats only). */
   format?: MeshFormat;
-  /** Where crossing points and normals come from: the GPU (float32) or the CPU field (float64). */
-  points: 'gpu' | 'cpu';
+  /** The GPU sampler, or the mesher's default CPU field (a baseline in the same page). */
+  sampler: 'gpu' | 'cpu';
 }
 
-/** The page's answer: stats, draws and times, the file as base64; or the failure's code and message. */
+/** The page's answer: stats, draws and times (sampler calls: GPU only), the file as base64; or the failure's code and message. */
 export type MeshPageReply =
-  | { ok: true; stats: MeshStats; draws: number; setupMs: number; sampleMs: number; pointsMs: number; totalMs: number; bytes: string | null }
+  | { ok: true; stats: MeshStats; draws: number; setupMs: number; sampleMs: number | null; pointsMs: number | null; totalMs: number; bytes: string | null }
   | { ok: false; code: string; message: string };

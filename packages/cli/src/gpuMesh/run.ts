@@ -33,6 +33,18 @@ async function meshPageScript(): Promise<string> {
   return readFileSync(path, 'utf8');
 }
 
+/** Loads the mesh page into a page (any Playwright page, e.g. a test's) and waits until `sdfMesh` exists. */
+export async function installMeshPage(page: Page): Promise<void> {
+  await page.setContent('<!doctype html><html><head><meta charset="utf-8"></head><body></body></html>');
+  await page.addScriptTag({ content: await meshPageScript() });
+  await page.waitForFunction(() => (globalThis as unknown as { sdfMeshReady?: boolean }).sdfMeshReady === true);
+}
+
+/** Runs one job on a page with the mesh page installed. */
+export function meshOnPage(page: Page, req: MeshPageRequest): Promise<MeshPageReply> {
+  return page.evaluate((r) => (globalThis as unknown as { sdfMesh(r: MeshPageRequest): Promise<MeshPageReply> }).sdfMesh(r), req);
+}
+
 /** A headless Chromium page with the mesh page loaded; run jobs on it, then close it. */
 export interface GpuMesher {
   mesh(req: MeshPageRequest): Promise<MeshPageReply>;
@@ -45,14 +57,9 @@ export async function launchGpuMesher(opts: { executablePath?: string } = {}): P
   if (!existsSync(executablePath)) throw new HarnessError(`no Chromium at ${executablePath}: install chromium or set CHROMIUM_PATH to its executable (sdfgraph never downloads a browser)`);
   const browser: Browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS, headless: true, handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false });
   try {
-    const page: Page = await browser.newPage();
-    await page.setContent('<!doctype html><html><head><meta charset="utf-8"></head><body></body></html>');
-    await page.addScriptTag({ content: await meshPageScript() });
-    await page.waitForFunction(() => (globalThis as unknown as { sdfMeshReady?: boolean }).sdfMeshReady === true);
-    return {
-      mesh: (req) => page.evaluate((r) => (globalThis as unknown as { sdfMesh(r: MeshPageRequest): Promise<MeshPageReply> }).sdfMesh(r), req),
-      close: () => browser.close(),
-    };
+    const page = await browser.newPage();
+    await installMeshPage(page);
+    return { mesh: (req) => meshOnPage(page, req), close: () => browser.close() };
   } catch (e) {
     await browser.close();
     throw e;
