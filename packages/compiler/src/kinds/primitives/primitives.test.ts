@@ -250,7 +250,7 @@ const KNOWN: [string, Args, Vec3, number][] = [
 describe('known distances', () => {
   it.each(KNOWN)('%s %j at %j is %d', (id, over, p, expected) => {
     const k = kind(id);
-    expect(k.cpu(p, { ...defaults(k), ...over } as never)).toBeCloseTo(expected, 6);
+    expect(k.cpu(p, { ...defaults(k), ...over })).toBeCloseTo(expected, 6);
   });
 
   it('covers every kind', () => {
@@ -260,11 +260,11 @@ describe('known distances', () => {
 
 describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
   const sets = argSets(k, 8, k.id.length * 7919);
-  const f = (a: Args) => (p: Vec3) => k.cpu(p, a as never);
+  const f = (a: Args) => (p: Vec3) => k.cpu(p, a);
 
   it(UNBOUNDED.includes(k.id) ? 'is unbounded' : 'has a bounding sphere that encloses its surface', () => {
     for (const [i, a] of sets.entries()) {
-      const b = k.bounds(a as never);
+      const b = k.bounds(a);
       if (UNBOUNDED.includes(k.id)) {
         expect(b).toBeNull();
         continue;
@@ -273,7 +273,7 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
       const pts = surfacePoints(f(a), b!.center, 3 * b!.radius + 0.1, rng(i + 1));
       expect(pts.length, `${k.id} ${JSON.stringify(a)}`).toBeGreaterThan(10);
       for (const s of pts) {
-        expect(Math.abs(k.cpu(s, a as never)), 'continuous across the surface').toBeLessThan(1e-6);
+        expect(Math.abs(k.cpu(s, a)), 'continuous across the surface').toBeLessThan(1e-6);
         expect(length(sub(s, b!.center)), `${k.id} ${JSON.stringify(a)} ${s}`).toBeLessThanOrEqual(b!.radius * (1 + 1e-9) + 1e-9);
       }
     }
@@ -281,11 +281,11 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
 
   it('changes no faster than its Lipschitz bound', () => {
     for (const [i, a] of sets.entries()) {
-      const L = k.lipschitz(a as never);
+      const L = k.lipschitz(a);
       expect(L).toBeGreaterThanOrEqual(1);
       if (k.exact) expect(L).toBe(1);
       const r = rng(100 + i);
-      const reg = region(k.bounds(a as never));
+      const reg = region(k.bounds(a));
       for (let n = 0; n < 400; n++) {
         const p = randomPoint(reg, r);
         expect(length(gradient(f(a), p)), `${k.id} ${JSON.stringify(a)} at ${p}`).toBeLessThanOrEqual(L + 1e-3);
@@ -295,15 +295,15 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
 
   it('never overestimates the distance to its surface (|f| / L <= distance to sampled surface points)', () => {
     for (const [i, a] of sets.entries()) {
-      const b = k.bounds(a as never);
+      const b = k.bounds(a);
       const reg = region(b);
       const pts = surfacePoints(f(a), reg.center, 2 * reg.radius, rng(200 + i), 200);
-      const L = k.lipschitz(a as never);
+      const L = k.lipschitz(a);
       const r = rng(300 + i);
       for (let n = 0; n < 200; n++) {
         const p = randomPoint(reg, r);
         const nearest = Math.min(...pts.map((s) => length(sub(p, s))));
-        expect(Math.abs(k.cpu(p, a as never)) / L, `${k.id} ${JSON.stringify(a)} at ${p}`).toBeLessThanOrEqual(nearest + 1e-6);
+        expect(Math.abs(k.cpu(p, a)) / L, `${k.id} ${JSON.stringify(a)} at ${p}`).toBeLessThanOrEqual(nearest + 1e-6);
       }
     }
   });
@@ -312,7 +312,7 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
     it('is an exact distance: unit gradient almost everywhere, and one step along it lands on the surface', () => {
       for (const [i, a] of sets.entries()) {
         const r = rng(400 + i);
-        const reg = region(k.bounds(a as never));
+        const reg = region(k.bounds(a));
         let unit = 0;
         const N = 400;
         for (let n = 0; n < N; n++) {
@@ -320,10 +320,10 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
           const g = gradient(f(a), p);
           if (Math.abs(length(g) - 1) > 1e-5) continue;
           unit++;
-          const d = k.cpu(p, a as never);
+          const d = k.cpu(p, a);
           if (d < 0 && !exactInside(k.id, a)) continue;
           const onSurface = sub(p, scale(g, d / dot(g, g)));
-          expect(Math.abs(k.cpu(onSurface, a as never)), `${k.id} ${JSON.stringify(a)} from ${p}`).toBeLessThan(1e-6 * (1 + Math.abs(d)));
+          expect(Math.abs(k.cpu(onSurface, a)), `${k.id} ${JSON.stringify(a)} from ${p}`).toBeLessThan(1e-6 * (1 + Math.abs(d)));
         }
         expect(unit / N, `${k.id} ${JSON.stringify(a)}`).toBeGreaterThan(0.97);
       }
@@ -335,7 +335,7 @@ describe('ellipsoid Lipschitz bound', () => {
   const k = kind('sdf.ellipsoid');
   it('holds, and is nearly reached, far out just off the long axis', () => {
     for (const radii of [[1, 0.5, 0.5], [1, 0.1, 0.1], [0.2, 1, 0.5], [0.05, 0.05, 1]] as Vec3[]) {
-      const L = k.lipschitz({ radii } as never);
+      const L = k.lipschitz({ radii });
       const long = radii.indexOf(Math.max(...radii));
       const short = radii.indexOf(Math.min(...radii));
       let worst = 0;
@@ -344,7 +344,7 @@ describe('ellipsoid Lipschitz bound', () => {
         const p: Vec3 = [0, 0, 0];
         p[long] = 1000 * Math.cos(phi);
         p[short] = 1000 * Math.sin(phi);
-        worst = Math.max(worst, length(gradient((q) => k.cpu(q, { radii } as never), p, 1e-4)));
+        worst = Math.max(worst, length(gradient((q) => k.cpu(q, { radii }), p, 1e-4)));
       }
       expect(worst, `${radii}`).toBeLessThanOrEqual(L);
       expect(L - worst, `${radii}`).toBeLessThan(2);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '@sdfgraph/graph';
+import { encodeParam } from '../../ir/encode.js';
 import { collectLibrary, librarySource } from '../../emit/library.js';
 import { glslangErrors } from '../../../testing/glslang.js';
 import type { KindDef, ValueDef } from '../types.js';
@@ -8,14 +9,14 @@ import { valueKinds } from './index.js';
 const values = valueKinds.filter((k): k is KindDef & ValueDef => k.role === 'value');
 const get = (id: string) => values.find((k) => k.id === `value.${id}`) ?? (() => { throw new Error(id); })();
 const ctx = { time: 2.5 };
-const ev = (id: string, a: Record<string, number | Vec3>) => get(id).cpu(a as never, ctx);
+const ev = (id: string, a: Record<string, number | Vec3>) => get(id).cpu(a, ctx);
 
 describe('value kinds', () => {
   it('has the float and vector kinds, number and time', () => {
     expect(values.map((k) => k.id.slice(6)).sort()).toEqual(
       ['number', 'time', 'add', 'subtract', 'multiply', 'sin', 'mix', 'remap', 'vec3', 'color', 'addVec3', 'subtractVec3', 'multiplyVec3', 'scaleVec3', 'mixVec3', 'mixColor'].sort(),
     );
-    expect(get('time').glsl({ speed: 's' } as never)).toBe('(sg_time * s)');
+    expect(get('time').glsl({ speed: 's' })).toBe('(sg_time * s)');
     expect(ev('time', { speed: 2 })).toBe(5);
     expect(ev('number', { value: 3 })).toBe(3);
   });
@@ -41,7 +42,7 @@ describe('value kinds', () => {
 
   it('outputs what each kind declares, and its params are all drivable', () => {
     for (const k of values) {
-      const a = Object.fromEntries(k.params.map((p) => [p.name, p.default])) as never;
+      const a = Object.fromEntries(k.params.map((p) => [p.name, encodeParam(p, p.default)]));
       const v = k.cpu(a, ctx);
       expect(Array.isArray(v), k.id).toBe(k.output !== 'float');
       for (const p of k.params) expect(['float', 'vec3', 'color'], `${k.id}.${p.name}`).toContain(p.type);
@@ -60,7 +61,7 @@ describe('value kinds', () => {
           ga[p.name] = name;
         }
         // declaring with the output type makes glslang check the expression's type
-        body.push(`  ${k.output === 'float' ? 'float' : 'vec3'} v${i} = ${k.glsl(ga as never)};`, `  s += ${k.output === 'float' ? `v${i}` : `v${i}.x + v${i}.y + v${i}.z`};`);
+        body.push(`  ${k.output === 'float' ? 'float' : 'vec3'} v${i} = ${k.glsl(ga)};`, `  s += ${k.output === 'float' ? `v${i}` : `v${i}.x + v${i}.y + v${i}.z`};`);
       });
       const lib = librarySource(collectLibrary(values.flatMap((k) => k.lib)));
       const head = version === '100' ? '#version 100\nprecision highp float;\n' : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
