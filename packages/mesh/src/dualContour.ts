@@ -1,4 +1,4 @@
-import { findCrossings, findSurfaceCells, loopsAround } from './cells.js';
+import { findCrossings, findSurfaceCells, loopsAround, type Crossings } from './cells.js';
 import { BLOCK, type BlockMap, type Grid } from './grid.js';
 import { gradientsWithLength, hermiteData, type Hermite, type PointField } from './hermite.js';
 import { splitMultiEdges } from './multiEdges.js';
@@ -33,12 +33,12 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
   const placed = placeVertices(g, cells.topology, cells.firstLoop, qefs);
   await pullOntoSurface(g, placed, cells.topology, cells.firstLoop, field, quads, h);
   const { polygons, extra, faces } = splitMultiEdges(g, cells, x, quads, h.positions);
-  if (extra.length === 0) return { positions: placed, indices: triangulateQuads(quads, placed) };
+  if (extra.length === 0) return { positions: placed, indices: triangulateQuads(quads, placed, x) };
   await pullOntoFaces(g, extra, faces, field);
   const positions = new Float64Array(placed.length + extra.length);
   positions.set(placed);
   positions.set(extra, placed.length);
-  return { positions, indices: triangulatePolygons(polygons, quads, positions, placed.length / 3) };
+  return { positions, indices: triangulatePolygons(polygons, quads, positions, placed.length / 3, x) };
 }
 
 /** Each loop's QEF minimiser, or its mass point where the minimiser leaves the loop's cell (an ill-conditioned QEF). */
@@ -150,22 +150,40 @@ async function pullOntoFaces(g: Grid, extra: number[], faces: number[], field: P
   for (let i = 0; i < p.length; i++) extra[i] = p[i];
 }
 
-/** Splits each quad along its shorter diagonal (the flatter pair of triangles on a curved surface). */
-function triangulateQuads(quads: Int32Array, p: Float64Array): Uint32Array {
+/**
+ * Splits each quad along one diagonal: the one whose two triangles both face the way the surface
+ * crosses the quad's grid edge (outwards along the edge's axis), and of two such the shorter (the
+ * flatter pair on a curved surface). A diagonal whose triangle faces backwards folds the quad over,
+ * which makes the surface cross itself.
+ */
+function triangulateQuads(quads: Int32Array, p: Float64Array, x: Crossings): Uint32Array {
   const n = quads.length / 4;
   const out = new Uint32Array(6 * n);
   const dist2 = (a: number, b: number) => (p[3 * a] - p[3 * b]) ** 2 + (p[3 * a + 1] - p[3 * b + 1]) ** 2 + (p[3 * a + 2] - p[3 * b + 2]) ** 2;
+  /** The component along `axis` of triangle (a, b, c)'s normal, signed towards the outside. */
+  const facing = (a: number, b: number, c: number, axis: number, sign: number) => {
+    const u = [p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1], p[3 * b + 2] - p[3 * a + 2]];
+    const v = [p[3 * c] - p[3 * a], p[3 * c + 1] - p[3 * a + 1], p[3 * c + 2] - p[3 * a + 2]];
+    const i = (axis + 1) % 3;
+    const j = (axis + 2) % 3;
+    return sign * (u[i] * v[j] - u[j] * v[i]);
+  };
   for (let i = 0; i < n; i++) {
     const [a, b, c, d] = quads.subarray(4 * i, 4 * i + 4);
-    if (dist2(a, c) <= dist2(b, d)) out.set([a, b, c, a, c, d], 6 * i);
+    const axis = x.axis[i];
+    const sign = x.lowInside[i] ? 1 : -1;
+    const first = Math.min(facing(a, b, c, axis, sign), facing(a, c, d, axis, sign));
+    const second = Math.min(facing(a, b, d, axis, sign), facing(b, c, d, axis, sign));
+    const useFirst = first > 0 && second > 0 ? dist2(a, c) <= dist2(b, d) : first >= second;
+    if (useFirst) out.set([a, b, c, a, c, d], 6 * i);
     else out.set([a, b, d, b, c, d], 6 * i);
   }
   return out;
 }
 
 /** Quads as triangulateQuads does; a longer polygon (a quad through new vertices) fanned from its first new vertex. */
-function triangulatePolygons(polygons: number[][], quads: Int32Array, p: Float64Array, firstNew: number): Uint32Array {
-  const plain = triangulateQuads(quads, p);
+function triangulatePolygons(polygons: number[][], quads: Int32Array, p: Float64Array, firstNew: number, x: Crossings): Uint32Array {
+  const plain = triangulateQuads(quads, p, x);
   const out: number[] = [];
   polygons.forEach((poly, i) => {
     if (poly.length === 4) {
