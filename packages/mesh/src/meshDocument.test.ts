@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { createSceneField } from '@sdfgraph/compiler';
 import { meshDocument } from './meshDocument.js';
 import { eulerCharacteristic, isClosedManifold, volumeAndArea } from './topology.js';
+import { crossingPairs } from './testing/intersections.js';
 import { manifoldCheck } from './testing/manifold.js';
 import { preset, single, withParam } from './testing/scenes.js';
 import type { MeshData, MeshStats } from './types.js';
@@ -99,6 +100,15 @@ describe('meshDocument: presets', () => {
 
   it('sierpinski with its 8 iterations at 40: no surface is found, and the error says to raise the resolution', async () => {
     await expect(meshDocument(preset('sierpinski'), { resolution: 40 })).rejects.toMatchObject({ code: 'resolution', message: expect.stringMatching(/No surface was found at resolution 40 .*Raise the resolution/) });
+  });
+
+  // Dual contouring can fold quads where detail is finer than a cell (docs/mesh.md, known limits:
+  // csg-showcase at 96 has 24 pairs, fractals more); these have none, nor does marching cubes on csg-showcase.
+  it('no triangles pass through each other: csg-showcase, u-shape and knot at 40 (DC), csg-showcase (MC)', async () => {
+    for (const [name, method] of [['csg-showcase', 'dual-contouring'], ['paper-u-shape', 'dual-contouring'], ['paper-knot', 'dual-contouring'], ['csg-showcase', 'marching-cubes']] as const) {
+      const { mesh, stats } = await meshDocument(preset(name), { resolution: 40, method, colors: false });
+      expect([name, method, crossingPairs(mesh, cellOf(stats, 40))]).toEqual([name, method, 0]);
+    }
   });
 
   it('csg-showcase: vertex colours are the scene\'s materials', async () => {
