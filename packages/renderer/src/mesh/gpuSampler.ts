@@ -13,6 +13,7 @@ import { contextOn, createTarget, drawAndRead, makeCanvas, sceneProgram } from '
 
 export { GpuSamplerError };
 
+/** A point or grid size (x, y, z). */
 export type Vec3 = [number, number, number];
 
 /** What the sampler's shader needs: the scene GLSL and the values of its inputs. */
