@@ -28,14 +28,17 @@ test('builds a scene through the UI; a slider changes the image without a recomp
   const slider = page.getByRole('slider', { name: 'radius', exact: true });
   await expect(slider).toBeVisible();
   const box = (await slider.boundingBox())!;
-  // radius spans 0.001..100; the default 1 sits near the left end. Drag the thumb to the right.
+  // radius spans 0.001..100 on a logarithmic slider: the default 0.65 sits a little right of the
+  // middle. Grab the thumb where it is and drag it to the right.
+  const t = Number(await slider.inputValue()) / Number(await slider.getAttribute('max'));
+  const x = box.x + 8 + t * (box.width - 16);
   const y = box.y + box.height / 2;
-  await page.mouse.move(box.x + 6, y);
+  await page.mouse.move(x, y);
   await page.mouse.down();
-  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + 6 + i * 1.5, y);
+  for (let i = 1; i <= 10; i++) await page.mouse.move(x + i * 1.5, y);
   await page.mouse.up();
   const radius = (((await currentDoc(page)) as Doc).nodes.find((n) => n.id === 'sphere1')!.params.radius) as number;
-  expect(radius).toBeGreaterThan(1);
+  expect(radius).toBeGreaterThan(0.65);
 
   const after = await viewportHash(page);
   expect(after).not.toBe(before);
@@ -43,7 +46,7 @@ test('builds a scene through the UI; a slider changes the image without a recomp
 
   // The whole drag is one history entry: one Undo brings back the exact earlier image.
   await page.getByRole('button', { name: 'Undo', exact: true }).click();
-  expect((((await currentDoc(page)) as Doc).nodes.find((n) => n.id === 'sphere1')!.params.radius) as number).toBe(1);
+  expect((((await currentDoc(page)) as Doc).nodes.find((n) => n.id === 'sphere1')!.params.radius) as number).toBe(0.65);
   expect(await viewportHash(page)).toBe(before);
   expect(await compileCount(page)).toBe(compiles);
 

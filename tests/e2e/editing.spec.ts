@@ -78,7 +78,8 @@ test('a param typed out of range is refused with the reason and nothing changes'
   await expect(entry).toHaveValue('-4');
   await entry.fill('2.5');
   await entry.press('Enter');
-  await expect(page.getByRole('slider', { name: 'radius', exact: true })).toHaveValue('2.5');
+  // The slider is logarithmic: its value is a position, and it announces the radius as its value text.
+  await expect(page.getByRole('slider', { name: 'radius', exact: true })).toHaveAttribute('aria-valuetext', '2.50');
   const pastStates = await page.evaluate(() => (window as unknown as { __sdfgraph: { store: { temporal: { getState(): { pastStates: unknown[] } } } } }).__sdfgraph.store.temporal.getState().pastStates.length);
   expect(pastStates).toBe(3);
 });

@@ -20,6 +20,8 @@ export interface NumericParamSpec<T extends 'float' | 'int'> {
   min: number;
   max: number;
   step?: number;
+  /** Suggests a logarithmic (or, for ranges through 0, soft) slider; absent, the editor decides from the range. */
+  log?: boolean;
   doc?: string;
 }
 

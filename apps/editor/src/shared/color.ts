@@ -15,3 +15,14 @@ export function hexToLinear(hex: string): Vec3 | null {
   if (!m) return null;
   return [m[1], m[2], m[3]].map((h) => Math.round(toLinear(parseInt(h, 16) / 255) * 1e4) / 1e4) as Vec3;
 }
+
+/**
+ * Reads a typed colour: "#rrggbb" or "#rgb", the "#" optional, any case, spaces around ignored.
+ * Returns it as "#rrggbb" (lower case), or null when it is not a hex colour.
+ */
+export function parseHexColor(text: string): string | null {
+  const m = /^#?([0-9a-f]{3}|[0-9a-f]{6})$/i.exec(text.trim());
+  if (!m) return null;
+  const h = m[1].length === 3 ? [...m[1]].map((c) => c + c).join('') : m[1];
+  return `#${h.toLowerCase()}`;
+}

@@ -19,7 +19,7 @@ function asSpec(d: OptionDescription): ParamSpec {
   switch (d.type) {
     case 'float':
     case 'int':
-      return { name: d.key, type: d.type, default: d.default as number, min: d.min, max: d.max, step: d.step ?? (d.type === 'int' ? 1 : undefined), doc: d.doc };
+      return { name: d.key, type: d.type, default: d.default as number, min: d.min, max: d.max, step: d.step ?? (d.type === 'int' ? 1 : undefined), log: d.log, doc: d.doc };
     case 'bool':
       return { name: d.key, type: 'bool', default: d.default as boolean, doc: d.doc };
     case 'enum':

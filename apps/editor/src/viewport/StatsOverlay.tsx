@@ -37,13 +37,26 @@ export function StatsOverlay() {
     return () => clearInterval(id);
   }, [renderer]);
   if (!shown) return null;
+  const fps = shown.fps > 0 ? `${shown.fps.toFixed(0)} fps` : 'idle';
+  const ms = shown.ms === null ? '— ms' : `${shown.ms.toFixed(1)} ms ${shown.timer}`;
+  const scale = `${Math.round(shown.scale * 100)}%`;
   return (
-    <div className="sg-stats" aria-label="Render statistics" data-testid="stats">
-      <span>{shown.fps > 0 ? `${shown.fps.toFixed(0)} fps` : 'idle'}</span>
-      <span>{shown.ms === null ? '— ms' : `${shown.ms.toFixed(1)} ms ${shown.timer}`}</span>
-      <span>{Math.round(shown.scale * 100)}%</span>
-      <span title="Progressive frames accumulated">{shown.frames}×</span>
-      <span title="Shader compiles">{shown.compiles}c</span>
+    <div className="sg-stats" role="group" aria-label="Render statistics" data-testid="stats">
+      <Stat label={`Frame rate: ${fps}`} tip="Frames drawn per second. Idle: nothing changed, so nothing is being redrawn.">
+        {fps}
+      </Stat>
+      <Stat label={`Frame time: ${ms}`} tip={`Time to draw the last frame, measured on the ${shown.timer === 'gpu' ? 'GPU (a timer query)' : 'CPU (no GPU timer here, so it includes waiting)'}.`}>
+        {ms}
+      </Stat>
+      <Stat label={`Render scale: ${scale}`} tip="Resolution the view draws at, as a share of its size; lowered while you drag so the view keeps up, raised again when you stop.">
+        {scale}
+      </Stat>
+      <Stat label={`Frames accumulated: ${shown.frames}`} tip="Frames added up for the still picture (anti-aliasing and soft effects sharpen as they accumulate).">
+        {`${shown.frames}×`}
+      </Stat>
+      <Stat label={`Shader compiles: ${shown.compiles}`} tip="Shaders compiled so far: structure changes recompile, param changes never do.">
+        {`${shown.compiles}c`}
+      </Stat>
       {shown.compilingMs !== null ? (
         <span className="sg-stats-pending" role="status" data-testid="compiling">
           compiling {(shown.compilingMs / 1000).toFixed(1)} s
@@ -52,5 +65,14 @@ export function StatsOverlay() {
         pending && <span className="sg-stats-pending">compiling…</span>
       )}
     </div>
+  );
+}
+
+/** One figure: its tooltip says what it measures, its accessible name says it in words. */
+function Stat({ label, tip, children }: { label: string; tip: string; children: string }) {
+  return (
+    <span role="img" aria-label={label} title={`${label}. ${tip}`}>
+      {children}
+    </span>
   );
 }

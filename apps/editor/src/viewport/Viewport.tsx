@@ -4,6 +4,7 @@ import { useEditor, useSlice } from '../useEditor';
 import { attachRenderer } from './attachRenderer';
 import { StatsOverlay } from './StatsOverlay';
 import { ResultNotice } from './ResultNotice';
+import { ModeLegend } from './ModeLegend';
 import { EmptySceneHint } from '../shared/EmptySceneHint';
 import { emptySceneHint } from '../shared/emptyScene';
 import { ViewportBar } from './ViewportBar';
@@ -115,6 +116,7 @@ export function Viewport() {
         />
         <StatsOverlay />
         <ResultNotice suppressed={empty || !!error || !!failing} />
+        <ModeLegend />
         {empty && !error && <EmptySceneHint place="viewport" />}
         {error && (
           <div className="sg-viewport-message" role="alert">

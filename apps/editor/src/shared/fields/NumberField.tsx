@@ -1,6 +1,7 @@
 import { useEffect, useState, type KeyboardEvent } from 'react';
 import { formatNumber } from '../format';
 import { useGesture } from './useGesture';
+import { fromPosition, sliderScaleFor, SLIDER_STEPS, toPosition } from './sliderScale';
 
 interface Props {
   name: string;
@@ -9,14 +10,17 @@ interface Props {
   max: number;
   step?: number;
   integer?: boolean;
+  /** The catalog's or option table's slider suggestion (see sliderScaleFor). */
+  log?: boolean;
   disabled?: boolean;
   /** Returns null when accepted, or why the value was refused. */
   onChange(value: number): string | null;
 }
 
-/** A slider over the catalog's range plus a typed entry; a slider drag is one undo step. */
-export function NumberField({ name, value, min, max, step, integer, disabled, onChange }: Props) {
+/** A slider over the catalog's range (logarithmic where it spans decades) plus a typed entry; a slider drag is one undo step. */
+export function NumberField({ name, value, min, max, step, integer, log, disabled, onChange }: Props) {
   const gesture = useGesture();
+  const scale = sliderScaleFor({ min, max, step, integer, log });
   const [text, setText] = useState(formatNumber(value));
   const [error, setError] = useState<string | null>(null);
   // While the entry has focus its text is the user's: a refused value stays there to be fixed.
@@ -57,20 +61,42 @@ export function NumberField({ name, value, min, max, step, integer, disabled, on
   };
   return (
     <div className="sg-num">
-      <input
-        type="range"
-        aria-label={name}
-        min={min}
-        max={max}
-        step={integer ? 1 : 'any'}
-        value={value}
-        disabled={disabled}
-        onPointerDown={gesture.start}
-        onBlur={gesture.end}
-        onChange={(e) => {
-          setError(onChange(snap(Number(e.target.value))));
-        }}
-      />
+      {scale.kind === 'linear' ? (
+        <input
+          type="range"
+          aria-label={name}
+          min={min}
+          max={max}
+          step={integer ? 1 : 'any'}
+          value={value}
+          disabled={disabled}
+          onPointerDown={gesture.start}
+          onBlur={gesture.end}
+          onChange={(e) => {
+            setError(onChange(snap(Number(e.target.value))));
+          }}
+        />
+      ) : (
+        // Positions, not values: the value is spread over the slider logarithmically.
+        <input
+          type="range"
+          aria-label={name}
+          aria-valuetext={formatNumber(value)}
+          title={`${name}: ${scale.kind === 'log' ? 'logarithmic' : 'fine near 0, coarse far out'} slider, ${min} to ${max}`}
+          data-scale={scale.kind}
+          min={0}
+          max={SLIDER_STEPS}
+          step={1}
+          value={Math.round(toPosition(scale, value) * SLIDER_STEPS)}
+          disabled={disabled}
+          onPointerDown={gesture.start}
+          onBlur={gesture.end}
+          onChange={(e) => {
+            const v = fromPosition(scale, Number(e.target.value) / SLIDER_STEPS);
+            setError(onChange(integer ? Math.round(v) : v));
+          }}
+        />
+      )}
       <input
         type="text"
         inputMode="decimal"

@@ -33,7 +33,7 @@ export function ParamField({ spec, value, driver, label, onChange, onDisconnect 
     switch (spec.type) {
       case 'float':
       case 'int':
-        control = <NumberField name={name} value={value as number} min={spec.min} max={spec.max} step={spec.step} integer={spec.type === 'int'} onChange={onChange} />;
+        control = <NumberField name={name} value={value as number} min={spec.min} max={spec.max} step={spec.step} integer={spec.type === 'int'} log={spec.log} onChange={onChange} />;
         break;
       case 'vec3':
         control = <Vec3Field name={name} value={value as Vec3} min={spec.min} max={spec.max} step={spec.step} onChange={onChange} />;
