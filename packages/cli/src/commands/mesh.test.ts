@@ -45,6 +45,15 @@ describe('sdfgraph mesh', () => {
     expect(figure(mc.stdout, 'triangles')).toBeGreaterThan(100);
   });
 
+  it('--gpu samples in headless Chromium: the same triangle count as the CPU path here, closed', () => {
+    const cpu = run(scene('csg-showcase'), '-o', out('cpu.stl'), '--resolution', '24');
+    const gpu = run(scene('csg-showcase'), '-o', out('gpu.stl'), '--resolution', '24', '--gpu');
+    expect(gpu.stderr).toBe('');
+    expect(gpu.status).toBe(0);
+    expect(gpu.stdout).toMatch(/^closed: yes$/m);
+    expect(figure(gpu.stdout, 'triangles')).toBe(figure(cpu.stdout, 'triangles'));
+  });
+
   it('--time moves the value.time nodes (the knot spins)', () => {
     expect(run(scene('paper-knot'), '-o', out('k0.stl'), '--resolution', '16').status).toBe(0);
     expect(run(scene('paper-knot'), '-o', out('k1.stl'), '--resolution', '16', '--time', '0.7').status).toBe(0);

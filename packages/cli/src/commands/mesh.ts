@@ -2,7 +2,7 @@ import { closeSync, openSync, renameSync, rmSync, writeSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
 import type { Command } from 'commander';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { checkBounds, checkResolution, DEFAULT_RESOLUTION, MESH_FORMATS, meshDocument, MeshError, writeMesh, type Box, type MeshFormat, type MeshOptions } from '@sdfgraph/mesh';
+import { checkBounds, checkResolution, DEFAULT_RESOLUTION, MESH_FORMATS, meshDocument, MeshError, writeMesh, type Box, type MeshFormat, type MeshOptions, type MeshStats } from '@sdfgraph/mesh';
 import { guarded } from '../guard.js';
 import { readScene, UserError } from '../io.js';
 
@@ -15,6 +15,7 @@ export interface MeshCommandOptions {
   /** commander's --no-colors. */
   colors?: boolean;
   method?: string;
+  gpu?: boolean;
 }
 
 const METHODS: Record<string, NonNullable<MeshOptions['method']>> = { dc: 'dual-contouring', mc: 'marching-cubes', 'dual-contouring': 'dual-contouring', 'marching-cubes': 'marching-cubes' };
@@ -30,6 +31,7 @@ export function registerMesh(program: Command, done: (code: number) => void): vo
     .option('--time <seconds>', 'animation time of the value.time nodes (default 0)')
     .option('--no-colors', 'leave out vertex colours')
     .option('--method <dc|mc>', 'dual contouring (sharp edges, default) or marching cubes')
+    .option('--gpu', 'sample the field on the GPU in headless Chromium, as render draws (SwiftShader where Chromium has no GPU)')
     .description('export a closed triangle mesh of the scene\'s objects')
     .action(async (file: string, opts: MeshCommandOptions) => done(await meshCommand(file, opts)));
 }
@@ -81,19 +83,8 @@ export async function meshCommand(file: string, opts: MeshCommandOptions): Promi
   process.on('exit', cleanUp);
   try {
     return await guarded('mesh', async () => {
-      const progress = process.stderr.isTTY ? (f: number) => process.stderr.write(`\rmeshing ${Math.round(f * 100)} %`) : undefined;
-      let result: Awaited<ReturnType<typeof meshDocument>>;
-      try {
-        result = await meshDocument(req.doc, { ...req.options, onProgress: progress });
-      } catch (e) {
-        if (e instanceof MeshError) throw new UserError(`cannot mesh ${file}: ${e.message}`);
-        throw e;
-      } finally {
-        if (progress) process.stderr.write('\r\x1b[K');
-      }
-      const bytes = await writeMesh(result.mesh, req.format);
+      const { bytes, stats } = opts.gpu ? await meshOnGpu(file, req) : await meshOnCpu(file, req);
       writeAll(temp, bytes, req.output);
-      const { stats } = result;
       process.stdout.write(
         [
           `wrote ${req.output} (${req.format.toUpperCase()}, ${bytes.byteLength} bytes)`,
@@ -109,6 +100,39 @@ export async function meshCommand(file: string, opts: MeshCommandOptions): Promi
   } finally {
     cleanUp();
     process.off('exit', cleanUp);
+  }
+}
+
+type Request = ReturnType<typeof meshRequest>;
+
+async function meshOnCpu(file: string, req: Request): Promise<{ bytes: Uint8Array; stats: MeshStats }> {
+  const progress = process.stderr.isTTY ? (f: number) => process.stderr.write(`\rmeshing ${Math.round(f * 100)} %`) : undefined;
+  try {
+    const { mesh, stats } = await meshDocument(req.doc, { ...req.options, onProgress: progress });
+    return { bytes: await writeMesh(mesh, req.format), stats };
+  } catch (e) {
+    if (e instanceof MeshError) throw new UserError(`cannot mesh ${file}: ${e.message}`);
+    throw e;
+  } finally {
+    if (progress) process.stderr.write('\r\x1b[K');
+  }
+}
+
+/** The same meshing with the GPU sampler, in the page of packages/cli/src/gpuMesh (loaded only for --gpu). */
+async function meshOnGpu(file: string, req: Request): Promise<{ bytes: Uint8Array; stats: MeshStats }> {
+  const { launchGpuMesher } = await import('../gpuMesh/run.js');
+  let mesher: Awaited<ReturnType<typeof launchGpuMesher>>;
+  try {
+    mesher = await launchGpuMesher();
+  } catch (e) {
+    throw new UserError(`--gpu: ${(e as Error).message}`);
+  }
+  try {
+    const r = await mesher.mesh({ doc: req.doc, options: req.options, sampler: 'gpu', format: req.format });
+    if (!r.ok) throw new UserError(`cannot mesh ${file}: ${r.message}`);
+    return { bytes: Buffer.from(r.bytes!, 'base64'), stats: r.stats };
+  } finally {
+    await mesher.close();
   }
 }
 
