@@ -75,11 +75,9 @@ test('the stats overlay names each figure, and the steps and quality modes show 
   const steps = page.getByRole('group', { name: 'Steps mode legend' });
   await expect(steps).toContainText('March steps per pixel');
   await expect(steps).toContainText('red: 128');
-  await page.waitForTimeout(1500);
-  await page.locator('.sg-viewport').screenshot({ path: '/tmp/first-hour-steps-legend.png' });
+  await page.locator('.sg-viewport').screenshot({ path: test.info().outputPath('steps-legend.png') });
   await mode.selectOption('quality');
-  await page.waitForTimeout(1500);
-  await page.locator('.sg-viewport').screenshot({ path: '/tmp/first-hour-quality-legend.png' });
+  await page.locator('.sg-viewport').screenshot({ path: test.info().outputPath('quality-legend.png') });
   await expect(page.getByRole('group', { name: 'Quality mode legend' })).toContainText('Green: an exact distance');
   await mode.selectOption('color');
   await expect(page.getByTestId('mode-legend')).toHaveCount(0);

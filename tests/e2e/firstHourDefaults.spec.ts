@@ -30,7 +30,7 @@ test('box minus a default sphere draws something new; a sphere that swallows the
   const notice = page.getByRole('status', { name: 'Scene notice' });
   await expect(notice).toContainText('Nothing is drawn.');
   await expect(notice).toContainText('"Box" lies entirely inside "Sphere", so subtracting "Sphere" removes all of it.');
-  await page.screenshot({ path: '/tmp/first-hour-notice.png' });
+  await page.screenshot({ path: test.info().outputPath('notice.png') });
   // The notice never takes the pointer: a drag on the view still reaches the canvas under it.
   expect(await notice.evaluate((el) => getComputedStyle(el).pointerEvents)).toBe('none');
 

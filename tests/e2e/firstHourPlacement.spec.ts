@@ -60,5 +60,5 @@ test('click-to-add puts every new node in sight, clear of the panels and of each
   await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2, { steps: 6 });
   await page.mouse.up();
   await expect.poll(async () => ((await currentDoc(page)) as Doc).edges.map((e) => `${e.from.node}>${e.to.node}.${e.to.port}`)).toContain('sphere1>output.shape');
-  await page.screenshot({ path: 'test-results/first-hour-placement.png' });
+  await page.screenshot({ path: test.info().outputPath('placement.png') });
 });
