@@ -15,7 +15,11 @@ describe('createSceneField', () => {
       const f = createSceneField(doc, 0.7);
       if (!ev.ok || !f.ok) throw new Error('invalid preset');
       for (let i = 0; i < 200; i++) {
-        const p: [number, number, number] = [Math.sin(i * 1.7) * 2.5, 1 + Math.cos(i * 0.9) * 1.5, Math.sin(i * 0.31) * 2.5];
+        const p: [number, number, number] = [
+          Math.sin(i * 1.7) * 2.5,
+          1 + Math.cos(i * 0.9) * 1.5,
+          Math.sin(i * 0.31) * 2.5,
+        ];
         const s = ev.value.sample(p);
         expect(f.value.distance(...p)).toBe(s.d);
         expect(f.value.material(...p)).toEqual(s.material);
@@ -32,7 +36,11 @@ describe('createSceneField', () => {
     if (!ev.ok || !f.ok) throw new Error('invalid preset');
     let near = 0;
     for (let i = 0; i < 400; i++) {
-      const p: [number, number, number] = [Math.sin(i * 1.7) * 1.2, 1.25 + Math.cos(i * 0.9) * 1.2, Math.sin(i * 0.31) * 1.2];
+      const p: [number, number, number] = [
+        Math.sin(i * 1.7) * 1.2,
+        1.25 + Math.cos(i * 0.9) * 1.2,
+        Math.sin(i * 0.31) * 1.2,
+      ];
       const d = ev.value.distance(p);
       const fast = f.value.distance(...p);
       expect(fast).toBeLessThanOrEqual(d);

@@ -47,7 +47,11 @@ type Mat = (x: number, y: number, z: number) => { d: number; m: Material };
  * const f = createSceneField(doc, 0, { objectsOnly: true });
  * if (f.ok) console.log(f.value.distance(0, 1, 0));
  */
-export function createSceneField(doc: unknown, time = 0, options: SceneFieldOptions = {}): { ok: true; value: SceneField } | { ok: false; diagnostics: Diagnostic[] } {
+export function createSceneField(
+  doc: unknown,
+  time = 0,
+  options: SceneFieldOptions = {},
+): { ok: true; value: SceneField } | { ok: false; diagnostics: Diagnostic[] } {
   const program = compileProgram(doc, { target: 'snippet' });
   if (!program.result.ok) return { ok: false, diagnostics: program.result.diagnostics };
   const env = envFrom(doc as SceneDocument, time);
@@ -59,7 +63,10 @@ export function createSceneField(doc: unknown, time = 0, options: SceneFieldOpti
     ok: true,
     value: {
       distance: distanceOf(root, env, { fns: new Map(), shared }),
-      material: ((m) => (x: number, y: number, z: number) => m(x, y, z).m)(materialOf(root, env, { fns: new Map(), shared })),
+      material: (
+        (m) => (x: number, y: number, z: number) =>
+          m(x, y, z).m
+      )(materialOf(root, env, { fns: new Map(), shared })),
       bound: bound && bound.radius >= 0 ? bound : null,
       lipschitz: shapeLipschitz(root, env),
       groundRemoved: ground !== null,

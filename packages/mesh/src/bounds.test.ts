@@ -30,7 +30,10 @@ describe('sceneBounds', () => {
 });
 
 describe('estimateTriangles', () => {
-  for (const [name, doc] of [['a sphere', single('sdf.sphere', { radius: 1 })], ['csg-showcase', preset('csg-showcase')]] as const) {
+  for (const [name, doc] of [
+    ['a sphere', single('sdf.sphere', { radius: 1 })],
+    ['csg-showcase', preset('csg-showcase')],
+  ] as const) {
     it(`${name}: within 30 % of the triangles meshing gives at 64`, async () => {
       const estimate = estimateTriangles(doc, 64);
       const { stats } = await meshDocument(doc, { resolution: 64, colors: false });

@@ -6,7 +6,11 @@ import { MAX_RESOLUTION, MeshError, MIN_RESOLUTION, type Box } from './types.js'
 /** The scene's objects as a field (the ground plane split off), or MeshError('invalid'). */
 export function objectsField(doc: SceneDocument, time = 0): SceneField {
   const f = createSceneField(doc, time, { objectsOnly: true });
-  if (!f.ok) throw new MeshError('invalid', `The scene cannot be meshed because it does not compile:\n${formatDiagnostics(f.diagnostics)}`);
+  if (!f.ok)
+    throw new MeshError(
+      'invalid',
+      `The scene cannot be meshed because it does not compile:\n${formatDiagnostics(f.diagnostics)}`,
+    );
   return f.value;
 }
 
@@ -26,10 +30,16 @@ export function sceneBounds(doc: SceneDocument, time = 0): Box {
 export function boundsOf(f: SceneField): Box {
   const b = f.bound;
   if (!b) {
-    throw new MeshError('unbounded', 'The scene has no finite bound (an infinite repetition or a plane without other objects?), so there is nothing closed to mesh. Give the box to mesh: --bounds X0,Y0,Z0:X1,Y1,Z1 on the command line, or the bounds fields in the editor.');
+    throw new MeshError(
+      'unbounded',
+      'The scene has no finite bound (an infinite repetition or a plane without other objects?), so there is nothing closed to mesh. Give the box to mesh: --bounds X0,Y0,Z0:X1,Y1,Z1 on the command line, or the bounds fields in the editor.',
+    );
   }
   const r = b.radius * (1 + 1e-6) + 1e-6;
-  const cube: Box = { min: [b.center[0] - r, b.center[1] - r, b.center[2] - r], max: [b.center[0] + r, b.center[1] + r, b.center[2] + r] };
+  const cube: Box = {
+    min: [b.center[0] - r, b.center[1] - r, b.center[2] - r],
+    max: [b.center[0] + r, b.center[1] + r, b.center[2] + r],
+  };
   const step = (2 * r) / SCAN;
   const reach = ((step * Math.sqrt(3)) / 2) * Math.max(1, f.lipschitz) * 1.001;
   const lo = [Infinity, Infinity, Infinity];
@@ -46,23 +56,35 @@ export function boundsOf(f: SceneField): Box {
           hi[a] = Math.max(hi[a], cube.min[a] + (n + 1) * step);
         });
       }
-  if (lo[0] > hi[0]) throw new MeshError('bounds', 'The scene\'s objects are empty: there is no surface to mesh.');
+  if (lo[0] > hi[0]) throw new MeshError('bounds', "The scene's objects are empty: there is no surface to mesh.");
   // One scan cell larger on each side (within the sphere's cube): the Lipschitz factors of fractal
   // estimates are empirical, and a thin part beyond a kept cell would otherwise be cut by the box.
-  return { min: lo.map((x, a) => Math.max(cube.min[a], x - step)) as Box['min'], max: hi.map((x, a) => Math.min(cube.max[a], x + step)) as Box['max'] };
+  return {
+    min: lo.map((x, a) => Math.max(cube.min[a], x - step)) as Box['min'],
+    max: hi.map((x, a) => Math.min(cube.max[a], x + step)) as Box['max'],
+  };
 }
 
 /** Checks a user's box: finite corners, positive size on every axis; returns it or throws MeshError('bounds'). */
 export function checkBounds(box: Box): Box {
-  const ok = [0, 1, 2].every((a) => Number.isFinite(box.min[a]) && Number.isFinite(box.max[a]) && box.max[a] > box.min[a]);
-  if (!ok) throw new MeshError('bounds', `The bounds ${box.min.join(',')}:${box.max.join(',')} are not a box: each of x, y, z needs a finite low corner below its high corner, e.g. -1,-1,-1:1,1,1.`);
+  const ok = [0, 1, 2].every(
+    (a) => Number.isFinite(box.min[a]) && Number.isFinite(box.max[a]) && box.max[a] > box.min[a],
+  );
+  if (!ok)
+    throw new MeshError(
+      'bounds',
+      `The bounds ${box.min.join(',')}:${box.max.join(',')} are not a box: each of x, y, z needs a finite low corner below its high corner, e.g. -1,-1,-1:1,1,1.`,
+    );
   return box;
 }
 
 /** Checks a resolution; returns it or throws MeshError('resolution'). */
 export function checkResolution(n: number): number {
   if (!(Number.isInteger(n) && n >= MIN_RESOLUTION && n <= MAX_RESOLUTION)) {
-    throw new MeshError('resolution', `The resolution must be a whole number of cells from ${MIN_RESOLUTION} to ${MAX_RESOLUTION} along the longest side of the bounds (got ${n}).`);
+    throw new MeshError(
+      'resolution',
+      `The resolution must be a whole number of cells from ${MIN_RESOLUTION} to ${MAX_RESOLUTION} along the longest side of the bounds (got ${n}).`,
+    );
   }
   return n;
 }
@@ -98,7 +120,8 @@ export function estimateTriangles(doc: SceneDocument, resolution: number, bounds
       for (let l = 0; l < counts[0]; l++) {
         const at = l + strides[1] * j + strides[2] * k;
         const coord = [l, j, k];
-        for (let a = 0; a < 3; a++) if (coord[a] + 1 < counts[a] && values[at] < 0 !== values[at + strides[a]] < 0) crossings++;
+        for (let a = 0; a < 3; a++)
+          if (coord[a] + 1 < counts[a] && values[at] < 0 !== values[at + strides[a]] < 0) crossings++;
       }
   return Math.round(2 * crossings * (resolution / n) ** 2);
 }

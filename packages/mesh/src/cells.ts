@@ -60,7 +60,13 @@ export function findSurfaceCells(blocks: BlockMap): SurfaceCells {
 /** Lists the crossed edges; each grid edge belongs to the block holding its low end, so none is listed twice. */
 export function findCrossings(blocks: BlockMap): Crossings {
   let cap = 1024;
-  let x: Crossings = { count: 0, start: new Int32Array(3 * cap), axis: new Uint8Array(cap), lowInside: new Uint8Array(cap), ends: new Float32Array(2 * cap) };
+  let x: Crossings = {
+    count: 0,
+    start: new Int32Array(3 * cap),
+    axis: new Uint8Array(cap),
+    lowInside: new Uint8Array(cap),
+    ends: new Float32Array(2 * cap),
+  };
   for (const block of blocks.values()) {
     const v = block.values;
     for (let k = 0; k < BLOCK; k++)

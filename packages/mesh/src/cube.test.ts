@@ -10,10 +10,14 @@ describe('cellTopology', () => {
       for (let joins = 0; joins < 64; joins++) {
         const t = cellTopology(inside, joins);
         const crossed = EDGE_CORNERS.map(([a, b]) => ((inside >> a) & 1) !== ((inside >> b) & 1));
-        const seen = t.loops.flat().sort((a, b) => a - b).join();
+        const seen = t.loops
+          .flat()
+          .sort((a, b) => a - b)
+          .join();
         const short = t.loops.some((loop) => loop.length < 3);
-        const loopOf = crossed.some((c, e) => (t.loopOf[e] >= 0) !== c);
-        if (seen !== crossed.flatMap((c, e) => (c ? [e] : [])).join() || short || loopOf) wrong.push(`${inside}/${joins}`);
+        const loopOf = crossed.some((c, e) => t.loopOf[e] >= 0 !== c);
+        if (seen !== crossed.flatMap((c, e) => (c ? [e] : [])).join() || short || loopOf)
+          wrong.push(`${inside}/${joins}`);
         loops += t.loops.length;
       }
     expect(wrong).toEqual([]);
@@ -41,7 +45,8 @@ describe('symmetricEigen', () => {
     const { values, vectors } = symmetricEigen(a);
     for (let i = 0; i < 3; i++) {
       const v = [vectors[0][i], vectors[1][i], vectors[2][i]];
-      for (let r = 0; r < 3; r++) expect(m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2]).toBeCloseTo(values[i] * v[r], 10);
+      for (let r = 0; r < 3; r++)
+        expect(m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2]).toBeCloseTo(values[i] * v[r], 10);
     }
     expect(values.reduce((s, x) => s + x, 0)).toBeCloseTo(9, 10);
   });

@@ -32,7 +32,9 @@ const FACE_CORNERS: readonly number[][] = Array.from({ length: 6 }, (_, f) => {
 });
 
 /** The edges of a face: those whose both corners are on it. */
-const FACE_EDGES: readonly number[][] = FACE_CORNERS.map((cs) => EDGE_CORNERS.map((_, e) => e).filter((e) => cs.includes(EDGE_CORNERS[e][0]) && cs.includes(EDGE_CORNERS[e][1])));
+const FACE_EDGES: readonly number[][] = FACE_CORNERS.map((cs) =>
+  EDGE_CORNERS.map((_, e) => e).filter((e) => cs.includes(EDGE_CORNERS[e][0]) && cs.includes(EDGE_CORNERS[e][1])),
+);
 
 /** How a cell's surface crosses it: loops of edges, each in order, oriented outwards. */
 export interface CellTopology {

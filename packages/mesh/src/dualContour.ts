@@ -28,7 +28,16 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
     loopsAround(g, cells, x, n, around);
     quads.set(around, 4 * n);
     const p = 3 * n;
-    for (let q = 0; q < 4; q++) qefs.add(around[q], h.positions[p], h.positions[p + 1], h.positions[p + 2], h.normals[p], h.normals[p + 1], h.normals[p + 2]);
+    for (let q = 0; q < 4; q++)
+      qefs.add(
+        around[q],
+        h.positions[p],
+        h.positions[p + 1],
+        h.positions[p + 2],
+        h.normals[p],
+        h.normals[p + 1],
+        h.normals[p + 2],
+      );
   }
   const placed = placeVertices(g, cells.topology, cells.firstLoop, qefs);
   await pullOntoSurface(g, placed, cells.topology, cells.firstLoop, field, quads, h);
@@ -42,7 +51,12 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
 }
 
 /** Each loop's QEF minimiser, or its mass point where the minimiser leaves the loop's cell (an ill-conditioned QEF). */
-function placeVertices(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, qefs: QefSet): Float64Array {
+function placeVertices(
+  g: Grid,
+  topology: Map<number, unknown[]>,
+  firstLoop: Map<number, Int32Array>,
+  qefs: QefSet,
+): Float64Array {
   const out = new Float64Array(3 * qefs.size);
   forEachLoop(g, topology, firstLoop, (v, lo) => {
     let p = qefs.solve(v);
@@ -54,7 +68,12 @@ function placeVertices(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map
 }
 
 /** Calls `f` with every loop's vertex number and the low corner of its cell. */
-function forEachLoop(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, f: (v: number, cellLow: [number, number, number]) => void): void {
+function forEachLoop(
+  g: Grid,
+  topology: Map<number, unknown[]>,
+  firstLoop: Map<number, Int32Array>,
+  f: (v: number, cellLow: [number, number, number]) => void,
+): void {
   const [nx, ny] = g.blocks;
   for (const [b, first] of firstLoop) {
     const tops = topology.get(b) as ({ loops: number[][] } | null)[];
@@ -66,7 +85,11 @@ function forEachLoop(g: Grid, topology: Map<number, unknown[]>, firstLoop: Map<n
       const l = c % BLOCK;
       const j = Math.floor(c / BLOCK) % BLOCK;
       const k = Math.floor(c / (BLOCK * BLOCK));
-      const lo: [number, number, number] = [g.origin[0] + (bx * BLOCK + l) * g.step, g.origin[1] + (by * BLOCK + j) * g.step, g.origin[2] + (bz * BLOCK + k) * g.step];
+      const lo: [number, number, number] = [
+        g.origin[0] + (bx * BLOCK + l) * g.step,
+        g.origin[1] + (by * BLOCK + j) * g.step,
+        g.origin[2] + (bz * BLOCK + k) * g.step,
+      ];
       for (let i = 0; i < tops[c]!.loops.length; i++) f(first[c] + i, lo);
     }
   }
@@ -82,7 +105,15 @@ const PULL_ROUNDS = 4;
  * than 0.05 cell off takes the nearest of its loop's crossings, which lie on the surface. Vertices
  * on the surface already (sharp corners) do not move.
  */
-async function pullOntoSurface(g: Grid, positions: Float64Array, topology: Map<number, unknown[]>, firstLoop: Map<number, Int32Array>, field: PointField, quads: Int32Array, h: Hermite): Promise<void> {
+async function pullOntoSurface(
+  g: Grid,
+  positions: Float64Array,
+  topology: Map<number, unknown[]>,
+  firstLoop: Map<number, Int32Array>,
+  field: PointField,
+  quads: Int32Array,
+  h: Hermite,
+): Promise<void> {
   const crossings = h.positions;
   const cellLow = new Float64Array(positions.length);
   forEachLoop(g, topology, firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
@@ -120,7 +151,11 @@ async function pullOntoSurface(g: Grid, positions: Float64Array, topology: Map<n
       const best = stuck.get(quads[4 * n + q]);
       if (!best) continue;
       const v = quads[4 * n + q];
-      const near = Math.hypot(crossings[3 * n] - positions[3 * v], crossings[3 * n + 1] - positions[3 * v + 1], crossings[3 * n + 2] - positions[3 * v + 2]);
+      const near = Math.hypot(
+        crossings[3 * n] - positions[3 * v],
+        crossings[3 * n + 1] - positions[3 * v + 1],
+        crossings[3 * n + 2] - positions[3 * v + 2],
+      );
       const score = h.residuals[n] * 1e3 + near;
       if (score < best.score) stuck.set(v, { n, score });
     }
@@ -143,7 +178,10 @@ async function pullOntoFaces(g: Grid, extra: number[], faces: number[], field: P
       for (let c = 0; c < 3; c++) {
         if (c === axis) continue;
         const lo = faces[4 * v + 1 + c];
-        p[3 * v + c] = Math.min(lo + g.step, Math.max(lo, p[3 * v + c] - (d[v] * n[c] * lengths[v]) / (inPlane * inPlane)));
+        p[3 * v + c] = Math.min(
+          lo + g.step,
+          Math.max(lo, p[3 * v + c] - (d[v] * n[c] * lengths[v]) / (inPlane * inPlane)),
+        );
       }
     }
   }
@@ -159,7 +197,8 @@ async function pullOntoFaces(g: Grid, extra: number[], faces: number[], field: P
 function triangulateQuads(quads: Int32Array, p: Float64Array, x: Crossings): Uint32Array {
   const n = quads.length / 4;
   const out = new Uint32Array(6 * n);
-  const dist2 = (a: number, b: number) => (p[3 * a] - p[3 * b]) ** 2 + (p[3 * a + 1] - p[3 * b + 1]) ** 2 + (p[3 * a + 2] - p[3 * b + 2]) ** 2;
+  const dist2 = (a: number, b: number) =>
+    (p[3 * a] - p[3 * b]) ** 2 + (p[3 * a + 1] - p[3 * b + 1]) ** 2 + (p[3 * a + 2] - p[3 * b + 2]) ** 2;
   /** The component along `axis` of triangle (a, b, c)'s normal, signed towards the outside. */
   const facing = (a: number, b: number, c: number, axis: number, sign: number) => {
     const u = [p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1], p[3 * b + 2] - p[3 * a + 2]];
@@ -182,7 +221,13 @@ function triangulateQuads(quads: Int32Array, p: Float64Array, x: Crossings): Uin
 }
 
 /** Quads as triangulateQuads does; a longer polygon (a quad through new vertices) fanned from its first new vertex. */
-function triangulatePolygons(polygons: number[][], quads: Int32Array, p: Float64Array, firstNew: number, x: Crossings): Uint32Array {
+function triangulatePolygons(
+  polygons: number[][],
+  quads: Int32Array,
+  p: Float64Array,
+  firstNew: number,
+  x: Crossings,
+): Uint32Array {
   const plain = triangulateQuads(quads, p, x);
   const out: number[] = [];
   polygons.forEach((poly, i) => {

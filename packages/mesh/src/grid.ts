@@ -60,7 +60,8 @@ export interface Block {
 /** The blocks that may hold surface, by linear block index. */
 export type BlockMap = Map<number, Block>;
 
-export const blockIndex = (g: Grid, bx: number, by: number, bz: number): number => bx + g.blocks[0] * (by + g.blocks[1] * bz);
+export const blockIndex = (g: Grid, bx: number, by: number, bz: number): number =>
+  bx + g.blocks[0] * (by + g.blocks[1] * bz);
 
 /** Stops with MeshError('cancelled') once the signal is aborted. */
 export function checkAborted(signal: AbortSignal | undefined): void {

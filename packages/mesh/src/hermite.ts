@@ -104,7 +104,11 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
     const d = await field(pts);
     open.forEach((i, k) => (residuals[i] = Math.abs(d[k])));
   }
-  return { positions, normals: withNormals ? await gradients(positions, g.step * 1e-3, field) : new Float64Array(0), residuals };
+  return {
+    positions,
+    normals: withNormals ? await gradients(positions, g.step * 1e-3, field) : new Float64Array(0),
+    residuals,
+  };
 }
 
 function placeOnEdge(g: Grid, x: Crossings, i: number, t: number, out: Float64Array): void {
@@ -125,11 +129,16 @@ export async function gradients(points: Float64Array, h: number, field: PointFie
 }
 
 /** Unit gradients and the gradients' lengths. */
-export async function gradientsWithLength(points: Float64Array, h: number, field: PointField): Promise<{ normals: Float64Array; lengths: Float64Array }> {
+export async function gradientsWithLength(
+  points: Float64Array,
+  h: number,
+  field: PointField,
+): Promise<{ normals: Float64Array; lengths: Float64Array }> {
   const n = points.length / 3;
   const probes = new Float64Array(12 * n);
   for (let i = 0; i < n; i++)
-    for (let k = 0; k < 4; k++) for (let c = 0; c < 3; c++) probes[12 * i + 3 * k + c] = points[3 * i + c] + TETRA[k][c] * h;
+    for (let k = 0; k < 4; k++)
+      for (let c = 0; c < 3; c++) probes[12 * i + 3 * k + c] = points[3 * i + c] + TETRA[k][c] * h;
   const d = await field(probes);
   const out = new Float64Array(3 * n);
   const lengths = new Float64Array(n);

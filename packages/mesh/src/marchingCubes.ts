@@ -16,7 +16,8 @@ export async function marchingCubes(g: Grid, blocks: BlockMap, field: PointField
   const points = g.cells.map((c) => c + 1);
   const key = (i: number, j: number, k: number, axis: number) => 3 * (i + points[0] * (j + points[1] * k)) + axis;
   const vertexOf = new Map<number, number>();
-  for (let n = 0; n < x.count; n++) vertexOf.set(key(x.start[3 * n], x.start[3 * n + 1], x.start[3 * n + 2], x.axis[n]), n);
+  for (let n = 0; n < x.count; n++)
+    vertexOf.set(key(x.start[3 * n], x.start[3 * n + 1], x.start[3 * n + 2], x.axis[n]), n);
   const triangles: number[] = [];
   const [nx, ny] = g.blocks;
   for (const [b, tops] of cells.topology) {
@@ -26,7 +27,11 @@ export async function marchingCubes(g: Grid, blocks: BlockMap, field: PointField
     for (let c = 0; c < tops.length; c++) {
       const t = tops[c];
       if (!t) continue;
-      const cell = [bx * BLOCK + (c % BLOCK), by * BLOCK + (Math.floor(c / BLOCK) % BLOCK), bz * BLOCK + Math.floor(c / (BLOCK * BLOCK))];
+      const cell = [
+        bx * BLOCK + (c % BLOCK),
+        by * BLOCK + (Math.floor(c / BLOCK) % BLOCK),
+        bz * BLOCK + Math.floor(c / (BLOCK * BLOCK)),
+      ];
       for (const loop of t.loops) {
         const ids = loop.map((e) => {
           const axis = e >> 2;

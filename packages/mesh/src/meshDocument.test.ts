@@ -8,14 +8,19 @@ import { preset, single, withParam } from './testing/scenes.js';
 import type { MeshData, MeshStats } from './types.js';
 
 /** The grid step meshDocument used: the longest side of the bounds over the resolution. */
-const cellOf = (stats: MeshStats, resolution: number) => Math.max(...[0, 1, 2].map((a) => stats.bounds.max[a] - stats.bounds.min[a])) / resolution;
+const cellOf = (stats: MeshStats, resolution: number) =>
+  Math.max(...[0, 1, 2].map((a) => stats.bounds.max[a] - stats.bounds.min[a])) / resolution;
 
 /** The largest |distance| of any vertex, in cells, from the scene's CPU field (objects only). */
 function worstDistance(doc: Parameters<typeof meshDocument>[0], mesh: MeshData, cell: number): number {
   const f = createSceneField(doc, 0, { objectsOnly: true });
   if (!f.ok) throw new Error('invalid scene');
   let worst = 0;
-  for (let v = 0; v < mesh.positions.length; v += 3) worst = Math.max(worst, Math.abs(f.value.distance(mesh.positions[v], mesh.positions[v + 1], mesh.positions[v + 2])));
+  for (let v = 0; v < mesh.positions.length; v += 3)
+    worst = Math.max(
+      worst,
+      Math.abs(f.value.distance(mesh.positions[v], mesh.positions[v + 1], mesh.positions[v + 2])),
+    );
   return worst / cell;
 }
 
@@ -40,13 +45,16 @@ describe('meshDocument: a unit sphere at resolution 128', () => {
 
 describe('meshDocument: topology and sharp features', () => {
   it('a torus has Euler characteristic 0', async () => {
-    const { mesh, stats } = await meshDocument(single('sdf.torus', { majorRadius: 1, minorRadius: 0.3 }), { resolution: 40, colors: false });
+    const { mesh, stats } = await meshDocument(single('sdf.torus', { majorRadius: 1, minorRadius: 0.3 }), {
+      resolution: 40,
+      colors: false,
+    });
     expect(stats.closed).toBe(true);
     expect(eulerCharacteristic(mesh.indices)).toBe(0);
     expect(await manifoldCheck(mesh)).toMatchObject({ status: 'NoError', genus: 1 });
   });
 
-  it('dual contouring puts a box\'s corners within 0.01 cell; marching cubes cuts them', async () => {
+  it("dual contouring puts a box's corners within 0.01 cell; marching cubes cuts them", async () => {
     const doc = single('sdf.box', { size: [0.8, 0.5, 0.3] });
     const errors: Record<string, number> = {};
     for (const method of ['dual-contouring', 'marching-cubes'] as const) {
@@ -54,7 +62,11 @@ describe('meshDocument: topology and sharp features', () => {
       let worst = 0;
       for (const c of [-1, 1].flatMap((x) => [-1, 1].flatMap((y) => [-1, 1].map((z) => [0.8 * x, 0.5 * y, 0.3 * z])))) {
         let near = Infinity;
-        for (let v = 0; v < mesh.positions.length; v += 3) near = Math.min(near, Math.hypot(mesh.positions[v] - c[0], mesh.positions[v + 1] - c[1], mesh.positions[v + 2] - c[2]));
+        for (let v = 0; v < mesh.positions.length; v += 3)
+          near = Math.min(
+            near,
+            Math.hypot(mesh.positions[v] - c[0], mesh.positions[v + 1] - c[1], mesh.positions[v + 2] - c[2]),
+          );
         worst = Math.max(worst, near);
       }
       errors[method] = worst / cellOf(stats, 32);
@@ -66,7 +78,11 @@ describe('meshDocument: topology and sharp features', () => {
 
   it('a box given as bounds cuts the shape and closes the cut with flat caps', async () => {
     const doc = single('sdf.sphere', { radius: 1 });
-    const { mesh, stats } = await meshDocument(doc, { resolution: 48, bounds: { min: [-2, -2, -2], max: [2, 2, 0] }, colors: false });
+    const { mesh, stats } = await meshDocument(doc, {
+      resolution: 48,
+      bounds: { min: [-2, -2, -2], max: [2, 2, 0] },
+      colors: false,
+    });
     expect(stats.closed).toBe(true);
     const { volume } = volumeAndArea(mesh.positions, mesh.indices);
     // A half ball: (2/3) pi.
@@ -80,7 +96,16 @@ describe('meshDocument: topology and sharp features', () => {
 describe('meshDocument: presets', () => {
   // Every bounded preset (paper-round-boxes is an infinite repetition) at a modest resolution.
   // The Sierpinski preset's 8 iterations leave tetrahedra of 0.008, far below a cell at 40: 3 here.
-  const names = ['csg-showcase', 'paper-menger', 'paper-u-shape', 'paper-knot', 'mandelbulb', 'mandelbox', 'julia', 'sierpinski'];
+  const names = [
+    'csg-showcase',
+    'paper-menger',
+    'paper-u-shape',
+    'paper-knot',
+    'mandelbulb',
+    'mandelbox',
+    'julia',
+    'sierpinski',
+  ];
   for (const name of names) {
     it(`${name}: a closed 2-manifold whose vertices lie within 0.1 cell of the surface`, async () => {
       const doc = name === 'sierpinski' ? withParam(preset(name), 'fractal.sierpinski', 'iterations', 3) : preset(name);
@@ -99,23 +124,32 @@ describe('meshDocument: presets', () => {
   }
 
   it('sierpinski with its 8 iterations at 40: no surface is found, and the error says to raise the resolution', async () => {
-    await expect(meshDocument(preset('sierpinski'), { resolution: 40 })).rejects.toMatchObject({ code: 'resolution', message: expect.stringMatching(/No surface was found at resolution 40 .*Raise the resolution/) });
+    await expect(meshDocument(preset('sierpinski'), { resolution: 40 })).rejects.toMatchObject({
+      code: 'resolution',
+      message: expect.stringMatching(/No surface was found at resolution 40 .*Raise the resolution/),
+    });
   });
 
   // Dual contouring can fold quads where detail is finer than a cell (docs/mesh.md, known limits:
   // csg-showcase at 96 has 24 pairs, fractals more); these have none, nor does marching cubes on csg-showcase.
   it('no triangles pass through each other: csg-showcase, u-shape and knot at 40 (DC), csg-showcase (MC)', async () => {
-    for (const [name, method] of [['csg-showcase', 'dual-contouring'], ['paper-u-shape', 'dual-contouring'], ['paper-knot', 'dual-contouring'], ['csg-showcase', 'marching-cubes']] as const) {
+    for (const [name, method] of [
+      ['csg-showcase', 'dual-contouring'],
+      ['paper-u-shape', 'dual-contouring'],
+      ['paper-knot', 'dual-contouring'],
+      ['csg-showcase', 'marching-cubes'],
+    ] as const) {
       const { mesh, stats } = await meshDocument(preset(name), { resolution: 40, method, colors: false });
       expect([name, method, crossingPairs(mesh, cellOf(stats, 40))]).toEqual([name, method, 0]);
     }
   });
 
-  it('csg-showcase: vertex colours are the scene\'s materials', async () => {
+  it("csg-showcase: vertex colours are the scene's materials", async () => {
     const doc = preset('csg-showcase');
     const { mesh } = await meshDocument(doc, { resolution: 32 });
     const distinct = new Set<string>();
-    for (let v = 0; v < mesh.colors!.length; v += 3) distinct.add(Array.from(mesh.colors!.subarray(v, v + 3), (c) => c.toFixed(2)).join());
+    for (let v = 0; v < mesh.colors!.length; v += 3)
+      distinct.add(Array.from(mesh.colors!.subarray(v, v + 3), (c) => c.toFixed(2)).join());
     expect(distinct.size).toBeGreaterThan(2);
   });
 });
@@ -124,27 +158,47 @@ describe('meshDocument: refusals', () => {
   const sphere = single('sdf.sphere', { radius: 1 });
   it('a scene that fails validation: invalid, naming the problem', async () => {
     const broken = { ...sphere, nodes: sphere.nodes.map((n) => (n.id === 's' ? { ...n, kind: 'sdf.nope' } : n)) };
-    await expect(meshDocument(broken)).rejects.toMatchObject({ code: 'invalid', message: expect.stringContaining('sdf.nope') });
+    await expect(meshDocument(broken)).rejects.toMatchObject({
+      code: 'invalid',
+      message: expect.stringContaining('sdf.nope'),
+    });
   });
   it('an unbounded scene: unbounded, saying to give bounds', async () => {
-    await expect(meshDocument(preset('paper-round-boxes'))).rejects.toMatchObject({ code: 'unbounded', message: expect.stringContaining('--bounds X0,Y0,Z0:X1,Y1,Z1') });
+    await expect(meshDocument(preset('paper-round-boxes'))).rejects.toMatchObject({
+      code: 'unbounded',
+      message: expect.stringContaining('--bounds X0,Y0,Z0:X1,Y1,Z1'),
+    });
     // With bounds it meshes: the repetition cut by the box, closed.
-    const { stats } = await meshDocument(preset('paper-round-boxes'), { resolution: 32, bounds: { min: [-2, -0.5, -2], max: [2, 1.5, 2] } });
+    const { stats } = await meshDocument(preset('paper-round-boxes'), {
+      resolution: 32,
+      bounds: { min: [-2, -0.5, -2], max: [2, 1.5, 2] },
+    });
     expect(stats.closed).toBe(true);
   });
   it('resolutions 0, 100000 and 12.5: resolution, giving the range', async () => {
-    for (const resolution of [0, 100000, 12.5]) await expect(meshDocument(sphere, { resolution })).rejects.toMatchObject({ code: 'resolution', message: expect.stringContaining('from 4 to 2048') });
+    for (const resolution of [0, 100000, 12.5])
+      await expect(meshDocument(sphere, { resolution })).rejects.toMatchObject({
+        code: 'resolution',
+        message: expect.stringContaining('from 4 to 2048'),
+      });
   });
   it('a box of zero size: bounds', async () => {
-    await expect(meshDocument(sphere, { bounds: { min: [0, 0, 0], max: [1, 0, 1] } })).rejects.toMatchObject({ code: 'bounds', message: expect.stringContaining('0,0,0:1,0,1') });
+    await expect(meshDocument(sphere, { bounds: { min: [0, 0, 0], max: [1, 0, 1] } })).rejects.toMatchObject({
+      code: 'bounds',
+      message: expect.stringContaining('0,0,0:1,0,1'),
+    });
   });
   it('an aborted signal: cancelled, and progress ran from 0 towards 1 before', async () => {
     const ac = new AbortController();
     const seen: number[] = [];
-    const run = meshDocument(sphere, { resolution: 128, signal: ac.signal, onProgress: (f) => {
-      seen.push(f);
-      if (f > 0.2) ac.abort();
-    } });
+    const run = meshDocument(sphere, {
+      resolution: 128,
+      signal: ac.signal,
+      onProgress: (f) => {
+        seen.push(f);
+        if (f > 0.2) ac.abort();
+      },
+    });
     await expect(run).rejects.toMatchObject({ code: 'cancelled' });
     expect(seen[0]).toBe(0);
     expect(Math.max(...seen)).toBeLessThan(0.7);

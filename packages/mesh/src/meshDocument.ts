@@ -20,7 +20,10 @@ import { DEFAULT_RESOLUTION, MeshError, type MeshData, type MeshOptions, type Me
  * const { mesh, stats } = await meshDocument(doc, { resolution: 64 });
  * const stl = await writeMesh(mesh, 'stl');
  */
-export async function meshDocument(doc: SceneDocument, options: MeshOptions = {}): Promise<{ mesh: MeshData; stats: MeshStats }> {
+export async function meshDocument(
+  doc: SceneDocument,
+  options: MeshOptions = {},
+): Promise<{ mesh: MeshData; stats: MeshStats }> {
   const t0 = performance.now();
   const resolution = checkResolution(options.resolution ?? DEFAULT_RESOLUTION);
   const field = objectsField(doc, options.time ?? 0);
@@ -29,15 +32,27 @@ export async function meshDocument(doc: SceneDocument, options: MeshOptions = {}
   const sampler = options.sampler ?? cpuSampler(field);
   const progress = (f: number) => options.onProgress?.(Math.min(1, Math.max(0, f)));
   progress(0);
-  const { blocks, sampled } = await sampleBlocks(grid, sampler, field.lipschitz, (f) => progress(0.7 * f), options.signal);
+  const { blocks, sampled } = await sampleBlocks(
+    grid,
+    sampler,
+    field.lipschitz,
+    (f) => progress(0.7 * f),
+    options.signal,
+  );
   checkAborted(options.signal);
   progress(0.7);
   const points = pointField(grid, sampler);
-  const raw: RawMesh = options.method === 'marching-cubes' ? await marchingCubes(grid, blocks, points) : await dualContour(grid, blocks, points);
+  const raw: RawMesh =
+    options.method === 'marching-cubes'
+      ? await marchingCubes(grid, blocks, points)
+      : await dualContour(grid, blocks, points);
   checkAborted(options.signal);
   if (raw.indices.length === 0) {
     const cell = grid.step.toPrecision(3);
-    throw new MeshError('resolution', `No surface was found at resolution ${resolution} (cells of ${cell}): the shape's parts are thinner than a cell, or the bounds hold none of it. Raise the resolution or give smaller bounds.`);
+    throw new MeshError(
+      'resolution',
+      `No surface was found at resolution ${resolution} (cells of ${cell}): the shape's parts are thinner than a cell, or the bounds hold none of it. Raise the resolution or give smaller bounds.`,
+    );
   }
   progress(0.9);
   const mesh = finish(raw, options.colors === false ? null : field.material);
@@ -60,7 +75,8 @@ function finish(raw: RawMesh, material: ((x: number, y: number, z: number) => nu
   const mesh: MeshData = { positions, normals: vertexNormals(raw.positions, raw.indices), indices: raw.indices };
   if (material) {
     const colors = new Float32Array(positions.length);
-    for (let v = 0; v < positions.length; v += 3) colors.set(material(raw.positions[v], raw.positions[v + 1], raw.positions[v + 2]).slice(0, 3), v);
+    for (let v = 0; v < positions.length; v += 3)
+      colors.set(material(raw.positions[v], raw.positions[v + 1], raw.positions[v + 2]).slice(0, 3), v);
     mesh.colors = colors;
   }
   return mesh;

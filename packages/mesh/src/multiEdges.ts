@@ -19,7 +19,13 @@ export interface SplitEdges {
  * it (a pentagon, fanned from the new vertex), so every edge is in exactly two triangles again.
  * Returns the polygons (quads, some longer) and the new vertices' positions.
  */
-export function splitMultiEdges(g: Grid, cells: SurfaceCells, x: Crossings, quads: Int32Array, crossingAt: Float64Array): SplitEdges {
+export function splitMultiEdges(
+  g: Grid,
+  cells: SurfaceCells,
+  x: Crossings,
+  quads: Int32Array,
+  crossingAt: Float64Array,
+): SplitEdges {
   const key = (a: number, b: number) => (a < b ? a * cells.loops + b : b * cells.loops + a);
   // Only a loop that crosses one face twice can join the same two vertices twice.
   const twice = new Set<number>();
@@ -52,7 +58,8 @@ export function splitMultiEdges(g: Grid, cells: SurfaceCells, x: Crossings, quad
       if (!twice.has(a) || (uses.get(key(a, b)) ?? 0) <= 2) continue;
       if (!crossingOf) {
         crossingOf = new Map();
-        for (let i = 0; i < x.count; i++) crossingOf.set(edgeKey(g, x.start[3 * i], x.start[3 * i + 1], x.start[3 * i + 2], x.axis[i]), i);
+        for (let i = 0; i < x.count; i++)
+          crossingOf.set(edgeKey(g, x.start[3 * i], x.start[3 * i + 1], x.start[3 * i + 2], x.axis[i]), i);
       }
       const mine = edgeKey(g, x.start[3 * n], x.start[3 * n + 1], x.start[3 * n + 2], x.axis[n]);
       const { key: other, face } = segmentPartner(g, cells, x, n, q);
@@ -77,7 +84,13 @@ export function splitMultiEdges(g: Grid, cells: SurfaceCells, x: Crossings, quad
  * q and q + 1 (in loopsAround's order): the neighbour of `n`'s edge in cell q's loop that lies on
  * that face, as its edgeKey, and that face.
  */
-function segmentPartner(g: Grid, cells: SurfaceCells, x: Crossings, n: number, q: number): { key: number; face: number[] } {
+function segmentPartner(
+  g: Grid,
+  cells: SurfaceCells,
+  x: Crossings,
+  n: number,
+  q: number,
+): { key: number; face: number[] } {
   const a = x.axis[n];
   const [u, v] = CYCLIC[a];
   const around = [

@@ -1,4 +1,13 @@
-import { BLOCK, BLOCK_POINTS, blockIndex, boxDistance, checkAborted, type Block, type BlockMap, type Grid } from './grid.js';
+import {
+  BLOCK,
+  BLOCK_POINTS,
+  blockIndex,
+  boxDistance,
+  checkAborted,
+  type Block,
+  type BlockMap,
+  type Grid,
+} from './grid.js';
 import { BATCH, sampleFine } from './subBlocks.js';
 import type { FieldSampler, Point } from './types.js';
 
@@ -9,13 +18,24 @@ import type { FieldSampler, Point } from './types.js';
  * sparse marching cubes). With samplePoints, blocks are sampled in batches at a finer level
  * (subBlocks.ts). Returns the blocks and how many points were sampled.
  */
-export async function sampleBlocks(g: Grid, sampler: FieldSampler, lipschitz: number, progress: (f: number) => void, signal?: AbortSignal): Promise<{ blocks: BlockMap; sampled: number }> {
+export async function sampleBlocks(
+  g: Grid,
+  sampler: FieldSampler,
+  lipschitz: number,
+  progress: (f: number) => void,
+  signal?: AbortSignal,
+): Promise<{ blocks: BlockMap; sampled: number }> {
   const [nx, ny, nz] = g.blocks;
   const side = BLOCK * g.step;
   const centres = new Float32Array(nx * ny * nz);
-  await sampler.sample([g.origin[0] + side / 2, g.origin[1] + side / 2, g.origin[2] + side / 2], side, g.blocks, centres);
+  await sampler.sample(
+    [g.origin[0] + side / 2, g.origin[1] + side / 2, g.origin[2] + side / 2],
+    side,
+    g.blocks,
+    centres,
+  );
   // The box clip is 1-Lipschitz; float32 distances want a little slack.
-  const reach = (side * Math.sqrt(3)) / 2 * Math.max(1, lipschitz) * 1.001 + g.step * 1e-3;
+  const reach = ((side * Math.sqrt(3)) / 2) * Math.max(1, lipschitz) * 1.001 + g.step * 1e-3;
   const blocks: BlockMap = new Map();
   const active: number[] = [];
   for (let bz = 0; bz < nz; bz++)
@@ -41,9 +61,12 @@ export async function sampleBlocks(g: Grid, sampler: FieldSampler, lipschitz: nu
   const samplePoints = sampler.samplePoints?.bind(sampler);
   for (let n = 0; n < active.length; n += samplePoints ? BATCH : 1) {
     checkAborted(signal);
-    const batch = samplePoints ? await sampleFine(g, samplePoints, lipschitz, active.slice(n, n + BATCH)) : { blocks: [await sampleBlock(active[n])], sampled: 0 };
+    const batch = samplePoints
+      ? await sampleFine(g, samplePoints, lipschitz, active.slice(n, n + BATCH))
+      : { blocks: [await sampleBlock(active[n])], sampled: 0 };
     sampled += batch.sampled;
-    for (const block of batch.blocks) if (hasSignChange(block.values)) blocks.set(blockIndex(g, block.bx, block.by, block.bz), block);
+    for (const block of batch.blocks)
+      if (hasSignChange(block.values)) blocks.set(blockIndex(g, block.bx, block.by, block.bz), block);
     progress(n / active.length);
   }
   // The Lipschitz factors of fractal estimates are empirical: where one is exceeded a block beside
@@ -93,7 +116,11 @@ function agreeOnShared(g: Grid, blocks: BlockMap): void {
             if (other) holders.push({ block: other, p: at(ql, qj, qk) });
           }
       const real = holders.find((h) => !h.block.sampled || h.block.sampled[h.p]);
-      const first = holders.reduce((a, h) => (blockIndex(g, h.block.bx, h.block.by, h.block.bz) < blockIndex(g, a.block.bx, a.block.by, a.block.bz) ? h : a), holders[0]);
+      const first = holders.reduce(
+        (a, h) =>
+          blockIndex(g, h.block.bx, h.block.by, h.block.bz) < blockIndex(g, a.block.bx, a.block.by, a.block.bz) ? h : a,
+        holders[0],
+      );
       b.values[p] = (real ?? first).block.values[(real ?? first).p];
     }
   }
@@ -101,7 +128,11 @@ function agreeOnShared(g: Grid, blocks: BlockMap): void {
 
 /** The points on a block's boundary. */
 const BOUNDARY_POINTS: readonly number[] = Array.from({ length: BLOCK_POINTS ** 3 }, (_, p) => p).filter((p) => {
-  const c = [p % BLOCK_POINTS, Math.floor(p / BLOCK_POINTS) % BLOCK_POINTS, Math.floor(p / (BLOCK_POINTS * BLOCK_POINTS))];
+  const c = [
+    p % BLOCK_POINTS,
+    Math.floor(p / BLOCK_POINTS) % BLOCK_POINTS,
+    Math.floor(p / (BLOCK_POINTS * BLOCK_POINTS)),
+  ];
   return c.some((x) => x === 0 || x === BLOCK);
 });
 

@@ -12,12 +12,18 @@ const POINT_L = Array.from({ length: BLOCK_POINTS ** 3 }, (_, p) => p % BLOCK_PO
 const POINT_J = Array.from({ length: BLOCK_POINTS ** 3 }, (_, p) => Math.floor(p / BLOCK_POINTS) % BLOCK_POINTS);
 const POINT_K = Array.from({ length: BLOCK_POINTS ** 3 }, (_, p) => Math.floor(p / BLOCK_POINTS ** 2));
 const subOf = (c: number) => Math.min(SUBS - 1, Math.floor(c / SUB));
-const SUB_OF_POINT = Int32Array.from({ length: BLOCK_POINTS ** 3 }, (_, p) => subOf(POINT_L[p]) + SUBS * (subOf(POINT_J[p]) + SUBS * subOf(POINT_K[p])));
+const SUB_OF_POINT = Int32Array.from(
+  { length: BLOCK_POINTS ** 3 },
+  (_, p) => subOf(POINT_L[p]) + SUBS * (subOf(POINT_J[p]) + SUBS * subOf(POINT_K[p])),
+);
 /** The points of each sub-block. */
 const SUB_POINTS: readonly Int32Array[] = Array.from({ length: SUBS ** 3 }, (_, s) => {
   const sub = [s % SUBS, Math.floor(s / SUBS) % SUBS, Math.floor(s / (SUBS * SUBS))];
   const out: number[] = [];
-  for (let k = 0; k <= SUB; k++) for (let j = 0; j <= SUB; j++) for (let l = 0; l <= SUB; l++) out.push(sub[0] * SUB + l + BLOCK_POINTS * (sub[1] * SUB + j + BLOCK_POINTS * (sub[2] * SUB + k)));
+  for (let k = 0; k <= SUB; k++)
+    for (let j = 0; j <= SUB; j++)
+      for (let l = 0; l <= SUB; l++)
+        out.push(sub[0] * SUB + l + BLOCK_POINTS * (sub[1] * SUB + j + BLOCK_POINTS * (sub[2] * SUB + k)));
   return Int32Array.from(out);
 });
 
@@ -29,7 +35,12 @@ const SUB_POINTS: readonly Int32Array[] = Array.from({ length: SUBS ** 3 }, (_, 
  * it, whose sign it shares, so the sign grid, and with it the mesh, is the one full sampling gives,
  * at a fraction of the distances where the Lipschitz bound is loose (2.6 for a twist).
  */
-export async function sampleFine(g: Grid, samplePoints: NonNullable<FieldSampler['samplePoints']>, lipschitz: number, indices: number[]): Promise<{ blocks: Block[]; sampled: number }> {
+export async function sampleFine(
+  g: Grid,
+  samplePoints: NonNullable<FieldSampler['samplePoints']>,
+  lipschitz: number,
+  indices: number[],
+): Promise<{ blocks: Block[]; sampled: number }> {
   const [nx, ny] = g.blocks;
   const coords = indices.map((i) => [i % nx, Math.floor(i / nx) % ny, Math.floor(i / (nx * ny))]);
   const perBlock = SUBS ** 3;

@@ -25,7 +25,9 @@ describe('writeMesh', () => {
   it('STL: binary, 84 + 50 bytes a triangle, and STLLoader reads the same triangle count', async () => {
     const bytes = await writeMesh(mesh, 'stl');
     expect(bytes.byteLength).toBe(84 + 50 * stats.triangles);
-    const geometry = new STLLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer);
+    const geometry = new STLLoader().parse(
+      bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer,
+    );
     expect(geometry.getAttribute('position').count / 3).toBe(stats.triangles);
   });
 

@@ -37,12 +37,19 @@ export async function writeMesh(mesh: MeshData, format: MeshFormat): Promise<Uin
     case 'ply': {
       const { PLYExporter } = await import('three/examples/jsm/exporters/PLYExporter.js');
       // parse returns the file too; a callback would go through requestAnimationFrame, which Node lacks.
-      const result = new PLYExporter().parse(object, undefined as unknown as (res: ArrayBuffer) => void, { binary: true, littleEndian: true, excludeAttributes: mesh.colors ? [] : ['color'] });
+      const result = new PLYExporter().parse(object, undefined as unknown as (res: ArrayBuffer) => void, {
+        binary: true,
+        littleEndian: true,
+        excludeAttributes: mesh.colors ? [] : ['color'],
+      });
       return new Uint8Array(result as ArrayBuffer);
     }
     case 'glb': {
       installFileReader();
-      const [{ Scene }, { GLTFExporter }] = await Promise.all([import('three'), import('three/examples/jsm/exporters/GLTFExporter.js')]);
+      const [{ Scene }, { GLTFExporter }] = await Promise.all([
+        import('three'),
+        import('three/examples/jsm/exporters/GLTFExporter.js'),
+      ]);
       const scene = new Scene();
       scene.add(object);
       const result = await new GLTFExporter().parseAsync(scene, { binary: true });
@@ -66,7 +73,11 @@ function installFileReader(): void {
       void blob.arrayBuffer().then((buffer) => this.done(buffer));
     }
     readAsDataURL(blob: Blob): void {
-      void blob.arrayBuffer().then((buffer) => this.done(`data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(buffer).toString('base64')}`));
+      void blob
+        .arrayBuffer()
+        .then((buffer) =>
+          this.done(`data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(buffer).toString('base64')}`),
+        );
     }
     private done(result: ArrayBuffer | string): void {
       this.result = result;

@@ -29,7 +29,11 @@ export interface MeshBenchResults {
 }
 
 /** Meshes each preset at the resolution with dual contouring and marching cubes, one after the other on this thread. */
-export async function runMeshBench(log: (line: string) => void, resolution = MESH_BENCH_RESOLUTION, presets: readonly string[] = MESH_BENCH_PRESETS): Promise<MeshBenchResults> {
+export async function runMeshBench(
+  log: (line: string) => void,
+  resolution = MESH_BENCH_RESOLUTION,
+  presets: readonly string[] = MESH_BENCH_PRESETS,
+): Promise<MeshBenchResults> {
   const rows: MeshBenchRow[] = [];
   const load = loadavg()[0];
   for (const id of presets) {
@@ -40,13 +44,29 @@ export async function runMeshBench(log: (line: string) => void, resolution = MES
       const { stats } = await meshDocument(doc, { resolution, method });
       const seconds = (performance.now() - t0) / 1000;
       const cpu = process.cpuUsage(cpu0);
-      const row = { preset: id, method, resolution, seconds, cpuSeconds: (cpu.user + cpu.system) / 1e6, triangles: stats.triangles, vertices: stats.vertices, closed: stats.closed, distances: stats.cellsSampled };
+      const row = {
+        preset: id,
+        method,
+        resolution,
+        seconds,
+        cpuSeconds: (cpu.user + cpu.system) / 1e6,
+        triangles: stats.triangles,
+        vertices: stats.vertices,
+        closed: stats.closed,
+        distances: stats.cellsSampled,
+      };
       rows.push(row);
-      log(`mesh ${id} ${method} at ${resolution}: ${seconds.toFixed(2)} s (${row.cpuSeconds.toFixed(2)} s CPU), ${row.triangles} triangles, closed ${row.closed ? 'yes' : 'no'}`);
+      log(
+        `mesh ${id} ${method} at ${resolution}: ${seconds.toFixed(2)} s (${row.cpuSeconds.toFixed(2)} s CPU), ${row.triangles} triangles, closed ${row.closed ? 'yes' : 'no'}`,
+      );
     }
   }
   const c = cpus();
-  return { date: new Date().toISOString(), machine: { cpu: c[0]?.model.trim() ?? 'unknown', cores: c.length, load, node: process.version }, rows };
+  return {
+    date: new Date().toISOString(),
+    machine: { cpu: c[0]?.model.trim() ?? 'unknown', cores: c.length, load, node: process.version },
+    rows,
+  };
 }
 
 const BEGIN = '<!-- mesh export: written by `sdfgraph bench --only mesh` -->';
@@ -63,7 +83,10 @@ export function meshMarkdown(r: MeshBenchResults): string {
     '',
     '| preset | method | wall s | CPU s | triangles | vertices | closed | grid points sampled |',
     '|---|---|---:|---:|---:|---:|---|---:|',
-    ...r.rows.map((x) => `| ${x.preset} | ${name(x.method)} | ${x.seconds.toFixed(2)} | ${x.cpuSeconds.toFixed(2)} | ${x.triangles} | ${x.vertices} | ${x.closed ? 'yes' : 'no'} | ${x.distances} |`),
+    ...r.rows.map(
+      (x) =>
+        `| ${x.preset} | ${name(x.method)} | ${x.seconds.toFixed(2)} | ${x.cpuSeconds.toFixed(2)} | ${x.triangles} | ${x.vertices} | ${x.closed ? 'yes' : 'no'} | ${x.distances} |`,
+    ),
     '',
     `Under the issue's 5 s aim (dual contouring): ${dcVerdict(r.rows)}. Where wall time far exceeds CPU time the machine was busy with other work; CPU time is what one free core would take.`,
     END,
@@ -74,7 +97,10 @@ export function meshMarkdown(r: MeshBenchResults): string {
 function dcVerdict(rows: readonly MeshBenchRow[]): string {
   return rows
     .filter((x) => x.method === 'dual-contouring')
-    .map((x) => `${x.preset} ${x.cpuSeconds < 5 ? 'yes' : 'no'} by CPU time (${x.cpuSeconds.toFixed(1)} s), ${x.seconds < 5 ? 'yes' : 'no'} by wall time (${x.seconds.toFixed(1)} s)`)
+    .map(
+      (x) =>
+        `${x.preset} ${x.cpuSeconds < 5 ? 'yes' : 'no'} by CPU time (${x.cpuSeconds.toFixed(1)} s), ${x.seconds < 5 ? 'yes' : 'no'} by wall time (${x.seconds.toFixed(1)} s)`,
+    )
     .join('; ');
 }
 

@@ -38,7 +38,7 @@ describe('sdfgraph mesh', () => {
     expect(readFileSync(out('u.obj'), 'utf8')).toMatch(/^v \S+ \S+ \S+ \S+ \S+ \S+$/m);
     expect(run(scene('paper-u-shape'), '-o', out('u.ply'), '--resolution', '20', '--no-colors').status).toBe(0);
     expect(readFileSync(out('u.ply')).subarray(0, 300).toString()).not.toContain('red');
-    const dc = run(scene('paper-u-shape'), '-o', out('dc.stl'), '--resolution', '20');
+    expect(run(scene('paper-u-shape'), '-o', out('dc.stl'), '--resolution', '20').status).toBe(0);
     const mc = run(scene('paper-u-shape'), '-o', out('mc.stl'), '--resolution', '20', '--method', 'mc');
     expect(mc.status).toBe(0);
     expect(readFileSync(out('mc.stl')).equals(readFileSync(out('dc.stl')))).toBe(false);
@@ -61,13 +61,41 @@ describe('sdfgraph mesh', () => {
   });
 
   const refusals: [string, string[], RegExp][] = [
-    ['a scene that fails validation', ['BROKEN', '-o', out('x.stl')], /is not a valid scene:\nerror: .*unknown kind "sdf\.nothing"/],
-    ['an unbounded scene', [scene('paper-round-boxes'), '-o', out('x.stl')], /no finite bound.*--bounds X0,Y0,Z0:X1,Y1,Z1/],
-    ['resolution 0', [scene('csg-showcase'), '-o', out('x.stl'), '--resolution', '0'], /--resolution: The resolution must be a whole number of cells from 4 to 2048 .*\(got 0\)/],
-    ['resolution 100000', [scene('csg-showcase'), '-o', out('x.stl'), '--resolution', '100000'], /from 4 to 2048 .*\(got 100000\)/],
-    ['a box of zero size', [scene('csg-showcase'), '-o', out('x.stl'), '--bounds', '0,0,0:1,0,1'], /--bounds: The bounds 0,0,0:1,0,1 are not a box/],
-    ['bounds that are not two points', [scene('csg-showcase'), '-o', out('x.stl'), '--bounds', '1,2:3'], /--bounds must be X0,Y0,Z0:X1,Y1,Z1 .*\(got "1,2:3"\)/],
-    ['an unknown extension', [scene('csg-showcase'), '-o', out('x.xyz')], /the extension must be one of \.stl, \.obj, \.ply, \.glb/],
+    [
+      'a scene that fails validation',
+      ['BROKEN', '-o', out('x.stl')],
+      /is not a valid scene:\nerror: .*unknown kind "sdf\.nothing"/,
+    ],
+    [
+      'an unbounded scene',
+      [scene('paper-round-boxes'), '-o', out('x.stl')],
+      /no finite bound.*--bounds X0,Y0,Z0:X1,Y1,Z1/,
+    ],
+    [
+      'resolution 0',
+      [scene('csg-showcase'), '-o', out('x.stl'), '--resolution', '0'],
+      /--resolution: The resolution must be a whole number of cells from 4 to 2048 .*\(got 0\)/,
+    ],
+    [
+      'resolution 100000',
+      [scene('csg-showcase'), '-o', out('x.stl'), '--resolution', '100000'],
+      /from 4 to 2048 .*\(got 100000\)/,
+    ],
+    [
+      'a box of zero size',
+      [scene('csg-showcase'), '-o', out('x.stl'), '--bounds', '0,0,0:1,0,1'],
+      /--bounds: The bounds 0,0,0:1,0,1 are not a box/,
+    ],
+    [
+      'bounds that are not two points',
+      [scene('csg-showcase'), '-o', out('x.stl'), '--bounds', '1,2:3'],
+      /--bounds must be X0,Y0,Z0:X1,Y1,Z1 .*\(got "1,2:3"\)/,
+    ],
+    [
+      'an unknown extension',
+      [scene('csg-showcase'), '-o', out('x.xyz')],
+      /the extension must be one of \.stl, \.obj, \.ply, \.glb/,
+    ],
     ['no -o', [scene('csg-showcase')], /mesh needs -o OUT\.stl/],
     ['a bad --time', [scene('csg-showcase'), '-o', out('x.stl'), '--time', 'soon'], /--time must be a finite number/],
     ['a bad --method', [scene('csg-showcase'), '-o', out('x.stl'), '--method', 'fast'], /--method must be dc .* or mc/],

@@ -2,7 +2,19 @@ import { closeSync, openSync, renameSync, rmSync, writeSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
 import type { Command } from 'commander';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { checkBounds, checkResolution, DEFAULT_RESOLUTION, MESH_FORMATS, meshDocument, MeshError, writeMesh, type Box, type MeshFormat, type MeshOptions, type MeshStats } from '@sdfgraph/mesh';
+import {
+  checkBounds,
+  checkResolution,
+  DEFAULT_RESOLUTION,
+  MESH_FORMATS,
+  meshDocument,
+  MeshError,
+  writeMesh,
+  type Box,
+  type MeshFormat,
+  type MeshOptions,
+  type MeshStats,
+} from '@sdfgraph/mesh';
 import { guarded } from '../guard.js';
 import { readScene, UserError } from '../io.js';
 
@@ -18,7 +30,12 @@ export interface MeshCommandOptions {
   gpu?: boolean;
 }
 
-const METHODS: Record<string, NonNullable<MeshOptions['method']>> = { dc: 'dual-contouring', mc: 'marching-cubes', 'dual-contouring': 'dual-contouring', 'marching-cubes': 'marching-cubes' };
+const METHODS: Record<string, NonNullable<MeshOptions['method']>> = {
+  dc: 'dual-contouring',
+  mc: 'marching-cubes',
+  'dual-contouring': 'dual-contouring',
+  'marching-cubes': 'marching-cubes',
+};
 
 /** Registers `sdfgraph mesh`; `done` receives the exit code. */
 export function registerMesh(program: Command, done: (code: number) => void): void {
@@ -27,12 +44,18 @@ export function registerMesh(program: Command, done: (code: number) => void): vo
     .argument('<file>', 'scene file')
     .option('-o, --output <file>', 'OUT.stl, OUT.obj, OUT.ply or OUT.glb (the extension picks the format)')
     .option('--resolution <cells>', `cells along the longest side of the bounds (default ${DEFAULT_RESOLUTION})`)
-    .option('--bounds <box>', 'the box to mesh, X0,Y0,Z0:X1,Y1,Z1 (default: the bound of the objects, without the ground plane)')
+    .option(
+      '--bounds <box>',
+      'the box to mesh, X0,Y0,Z0:X1,Y1,Z1 (default: the bound of the objects, without the ground plane)',
+    )
     .option('--time <seconds>', 'animation time of the value.time nodes (default 0)')
     .option('--no-colors', 'leave out vertex colours')
     .option('--method <dc|mc>', 'dual contouring (sharp edges, default) or marching cubes')
-    .option('--gpu', 'sample the field on the GPU in headless Chromium, as render draws (SwiftShader where Chromium has no GPU)')
-    .description('export a closed triangle mesh of the scene\'s objects')
+    .option(
+      '--gpu',
+      'sample the field on the GPU in headless Chromium, as render draws (SwiftShader where Chromium has no GPU)',
+    )
+    .description("export a closed triangle mesh of the scene's objects")
     .action(async (file: string, opts: MeshCommandOptions) => done(await meshCommand(file, opts)));
 }
 
@@ -40,19 +63,28 @@ export function registerMesh(program: Command, done: (code: number) => void): vo
 export function parseBounds(text: string): Box {
   const corners = text.split(':').map((c) => c.split(',').map((s) => (s.trim() === '' ? NaN : Number(s))));
   if (corners.length !== 2 || corners.some((c) => c.length !== 3 || c.some((n) => !Number.isFinite(n)))) {
-    throw new UserError(`--bounds must be X0,Y0,Z0:X1,Y1,Z1 (two corners of three finite numbers), e.g. -1,0,-1:1,2,1 (got "${text}")`);
+    throw new UserError(
+      `--bounds must be X0,Y0,Z0:X1,Y1,Z1 (two corners of three finite numbers), e.g. -1,0,-1:1,2,1 (got "${text}")`,
+    );
   }
   return { min: corners[0] as Box['min'], max: corners[1] as Box['max'] };
 }
 
 /** Checks every flag and reads the scene; throws a UserError naming the first problem. */
-function meshRequest(file: string, opts: MeshCommandOptions): { doc: SceneDocument; output: string; format: MeshFormat; options: MeshOptions } {
+function meshRequest(
+  file: string,
+  opts: MeshCommandOptions,
+): { doc: SceneDocument; output: string; format: MeshFormat; options: MeshOptions } {
   if (!opts.output) throw new UserError('mesh needs -o OUT.stl (or .obj, .ply, .glb)');
   const format = extname(opts.output).slice(1).toLowerCase() as MeshFormat;
-  if (!MESH_FORMATS.includes(format)) throw new UserError(`-o ${opts.output}: the extension must be one of ${MESH_FORMATS.map((f) => `.${f}`).join(', ')}; it picks the format`);
+  if (!MESH_FORMATS.includes(format))
+    throw new UserError(
+      `-o ${opts.output}: the extension must be one of ${MESH_FORMATS.map((f) => `.${f}`).join(', ')}; it picks the format`,
+    );
   const options: MeshOptions = { colors: opts.colors !== false };
   try {
-    if (opts.resolution !== undefined) options.resolution = checkResolution(opts.resolution.trim() === '' ? NaN : Number(opts.resolution));
+    if (opts.resolution !== undefined)
+      options.resolution = checkResolution(opts.resolution.trim() === '' ? NaN : Number(opts.resolution));
     if (opts.bounds !== undefined) options.bounds = checkBounds(parseBounds(opts.bounds));
   } catch (e) {
     if (e instanceof MeshError) throw new UserError(`--${e.code}: ${e.message}`);
@@ -60,12 +92,14 @@ function meshRequest(file: string, opts: MeshCommandOptions): { doc: SceneDocume
   }
   if (opts.time !== undefined) {
     const time = Number(opts.time);
-    if (opts.time.trim() === '' || !Number.isFinite(time)) throw new UserError(`--time must be a finite number of seconds (got "${opts.time}")`);
+    if (opts.time.trim() === '' || !Number.isFinite(time))
+      throw new UserError(`--time must be a finite number of seconds (got "${opts.time}")`);
     options.time = time;
   }
   if (opts.method !== undefined) {
     options.method = METHODS[opts.method];
-    if (!options.method) throw new UserError(`--method must be dc (dual contouring) or mc (marching cubes) (got "${opts.method}")`);
+    if (!options.method)
+      throw new UserError(`--method must be dc (dual contouring) or mc (marching cubes) (got "${opts.method}")`);
   }
   return { doc: readScene(file), output: opts.output, format, options };
 }
@@ -106,7 +140,9 @@ export async function meshCommand(file: string, opts: MeshCommandOptions): Promi
 type Request = ReturnType<typeof meshRequest>;
 
 async function meshOnCpu(file: string, req: Request): Promise<{ bytes: Uint8Array; stats: MeshStats }> {
-  const progress = process.stderr.isTTY ? (f: number) => process.stderr.write(`\rmeshing ${Math.round(f * 100)} %`) : undefined;
+  const progress = process.stderr.isTTY
+    ? (f: number) => process.stderr.write(`\rmeshing ${Math.round(f * 100)} %`)
+    : undefined;
   try {
     const { mesh, stats } = await meshDocument(req.doc, { ...req.options, onProgress: progress });
     return { bytes: await writeMesh(mesh, req.format), stats };

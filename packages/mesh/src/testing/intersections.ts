@@ -57,7 +57,9 @@ export function crossingPairs(mesh: MeshData, cell: number): number {
         const a = ia.map(at);
         const b = ib.map(at);
         let hit = false;
-        for (let k = 0; k < 3 && !hit; k++) hit = segmentHits(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segmentHits(b[k], b[(k + 1) % 3], a[0], a[1], a[2]);
+        for (let k = 0; k < 3 && !hit; k++)
+          hit =
+            segmentHits(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segmentHits(b[k], b[(k + 1) % 3], a[0], a[1], a[2]);
         if (hit) pairs++;
       }
   return pairs;

@@ -7,7 +7,9 @@ let wasm: Awaited<ReturnType<typeof Module>> | null = null;
  * What manifold-3d makes of a mesh: its status ('NoError' for a closed, oriented 2-manifold; its
  * constructor throws "Not manifold" otherwise), genus and volume. The library is the oracle the issue names.
  */
-export async function manifoldCheck(mesh: MeshData): Promise<{ status: string; genus: number; volume: number; triangles: number }> {
+export async function manifoldCheck(
+  mesh: MeshData,
+): Promise<{ status: string; genus: number; volume: number; triangles: number }> {
   if (!wasm) {
     wasm = await Module();
     wasm.setup();
