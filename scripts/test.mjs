@@ -3,6 +3,7 @@
 import { execSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { buildIsCurrent } from './buildState.mjs';
 import { ensureInstalled } from './ensureInstalled.mjs';
 import { ensureSystemDeps } from './systemDeps.mjs';
 
@@ -15,7 +16,9 @@ const run = (title, cmd) => {
   execSync(cmd, { cwd: root, stdio: 'inherit', env });
 };
 try {
-  run('build', 'npm run build');
+  // `npm ci` has just built everything through `prepare`; a second full build would change nothing.
+  if (buildIsCurrent(root)) console.log('\n=== build: up to date (nothing newer than packages/renderer/dist/harness.js)');
+  else run('build', 'npm run build');
   run('type-check editor', 'npx tsc -p apps/editor --noEmit');
   run('unit and property tests', 'npx vitest run');
   run('browser tests', 'npx playwright test');
