@@ -162,8 +162,8 @@ export function resultsMarkdown(r: BenchResults, gpu: string | null, cull: { cou
   out.push('- takes full safe steps away from the parts whose distance is only a bound (a sphere around them, `PackedUniforms.slowBound`), instead of the scene-wide 1 / Lipschitz factor or the paper\'s 0.7;');
   out.push('- over-relaxes each step by 2 / (1 + slope) of the last two samples (Keinert et al. 2014 with Bálint and Valasek 2018), capped at 1.5, with the overlap fallback;');
   out.push('- meets a ground plane (a plane child of the root union) by ray intersection and marches only the objects (`sdObjects`), so rays to open ground take no steps closing in on it; with a bound, rays that miss the objects\' sphere take none at all;');
-  out.push('- finishes the last approach to a surface with a verified secant step and regula falsi (a probe that does not land within epsilon outside the surface is discarded);');
-  out.push('- takes tetrahedral normals (4 evaluations, central-difference accuracy) and a finer hit epsilon (0.0005 against the paper\'s 0.001), which the secant finish reaches in about one more evaluation;');
+  out.push('- takes the ground plane\'s own normal where a ray meets the split-off plane (no evaluations);');
+  out.push('- takes tetrahedral normals (4 evaluations, central-difference accuracy) and a finer hit epsilon (0.0005 against the paper\'s 0.001);');
   out.push('- skips the shadow march where the surface faces away from the light (the shadow multiplies nothing there);');
   out.push('- evaluates one point along the normal (AO\'s outermost sample) whose empty ball lets AO stop early when the Lipschitz bound shows the remaining samples cannot change it, starts the soft shadow where the ball can no longer prove k f / t >= 1, and starts reflected rays where they leave it;');
   out.push('- marches shadows with full safe steps and Aaltonen\'s closest-approach estimate, over-relaxed only where the two spheres prove the step cannot lower the penumbra.');
