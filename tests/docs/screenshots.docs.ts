@@ -82,10 +82,16 @@ async function setNumber(page: Page, label: string, value: number): Promise<void
   await box.first().press('Enter');
 }
 
-/** Sets the selected node's colour field `label` to a #rrggbb colour (the picker's input, or a hex text field where there is one). */
+/** Sets the selected node's colour field `label` to a #rrggbb colour: typed into its hex field where there is one, else through the picker's input. */
 async function setColor(page: Page, label: string, hex: string): Promise<void> {
+  const typed = page.getByRole('textbox', { name: `${label} hex`, exact: true });
   const picker = page.locator(`input[type=color][aria-label="${label}"]`);
-  await picker.fill(hex);
+  if (await typed.count()) {
+    await typed.fill(hex);
+    await typed.press('Enter');
+  } else {
+    await picker.fill(hex);
+  }
   await expect(picker).toHaveValue(hex);
 }
 
