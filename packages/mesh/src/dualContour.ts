@@ -3,6 +3,7 @@ import { BLOCK, type BlockMap, type Grid } from './grid.js';
 import { gradientsWithLength, hermiteData, type Hermite, type PointField } from './hermite.js';
 import { splitMultiEdges } from './multiEdges.js';
 import { QefSet } from './qef.js';
+import { untangle } from './untangle.js';
 
 /** A mesh before normals and colours: float64 positions, triangle corners. */
 export interface RawMesh {
@@ -15,7 +16,8 @@ export interface RawMesh {
  * which the surface crosses a cell (Schaefer, Ju & Warren 2007, "Manifold dual contouring"), placed
  * by the loop's QEF so that edges and corners stay sharp, and one quad (two triangles) for each
  * crossed grid edge joining the loops of its four cells. Cells crossed in several loops get several
- * vertices, so the quads form a closed 2-manifold with the sign grid's topology.
+ * vertices, so the quads form a closed 2-manifold with the sign grid's topology; untangle then moves
+ * the vertices of triangles that pass through others back towards the loops' mass points.
  */
 export async function dualContour(g: Grid, blocks: BlockMap, field: PointField): Promise<RawMesh> {
   const cells = findSurfaceCells(blocks);
@@ -40,14 +42,22 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
       );
   }
   const placed = placeVertices(g, cells.topology, cells.firstLoop, qefs);
-  await pullOntoSurface(g, placed, cells.topology, cells.firstLoop, field, quads, h);
+  const cellLow = new Float64Array(placed.length);
+  forEachLoop(g, cells.topology, cells.firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
+  await pullOntoSurface(g, placed, cellLow, field, quads, h);
   const { polygons, extra, faces } = splitMultiEdges(g, cells, x, quads, h.positions);
-  if (extra.length === 0) return { positions: placed, indices: triangulateQuads(quads, placed, x) };
-  await pullOntoFaces(g, extra, faces, field);
-  const positions = new Float64Array(placed.length + extra.length);
-  positions.set(placed);
-  positions.set(extra, placed.length);
-  return { positions, indices: triangulatePolygons(polygons, quads, positions, placed.length / 3, x) };
+  let positions = placed;
+  let triangulate = () => triangulateQuads(quads, placed, x);
+  if (extra.length > 0) {
+    await pullOntoFaces(g, extra, faces, field);
+    positions = new Float64Array(placed.length + extra.length);
+    positions.set(placed);
+    positions.set(extra, placed.length);
+    triangulate = () => triangulatePolygons(polygons, quads, positions, placed.length / 3, x);
+  }
+  const loops = { count: qefs.size, qefs, cellLow, quads, hermite: h };
+  const { indices } = await untangle(g, positions, loops, field, triangulate);
+  return { positions, indices };
 }
 
 /** Each loop's QEF minimiser, or its mass point where the minimiser leaves the loop's cell (an ill-conditioned QEF). */
@@ -108,15 +118,12 @@ const PULL_ROUNDS = 4;
 async function pullOntoSurface(
   g: Grid,
   positions: Float64Array,
-  topology: Map<number, unknown[]>,
-  firstLoop: Map<number, Int32Array>,
+  cellLow: Float64Array,
   field: PointField,
   quads: Int32Array,
   h: Hermite,
 ): Promise<void> {
   const crossings = h.positions;
-  const cellLow = new Float64Array(positions.length);
-  forEachLoop(g, topology, firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
   let far = Array.from({ length: positions.length / 3 }, (_, v) => v);
   const gather = (vs: number[]) => {
     const pts = new Float64Array(3 * vs.length);

@@ -106,6 +106,8 @@ describe('meshDocument: presets', () => {
     'julia',
     'sierpinski',
   ];
+  /** Measured after untangle at 40: the pairs that remain (docs/mesh.md, known limits). */
+  const STILL_CROSSING: Record<string, number> = { 'paper-menger': 48, mandelbulb: 16 };
   for (const name of names) {
     it(`${name}: a closed 2-manifold whose vertices lie within 0.1 cell of the surface`, async () => {
       const doc = name === 'sierpinski' ? withParam(preset(name), 'fractal.sierpinski', 'iterations', 3) : preset(name);
@@ -120,6 +122,10 @@ describe('meshDocument: presets', () => {
       expect(m.triangles).toBeGreaterThan(0.9 * stats.triangles);
       expect(worstDistance(doc, mesh, cellOf(stats, resolution))).toBeLessThan(0.1);
       expect(mesh.colors!.length).toBe(mesh.positions.length);
+      // Triangle pairs passing through each other, before untangle: csg-showcase 0, Menger 256,
+      // Mandelbulb 40, Sierpinski 38, the rest 0. Where sub-cell detail leaves no place for a vertex
+      // that is both on the surface and clear of its neighbours, untangle keeps it on the surface.
+      expect(crossingPairs(mesh, cellOf(stats, resolution))).toBeLessThanOrEqual(STILL_CROSSING[name] ?? 0);
     });
   }
 
@@ -130,17 +136,14 @@ describe('meshDocument: presets', () => {
     });
   });
 
-  // Dual contouring can fold quads where detail is finer than a cell (docs/mesh.md, known limits:
-  // csg-showcase at 96 has 24 pairs, fractals more); these have none, nor does marching cubes on csg-showcase.
-  it('no triangles pass through each other: csg-showcase, u-shape and knot at 40 (DC), csg-showcase (MC)', async () => {
-    for (const [name, method] of [
-      ['csg-showcase', 'dual-contouring'],
-      ['paper-u-shape', 'dual-contouring'],
-      ['paper-knot', 'dual-contouring'],
-      ['csg-showcase', 'marching-cubes'],
+  // Before untangle dual contouring folded 24 pairs of triangles through each other on csg-showcase at 96.
+  it('no triangles pass through each other: csg-showcase at 96 (DC) and at 40 (MC)', async () => {
+    for (const [resolution, method] of [
+      [96, 'dual-contouring'],
+      [40, 'marching-cubes'],
     ] as const) {
-      const { mesh, stats } = await meshDocument(preset(name), { resolution: 40, method, colors: false });
-      expect([name, method, crossingPairs(mesh, cellOf(stats, 40))]).toEqual([name, method, 0]);
+      const { mesh, stats } = await meshDocument(preset('csg-showcase'), { resolution, method, colors: false });
+      expect([resolution, method, crossingPairs(mesh, cellOf(stats, resolution))]).toEqual([resolution, method, 0]);
     }
   });
 
