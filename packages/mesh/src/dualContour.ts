@@ -45,7 +45,7 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
   const cellLow = new Float64Array(placed.length);
   forEachLoop(g, cells.topology, cells.firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
   await pullOntoSurface(g, placed, cellLow, field, quads, h);
-  const { polygons, extra, faces } = splitMultiEdges(g, cells, x, quads, h.positions);
+  const { polygons, extra, faces, between } = splitMultiEdges(g, cells, x, quads, h.positions);
   let positions = placed;
   let triangulate = () => triangulateQuads(quads, placed, x);
   if (extra.length > 0) {
@@ -55,7 +55,7 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
     positions.set(extra, placed.length);
     triangulate = () => triangulatePolygons(polygons, quads, positions, placed.length / 3, x);
   }
-  const loops = { count: qefs.size, qefs, cellLow, quads, hermite: h };
+  const loops = { count: qefs.size, qefs, cellLow, quads, hermite: h, between };
   const { indices } = await untangle(g, positions, loops, field, triangulate);
   return { positions, indices };
 }

@@ -107,7 +107,7 @@ describe('meshDocument: presets', () => {
     'sierpinski',
   ];
   /** Measured after untangle at 40: the pairs that remain (docs/mesh.md, known limits). */
-  const STILL_CROSSING: Record<string, number> = { 'paper-menger': 48, mandelbulb: 16 };
+  const STILL_CROSSING: Record<string, number> = { 'paper-menger': 20, mandelbulb: 16 };
   for (const name of names) {
     it(`${name}: a closed 2-manifold whose vertices lie within 0.1 cell of the surface`, async () => {
       const doc = name === 'sierpinski' ? withParam(preset(name), 'fractal.sierpinski', 'iterations', 3) : preset(name);
@@ -137,8 +137,9 @@ describe('meshDocument: presets', () => {
   });
 
   // Before untangle dual contouring folded 24 pairs of triangles through each other on csg-showcase at 96.
-  it('no triangles pass through each other: csg-showcase at 96 (DC) and at 40 (MC)', async () => {
+  it('no triangles pass through each other: csg-showcase at 64 and 96 (DC) and at 40 (MC)', async () => {
     for (const [resolution, method] of [
+      [64, 'dual-contouring'],
       [96, 'dual-contouring'],
       [40, 'marching-cubes'],
     ] as const) {

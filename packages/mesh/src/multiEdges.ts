@@ -9,6 +9,8 @@ export interface SplitEdges {
   extra: number[];
   /** Each new vertex's cell face: its axis and low corner (4 numbers each), which it stays on. */
   faces: number[];
+  /** The two loop vertices each new vertex stands between (2 numbers each). */
+  between: number[];
 }
 
 /**
@@ -35,7 +37,7 @@ export function splitMultiEdges(
       if (t?.crossesFaceTwice) for (let i = 0; i < t.loops.length; i++) twice.add(first[c] + i);
     });
   }
-  if (twice.size === 0) return { polygons: [], extra: [], faces: [] };
+  if (twice.size === 0) return { polygons: [], extra: [], faces: [], between: [] };
   const uses = new Map<number, number>();
   for (let n = 0; n < x.count; n++)
     for (let q = 0; q < 4; q++) {
@@ -46,6 +48,7 @@ export function splitMultiEdges(
   const polygons: number[][] = [];
   const extra: number[] = [];
   const faces: number[] = [];
+  const between: number[] = [];
   /** The new vertex of each (edge pair, segment). */
   const made = new Map<string, number>();
   let crossingOf: Map<number, number> | null = null;
@@ -71,12 +74,13 @@ export function splitMultiEdges(
         const m = crossingOf.get(other)!;
         for (let c = 0; c < 3; c++) extra.push((crossingAt[3 * n + c] + crossingAt[3 * m + c]) / 2);
         faces.push(...face);
+        between.push(a, b);
       }
       poly.push(v);
     }
     polygons.push(poly);
   }
-  return { polygons, extra, faces };
+  return { polygons, extra, faces, between };
 }
 
 /**

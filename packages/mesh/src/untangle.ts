@@ -5,7 +5,7 @@ import type { QefSet } from './qef.js';
 
 /** What untangle needs to know about the loops' vertices. */
 export interface LoopVertices {
-  /** Vertices 0..count-1 are the loops' (the rest, splitMultiEdges' face vertices, stay put). */
+  /** Vertices 0..count-1 are the loops'; the rest are splitMultiEdges' face vertices. */
   count: number;
   qefs: QefSet;
   /** Low corner of each loop's cell (xyz per loop). */
@@ -13,6 +13,8 @@ export interface LoopVertices {
   /** Each crossing's four loops (loopsAround's order). */
   quads: Int32Array;
   hermite: Hermite;
+  /** For each face vertex, the two loop vertices it stands between. */
+  between: number[];
 }
 
 /** Repair rounds at most; each moves only the vertices of triangles still crossing others. */
@@ -39,34 +41,44 @@ export async function untangle(
   let indices = triangulate();
   // Checked as written out: float32 rounding alone can push two nearly touching triangles through each other.
   let flagged = crossingTriangles(Float32Array.from(positions), indices, g.step);
-  const level = new Uint8Array(loops.count);
+  const level = new Uint8Array(positions.length / 3);
   let normals: Float64Array | null = null;
   for (let round = 0; round < ROUNDS; round++) {
     const toNet: number[] = [];
     const toCrossing: number[] = [];
     const toMass: number[] = [];
+    const faceVertices: number[] = [];
     const moved = new Uint8Array(positions.length / 3);
     for (let t = 0; t < flagged.length; t++) {
       if (!flagged[t]) continue;
       for (let c = 0; c < 3; c++) {
         const v = indices[3 * t + c];
-        if (v >= loops.count || moved[v] || level[v] >= 4) continue;
+        if (moved[v] || level[v] >= (v < loops.count ? 4 : 2)) continue;
         moved[v] = 1;
+        if (v >= loops.count) {
+          faceVertices.push(v);
+          level[v]++;
+          continue;
+        }
         (level[v] === 0 ? toNet : level[v] === 1 ? toCrossing : toMass).push(v);
         level[v]++;
       }
     }
-    if (toNet.length + toCrossing.length + toMass.length === 0) break;
+    if (toNet.length + toCrossing.length + toMass.length + faceVertices.length === 0) break;
     if (toNet.length > 0) {
       normals ??= meanNormals(loops);
       const net = await netPoints(g, toNet, loops, normals, field);
       toNet.forEach((v, i) => {
         if (net.residuals[i] <= OFF * g.step) positions.set(net.points.subarray(3 * i, 3 * i + 3), 3 * v);
-        else toCrossing.push(v);
+        else {
+          toCrossing.push(v);
+          level[v] = 2;
+        }
       });
     }
     moveToCrossings(toCrossing, positions, loops);
     await moveTowardsMass(g, toMass, level, positions, loops, field);
+    await moveFaceVertices(g, faceVertices, level, positions, loops, field);
     indices = triangulate();
     const near = new Uint8Array(indices.length / 3);
     for (let t = 0; t < near.length; t++)
@@ -124,6 +136,37 @@ async function moveTowardsMass(
     const m = loops.qefs.massPoint(v);
     const w = level[v] === 3 ? 0.5 : 1;
     for (let c = 0; c < 3; c++) to[3 * i + c] = positions[3 * v + c] + w * (m[c] - positions[3 * v + c]);
+  });
+  const d = await field(to);
+  vs.forEach((v, i) => {
+    if (Math.abs(d[i]) <= ACCURATE * g.step) positions.set(to.subarray(3 * i, 3 * i + 3), 3 * v);
+  });
+}
+
+/**
+ * Moves each face vertex a third (level 1), then two thirds (level 2), of the way towards the
+ * middle of the two loop vertices it stands between, where that stays within ACCURATE cell of the
+ * surface: two pairs of loops through one face segment get face vertices at one place, which pinch
+ * the surface there.
+ */
+async function moveFaceVertices(
+  g: Grid,
+  vs: number[],
+  level: Uint8Array,
+  positions: Float64Array,
+  loops: LoopVertices,
+  field: PointField,
+): Promise<void> {
+  if (vs.length === 0) return;
+  const to = new Float64Array(3 * vs.length);
+  vs.forEach((v, i) => {
+    const k = v - loops.count;
+    const [a, b] = [loops.between[2 * k], loops.between[2 * k + 1]];
+    const w = level[v] === 1 ? 1 / 3 : 1 / 2;
+    for (let c = 0; c < 3; c++) {
+      const mid = (positions[3 * a + c] + positions[3 * b + c]) / 2;
+      to[3 * i + c] = positions[3 * v + c] + w * (mid - positions[3 * v + c]);
+    }
   });
   const d = await field(to);
   vs.forEach((v, i) => {
