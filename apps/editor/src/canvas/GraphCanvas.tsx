@@ -7,6 +7,7 @@ import {
   useNodesInitialized,
   useReactFlow,
   type Connection,
+  type Edge,
   type EdgeChange,
   type FinalConnectionState,
   type IsValidConnection,
@@ -42,8 +43,16 @@ export function GraphCanvas() {
   const flow = useReactFlow();
   const wrapper = useRef<HTMLDivElement>(null);
 
-  const nodes = useMemo(() => toFlowNodes(doc, CATALOG, selection, problems, measured), [doc, selection, problems, measured]);
-  const edges = useMemo(() => toFlowEdges(doc, CATALOG, selectedEdges), [doc, selectedEdges]);
+  // The last nodes and edges built: unchanged ones are handed over as the same objects (see toFlowNodes).
+  const built = useRef<{ nodes: SdfFlowNode[]; edges: Edge[] }>({ nodes: [], edges: [] });
+  const nodes = useMemo(
+    () => (built.current.nodes = toFlowNodes(doc, CATALOG, selection, problems, measured, built.current.nodes)),
+    [doc, selection, problems, measured],
+  );
+  const edges = useMemo(
+    () => (built.current.edges = toFlowEdges(doc, CATALOG, selectedEdges, built.current.edges)),
+    [doc, selectedEdges],
+  );
 
   useEffect(() => {
     editor.canvasActions.frameAll = () => void flow.fitView({ padding: 0.15, maxZoom: 1.1, duration: 200 });
@@ -54,7 +63,12 @@ export function GraphCanvas() {
     editor.canvasActions.view = () => visibleFlowRect(wrapper.current, flow.screenToFlowPosition);
     // Zooms out just enough to show every node and `r` (never in: the user chose the zoom).
     editor.canvasActions.reveal = (r) => {
-      const all = [r, ...flow.getNodes().map((n) => ({ ...n.position, width: n.measured?.width ?? 0, height: n.measured?.height ?? 0 }))];
+      const all = [
+        r,
+        ...flow
+          .getNodes()
+          .map((n) => ({ ...n.position, width: n.measured?.width ?? 0, height: n.measured?.height ?? 0 })),
+      ];
       const x = Math.min(...all.map((b) => b.x));
       const y = Math.min(...all.map((b) => b.y));
       const width = Math.max(...all.map((b) => b.x + b.width)) - x;
@@ -72,9 +86,18 @@ export function GraphCanvas() {
     const el = wrapper.current;
     if (!nodesMeasured || framed.current || !el) return;
     framed.current = true;
-    const boxes = new Map(flow.getNodes().map((n) => [n.id, { ...n.position, width: n.measured?.width ?? 0, height: n.measured?.height ?? 0 }]));
+    const boxes = new Map(
+      flow
+        .getNodes()
+        .map((n) => [n.id, { ...n.position, width: n.measured?.width ?? 0, height: n.measured?.height ?? 0 }]),
+    );
     const ids = startViewNodes(docs.getState().doc, boxes, { width: el.clientWidth, height: el.clientHeight });
-    void flow.fitView({ nodes: ids.map((id) => ({ id })), padding: FRAME_PADDING, minZoom: READABLE_ZOOM, maxZoom: 1.1 });
+    void flow.fitView({
+      nodes: ids.map((id) => ({ id })),
+      padding: FRAME_PADDING,
+      minZoom: READABLE_ZOOM,
+      maxZoom: 1.1,
+    });
   }, [nodesMeasured, flow, docs]);
 
   const onNodesChange = useCallback(
@@ -83,7 +106,8 @@ export function GraphCanvas() {
       let sel: string[] | null = null;
       let sizes: Map<string, Size> | null = null;
       for (const c of changes) {
-        if (c.type === 'position' && c.position) positions.set(c.id, { x: Math.round(c.position.x), y: Math.round(c.position.y) });
+        if (c.type === 'position' && c.position)
+          positions.set(c.id, { x: Math.round(c.position.x), y: Math.round(c.position.y) });
         else if (c.type === 'select') {
           sel ??= [...docs.getState().selection];
           if (c.selected && !sel.includes(c.id)) sel.push(c.id);
@@ -114,7 +138,9 @@ export function GraphCanvas() {
     [docs],
   );
 
-  const refs = (c: Connection | { source: string; target: string; sourceHandle?: string | null; targetHandle?: string | null }) => ({
+  const refs = (
+    c: Connection | { source: string; target: string; sourceHandle?: string | null; targetHandle?: string | null },
+  ) => ({
     from: { node: c.source, port: c.sourceHandle ?? 'out' },
     to: { node: c.target, port: c.targetHandle ?? '' },
   });
@@ -139,8 +165,14 @@ export function GraphCanvas() {
   const onConnectEnd = useCallback(
     (_: MouseEvent | TouchEvent, state: FinalConnectionState) => {
       if (state.isValid !== false || !state.fromHandle || !state.toHandle) return;
-      const [a, b] = state.fromHandle.type === 'source' ? [state.fromHandle, state.toHandle] : [state.toHandle, state.fromHandle];
-      const reason = connectionProblem(docs.getState().doc, CATALOG, { node: a.nodeId, port: a.id ?? 'out' }, { node: b.nodeId, port: b.id ?? '' });
+      const [a, b] =
+        state.fromHandle.type === 'source' ? [state.fromHandle, state.toHandle] : [state.toHandle, state.fromHandle];
+      const reason = connectionProblem(
+        docs.getState().doc,
+        CATALOG,
+        { node: a.nodeId, port: a.id ?? 'out' },
+        { node: b.nodeId, port: b.id ?? '' },
+      );
       if (reason) ui.getState().toast(`Connection refused: ${reason}`, 'error');
     },
     [docs, ui],
@@ -217,7 +249,10 @@ const VIEW_MARGIN = 12;
  * toolbar over its top and the zoom controls in its bottom-left corner (which would hide a handle
  * and take its clicks), less a margin.
  */
-function visibleFlowRect(el: HTMLElement | null, toFlow: (p: { x: number; y: number }) => { x: number; y: number }): Rect {
+function visibleFlowRect(
+  el: HTMLElement | null,
+  toFlow: (p: { x: number; y: number }) => { x: number; y: number },
+): Rect {
   if (!el) return { x: -400, y: -300, width: 800, height: 600 };
   const r = el.getBoundingClientRect();
   let top = r.top;
@@ -227,6 +262,9 @@ function visibleFlowRect(el: HTMLElement | null, toFlow: (p: { x: number; y: num
   const controls = el.querySelector('.react-flow__controls')?.getBoundingClientRect();
   if (controls && controls.width > 0) left = Math.max(left, controls.right);
   const a = toFlow({ x: left + VIEW_MARGIN, y: top + VIEW_MARGIN });
-  const b = toFlow({ x: Math.max(left + VIEW_MARGIN, r.right - VIEW_MARGIN), y: Math.max(top + VIEW_MARGIN, r.bottom - VIEW_MARGIN) });
+  const b = toFlow({
+    x: Math.max(left + VIEW_MARGIN, r.right - VIEW_MARGIN),
+    y: Math.max(top + VIEW_MARGIN, r.bottom - VIEW_MARGIN),
+  });
   return { x: a.x, y: a.y, width: b.x - a.x, height: b.y - a.y };
 }
