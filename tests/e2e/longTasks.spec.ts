@@ -20,17 +20,35 @@ type H = {
   renderer: { needsFrame(): boolean; stats: { frames: number } };
   editor: { live: { state: { getState(): { pending: boolean } } } };
 };
-type W = { __sdfgraph: H; __longTasks: { start: number; ms: number }[] };
+type W = { __sdfgraph: H; __longTasks: { start: number; ms: number }[]; __statusWaits: { t: number; ms: number }[] };
+
+/** The queries that wait for a program's link (WebGL 2.0 has no way to ask without waiting, short of KHR_parallel_shader_compile). */
+const STATUS_QUERIES = ['getProgramParameter', 'getProgramInfoLog', 'getShaderParameter', 'getShaderInfoLog'];
 
 async function open(page: Page): Promise<void> {
-  await page.addInitScript((viewer) => {
-    localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer }));
-    const w = window as unknown as W;
-    w.__longTasks = [];
-    new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) w.__longTasks.push({ start: e.startTime, ms: e.duration });
-    }).observe({ type: 'longtask', buffered: true });
-  }, VIEWER);
+  await page.addInitScript(
+    ({ viewer, queries }) => {
+      localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer }));
+      const w = window as unknown as W;
+      w.__longTasks = [];
+      // Times every status query: one that waits for a link holds the page for that long.
+      w.__statusWaits = [];
+      for (const name of queries) {
+        const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+        const query = proto[name];
+        proto[name] = function (this: WebGL2RenderingContext, ...args: unknown[]) {
+          const t = performance.now();
+          const answer = query.apply(this, args);
+          w.__statusWaits.push({ t, ms: performance.now() - t });
+          return answer;
+        };
+      }
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) w.__longTasks.push({ start: e.startTime, ms: e.duration });
+      }).observe({ type: 'longtask', buffered: true });
+    },
+    { viewer: VIEWER, queries: STATUS_QUERIES },
+  );
   await openEditor(page);
   await settle(page);
 }
@@ -49,22 +67,31 @@ async function settle(page: Page): Promise<void> {
 }
 
 /** Runs `act` under a trace and returns the renderer main thread's tasks between its two marks. */
-async function traced(browser: Browser, page: Page, name: string, act: () => Promise<void>): Promise<TaskReport> {
+async function traced(
+  browser: Browser,
+  page: Page,
+  name: string,
+  act: () => Promise<void>,
+): Promise<TaskReport & { statusWaitMs: number }> {
   await browser.startTracing(page, { categories: CATEGORIES });
   const t0 = await page.evaluate((n) => (performance.mark(`${n}:start`), performance.now()), name);
   await act();
   await page.evaluate((n) => performance.mark(`${n}:end`), name);
   const trace = JSON.parse((await browser.stopTracing()).toString('utf8'));
   const report = mainThreadTasks(trace, `${name}:start`, `${name}:end`);
+  const statusWaitMs = await page.evaluate(
+    (t) => Math.round(Math.max(0, ...(window as unknown as W).__statusWaits.filter((e) => e.t >= t).map((e) => e.ms))),
+    t0,
+  );
   const observed = await page.evaluate(
     (t) => (window as unknown as W).__longTasks.filter((e) => e.start >= t).map((e) => Math.round(e.ms)),
     t0,
   );
   const list = (tasks: Task[]) => tasks.map((t) => `${t.cpuMs}/${t.wallMs} ${t.what}`).join('; ');
-  const text = `by CPU: ${list(report.longest)} | by wall: ${list(report.longestWall)} | longtask observer: ${observed.join(', ') || 'none'}`;
+  const text = `by CPU: ${list(report.longest)} | by wall: ${list(report.longestWall)} | longtask observer: ${observed.join(', ') || 'none'} | longest program status query: ${statusWaitMs} ms`;
   test.info().annotations.push({ type: `${name}: longest tasks (cpu/wall ms, what ran)`, description: text });
   console.log(`[${name}] ${text}`);
-  return report;
+  return { ...report, statusWaitMs };
 }
 
 test('adding a node, wiring it and exporting a PNG run no main-thread task over 100 ms of CPU', async ({

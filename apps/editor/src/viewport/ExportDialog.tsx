@@ -32,7 +32,16 @@ export function ExportDialog() {
   const jobFor = (w: number, h: number, n: number): OffscreenJob | null => {
     if (!renderer) return null;
     const doc = editor.docs.getState().doc;
-    return { doc, options: effectiveOptions(doc, editor.ui.getState().viewer), camera: renderer.getCamera(), width: w, height: h, frames: n };
+    return {
+      doc,
+      options: effectiveOptions(doc, editor.ui.getState().viewer),
+      camera: renderer.getCamera(),
+      width: w,
+      height: h,
+      frames: n,
+      // The live view's compile of this structure, so the export compiles nothing on the page's thread.
+      compiled: editor.live.resultFor(doc),
+    };
   };
   useEffect(() => {
     // Compile while the user picks a size; a scene that does not compile says so on export.
@@ -48,6 +57,8 @@ export function ExportDialog() {
       exporter.current?.renderer.dispose();
       exporter.current = null;
     };
+    // Once, when the dialog opens: the sizes picked later are read when the export starts.
+    // eslint-disable-next-line react-hooks/exhaustive-deps
   }, []);
   const close = () => {
     abort.current?.abort();
@@ -105,15 +116,36 @@ export function ExportDialog() {
         </div>
         <label className="sg-field">
           <span className="sg-field-name">width</span>
-          <input type="number" min={16} max={8192} value={width} onChange={(e) => setWidth(Math.round(Number(e.target.value)))} aria-label="Image width" />
+          <input
+            type="number"
+            min={16}
+            max={8192}
+            value={width}
+            onChange={(e) => setWidth(Math.round(Number(e.target.value)))}
+            aria-label="Image width"
+          />
         </label>
         <label className="sg-field">
           <span className="sg-field-name">height</span>
-          <input type="number" min={16} max={8192} value={height} onChange={(e) => setHeight(Math.round(Number(e.target.value)))} aria-label="Image height" />
+          <input
+            type="number"
+            min={16}
+            max={8192}
+            value={height}
+            onChange={(e) => setHeight(Math.round(Number(e.target.value)))}
+            aria-label="Image height"
+          />
         </label>
         <label className="sg-field">
           <span className="sg-field-name">samples</span>
-          <input type="number" min={1} max={256} value={frames} onChange={(e) => setFrames(Math.max(1, Math.min(256, Math.round(Number(e.target.value)))))} aria-label="Samples per pixel" />
+          <input
+            type="number"
+            min={1}
+            max={256}
+            value={frames}
+            onChange={(e) => setFrames(Math.max(1, Math.min(256, Math.round(Number(e.target.value)))))}
+            aria-label="Samples per pixel"
+          />
         </label>
         {busy && (
           <progress className="sg-export-progress" max={frames} value={done} aria-label="Export progress">

@@ -48,6 +48,28 @@ describe('live view', () => {
     live.dispose();
   });
 
+  it('hands its compile to a caller with the same structure (Export PNG), and none for another', async () => {
+    vi.useFakeTimers();
+    const docs = createDocumentStore(defaultScene(CATALOG), CATALOG);
+    const live = createLiveView(docs, sink().s, compileGraph, { debounceMs: 150 });
+    live.compileNow();
+    const compiled = live.state.getState().result;
+    expect(compiled?.ok).toBe(true);
+    // A value change keeps the structure: the same compile serves (values are uniforms).
+    docs.getState().setParam('sphere1', 'radius', 0.5);
+    expect(live.resultFor(docs.getState().doc)).toBe(compiled);
+    // A new node is another structure: nothing until the live view has compiled it.
+    docs.getState().addNode('sdf.box', { x: 0, y: 0 });
+    expect(live.resultFor(docs.getState().doc)).toBeNull();
+    await vi.advanceTimersByTimeAsync(200);
+    const next = live.resultFor(docs.getState().doc);
+    expect(next).not.toBeNull();
+    expect(next).not.toBe(compiled);
+    expect(next!.code).toBe(compileGraph(docs.getState().doc, { target: 'webgl2' }).code);
+    live.dispose();
+    vi.useRealTimers();
+  });
+
   it('ignores positions and labels in the structure key', () => {
     const doc = defaultScene(CATALOG);
     const moved = { ...doc, nodes: doc.nodes.map((n) => ({ ...n, position: { x: 1, y: 2 }, label: 'x' })) };

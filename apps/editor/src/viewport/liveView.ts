@@ -29,6 +29,11 @@ export interface LiveView {
   state: StoreApi<LiveState>;
   /** Compiles now, skipping the debounce (used on load and by tests). */
   compileNow(): void;
+  /**
+   * The last good compile when it is `doc`'s (the same structure; values are uniforms), else null:
+   * Export PNG then takes it instead of compiling the graph again on the page's thread.
+   */
+  resultFor(doc: SceneDocument): CompileResult | null;
   /** Records shader compile problems from the renderer (an empty list clears them). */
   setShaderErrors(errors: Diagnostic[]): void;
   dispose(): void;
@@ -50,7 +55,13 @@ export function createLiveView(
   options: { debounceMs?: number } = {},
 ): LiveView {
   const debounceMs = options.debounceMs ?? 150;
-  const state = createStore<LiveState>()(() => ({ diagnostics: [], shaderErrors: [], pending: false, compiles: 0, result: null }));
+  const state = createStore<LiveState>()(() => ({
+    diagnostics: [],
+    shaderErrors: [],
+    pending: false,
+    compiles: 0,
+    result: null,
+  }));
   let compiledKey: string | null = null;
   let lastOk = false;
   let timer: ReturnType<typeof setTimeout> | null = null;
@@ -93,6 +104,7 @@ export function createLiveView(
   return {
     state,
     compileNow,
+    resultFor: (doc) => (lastOk && compiledKey === structureKey(doc) ? state.getState().result : null),
     setShaderErrors: (shaderErrors) => state.setState({ shaderErrors }),
     dispose() {
       if (timer) clearTimeout(timer);

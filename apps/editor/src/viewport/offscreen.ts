@@ -1,4 +1,4 @@
-import { compileGraph } from '@sdfgraph/compiler';
+import { compileGraph, type CompileResult } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import { RaymarchRenderer, type CameraState, type RenderFramesOptions, type RenderOptions } from '@sdfgraph/renderer';
 
@@ -10,13 +10,18 @@ export interface OffscreenJob {
   height: number;
   /** Progressive frames to blend (anti-aliasing); 1 for a quick preview. */
   frames: number;
+  /** `doc` compiled for webgl2, where the caller has it (the live view's): then nothing is compiled here. */
+  compiled?: CompileResult | null;
 }
 
 /**
  * Renders a document at an exact pixel size on a canvas of its own (its own WebGL context, so the
  * live view is never resized), and returns that canvas. Throws when the scene does not compile.
  */
-export function renderOffscreen(job: OffscreenJob, reuse?: { canvas: HTMLCanvasElement; renderer: RaymarchRenderer }): HTMLCanvasElement {
+export function renderOffscreen(
+  job: OffscreenJob,
+  reuse?: { canvas: HTMLCanvasElement; renderer: RaymarchRenderer },
+): HTMLCanvasElement {
   const canvas = reuse?.canvas ?? document.createElement('canvas');
   const renderer = reuse?.renderer ?? new RaymarchRenderer(canvas, { preserveDrawingBuffer: true });
   try {
@@ -59,7 +64,11 @@ export function createExporter(job: OffscreenJob): Exporter {
  * can cancel (the promise then rejects with an AbortError). The program compiled by createExporter
  * comes from the renderer's cache when the scene is unchanged. Resolves to the finished canvas.
  */
-export async function exportImage(exporter: Exporter, job: OffscreenJob, progress: RenderFramesOptions = {}): Promise<HTMLCanvasElement> {
+export async function exportImage(
+  exporter: Exporter,
+  job: OffscreenJob,
+  progress: RenderFramesOptions = {},
+): Promise<HTMLCanvasElement> {
   prepare(exporter.renderer, exporter.canvas, job);
   await exporter.renderer.renderFrames(job.frames, progress);
   return exporter.canvas;
@@ -69,9 +78,17 @@ export async function exportImage(exporter: Exporter, job: OffscreenJob, progres
 function prepare(renderer: RaymarchRenderer, canvas: HTMLCanvasElement, job: OffscreenJob): void {
   canvas.width = job.width;
   canvas.height = job.height;
-  renderer.setOptions({ ...job.options, pixelRatio: 1, adaptiveResolution: false, accumulate: job.frames > 1, maxFrames: Math.max(1, job.frames), controls: 'none' });
+  renderer.setOptions({
+    ...job.options,
+    pixelRatio: 1,
+    adaptiveResolution: false,
+    accumulate: job.frames > 1,
+    maxFrames: Math.max(1, job.frames),
+    controls: 'none',
+  });
   renderer.setSize(job.width, job.height);
   renderer.setCamera(job.camera);
-  const result = compileGraph(job.doc, { target: 'webgl2' });
-  if (!result.ok || !renderer.setScene(result, job.doc)) throw new Error(result.diagnostics[0]?.message ?? 'The scene shader did not compile.');
+  const result = job.compiled ?? compileGraph(job.doc, { target: 'webgl2' });
+  if (!result.ok || !renderer.setScene(result, job.doc))
+    throw new Error(result.diagnostics[0]?.message ?? 'The scene shader did not compile.');
 }

@@ -20,7 +20,17 @@ import {
 import { GpuTimer } from './gpuTimer.js';
 import { readCanvas, waitForCanvas } from './readCanvas.js';
 import { syncFence } from './fence.js';
-import type { Backend, BackendProgram, CompileOutcome, DrawSize, GpuFence, PendingCompile, Pixels, Rect, UniformValues } from './types.js';
+import type {
+  Backend,
+  BackendProgram,
+  CompileOutcome,
+  DrawSize,
+  GpuFence,
+  PendingCompile,
+  Pixels,
+  Rect,
+  UniformValues,
+} from './types.js';
 
 /** Full-screen quad: the march runs per pixel in the fragment shader (paper 3.2). */
 const QUAD_VERTEX = 'in vec3 position;\nvoid main() { gl_Position = vec4(position.xy, 0.0, 1.0); }\n';
@@ -45,7 +55,7 @@ interface ThreePending extends PendingCompile {
 
 /** What three keeps for a material: the program, whose isReady polls COMPLETION_STATUS_KHR, and the uniforms it uploads. */
 interface MaterialProgram {
-  currentProgram?: { getUniforms(): unknown; isReady(): boolean };
+  currentProgram?: { getUniforms(): unknown; isReady(): boolean; program: WebGLProgram };
   uniformsList: unknown;
 }
 
@@ -149,19 +159,25 @@ export class ThreeBackend implements Backend {
     this.marchQuad.material = material;
     // Compiles and links without asking for the status (three checks it on first use).
     this.renderer.compile(this.marchScene, this.camera);
+    // The driver may finish a link after the commands that follow it (ANGLE links on a thread of its
+    // own and waits for it when the program is first used or asked about), so a fence right after
+    // linkProgram can pass while the link still runs, and the status query then waits for it (up to
+    // a second in SwiftShader under load). validateProgram has no answer to wait for and needs the
+    // link done: the fence after it passes only once the link is.
+    const linking = this.programOf(material)?.program;
+    if (!this.parallel && linking) this.gl.validateProgram(linking);
     return { code, material, linked: syncFence(this.gl) };
   }
 
   /**
-   * With KHR_parallel_shader_compile, three's isReady (COMPLETION_STATUS_KHR). Without it the
-   * driver links when the GPU process reaches the link command, and a status query waits for that
-   * (the page froze for the whole link); a fence after the link passes once it is done, and is
-   * polled without waiting.
+   * With KHR_parallel_shader_compile, three's isReady (COMPLETION_STATUS_KHR). Without it a status
+   * query waits for the link (the page froze for the whole link); the fence after the link and its
+   * validateProgram (startCompile) passes once the link is done, and is polled without waiting.
    */
   compileDone(pending: PendingCompile): boolean {
     const p = pending as ThreePending;
     if (!this.parallel) return p.linked.done();
-    return this.programOf(p)?.isReady() ?? true;
+    return this.programOf(p.material)?.isReady() ?? true;
   }
 
   finishCompile(pending: PendingCompile): CompileOutcome {
@@ -169,7 +185,7 @@ export class ThreeBackend implements Backend {
     const body = withoutVersion(code);
     this.shaderError = null;
     // three checks programs lazily on first use; getUniforms() runs that check now.
-    this.programOf(pending as ThreePending)?.getUniforms();
+    this.programOf(material)?.getUniforms();
     const failure = this.shaderError as { log: string; source: string } | null;
     if (failure) {
       const { log, source } = failure;
@@ -201,8 +217,8 @@ export class ThreeBackend implements Backend {
     return syncFence(this.gl);
   }
 
-  private programOf(pending: ThreePending): MaterialProgram['currentProgram'] {
-    return (this.renderer.properties.get(pending.material) as MaterialProgram).currentProgram;
+  private programOf(material: RawShaderMaterial): MaterialProgram['currentProgram'] {
+    return (this.renderer.properties.get(material) as MaterialProgram).currentProgram;
   }
 
   release(program: BackendProgram): void {
