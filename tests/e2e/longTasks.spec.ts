@@ -131,6 +131,13 @@ test('adding a node, wiring it and exporting a PNG run no main-thread task over 
     ]);
   });
 
+  // A save writes the document and moves the save state (unsaved, saving, saved): a status line
+  // and the tab title, never the whole editor drawn again.
+  const saves = [add, connect].flatMap((r) => r.heavy.filter((t) => /autosave|idb-keyval/.test(t.what)));
+  expect(
+    saves.filter((t) => t.cpuMs > 15).map((t) => `${t.cpuMs} ms: ${t.what}`),
+    'autosave tasks over 15 ms of CPU',
+  ).toEqual([]);
   for (const [name, r] of [
     ['add-node', add],
     ['connect', connect],

@@ -32,6 +32,8 @@ export interface TaskReport {
   longest: Task[];
   /** The longest tasks by wall time (up to three): a long one with little CPU waited (on the GPU process, or for a core). */
   longestWall: Task[];
+  /** Every task over 10 ms of CPU, in order. */
+  heavy: Task[];
 }
 
 const TASK_NAMES = new Set(['ThreadControllerImpl::RunTask', 'RunTask']);
@@ -73,6 +75,7 @@ export function mainThreadTasks(
       .sort((a, b) => b.dur! - a.dur!)
       .slice(0, 3)
       .map(describe),
+    heavy: tasks.filter((t) => (t.tdur ?? 0) > 10_000).map(describe),
   };
 }
 

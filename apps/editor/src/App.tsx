@@ -19,9 +19,11 @@ import { Banners } from './panels/Banners';
 export function App() {
   const editor = useEditor();
   const layout = useSlice(editor.ui, (s) => s.layout);
-  const openFile = useCallback(() => document.querySelector<HTMLInputElement>('.sg-toolbar input[type=file]')?.click(), []);
+  const openFile = useCallback(
+    () => document.querySelector<HTMLInputElement>('.sg-toolbar input[type=file]')?.click(),
+    [],
+  );
   useShortcuts(editor, openFile);
-  useDocumentTitle();
 
   const onDragOver = (e: DragEvent) => {
     if (e.dataTransfer.types.includes('Files')) {
@@ -44,6 +46,7 @@ export function App() {
   } as CSSProperties;
   return (
     <ReactFlowProvider>
+      <DocumentTitle />
       <div className="sg-app" style={style} onDragOver={onDragOver} onDrop={onDrop}>
         <Toolbar />
         <Banners />
@@ -67,4 +70,13 @@ export function App() {
       </div>
     </ReactFlowProvider>
   );
+}
+
+/**
+ * The tab title, in a component of its own: the save state changes two or three times an edit, and
+ * App subscribing to it re-rendered the whole editor each time (80-200 ms in SwiftShader's page).
+ */
+function DocumentTitle() {
+  useDocumentTitle();
+  return null;
 }
