@@ -55,7 +55,7 @@ interface ThreePending extends PendingCompile {
 
 /** What three keeps for a material: the program, whose isReady polls COMPLETION_STATUS_KHR, and the uniforms it uploads. */
 interface MaterialProgram {
-  currentProgram?: { getUniforms(): unknown; isReady(): boolean; program: WebGLProgram };
+  currentProgram?: { getUniforms(): unknown; isReady(): boolean };
   uniformsList: unknown;
 }
 
@@ -159,20 +159,16 @@ export class ThreeBackend implements Backend {
     this.marchQuad.material = material;
     // Compiles and links without asking for the status (three checks it on first use).
     this.renderer.compile(this.marchScene, this.camera);
-    // The driver may finish a link after the commands that follow it (ANGLE links on a thread of its
-    // own and waits for it when the program is first used or asked about), so a fence right after
-    // linkProgram can pass while the link still runs, and the status query then waits for it (up to
-    // a second in SwiftShader under load). validateProgram has no answer to wait for and needs the
-    // link done: the fence after it passes only once the link is.
-    const linking = this.programOf(material)?.program;
-    if (!this.parallel && linking) this.gl.validateProgram(linking);
     return { code, material, linked: syncFence(this.gl) };
   }
 
   /**
-   * With KHR_parallel_shader_compile, three's isReady (COMPLETION_STATUS_KHR). Without it a status
-   * query waits for the link (the page froze for the whole link); the fence after the link and its
-   * validateProgram (startCompile) passes once the link is done, and is polled without waiting.
+   * With KHR_parallel_shader_compile, three's isReady (COMPLETION_STATUS_KHR). Without it the
+   * driver links when the GPU process reaches the link command, and a status query waits for that
+   * (the page froze for the whole link); a fence after the link passes once it is done, and is
+   * polled without waiting. In SwiftShader (ANGLE) the first status query after the fence still
+   * waited 300-2800 ms under load, with or without a validateProgram before the fence: that wait
+   * is the one left in the editor's long tasks (tests/e2e/longTasks.spec.ts).
    */
   compileDone(pending: PendingCompile): boolean {
     const p = pending as ThreePending;
