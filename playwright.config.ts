@@ -31,10 +31,12 @@ export default defineConfig({
   },
   // The editor's dev server, for tests/e2e. The render-harness specs (tests/visual, tests/gpu) do not
   // need it: SDF_NO_WEB_SERVER=1 skips it for runs of those alone.
-  webServer: process.env.SDF_NO_WEB_SERVER ? undefined : {
-    command: `npx vite apps/editor --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
-    url: `http://127.0.0.1:${port}`,
-    reuseExistingServer: !process.env.CI,
-    timeout: 120_000,
-  },
+  webServer: process.env.SDF_NO_WEB_SERVER
+    ? undefined
+    : {
+        command: `npx vite apps/editor --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
+        url: `http://127.0.0.1:${port}`,
+        reuseExistingServer: !process.env.CI,
+        timeout: 120_000,
+      },
 });

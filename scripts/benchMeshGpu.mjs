@@ -26,7 +26,25 @@ try {
       const wall = performance.now() - t0;
       if (!res.ok) throw new Error(`${id}: ${res.code}: ${res.message}`);
       const s = res.stats;
-      console.log(JSON.stringify({ preset: id, resolution, sampler, round: r, seconds: +s.seconds.toFixed(3), setupMs: Math.round(res.setupMs), sampleMs: res.sampleMs === null ? null : Math.round(res.sampleMs), pointsMs: res.pointsMs === null ? null : Math.round(res.pointsMs), pageMs: Math.round(res.totalMs), wallMs: Math.round(wall), triangles: s.triangles, vertices: s.vertices, closed: s.closed, cellsSampled: s.cellsSampled, draws: res.draws }));
+      console.log(
+        JSON.stringify({
+          preset: id,
+          resolution,
+          sampler,
+          round: r,
+          seconds: +s.seconds.toFixed(3),
+          setupMs: Math.round(res.setupMs),
+          sampleMs: res.sampleMs === null ? null : Math.round(res.sampleMs),
+          pointsMs: res.pointsMs === null ? null : Math.round(res.pointsMs),
+          pageMs: Math.round(res.totalMs),
+          wallMs: Math.round(wall),
+          triangles: s.triangles,
+          vertices: s.vertices,
+          closed: s.closed,
+          cellsSampled: s.cellsSampled,
+          draws: res.draws,
+        }),
+      );
     }
   }
 } finally {

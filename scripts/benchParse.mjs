@@ -21,9 +21,24 @@ export { deflateSync } from 'fflate';
 `;
 
 try {
-  await build({ stdin: { contents: entry, resolveDir: root, loader: 'ts' }, bundle: true, platform: 'node', format: 'esm', target: 'node20', conditions: ['source'], logLevel: 'warning', outfile: join(out, 'bench.mjs') });
+  await build({
+    stdin: { contents: entry, resolveDir: root, loader: 'ts' },
+    bundle: true,
+    platform: 'node',
+    format: 'esm',
+    target: 'node20',
+    conditions: ['source'],
+    logLevel: 'warning',
+    outfile: join(out, 'bench.mjs'),
+  });
   const m = await import(pathToFileURL(join(out, 'bench.mjs')).href);
-  const shell = { format: 'sdfgraph', version: 1, nodes: [{ id: 'out', kind: 'scene.output', params: {}, position: { x: 0, y: 0 } }], edges: [], output: 'out' };
+  const shell = {
+    format: 'sdfgraph',
+    version: 1,
+    nodes: [{ id: 'out', kind: 'scene.output', params: {}, position: { x: 0, y: 0 } }],
+    edges: [],
+    output: 'out',
+  };
   /** A file just under the size limit: the shell with one extra field holding an array of `item`. */
   const oneArray = (item) => {
     const base = JSON.stringify(shell);
@@ -34,11 +49,18 @@ try {
   const objects = oneArray('{}');
   const link = m.SHARE_PREFIX + m.toBase64Url(m.deflateSync(new TextEncoder().encode(numbers), { level: 9 }));
   const chain = (() => {
-    const doc = { ...shell, nodes: [{ id: 's', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } }, ...shell.nodes], edges: [] };
+    const doc = {
+      ...shell,
+      nodes: [{ id: 's', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } }, ...shell.nodes],
+      edges: [],
+    };
     let prev = 's';
     for (let i = 0; i < 200; i++) {
       doc.nodes.push({ id: `u${i}`, kind: 'op.smoothUnion', params: { k: 0.01 }, position: { x: 0, y: 0 } });
-      doc.edges.push({ from: { node: prev, port: 'out' }, to: { node: `u${i}`, port: 'a' } }, { from: { node: prev, port: 'out' }, to: { node: `u${i}`, port: 'b' } });
+      doc.edges.push(
+        { from: { node: prev, port: 'out' }, to: { node: `u${i}`, port: 'a' } },
+        { from: { node: prev, port: 'out' }, to: { node: `u${i}`, port: 'b' } },
+      );
       prev = `u${i}`;
     }
     doc.edges.push({ from: { node: prev, port: 'out' }, to: { node: 'out', port: 'shape' } });
@@ -52,7 +74,10 @@ try {
     ['parseDocument, 4 MB: one array of 2.1 M numbers', () => m.parseDocument(numbers, m.CATALOG)],
     ['JSON.parse alone, 1.4 M empty objects (the floor)', () => JSON.parse(objects)],
     ['parseDocument, 4 MB: one array of 1.4 M empty objects', () => m.parseDocument(objects, m.CATALOG)],
-    [`decodeShareHash, a ${(link.length / 1024).toFixed(1)} kB link inflating to the 4 MB numbers file`, () => m.decodeShareHash(link, m.CATALOG)],
+    [
+      `decodeShareHash, a ${(link.length / 1024).toFixed(1)} kB link inflating to the 4 MB numbers file`,
+      () => m.decodeShareHash(link, m.CATALOG),
+    ],
     ['CPU evaluator, 200 smooth unions sharing both inputs, one point', () => chain.distance([0.3, 1.7, -0.4])],
   ];
   for (const [name, run] of cases) {
@@ -71,7 +96,9 @@ try {
       heaps.push(process.memoryUsage().heapUsed - heap);
     }
     const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-    console.log(`${name}: ${median(times).toFixed(1)} ms (CPU ${median(cpu).toFixed(1)} ms), heap +${(median(heaps) / 1024 / 1024).toFixed(0)} MB (median of ${runs})`);
+    console.log(
+      `${name}: ${median(times).toFixed(1)} ms (CPU ${median(cpu).toFixed(1)} ms), heap +${(median(heaps) / 1024 / 1024).toFixed(0)} MB (median of ${runs})`,
+    );
   }
 } finally {
   rmSync(out, { recursive: true, force: true });

@@ -7,7 +7,10 @@ import { fileURLToPath } from 'node:url';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 
 /** Builds the harness bundle; returns the output path. */
-export async function bundleHarness({ outfile = join(root, 'packages/renderer/dist/harness.js'), minify = false } = {}) {
+export async function bundleHarness({
+  outfile = join(root, 'packages/renderer/dist/harness.js'),
+  minify = false,
+} = {}) {
   await build({
     entryPoints: [join(root, 'packages/renderer/src/headless/harness.ts')],
     outfile,

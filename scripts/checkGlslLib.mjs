@@ -21,7 +21,9 @@ function closure(name, out = []) {
 }
 
 for (const name of names) {
-  const code = closure(name).map((n) => LIBRARY[n].code).join('\n');
+  const code = closure(name)
+    .map((n) => LIBRARY[n].code)
+    .join('\n');
   for (const [version, head, tail] of [
     ['100', '#version 100\nprecision highp float;\n', 'void main() { gl_FragColor = vec4(0.0); }\n'],
     ['300', '#version 300 es\nprecision highp float;\nout vec4 o;\n', 'void main() { o = vec4(0.0); }\n'],

@@ -13,6 +13,7 @@ const sheet = new PNG({ width: cols * w, height: rows * h });
 imgs.forEach((img, k) => {
   const ox = (k % cols) * w;
   const oy = Math.floor(k / cols) * h;
-  for (let y = 0; y < img.height; y++) img.data.copy(sheet.data, ((oy + y) * sheet.width + ox) * 4, y * img.width * 4, (y + 1) * img.width * 4);
+  for (let y = 0; y < img.height; y++)
+    img.data.copy(sheet.data, ((oy + y) * sheet.width + ox) * 4, y * img.width * 4, (y + 1) * img.width * 4);
 });
 writeFileSync(out, PNG.sync.write(sheet));

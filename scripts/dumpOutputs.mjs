@@ -4,7 +4,6 @@
 // diffed. With --hashes it also writes the SHA-256 list the byte-identical test compares against
 // (packages/presets/golden/outputs.sha256). Bundles the TypeScript sources with esbuild: no build needed.
 import { build } from 'esbuild';
-import { createHash } from 'node:crypto';
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
@@ -20,7 +19,13 @@ try {
   const outfile = join(tmp, 'outputs.mjs');
   await build({
     entryPoints: [join(root, 'packages/presets/src/outputs.ts')],
-    bundle: true, platform: 'node', format: 'esm', target: 'node20', conditions: ['source'], logLevel: 'warning', outfile,
+    bundle: true,
+    platform: 'node',
+    format: 'esm',
+    target: 'node20',
+    conditions: ['source'],
+    logLevel: 'warning',
+    outfile,
   });
   const { presetOutputs, outputHashes } = await import(pathToFileURL(outfile).href);
   const outputs = presetOutputs();

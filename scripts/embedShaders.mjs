@@ -23,7 +23,12 @@ export function renderShaderModule() {
     if (rel.startsWith('lib/')) {
       if (lib[name]) throw new Error(`duplicate library function ${name}`);
       const req = /^\/\/ @requires:(.*)$/m.exec(text);
-      const requires = req ? req[1].split(',').map((s) => s.trim()).filter(Boolean) : [];
+      const requires = req
+        ? req[1]
+            .split(',')
+            .map((s) => s.trim())
+            .filter(Boolean)
+        : [];
       lib[name] = { path: rel, requires, code: text.trim() + '\n' };
     } else if (rel.startsWith('raymarch/')) {
       raymarch[name] = text;

@@ -10,13 +10,24 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const out = mkdtempSync(join(tmpdir(), 'sdfgraph-fuzz-'));
-const common = { bundle: true, platform: 'node', format: 'esm', target: 'node20', conditions: ['source'], logLevel: 'warning' };
+const common = {
+  bundle: true,
+  platform: 'node',
+  format: 'esm',
+  target: 'node20',
+  conditions: ['source'],
+  logLevel: 'warning',
+};
 const fuzzDir = join(root, 'packages/compiler/fuzz');
 try {
   await build({ ...common, entryPoints: [join(fuzzDir, 'worker.ts')], outfile: join(out, 'worker.mjs') });
   await build({
     ...common,
-    stdin: { contents: `export { PRESETS } from '@sdfgraph/presets';\nexport { runFuzzCli } from './packages/compiler/fuzz/cli.ts';\n`, resolveDir: root, loader: 'ts' },
+    stdin: {
+      contents: `export { PRESETS } from '@sdfgraph/presets';\nexport { runFuzzCli } from './packages/compiler/fuzz/cli.ts';\n`,
+      resolveDir: root,
+      loader: 'ts',
+    },
     outfile: join(out, 'main.mjs'),
   });
   const { PRESETS, runFuzzCli } = await import(pathToFileURL(join(out, 'main.mjs')).href);

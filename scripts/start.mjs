@@ -62,7 +62,9 @@ if (process.env.SDFGRAPH_START_BUILD === '0' || buildIsCurrent(root)) {
   await run('npm', ['run', 'build']);
 }
 
-const vite = createRequire(join(editor, 'package.json')).resolve('vite/package.json').replace(/package\.json$/, 'bin/vite.js');
+const vite = createRequire(join(editor, 'package.json'))
+  .resolve('vite/package.json')
+  .replace(/package\.json$/, 'bin/vite.js');
 await run(process.execPath, [vite, '--host', '127.0.0.1', '--port', port, '--bypass-lock'], {
   cwd: editor,
   stdio: ['inherit', 'pipe', 'inherit'],

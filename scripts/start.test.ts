@@ -23,10 +23,14 @@ function freePort(): Promise<number> {
   });
 }
 
-const answers = (port: number) => fetch(`http://127.0.0.1:${port}/`).then((r) => r.status, () => 0);
+const answers = (port: number) =>
+  fetch(`http://127.0.0.1:${port}/`).then(
+    (r) => r.status,
+    () => 0,
+  );
 
 async function until(what: string, test: () => Promise<boolean>, ms: number) {
-  for (const end = Date.now() + ms; Date.now() < end; ) {
+  for (const end = Date.now() + ms; Date.now() < end;) {
     if (await test()) return;
     await new Promise((r) => setTimeout(r, 200));
   }
@@ -36,7 +40,10 @@ async function until(what: string, test: () => Promise<boolean>, ms: number) {
 /** Every process below `pid`, found through ps. */
 function descendants(pid: number): number[] {
   const out = execFileSync('ps', ['-e', '-o', 'pid=,ppid='], { encoding: 'utf8' });
-  const pairs = out.trim().split('\n').map((l) => l.trim().split(/\s+/).map(Number));
+  const pairs = out
+    .trim()
+    .split('\n')
+    .map((l) => l.trim().split(/\s+/).map(Number));
   const below = (p: number): number[] => pairs.filter(([, pp]) => pp === p).flatMap(([c]) => [c, ...below(c)]);
   return below(pid);
 }
@@ -53,10 +60,16 @@ const alive = (pid: number) => {
 /** Starts `command`, waits for the editor on a private port, sends SIGTERM to it, and reports what was left. */
 async function startAndStop(command: string, args: string[]) {
   const port = await freePort();
-  const proc = spawn(command, args, { cwd: root, env: { ...process.env, PORT: String(port), SDFGRAPH_START_BUILD: '0' }, stdio: 'ignore' });
+  const proc = spawn(command, args, {
+    cwd: root,
+    env: { ...process.env, PORT: String(port), SDFGRAPH_START_BUILD: '0' },
+    stdio: 'ignore',
+  });
   started.push(proc);
-  const exited = new Promise<{ code: number | null; signal: string | null }>((r) => proc.on('exit', (code, signal) => r({ code, signal })));
-  await until(`the editor on port ${port}`, async () => (await answers(port)) === 200, 40_000);
+  const exited = new Promise<{ code: number | null; signal: string | null }>((r) =>
+    proc.on('exit', (code, signal) => r({ code, signal })),
+  );
+  await until(`the editor on port ${port}`, async () => (await answers(port)) === 200, 100_000);
   const children = descendants(proc.pid!);
   proc.kill('SIGTERM');
   const exit = await exited;
@@ -67,7 +80,8 @@ afterEach(() => {
   for (const p of started.splice(0)) if (p.exitCode === null && p.signalCode === null) p.kill('SIGKILL');
 });
 
-describe('npm start stops cleanly', () => {
+// Vite's first answer can take tens of seconds on two loaded cores (CI runs this beside other test files).
+describe('npm start stops cleanly', { timeout: 150_000 }, () => {
   it('SIGTERM to node scripts/start.mjs stops Vite, frees the port and exits by the signal', async () => {
     const r = await startAndStop(process.execPath, ['scripts/start.mjs']);
     expect(r.children.length).toBeGreaterThanOrEqual(1);
@@ -96,7 +110,10 @@ describe('the build runs once', () => {
         utimesSync(join(dir, path), seconds, seconds);
       };
       const packages = ['graph', 'compiler', 'cli'];
-      writeFileSync(join(dir, 'tsconfig.json'), JSON.stringify({ files: [], references: packages.map((p) => ({ path: `packages/${p}` })) }));
+      writeFileSync(
+        join(dir, 'tsconfig.json'),
+        JSON.stringify({ files: [], references: packages.map((p) => ({ path: `packages/${p}` })) }),
+      );
       utimesSync(join(dir, 'tsconfig.json'), 1000, 1000);
       for (const p of packages) at(`packages/${p}/src/index.ts`, 1000);
       at('shaders/lib/sdSphere.glsl', 1000);

@@ -21,10 +21,15 @@ export function ensureSystemDeps() {
   if (isRoot && spawnSync('apt-get', ['--version'], { stdio: 'ignore' }).status === 0) {
     console.log('Installing Chromium and glslang-tools with apt-get ...');
     execFileSync('apt-get', ['update'], { stdio: 'inherit' });
-    execFileSync('apt-get', ['install', '-y', 'chromium', 'glslang-tools'], { stdio: 'inherit', env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
+    execFileSync('apt-get', ['install', '-y', 'chromium', 'glslang-tools'], {
+      stdio: 'inherit',
+      env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' },
+    });
     if (chromiumPath() && hasGlslang()) return chromiumPath();
   }
-  const missing = [!chromiumPath() && 'Chromium (or set CHROMIUM_PATH)', !hasGlslang() && 'glslangValidator'].filter(Boolean).join(' and ');
+  const missing = [!chromiumPath() && 'Chromium (or set CHROMIUM_PATH)', !hasGlslang() && 'glslangValidator']
+    .filter(Boolean)
+    .join(' and ');
   console.error(`sdfgraph needs ${missing}. Install with:\n\n  ${INSTALL}\n`);
   process.exit(1);
 }

@@ -16,7 +16,10 @@ export const test = base.extend<{ consoleErrors: string[] }>({
       // On the context, so every page a test opens (a second tab too) gets the same viewer settings.
       await context.addInitScript(() => {
         if (!localStorage.getItem('sdfgraph:layout')) {
-          localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer: { pixelRatio: 0.5, accumulate: false, adaptiveResolution: false } }));
+          localStorage.setItem(
+            'sdfgraph:layout',
+            JSON.stringify({ viewer: { pixelRatio: 0.5, accumulate: false, adaptiveResolution: false } }),
+          );
         }
       });
       await use(errors);
@@ -34,13 +37,20 @@ export { expect };
  */
 export async function openEditor(page: Page, url = '/'): Promise<void> {
   await page.goto(url);
-  await page.waitForFunction(() => {
-    type H = { renderer: { stats: { frames: number } } | null; editor: { live: { state: { getState(): { result: unknown; diagnostics: unknown[] } } } } };
-    const h = (window as unknown as { __sdfgraph?: H }).__sdfgraph;
-    if (!h?.renderer) return false;
-    const live = h.editor.live.state.getState();
-    return h.renderer.stats.frames > 0 || (!live.result && live.diagnostics.length > 0);
-  }, undefined, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => {
+      type H = {
+        renderer: { stats: { frames: number } } | null;
+        editor: { live: { state: { getState(): { result: unknown; diagnostics: unknown[] } } } };
+      };
+      const h = (window as unknown as { __sdfgraph?: H }).__sdfgraph;
+      if (!h?.renderer) return false;
+      const live = h.editor.live.state.getState();
+      return h.renderer.stats.frames > 0 || (!live.result && live.diagnostics.length > 0);
+    },
+    undefined,
+    { timeout: 60_000 },
+  );
 }
 
 /**
@@ -50,7 +60,9 @@ export async function openEditor(page: Page, url = '/'): Promise<void> {
 export async function viewportHash(page: Page): Promise<string> {
   return page.evaluate(async () => {
     type R = { needsFrame(): boolean; readPixels(): { width: number; height: number; data: Uint8Array } };
-    const w = window as unknown as { __sdfgraph: { renderer: R; editor: { live: { state: { getState(): { pending: boolean } } } } } };
+    const w = window as unknown as {
+      __sdfgraph: { renderer: R; editor: { live: { state: { getState(): { pending: boolean } } } } };
+    };
     const frame = () => new Promise((r) => requestAnimationFrame(r));
     for (let i = 0; i < 600; i++) {
       await frame();
@@ -66,12 +78,18 @@ export async function viewportHash(page: Page): Promise<string> {
 
 /** The document currently in the editor's store. */
 export async function currentDoc(page: Page): Promise<unknown> {
-  return page.evaluate(() => (window as unknown as { __sdfgraph: { store: { getState(): { doc: unknown } } } }).__sdfgraph.store.getState().doc);
+  return page.evaluate(
+    () =>
+      (window as unknown as { __sdfgraph: { store: { getState(): { doc: unknown } } } }).__sdfgraph.store.getState()
+        .doc,
+  );
 }
 
 /** How many shader programs the renderer has compiled. */
 export async function compileCount(page: Page): Promise<number> {
-  return page.evaluate(() => (window as unknown as { __sdfgraph: { compileCount(): number } }).__sdfgraph.compileCount());
+  return page.evaluate(() =>
+    (window as unknown as { __sdfgraph: { compileCount(): number } }).__sdfgraph.compileCount(),
+  );
 }
 
 /** Drags a wire from one node's output to an input port of another, with real pointer moves. */

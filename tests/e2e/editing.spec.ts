@@ -1,6 +1,10 @@
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 
-type Doc = { name?: string; nodes: { id: string; kind: string; position: { x: number; y: number } }[]; edges: unknown[] };
+type Doc = {
+  name?: string;
+  nodes: { id: string; kind: string; position: { x: number; y: number } }[];
+  edges: unknown[];
+};
 const doc = async (page: import('@playwright/test').Page) => (await currentDoc(page)) as Doc;
 
 test('palette drag-and-drop, copy/paste, duplicate, delete and undo', async ({ page }) => {
@@ -8,7 +12,9 @@ test('palette drag-and-drop, copy/paste, duplicate, delete and undo', async ({ p
   await page.getByRole('button', { name: 'New', exact: true }).click();
   const canvas = page.getByTestId('graph-canvas');
   const box = (await canvas.boundingBox())!;
-  await page.getByRole('button', { name: 'Torus', exact: true }).dragTo(canvas, { targetPosition: { x: 140, y: box.height - 140 } });
+  await page
+    .getByRole('button', { name: 'Torus', exact: true })
+    .dragTo(canvas, { targetPosition: { x: 140, y: box.height - 140 } });
   await expect(page.getByTestId('node-torus1')).toBeVisible();
 
   await page.getByTestId('node-torus1').click();
@@ -36,18 +42,33 @@ test('clicking a surface in the viewport selects the node that made it', async (
   // Find a pixel over some primitive with the same picking the viewport uses, then click it.
   const hit = await page.evaluate(
     ({ w, h }) => {
-      const r = (window as unknown as { __sdfgraph: { renderer: { pick(x: number, y: number): { nodeId: string | null } | null } } }).__sdfgraph.renderer;
-      for (let y = h * 0.3; y < h * 0.8; y += 8) for (let x = w * 0.2; x < w * 0.8; x += 8) {
-        const p = r.pick(x, y);
-        if (p?.nodeId && !p.nodeId.startsWith('plane') && !p.nodeId.startsWith('ground')) return { x, y, node: p.nodeId };
-      }
+      const r = (
+        window as unknown as {
+          __sdfgraph: { renderer: { pick(x: number, y: number): { nodeId: string | null } | null } };
+        }
+      ).__sdfgraph.renderer;
+      for (let y = h * 0.3; y < h * 0.8; y += 8)
+        for (let x = w * 0.2; x < w * 0.8; x += 8) {
+          const p = r.pick(x, y);
+          if (p?.nodeId && !p.nodeId.startsWith('plane') && !p.nodeId.startsWith('ground'))
+            return { x, y, node: p.nodeId };
+        }
       return null;
     },
     { w: b.width, h: b.height },
   );
   expect(hit).not.toBeNull();
   await canvas.click({ position: { x: hit!.x, y: hit!.y } });
-  await expect.poll(() => page.evaluate(() => (window as unknown as { __sdfgraph: { store: { getState(): { selection: string[] } } } }).__sdfgraph.store.getState().selection)).toEqual([hit!.node]);
+  await expect
+    .poll(() =>
+      page.evaluate(
+        () =>
+          (
+            window as unknown as { __sdfgraph: { store: { getState(): { selection: string[] } } } }
+          ).__sdfgraph.store.getState().selection,
+      ),
+    )
+    .toEqual([hit!.node]);
   await expect(page.getByTestId(`node-${hit!.node}`)).toHaveClass(/is-selected/);
 });
 
@@ -80,6 +101,11 @@ test('a param typed out of range is refused with the reason and nothing changes'
   await entry.press('Enter');
   // The slider is logarithmic: its value is a position, and it announces the radius as its value text.
   await expect(page.getByRole('slider', { name: 'radius', exact: true })).toHaveAttribute('aria-valuetext', '2.50');
-  const pastStates = await page.evaluate(() => (window as unknown as { __sdfgraph: { store: { temporal: { getState(): { pastStates: unknown[] } } } } }).__sdfgraph.store.temporal.getState().pastStates.length);
+  const pastStates = await page.evaluate(
+    () =>
+      (
+        window as unknown as { __sdfgraph: { store: { temporal: { getState(): { pastStates: unknown[] } } } } }
+      ).__sdfgraph.store.temporal.getState().pastStates.length,
+  );
   expect(pastStates).toBe(3);
 });

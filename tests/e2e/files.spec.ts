@@ -7,7 +7,10 @@ type Doc = { name?: string; nodes: { id: string }[] };
 test('Save writes the scene file; Open and drag-and-drop read one back', async ({ page }) => {
   await openEditor(page);
   const doc = (await currentDoc(page)) as Doc;
-  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save', exact: true }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Save', exact: true }).click(),
+  ]);
   expect(download.suggestedFilename()).toMatch(/\.sdfgraph\.json$/);
   const text = await readFile((await download.path())!, 'utf8');
   expect(JSON.parse(text)).toEqual({ ...doc, format: 'sdfgraph', version: 1 });
@@ -31,7 +34,10 @@ test('Download GLSL saves the code of the chosen target', async ({ page }) => {
   await openEditor(page);
   await page.getByRole('combobox', { name: 'Target' }).selectOption('webgl1');
   await page.getByRole('checkbox', { name: 'Bake values' }).check();
-  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download GLSL' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.getByRole('button', { name: 'Download GLSL' }).click(),
+  ]);
   expect(download.suggestedFilename()).toMatch(/\.webgl1\.frag$/);
   const text = await readFile((await download.path())!, 'utf8');
   expect(text).toBe(compileGraph(await currentDoc(page), { target: 'webgl1', bake: true }).code);
@@ -44,7 +50,10 @@ test('Export PNG renders the current view at the chosen size', async ({ page }) 
   await dialog.getByRole('spinbutton', { name: 'Image width' }).fill('96');
   await dialog.getByRole('spinbutton', { name: 'Image height' }).fill('64');
   await dialog.getByRole('spinbutton', { name: 'Samples per pixel' }).fill('1');
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), dialog.getByRole('button', { name: 'Export image' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 60_000 }),
+    dialog.getByRole('button', { name: 'Export image' }).click(),
+  ]);
   expect(download.suggestedFilename()).toMatch(/-96x64\.png$/);
   const png = await readFile((await download.path())!);
   expect(png.subarray(1, 4).toString()).toBe('PNG');

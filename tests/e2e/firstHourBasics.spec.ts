@@ -8,11 +8,17 @@ const nodeIds = async (page: Page) => ((await currentDoc(page)) as Doc).nodes.ma
 const toast = (page: Page) => page.locator('.sg-toast > span').last();
 /** Info toasts leave after 3 s; each step starts with none, so the one it expects is its own. */
 const clearToasts = (page: Page) =>
-  page.evaluate(() => (window as unknown as { __sdfgraph: { editor: { ui: { setState(s: { toasts: [] }): void } } } }).__sdfgraph.editor.ui.setState({ toasts: [] }));
+  page.evaluate(() =>
+    (
+      window as unknown as { __sdfgraph: { editor: { ui: { setState(s: { toasts: [] }): void } } } }
+    ).__sdfgraph.editor.ui.setState({ toasts: [] }),
+  );
 const STAYS = 'Scene Output stays: every scene has one output, and it draws whatever is connected to it.';
 
 test.describe('deleting the Scene Output', () => {
-  test('Delete, the toolbar button and Ctrl+A then Delete say why the output stays and delete the rest', async ({ page }) => {
+  test('Delete, the toolbar button and Ctrl+A then Delete say why the output stays and delete the rest', async ({
+    page,
+  }) => {
     await openEditor(page);
     const { output } = (await currentDoc(page)) as Doc;
     const all = await nodeIds(page);
@@ -51,9 +57,16 @@ test.describe('small things', () => {
     await page.evaluate(() => {
       const w = window as unknown as { titles: string[] };
       w.titles = [];
-      new MutationObserver(() => w.titles.push(document.title)).observe(document.querySelector('title')!, { childList: true, characterData: true, subtree: true });
+      new MutationObserver(() => w.titles.push(document.title)).observe(document.querySelector('title')!, {
+        childList: true,
+        characterData: true,
+        subtree: true,
+      });
     });
-    await page.getByRole('tab', { name: 'Inspector' }).click().catch(() => undefined);
+    await page
+      .getByRole('tab', { name: 'Inspector' })
+      .click()
+      .catch(() => undefined);
     await page.locator('#sg-scene-name').fill('Stone arch');
     await expect(page).toHaveTitle('Stone arch — sdfgraph');
     const titles = await page.evaluate(() => (window as unknown as { titles: string[] }).titles);
@@ -66,11 +79,16 @@ test.describe('small things', () => {
     await page.getByRole('button', { name: 'Presets', exact: true }).click();
     const cards = page.locator('.sg-gallery-item');
     await expect(cards.first()).toBeVisible();
-    const boxes = () => cards.evaluateAll((els) => els.map((e) => e.getBoundingClientRect()).map((r) => [r.x, r.y, r.width, r.height].map(Math.round)));
+    const boxes = () =>
+      cards.evaluateAll((els) =>
+        els.map((e) => e.getBoundingClientRect()).map((r) => [r.x, r.y, r.width, r.height].map(Math.round)),
+      );
     const before = await boxes();
     expect(await page.locator('.sg-gallery-item img').count()).toBeLessThan(before.length);
     await expect(page.locator('.sg-thumb-wait')).toHaveCount(0, { timeout: 90_000 });
-    await page.waitForFunction(() => [...document.querySelectorAll<HTMLImageElement>('.sg-gallery-item img')].every((i) => i.complete));
+    await page.waitForFunction(() =>
+      [...document.querySelectorAll<HTMLImageElement>('.sg-gallery-item img')].every((i) => i.complete),
+    );
     expect(await boxes()).toEqual(before);
   });
 
@@ -80,13 +98,19 @@ test.describe('small things', () => {
     const sizes = await page.evaluate(() => {
       const viewport = document.querySelector<HTMLElement>('.react-flow__viewport')!;
       const zoom = new DOMMatrix(getComputedStyle(viewport).transform).a;
-      const px = (sel: string) => [...document.querySelectorAll(sel)].map((e) => parseFloat(getComputedStyle(e).fontSize) * zoom);
+      const px = (sel: string) =>
+        [...document.querySelectorAll(sel)].map((e) => parseFloat(getComputedStyle(e).fontSize) * zoom);
       const pane = document.querySelector('.react-flow')!.getBoundingClientRect();
       const inView = [...document.querySelectorAll('.react-flow__node')].filter((n) => {
         const r = n.getBoundingClientRect();
         return r.left >= pane.left && r.right <= pane.right && r.top >= pane.top && r.bottom <= pane.bottom;
       });
-      return { zoom, titles: px('.sg-node-title'), rows: px('.sg-row-name'), inView: inView.map((n) => n.getAttribute('data-id')) };
+      return {
+        zoom,
+        titles: px('.sg-node-title'),
+        rows: px('.sg-row-name'),
+        inView: inView.map((n) => n.getAttribute('data-id')),
+      };
     });
     expect(Math.min(...sizes.titles), `titles at zoom ${sizes.zoom}`).toBeGreaterThanOrEqual(11);
     expect(Math.min(...sizes.rows), `rows at zoom ${sizes.zoom}`).toBeGreaterThanOrEqual(10);

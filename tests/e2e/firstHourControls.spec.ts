@@ -1,7 +1,8 @@
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 
 type Doc = { nodes: { id: string; kind: string; params: Record<string, unknown> }[] };
-const param = async (page: import('@playwright/test').Page, id: string, name: string) => ((await currentDoc(page)) as Doc).nodes.find((n) => n.id === id)!.params[name];
+const param = async (page: import('@playwright/test').Page, id: string, name: string) =>
+  ((await currentDoc(page)) as Doc).nodes.find((n) => n.id === id)!.params[name];
 
 async function newScene(page: import('@playwright/test').Page): Promise<void> {
   await openEditor(page);
@@ -9,9 +10,14 @@ async function newScene(page: import('@playwright/test').Page): Promise<void> {
   await expect.poll(async () => ((await currentDoc(page)) as Doc).nodes.length).toBe(1);
 }
 
-test('the radius slider is logarithmic: radius 1 sits near the middle, and the slider reaches 10 and 0.01', async ({ page }) => {
+test('the radius slider is logarithmic: radius 1 sits near the middle, and the slider reaches 10 and 0.01', async ({
+  page,
+}) => {
   await newScene(page);
-  await page.getByRole('navigation', { name: 'Node palette' }).getByRole('button', { name: 'Sphere', exact: true }).click();
+  await page
+    .getByRole('navigation', { name: 'Node palette' })
+    .getByRole('button', { name: 'Sphere', exact: true })
+    .click();
   const slider = page.getByRole('slider', { name: 'radius', exact: true });
   await expect(slider).toHaveAttribute('aria-valuetext', '0.65');
   const entry = page.getByRole('textbox', { name: 'radius value' });
@@ -27,9 +33,14 @@ test('the radius slider is logarithmic: radius 1 sits near the middle, and the s
   await expect(entry).toHaveValue('0.01');
 });
 
-test('the colour has an editable hex field: bad text is refused with a message, Enter applies, Undo restores', async ({ page }) => {
+test('the colour has an editable hex field: bad text is refused with a message, Enter applies, Undo restores', async ({
+  page,
+}) => {
   await newScene(page);
-  await page.getByRole('navigation', { name: 'Node palette' }).getByRole('button', { name: 'Material', exact: true }).click();
+  await page
+    .getByRole('navigation', { name: 'Node palette' })
+    .getByRole('button', { name: 'Material', exact: true })
+    .click();
   const hex = page.getByRole('textbox', { name: 'color hex' });
   const before = await param(page, 'material1', 'color');
   const shown = await hex.inputValue();
@@ -37,7 +48,9 @@ test('the colour has an editable hex field: bad text is refused with a message, 
 
   await hex.fill('#12zz45');
   await hex.press('Enter');
-  await expect(page.getByRole('alert').filter({ hasText: '"#12zz45" is not a colour' })).toContainText('six hex digits, as #e7957c');
+  await expect(page.getByRole('alert').filter({ hasText: '"#12zz45" is not a colour' })).toContainText(
+    'six hex digits, as #e7957c',
+  );
   await expect(hex).toHaveAttribute('aria-invalid', 'true');
   expect(await param(page, 'material1', 'color')).toEqual(before);
 
@@ -60,14 +73,28 @@ test('the colour has an editable hex field: bad text is refused with a message, 
   await expect(hex).toHaveValue(shown);
 });
 
-test('the stats overlay names each figure, and the steps and quality modes show what their colours mean', async ({ page }) => {
+test('the stats overlay names each figure, and the steps and quality modes show what their colours mean', async ({
+  page,
+}) => {
   await openEditor(page);
   const stats = page.getByRole('group', { name: 'Render statistics' });
-  await expect(stats.getByRole('img', { name: /^Frame rate: (idle|\d+ fps)$/ })).toHaveAttribute('title', /Frames drawn per second/);
-  await expect(stats.getByRole('img', { name: /^Frame time: / })).toHaveAttribute('title', /Time to draw the last frame/);
-  await expect(stats.getByRole('img', { name: /^Render scale: \d+%$/ })).toHaveAttribute('title', /Resolution the view draws at/);
+  await expect(stats.getByRole('img', { name: /^Frame rate: (idle|\d+ fps)$/ })).toHaveAttribute(
+    'title',
+    /Frames drawn per second/,
+  );
+  await expect(stats.getByRole('img', { name: /^Frame time: / })).toHaveAttribute(
+    'title',
+    /Time to draw the last frame/,
+  );
+  await expect(stats.getByRole('img', { name: /^Render scale: \d+%$/ })).toHaveAttribute(
+    'title',
+    /Resolution the view draws at/,
+  );
   await expect(stats.getByRole('img', { name: /^Frames accumulated: \d+$/ })).toBeVisible();
-  await expect(stats.getByRole('img', { name: /^Shader compiles: \d+$/ })).toHaveAttribute('title', /param changes never do/);
+  await expect(stats.getByRole('img', { name: /^Shader compiles: \d+$/ })).toHaveAttribute(
+    'title',
+    /param changes never do/,
+  );
 
   await expect(page.getByTestId('mode-legend')).toHaveCount(0);
   const mode = page.getByRole('combobox', { name: 'View mode' });

@@ -1,14 +1,20 @@
 import { currentDoc, dragWire, expect, openEditor, test, viewportHash } from '../fixtures';
 
-type Doc = { nodes: { id: string; params: Record<string, unknown> }[]; edges: { from: { node: string }; to: { node: string; port: string } }[] };
+type Doc = {
+  nodes: { id: string; params: Record<string, unknown> }[];
+  edges: { from: { node: string }; to: { node: string; port: string } }[];
+};
 
-test('box minus a default sphere draws something new; a sphere that swallows the box is named in a viewport notice', async ({ page }) => {
+test('box minus a default sphere draws something new; a sphere that swallows the box is named in a viewport notice', async ({
+  page,
+}) => {
   await openEditor(page);
   await page.getByRole('button', { name: 'New', exact: true }).click();
   await expect.poll(async () => ((await currentDoc(page)) as Doc).nodes.length).toBe(1);
   await page.waitForTimeout(400);
   const palette = page.getByRole('navigation', { name: 'Node palette' });
-  for (const title of ['Box', 'Sphere', 'Subtraction']) await palette.getByRole('button', { name: title, exact: true }).click();
+  for (const title of ['Box', 'Sphere', 'Subtraction'])
+    await palette.getByRole('button', { name: title, exact: true }).click();
   await expect(page.getByTestId('node-subtraction1')).toBeVisible();
 
   await dragWire(page, 'box1', 'output', 'shape');
@@ -16,7 +22,11 @@ test('box minus a default sphere draws something new; a sphere that swallows the
   await dragWire(page, 'box1', 'subtraction1', 'a');
   await dragWire(page, 'sphere1', 'subtraction1', 'b');
   await dragWire(page, 'subtraction1', 'output', 'shape');
-  await expect.poll(async () => ((await currentDoc(page)) as Doc).edges.map((e) => `${e.from.node}>${e.to.node}.${e.to.port}`).sort()).toEqual(['box1>subtraction1.a', 'sphere1>subtraction1.b', 'subtraction1>output.shape']);
+  await expect
+    .poll(async () =>
+      ((await currentDoc(page)) as Doc).edges.map((e) => `${e.from.node}>${e.to.node}.${e.to.port}`).sort(),
+    )
+    .toEqual(['box1>subtraction1.a', 'sphere1>subtraction1.b', 'subtraction1>output.shape']);
   // The defaults (sphere radius 0.65, box half size 0.5) leave the box's corners and edges: a new picture, no notice.
   expect(await viewportHash(page)).not.toBe(box);
   await page.waitForTimeout(800);

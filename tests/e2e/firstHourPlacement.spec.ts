@@ -1,17 +1,25 @@
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 
-type Doc = { nodes: { id: string; kind: string }[]; edges: { from: { node: string }; to: { node: string; port: string } }[] };
+type Doc = {
+  nodes: { id: string; kind: string }[];
+  edges: { from: { node: string }; to: { node: string; port: string } }[];
+};
 
 const ENTRIES = ['Sphere', 'Box', 'Smooth Union', 'Twist', 'Smooth Subtraction', 'Material'];
 
-test('click-to-add puts every new node in sight, clear of the panels and of each other, and its handles work', async ({ page }) => {
+test('click-to-add puts every new node in sight, clear of the panels and of each other, and its handles work', async ({
+  page,
+}) => {
   await openEditor(page);
   await page.getByRole('button', { name: 'New', exact: true }).click();
   await expect.poll(async () => ((await currentDoc(page)) as Doc).nodes.length).toBe(1);
   await page.waitForTimeout(400);
 
   for (const [i, title] of ENTRIES.entries()) {
-    await page.getByRole('navigation', { name: 'Node palette' }).getByRole('button', { name: title, exact: true }).click();
+    await page
+      .getByRole('navigation', { name: 'Node palette' })
+      .getByRole('button', { name: title, exact: true })
+      .click();
     await expect.poll(async () => ((await currentDoc(page)) as Doc).nodes.length).toBe(i + 2);
   }
   await page.waitForTimeout(300);
@@ -27,7 +35,8 @@ test('click-to-add puts every new node in sight, clear of the panels and of each
     expect(box.x + box.width, `${id} right`).toBeLessThanOrEqual(canvas.x + canvas.width);
     expect(box.y + box.height, `${id} bottom`).toBeLessThanOrEqual(canvas.y + canvas.height);
     for (const o of boxes) {
-      const apart = box.x >= o.x + o.width || o.x >= box.x + box.width || box.y >= o.y + o.height || o.y >= box.y + box.height;
+      const apart =
+        box.x >= o.x + o.width || o.x >= box.x + box.width || box.y >= o.y + o.height || o.y >= box.y + box.height;
       expect(apart, `${id} overlaps ${o.id}`).toBe(true);
     }
     boxes.push({ id, ...box });
@@ -38,11 +47,20 @@ test('click-to-add puts every new node in sight, clear of the panels and of each
       const pts = [{ x: r.left + r.width / 2, y: r.top + r.height / 2, what: 'centre' }];
       for (const h of document.querySelectorAll(`.react-flow__handle[data-nodeid="${nodeId}"]`)) {
         const b = h.getBoundingClientRect();
-        pts.push({ x: b.left + b.width / 2, y: b.top + b.height / 2, what: `handle ${h.getAttribute('data-handleid')}` });
+        pts.push({
+          x: b.left + b.width / 2,
+          y: b.top + b.height / 2,
+          what: `handle ${h.getAttribute('data-handleid')}`,
+        });
       }
       return pts.map((p) => {
         const hit = document.elementFromPoint(p.x, p.y);
-        return { what: p.what, ok: !!hit && (hit === el || el.contains(hit) || hit.closest('.react-flow__node') === el.closest('.react-flow__node')) };
+        return {
+          what: p.what,
+          ok:
+            !!hit &&
+            (hit === el || el.contains(hit) || hit.closest('.react-flow__node') === el.closest('.react-flow__node')),
+        };
       });
     }, id);
     for (const p of points) expect(p.ok, `${id}: ${p.what} is covered`).toBe(true);
@@ -59,6 +77,8 @@ test('click-to-add puts every new node in sight, clear of the panels and of each
   await expect(page.locator('.react-flow__connectionline')).toHaveCount(1);
   await page.mouse.move(b.x + b.width / 2, b.y + b.height / 2, { steps: 6 });
   await page.mouse.up();
-  await expect.poll(async () => ((await currentDoc(page)) as Doc).edges.map((e) => `${e.from.node}>${e.to.node}.${e.to.port}`)).toContain('sphere1>output.shape');
+  await expect
+    .poll(async () => ((await currentDoc(page)) as Doc).edges.map((e) => `${e.from.node}>${e.to.node}.${e.to.port}`))
+    .toContain('sphere1>output.shape');
   await page.screenshot({ path: test.info().outputPath('placement.png') });
 });

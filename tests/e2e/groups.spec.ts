@@ -1,6 +1,9 @@
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 
-type Doc = { nodes: { id: string; kind: string; params: Record<string, unknown> }[]; edges: { from: { node: string }; to: { node: string } }[] };
+type Doc = {
+  nodes: { id: string; kind: string; params: Record<string, unknown> }[];
+  edges: { from: { node: string }; to: { node: string } }[];
+};
 
 test('a selection becomes a reusable group with exposed params, kept across reloads', async ({ page }) => {
   await openEditor(page);
@@ -10,7 +13,11 @@ test('a selection becomes a reusable group with exposed params, kept across relo
   // subject is the group).
   const wired = (await currentDoc(page)) as Doc & { output: string };
   wired.edges = [{ from: { node: 'sphere1', port: 'out' }, to: { node: 'twist1', port: 'shape' } }] as never;
-  await page.locator('input[type=file]').setInputFiles({ name: 'ball.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(wired)) });
+  await page.locator('input[type=file]').setInputFiles({
+    name: 'ball.sdfgraph.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(wired)),
+  });
   await expect.poll(async () => ((await currentDoc(page)) as Doc).edges.length).toBe(1);
   await page.locator('.react-flow__pane').click({ position: { x: 5, y: 5 } });
 
@@ -29,7 +36,12 @@ test('a selection becomes a reusable group with exposed params, kept across relo
   await entry.click();
   // Real nodes were inserted (the document stays valid for the format) and stay wired.
   const doc = (await currentDoc(page)) as Doc;
-  expect(doc.nodes.map((n) => n.kind).filter((k) => k !== 'scene.output').sort()).toEqual(['domain.twist', 'domain.twist', 'sdf.sphere', 'sdf.sphere']);
+  expect(
+    doc.nodes
+      .map((n) => n.kind)
+      .filter((k) => k !== 'scene.output')
+      .sort(),
+  ).toEqual(['domain.twist', 'domain.twist', 'sdf.sphere', 'sdf.sphere']);
   expect(doc.edges.some((e) => e.from.node === 'sphere2' && e.to.node === 'twist2')).toBe(true);
   // The inserted copy is selected and its inspector offers the exposed param.
   const radius = page.getByRole('slider', { name: 'sphere1 radius', exact: true });
@@ -43,7 +55,8 @@ test('a failed autosave write is shown, never silent, and offers a file download
   await page.addInitScript(() => {
     const put = IDBObjectStore.prototype.put;
     IDBObjectStore.prototype.put = function (this: IDBObjectStore, value: unknown, key?: IDBValidKey) {
-      if ((window as unknown as { __failWrites?: boolean }).__failWrites) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+      if ((window as unknown as { __failWrites?: boolean }).__failWrites)
+        throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
       return put.call(this, value, key);
     };
   });
@@ -55,7 +68,10 @@ test('a failed autosave write is shown, never silent, and offers a file download
   // The explanation and the way out are in the banner under the toolbar.
   const banner = page.getByRole('alert', { name: 'Autosave failed' });
   await expect(banner).toContainText('storage is full');
-  const [download] = await Promise.all([page.waitForEvent('download'), banner.getByRole('button', { name: 'Download scene file' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    banner.getByRole('button', { name: 'Download scene file' }).click(),
+  ]);
   expect(download.suggestedFilename()).toMatch(/\.sdfgraph\.json$/);
   await page.getByRole('tab', { name: /Problems/ }).click();
   await expect(page.getByRole('list', { name: 'Problems' })).toContainText('storage is full');

@@ -13,7 +13,10 @@ import { expect, openEditor, test, viewportHash } from '../fixtures';
  */
 
 type Probe = { frames: number };
-type W = { __probe: Probe; __sdfgraph: { store: { getState(): { replaceDocument(d: SceneDocument, o?: { undoable: boolean }): void } } } };
+type W = {
+  __probe: Probe;
+  __sdfgraph: { store: { getState(): { replaceDocument(d: SceneDocument, o?: { undoable: boolean }): void } } };
+};
 
 async function openWith(page: Page, doc: SceneDocument): Promise<void> {
   await page.addInitScript(() => {
@@ -26,7 +29,10 @@ async function openWith(page: Page, doc: SceneDocument): Promise<void> {
     requestAnimationFrame(tick);
   });
   await openEditor(page);
-  await page.evaluate((d) => (window as unknown as W).__sdfgraph.store.getState().replaceDocument(d, { undoable: false }), doc);
+  await page.evaluate(
+    (d) => (window as unknown as W).__sdfgraph.store.getState().replaceDocument(d, { undoable: false }),
+    doc,
+  );
   // The view has compiled and drawn the scene: from here on the page's own work is the export's.
   await viewportHash(page);
 }
@@ -58,7 +64,10 @@ test('exports STL and GLB from the dialog in a worker while the page answers', a
 
   for (const format of ['stl', 'glb'] as const) {
     await dialog.getByLabel('Mesh format').selectOption(format);
-    const before = await page.evaluate(() => ({ t: performance.now(), frames: (window as unknown as W).__probe.frames }));
+    const before = await page.evaluate(() => ({
+      t: performance.now(),
+      frames: (window as unknown as W).__probe.frames,
+    }));
     // The STL export runs traced: the main thread's tasks with their CPU time.
     const traced = format === 'stl';
     if (traced) await browser.startTracing(page, { categories: ['toplevel', 'disabled-by-default-devtools.timeline'] });
@@ -75,7 +84,10 @@ test('exports STL and GLB from the dialog in a worker while the page answers', a
     expect(format === 'stl' ? stlTriangles(bytes) : glbTriangles(bytes)).toBe(reported);
     await expect(result).toContainText(`mesh-test.${format}: ${reported.toLocaleString('en')} triangles`);
 
-    const after = await page.evaluate(() => ({ t: performance.now(), frames: (window as unknown as W).__probe.frames }));
+    const after = await page.evaluate(() => ({
+      t: performance.now(),
+      frames: (window as unknown as W).__probe.frames,
+    }));
     const longest = (key: keyof Task) => Math.max(...(tasks ?? []).map((t) => t[key])).toFixed(1);
     test.info().annotations.push({
       type: `${format} export`,
@@ -97,13 +109,30 @@ interface Task {
   cpuMs: number;
 }
 
-type TraceEvent = { name: string; ph: string; pid: number; tid: number; dur?: number; tdur?: number; args?: { name?: string } };
+type TraceEvent = {
+  name: string;
+  ph: string;
+  pid: number;
+  tid: number;
+  dur?: number;
+  tdur?: number;
+  args?: { name?: string };
+};
 
 /** The top-level tasks (RunTask) on the renderer main threads (CrRendererMain) of a trace. */
 function mainThreadTasks(trace: { traceEvents: TraceEvent[] }): Task[] {
-  const main = new Set(trace.traceEvents.filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+  const main = new Set(
+    trace.traceEvents
+      .filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain')
+      .map((e) => `${e.pid}:${e.tid}`),
+  );
   return trace.traceEvents
-    .filter((e) => e.ph === 'X' && (e.name === 'RunTask' || e.name === 'ThreadControllerImpl::RunTask') && main.has(`${e.pid}:${e.tid}`))
+    .filter(
+      (e) =>
+        e.ph === 'X' &&
+        (e.name === 'RunTask' || e.name === 'ThreadControllerImpl::RunTask') &&
+        main.has(`${e.pid}:${e.tid}`),
+    )
     .map((e) => ({ wallMs: (e.dur ?? 0) / 1000, cpuMs: (e.tdur ?? e.dur ?? 0) / 1000 }));
 }
 
@@ -149,8 +178,14 @@ function glbTriangles(bytes: Buffer): number {
   expect(bytes.subarray(0, 4).toString('latin1')).toBe('glTF');
   expect(bytes.readUInt32LE(8)).toBe(bytes.length);
   const jsonLength = bytes.readUInt32LE(12);
-  const gltf = JSON.parse(bytes.subarray(20, 20 + jsonLength).toString('utf8')) as { meshes: { primitives: { indices?: number; attributes: { POSITION: number } }[] }[]; accessors: { count: number }[] };
+  const gltf = JSON.parse(bytes.subarray(20, 20 + jsonLength).toString('utf8')) as {
+    meshes: { primitives: { indices?: number; attributes: { POSITION: number } }[] }[];
+    accessors: { count: number }[];
+  };
   let triangles = 0;
-  for (const m of gltf.meshes) for (const p of m.primitives) triangles += (p.indices !== undefined ? gltf.accessors[p.indices].count : gltf.accessors[p.attributes.POSITION].count) / 3;
+  for (const m of gltf.meshes)
+    for (const p of m.primitives)
+      triangles +=
+        (p.indices !== undefined ? gltf.accessors[p.indices].count : gltf.accessors[p.attributes.POSITION].count) / 3;
   return triangles;
 }

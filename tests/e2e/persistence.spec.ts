@@ -29,7 +29,11 @@ test('a bad file shows every problem and leaves the scene untouched', async ({ p
     edges: [{ from: { node: 'a', port: 'out' }, to: { node: 'missing', port: 'shape' } }],
     output: 'output',
   };
-  await page.locator('input[type=file]').setInputFiles({ name: 'bad.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
+  await page.locator('input[type=file]').setInputFiles({
+    name: 'bad.sdfgraph.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(bad)),
+  });
   const dialog = page.getByRole('dialog', { name: 'Could not open the scene' });
   await expect(dialog).toBeVisible();
   const problems = dialog.getByRole('list', { name: 'Import problems' }).getByRole('listitem');
@@ -41,7 +45,9 @@ test('a bad file shows every problem and leaves the scene untouched', async ({ p
   expect(await currentDoc(page)).toEqual(before);
 
   // Not JSON at all.
-  await page.locator('input[type=file]').setInputFiles({ name: 'junk.json', mimeType: 'application/json', buffer: Buffer.from('{not json') });
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: 'junk.json', mimeType: 'application/json', buffer: Buffer.from('{not json') });
   await expect(page.getByRole('dialog', { name: 'Could not open the scene' })).toContainText('not valid JSON');
   expect(await currentDoc(page)).toEqual(before);
 });
@@ -59,7 +65,12 @@ test('a share link opens the same scene in a new page', async ({ page, browser }
   const page2 = await other.newPage();
   const errors: string[] = [];
   page2.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page2.addInitScript(() => localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer: { pixelRatio: 0.5, accumulate: false, adaptiveResolution: false } })));
+  await page2.addInitScript(() =>
+    localStorage.setItem(
+      'sdfgraph:layout',
+      JSON.stringify({ viewer: { pixelRatio: 0.5, accumulate: false, adaptiveResolution: false } }),
+    ),
+  );
   await openEditor(page2, url);
   expect(await currentDoc(page2)).toEqual(doc);
   await expect(page2.getByTestId('node-torus1')).toBeVisible();

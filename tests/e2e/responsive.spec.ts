@@ -19,8 +19,15 @@ const VIEWER = { pixelRatio: 0.5, maxFrames: MAX_FRAMES };
 
 type Stats = { frames: number; scale: number; accumulatedFrames: number; compiles: number; frameTimeMs: number | null };
 type R = { stats: Stats; needsFrame(): boolean; on(name: string, fn: (payload: never) => void): () => void };
-type Probe = { longTasks: { start: number; ms: number }[]; compiles: { t: number; ms: number; cached: boolean }[]; frames: { t: number; ms: number | null }[] };
-type W = { __sdfgraph: { renderer: R; editor: { live: { state: { getState(): { pending: boolean } } } } }; __probe: Probe };
+type Probe = {
+  longTasks: { start: number; ms: number }[];
+  compiles: { t: number; ms: number; cached: boolean }[];
+  frames: { t: number; ms: number | null }[];
+};
+type W = {
+  __sdfgraph: { renderer: R; editor: { live: { state: { getState(): { pending: boolean } } } } };
+  __probe: Probe;
+};
 
 async function openWithProbe(page: Page): Promise<void> {
   await page.addInitScript((viewer) => {
@@ -35,22 +42,32 @@ async function openWithProbe(page: Page): Promise<void> {
   await page.evaluate(() => {
     const w = window as unknown as W;
     const r = w.__sdfgraph.renderer;
-    r.on('compile', (c: { ms: number; cached: boolean }) => w.__probe.compiles.push({ t: performance.now(), ms: c.ms, cached: c.cached }));
+    r.on('compile', (c: { ms: number; cached: boolean }) =>
+      w.__probe.compiles.push({ t: performance.now(), ms: c.ms, cached: c.cached }),
+    );
     r.on('frame', (s: Stats) => w.__probe.frames.push({ t: performance.now(), ms: s.frameTimeMs }));
   });
 }
 
 const stats = (page: Page) => page.evaluate(() => ({ ...(window as unknown as W).__sdfgraph.renderer.stats }));
 const pageNow = (page: Page) => page.evaluate(() => performance.now());
-const longTasksSince = (page: Page, t: number) => page.evaluate((t0) => (window as unknown as W).__probe.longTasks.filter((e) => e.start >= t0).map((e) => Math.round(e.ms)), t);
+const longTasksSince = (page: Page, t: number) =>
+  page.evaluate(
+    (t0) => (window as unknown as W).__probe.longTasks.filter((e) => e.start >= t0).map((e) => Math.round(e.ms)),
+    t,
+  );
 
 /** Waits until nothing is pending in the live view and the renderer has nothing left to draw. */
 async function settle(page: Page): Promise<void> {
   await expect
-    .poll(() => page.evaluate(() => {
-      const h = (window as unknown as W).__sdfgraph;
-      return !h.editor.live.state.getState().pending && !h.renderer.needsFrame();
-    }), { timeout: 180_000, intervals: [250] })
+    .poll(
+      () =>
+        page.evaluate(() => {
+          const h = (window as unknown as W).__sdfgraph;
+          return !h.editor.live.state.getState().pending && !h.renderer.needsFrame();
+        }),
+      { timeout: 180_000, intervals: [250] },
+    )
     .toBe(true);
 }
 
@@ -63,10 +80,17 @@ test('an idle preview converges to the sharp accumulated image at full scale, th
   expect(done.accumulatedFrames).toBe(MAX_FRAMES);
   // The picture on screen is the scene at the canvas's full size (hundreds of shades, not a blank).
   const shown = await page.evaluate(() => {
-    const r = (window as unknown as { __sdfgraph: { renderer: { canvas: HTMLCanvasElement; readPixels(): { width: number; height: number; data: Uint8Array } } } }).__sdfgraph.renderer;
+    const r = (
+      window as unknown as {
+        __sdfgraph: {
+          renderer: { canvas: HTMLCanvasElement; readPixels(): { width: number; height: number; data: Uint8Array } };
+        };
+      }
+    ).__sdfgraph.renderer;
     const px = r.readPixels();
     const colours = new Set<number>();
-    for (let i = 0; i < px.data.length; i += 4) colours.add((px.data[i] << 16) | (px.data[i + 1] << 8) | px.data[i + 2]);
+    for (let i = 0; i < px.data.length; i += 4)
+      colours.add((px.data[i] << 16) | (px.data[i + 1] << 8) | px.data[i + 2]);
     return { size: [px.width, px.height], canvas: [r.canvas.width, r.canvas.height], colours: colours.size };
   });
   expect(shown.size).toEqual(shown.canvas);
@@ -77,7 +101,9 @@ test('an idle preview converges to the sharp accumulated image at full scale, th
   expect(later).toMatchObject({ scale: 1, accumulatedFrames: MAX_FRAMES });
 });
 
-test('structural edits: an unconnected node compiles nothing, a wire to the output compiles once, and no task blocks the page', async ({ page }) => {
+test('structural edits: an unconnected node compiles nothing, a wire to the output compiles once, and no task blocks the page', async ({
+  page,
+}) => {
   test.setTimeout(300_000);
   await openWithProbe(page);
   await settle(page);
@@ -98,7 +124,11 @@ test('structural edits: an unconnected node compiles nothing, a wire to the outp
   const tEdit = await pageNow(page);
   await dragWire(page, added, 'unionN1', 'shapes');
   await expect.poll(() => compileCount(page), { timeout: 60_000 }).toBe(compiles + 1);
-  await expect.poll(() => page.evaluate((t) => (window as unknown as W).__probe.frames.filter((f) => f.t > t).length, tEdit), { timeout: 120_000 }).toBeGreaterThan(0);
+  await expect
+    .poll(() => page.evaluate((t) => (window as unknown as W).__probe.frames.filter((f) => f.t > t).length, tEdit), {
+      timeout: 120_000,
+    })
+    .toBeGreaterThan(0);
   const { compile, first } = await page.evaluate((t) => {
     const p = (window as unknown as W).__probe;
     const compile = p.compiles.find((c) => c.t > t)!;
@@ -115,8 +145,17 @@ test('structural edits: an unconnected node compiles nothing, a wire to the outp
   // driver's link, see docs/reliability.md) to the new picture: drawing never holds the page.
   const all = await longTasksSince(page, t0);
   test.info().annotations.push({ type: 'long tasks from the first edit (ms)', description: all.join(', ') || 'none' });
-  const drawing = await page.evaluate(([a, b]) => (window as unknown as W).__probe.longTasks.filter((e) => e.start >= a && e.start <= b).map((e) => Math.round(e.ms)), [compile.t, first.t]);
-  expect(drawing.filter((ms) => ms > 100), 'main-thread tasks over 100 ms while drawing the new picture').toEqual([]);
+  const drawing = await page.evaluate(
+    ([a, b]) =>
+      (window as unknown as W).__probe.longTasks
+        .filter((e) => e.start >= a && e.start <= b)
+        .map((e) => Math.round(e.ms)),
+    [compile.t, first.t],
+  );
+  expect(
+    drawing.filter((ms) => ms > 100),
+    'main-thread tasks over 100 ms while drawing the new picture',
+  ).toEqual([]);
 
   // Undo twice (the wire, then the node): the cache answers both shaders, nothing compiles.
   const beforeUndo = await compileCount(page);
@@ -126,7 +165,9 @@ test('structural edits: an unconnected node compiles nothing, a wire to the outp
   expect(await compileCount(page)).toBe(beforeUndo);
 });
 
-test('Export PNG renders in pieces: the page answers, the progress bar moves, Cancel stops it, and a small export downloads', async ({ page }) => {
+test('Export PNG renders in pieces: the page answers, the progress bar moves, Cancel stops it, and a small export downloads', async ({
+  page,
+}) => {
   test.setTimeout(300_000);
   await openWithProbe(page);
   await settle(page);
@@ -150,15 +191,24 @@ test('Export PNG renders in pieces: the page answers, the progress bar moves, Ca
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   await expect(dialog).toBeHidden({ timeout: 5000 });
   expect(Date.now() - tClick).toBeLessThan(5000);
-  test.info().annotations.push({ type: 'long tasks from the export click (ms)', description: (await longTasksSince(page, t0)).join(', ') || 'none' });
-  expect((await longTasksSince(page, tRendering)).filter((ms) => ms > 100), 'main-thread tasks over 100 ms while the export draws').toEqual([]);
+  test.info().annotations.push({
+    type: 'long tasks from the export click (ms)',
+    description: (await longTasksSince(page, t0)).join(', ') || 'none',
+  });
+  expect(
+    (await longTasksSince(page, tRendering)).filter((ms) => ms > 100),
+    'main-thread tasks over 100 ms while the export draws',
+  ).toEqual([]);
 
   // A small export runs to the end and downloads a PNG of the size asked for.
   await page.getByRole('button', { name: 'Export PNG' }).click();
   await dialog.getByLabel('Image width').fill('64');
   await dialog.getByLabel('Image height').fill('48');
   await dialog.getByLabel('Samples per pixel').fill('2');
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), dialog.getByRole('button', { name: 'Export image' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 120_000 }),
+    dialog.getByRole('button', { name: 'Export image' }).click(),
+  ]);
   const png = await readFile((await download.path())!);
   expect([...png.subarray(1, 4)].map((c) => String.fromCharCode(c)).join('')).toBe('PNG');
   expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([64, 48]);

@@ -23,10 +23,11 @@ function stlVertices(base64: string): [number, number, number][] {
   const b = Buffer.from(base64, 'base64');
   const n = b.readUInt32LE(80);
   const out: [number, number, number][] = [];
-  for (let i = 0; i < n; i++) for (let v = 0; v < 3; v++) {
-    const o = 84 + 50 * i + 12 + 12 * v;
-    out.push([b.readFloatLE(o), b.readFloatLE(o + 4), b.readFloatLE(o + 8)]);
-  }
+  for (let i = 0; i < n; i++)
+    for (let v = 0; v < 3; v++) {
+      const o = 84 + 50 * i + 12 + 12 * v;
+      out.push([b.readFloatLE(o), b.readFloatLE(o + 4), b.readFloatLE(o + 8)]);
+    }
   return out;
 }
 
@@ -35,7 +36,12 @@ for (const [name, doc] of [
   ['csg-showcase', getPreset('csg-showcase')!.document],
 ] as const) {
   test(`${name} at resolution 24: closed, as many triangles as the CPU path, vertices on the surface`, async () => {
-    const gpu = (await meshOnPage(page as never, { doc, options: { resolution: 24 }, sampler: 'gpu', format: 'stl' })) as Ok;
+    const gpu = (await meshOnPage(page as never, {
+      doc,
+      options: { resolution: 24 },
+      sampler: 'gpu',
+      format: 'stl',
+    })) as Ok;
     const cpu = (await meshOnPage(page as never, { doc, options: { resolution: 24 }, sampler: 'cpu' })) as Ok;
     expect(gpu.ok && cpu.ok).toBe(true);
     expect(gpu.stats.closed).toBe(true);
@@ -52,7 +58,11 @@ for (const [name, doc] of [
 }
 
 test('an unbounded scene is refused with the message that says to give bounds', async () => {
-  const res = await meshOnPage(page as never, { doc: sampleDocument('sdf.plane', 0), options: { resolution: 16 }, sampler: 'gpu' });
+  const res = await meshOnPage(page as never, {
+    doc: sampleDocument('sdf.plane', 0),
+    options: { resolution: 16 },
+    sampler: 'gpu',
+  });
   expect(res).toMatchObject({ ok: false, code: 'unbounded' });
   expect((res as { message: string }).message).toMatch(/--bounds/);
 });

@@ -13,11 +13,31 @@ type W = { __sdfgraph: { renderer: R } };
 
 /** The page's drawing markers (one key a tab), joined; null when there are none. */
 const markers = (page: import('@playwright/test').Page) =>
-  page.evaluate(() => Object.keys(localStorage).filter((k) => k.startsWith('sdfgraph:drawing:')).map((k) => localStorage.getItem(k)).join('\n') || null);
+  page.evaluate(
+    () =>
+      Object.keys(localStorage)
+        .filter((k) => k.startsWith('sdfgraph:drawing:'))
+        .map((k) => localStorage.getItem(k))
+        .join('\n') || null,
+  );
 
-const SAFE = { maxStepsCap: 64, shadows: false, aoStrength: 0, sssStrength: 0, glowStrength: 0, fogDensity: 0, reflectionBounces: 0, aaSamples: 1, aperture: 0, accumulate: false };
+const SAFE = {
+  maxStepsCap: 64,
+  shadows: false,
+  aoStrength: 0,
+  sssStrength: 0,
+  glowStrength: 0,
+  fogDensity: 0,
+  reflectionBounces: 0,
+  aaSamples: 1,
+  aperture: 0,
+  accumulate: false,
+};
 
-test('a page killed between compiling a scene and drawing it reopens that scene in safe mode, with a way out', async ({ page, context }) => {
+test('a page killed between compiling a scene and drawing it reopens that scene in safe mode, with a way out', async ({
+  page,
+  context,
+}) => {
   await openEditor(page);
   await page.getByRole('button', { name: 'Capsule', exact: true }).click();
   await waitSaved(page);
@@ -66,7 +86,10 @@ test('a normal reload while a scene is still being confirmed is not a crash', as
   await expect(page.getByTestId('safe-mode-banner')).toHaveCount(0);
 });
 
-test('a tab opened while another tab is still drawing a new scene is not a crash, and the marker stays that tab\'s', async ({ page, context }) => {
+test("a tab opened while another tab is still drawing a new scene is not a crash, and the marker stays that tab's", async ({
+  page,
+  context,
+}) => {
   await openEditor(page);
   await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.stop());
   await page.getByRole('button', { name: 'Torus', exact: true }).click();
@@ -74,6 +97,10 @@ test('a tab opened while another tab is still drawing a new scene is not a crash
   const other = await context.newPage();
   await openEditor(other);
   await expect(other.getByTestId('safe-mode-banner')).toHaveCount(0);
-  const tab = await page.evaluate(() => (window as unknown as { __sdfgraph: { editor: { crashGuard: { tab: string } } } }).__sdfgraph.editor.crashGuard.tab);
+  const tab = await page.evaluate(
+    () =>
+      (window as unknown as { __sdfgraph: { editor: { crashGuard: { tab: string } } } }).__sdfgraph.editor.crashGuard
+        .tab,
+  );
   expect(await other.evaluate((key) => localStorage.getItem(key), `sdfgraph:drawing:${tab}`)).toContain('torus1');
 });

@@ -22,7 +22,12 @@ test.afterAll(async () => {
 });
 
 test('the built editor declares and enforces a CSP with no inline script', async ({ page, consoleErrors }) => {
-  await build({ root, configFile: join(root, 'vite.config.ts'), logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  await build({
+    root,
+    configFile: join(root, 'vite.config.ts'),
+    logLevel: 'warn',
+    build: { outDir, emptyOutDir: true },
+  });
   const html = readFileSync(join(outDir, 'index.html'), 'utf8');
   const meta = /<meta\s+http-equiv="Content-Security-Policy"\s+content="([^"]+)"/.exec(html);
   expect(meta, 'CSP meta in the built index.html').not.toBeNull();
@@ -35,7 +40,13 @@ test('the built editor declares and enforces a CSP with no inline script', async
     expect(body.trim()).toBe('');
   }
 
-  server = await preview({ root, configFile: join(root, 'vite.config.ts'), logLevel: 'warn', build: { outDir }, preview: { port, strictPort: true, host: '127.0.0.1' } });
+  server = await preview({
+    root,
+    configFile: join(root, 'vite.config.ts'),
+    logLevel: 'warn',
+    build: { outDir },
+    preview: { port, strictPort: true, host: '127.0.0.1' },
+  });
   await page.addInitScript(() => {
     const w = window as unknown as { __csp: string[] };
     w.__csp = [];
@@ -49,7 +60,10 @@ test('the built editor declares and enforces a CSP with no inline script', async
     s.textContent = 'window.__inline = true';
     document.body.append(s);
     await new Promise((r) => setTimeout(r, 100));
-    return { inline: (window as unknown as { __inline?: boolean }).__inline ?? false, csp: (window as unknown as { __csp: string[] }).__csp };
+    return {
+      inline: (window as unknown as { __inline?: boolean }).__inline ?? false,
+      csp: (window as unknown as { __csp: string[] }).__csp,
+    };
   });
   expect(ran).toEqual({ inline: false, csp: ['script-src-elem inline'] });
   // The browser's report of that refusal is the one console error this test expects.

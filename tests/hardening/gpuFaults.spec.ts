@@ -11,7 +11,9 @@ type LoseExt = { loseContext(): void; restoreContext(): void };
 type R = { gl: WebGL2RenderingContext; on(name: string, fn: () => void): () => void; stats: { compiles: number } };
 type W = { __sdfgraph: { renderer: R } };
 
-test('context lost mid-edit: the view says it is paused, edits made meanwhile are kept, and the restored image is the edited scene', async ({ page }) => {
+test('context lost mid-edit: the view says it is paused, edits made meanwhile are kept, and the restored image is the edited scene', async ({
+  page,
+}) => {
   await openEditor(page);
   const original = await viewportHash(page);
 
@@ -61,20 +63,29 @@ test('context lost mid-edit: the view says it is paused, edits made meanwhile ar
   expect(await viewportHash(page)).toBe(afterRestore);
 });
 
-test('a shader the driver rejects keeps the last good image and names the node on the canvas and in the problems panel', async ({ page }) => {
+test('a shader the driver rejects keeps the last good image and names the node on the canvas and in the problems panel', async ({
+  page,
+}) => {
   await openEditor(page);
   const good = await viewportHash(page);
   const compiles = await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.stats.compiles);
 
   // Test hook (docs/reliability.md): the next shader fails in the driver at a line of node sphere2.
-  await page.evaluate(() => (window as unknown as { __sdfgraph: { debug: { breakShaderAt(id: string): void } } }).__sdfgraph.debug.breakShaderAt('sphere2'));
+  await page.evaluate(() =>
+    (
+      window as unknown as { __sdfgraph: { debug: { breakShaderAt(id: string): void } } }
+    ).__sdfgraph.debug.breakShaderAt('sphere2'),
+  );
   // Any structural edit compiles a new shader: here a node added from the palette.
   await page.getByRole('button', { name: 'Torus', exact: true }).click();
   const onNode = page.getByTestId('node-sphere2').locator('.sg-node-problem');
   await expect(onNode).toContainText('sgTestMissing_');
   await expect(page.getByTestId('shader-failure')).toContainText('at node sphere2');
   await page.getByRole('tab', { name: /Problems/ }).click();
-  const problem = page.getByRole('list', { name: 'Problems' }).getByRole('listitem').filter({ hasText: 'sgTestMissing_' });
+  const problem = page
+    .getByRole('list', { name: 'Problems' })
+    .getByRole('listitem')
+    .filter({ hasText: 'sgTestMissing_' });
   await expect(problem.getByRole('button', { name: 'sphere2' })).toBeVisible();
   await expect(problem).toContainText('Shader:');
   expect(await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.stats.compiles)).toBe(compiles + 1);

@@ -29,7 +29,9 @@ async function watch(page: Page): Promise<string[]> {
   await page.addInitScript(() => {
     const w = window as unknown as { __csp: string[] };
     w.__csp = [];
-    document.addEventListener('securitypolicyviolation', (e) => w.__csp.push(`${e.violatedDirective}: ${e.blockedURI}`));
+    document.addEventListener('securitypolicyviolation', (e) =>
+      w.__csp.push(`${e.violatedDirective}: ${e.blockedURI}`),
+    );
   });
   return dialogs;
 }
@@ -54,7 +56,9 @@ async function expectInert(page: Page, doc: Doc, dialogs: string[]): Promise<voi
     return {
       pwned: w.__pwned ?? null,
       csp: w.__csp,
-      injected: root.querySelectorAll('img[src="x"], script, iframe, svg[onload], a[href^="javascript:"], [onerror], [onload]').length,
+      injected: root.querySelectorAll(
+        'img[src="x"], script, iframe, svg[onload], a[href^="javascript:"], [onerror], [onload]',
+      ).length,
     };
   });
   expect(state).toEqual({ pwned: null, csp: [], injected: 0 });
@@ -64,7 +68,12 @@ async function expectInert(page: Page, doc: Doc, dialogs: string[]): Promise<voi
 test('the editor page has a Content-Security-Policy without inline or eval script', async ({ page }) => {
   await openEditor(page);
   const csp = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
-  const directives = new Map((csp ?? '').split(';').map((d) => d.trim().split(/\s+/)).map(([k, ...v]) => [k, v]));
+  const directives = new Map(
+    (csp ?? '')
+      .split(';')
+      .map((d) => d.trim().split(/\s+/))
+      .map(([k, ...v]) => [k, v]),
+  );
   expect(directives.get('script-src')).toEqual(["'self'"]);
   expect(directives.get('default-src')).toEqual(["'self'"]);
   expect(directives.get('object-src')).toEqual(["'none'"]);
@@ -73,7 +82,10 @@ test('the editor page has a Content-Security-Policy without inline or eval scrip
   expect(await page.locator('script:not([src])').count()).toBe(0);
 });
 
-test('hostile names and labels from an opened file, a dropped file and a share link show as text and run nothing', async ({ page, context }) => {
+test('hostile names and labels from an opened file, a dropped file and a share link show as text and run nothing', async ({
+  page,
+  context,
+}) => {
   const dialogs = await watch(page);
   await openEditor(page);
   const doc = hostile((await currentDoc(page)) as Doc);
@@ -81,7 +93,9 @@ test('hostile names and labels from an opened file, a dropped file and a share l
 
   // 1. File > Open.
   await page.getByRole('button', { name: 'New', exact: true }).click();
-  await page.locator('input[type=file]').setInputFiles({ name: 'hostile.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: 'hostile.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(text) });
   await expect.poll(async () => ((await currentDoc(page)) as Doc).name).toBe(NAME);
   await page.getByRole('button', { name: 'Frame all' }).click();
   await expectInert(page, doc, dialogs);
@@ -123,7 +137,9 @@ test('a refused file with markup in its name and kinds lists the problems as tex
     output: 'output',
   };
   const fileName = `<img src=x onerror="window.__pwned='file'">.json`;
-  await page.locator('input[type=file]').setInputFiles({ name: fileName, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: fileName, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
   const dialog = page.getByRole('dialog', { name: 'Could not open the scene' });
   await expect(dialog.locator('strong').first()).toHaveText(fileName);
   await expect(dialog.getByRole('list', { name: 'Import problems' })).toContainText(`<img src=x onerror=`);

@@ -15,11 +15,22 @@ const ids = async (page: Page) => ((await currentDoc(page)) as Doc).nodes.map((n
 
 /** Waits for the editor after a navigation the test made itself (a reload), as openEditor does after its own. */
 async function ready(page: Page): Promise<void> {
-  await page.waitForFunction(() => {
-    type H = { renderer: { stats: { frames: number } } | null; editor: { live: { state: { getState(): { result: unknown; diagnostics: unknown[] } } } } };
-    const h = (window as unknown as { __sdfgraph?: H }).__sdfgraph;
-    return !!h?.renderer && (h.renderer.stats.frames > 0 || (!h.editor.live.state.getState().result && h.editor.live.state.getState().diagnostics.length > 0));
-  }, undefined, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => {
+      type H = {
+        renderer: { stats: { frames: number } } | null;
+        editor: { live: { state: { getState(): { result: unknown; diagnostics: unknown[] } } } };
+      };
+      const h = (window as unknown as { __sdfgraph?: H }).__sdfgraph;
+      return (
+        !!h?.renderer &&
+        (h.renderer.stats.frames > 0 ||
+          (!h.editor.live.state.getState().result && h.editor.live.state.getState().diagnostics.length > 0))
+      );
+    },
+    undefined,
+    { timeout: 60_000 },
+  );
 }
 
 /** Writes the autosave slot directly (idb-keyval's database), as an earlier editor version left it. */
@@ -63,7 +74,9 @@ test('an edit survives a reload 0, 50 and 150 ms after it', async ({ page }) => 
     // It is written to the autosave slot too, so the next reload has it even without the copy.
     await waitSaved(page);
   }
-  expect(await page.evaluate(() => Object.keys(localStorage).filter((k) => k.startsWith('sdfgraph:last-edit:')))).toEqual([]);
+  expect(
+    await page.evaluate(() => Object.keys(localStorage).filter((k) => k.startsWith('sdfgraph:last-edit:'))),
+  ).toEqual([]);
   await expect(page.getByRole('button', { name: /^Drafts/ })).toHaveCount(0);
 });
 
@@ -75,7 +88,9 @@ test('Max distance 5000000 is refused with a message and the scene still reloads
   const before = ((await currentDoc(page)) as Doc).render?.maxDistance;
   await entry.fill('5000000');
   await entry.press('Enter');
-  await expect(page.getByRole('alert').filter({ hasText: 'Max distance' })).toHaveText('Max distance must be between 1 and 10000 (got 5000000).');
+  await expect(page.getByRole('alert').filter({ hasText: 'Max distance' })).toHaveText(
+    'Max distance must be between 1 and 10000 (got 5000000).',
+  );
   await expect(entry).toHaveAttribute('aria-invalid', 'true');
   expect(((await currentDoc(page)) as Doc).render?.maxDistance).toBe(before);
   // A value in range is taken, and the scene comes back after a reload.
@@ -97,7 +112,8 @@ test('a view too far out is not stored as the scene camera, and says why', async
   // The view where the wheel leaves it (set directly: the zoom per tick belongs to the controls).
   await page.evaluate(() => {
     type C = { eye: number[]; target: number[]; up: number[]; fov: number };
-    const r = (window as unknown as { __sdfgraph: { renderer: { setCamera(c: C): void; getCamera(): C } } }).__sdfgraph.renderer;
+    const r = (window as unknown as { __sdfgraph: { renderer: { setCamera(c: C): void; getCamera(): C } } }).__sdfgraph
+      .renderer;
     r.setCamera({ ...r.getCamera(), eye: [0, 3_400_000, 7_900_000], target: [0, 0, 0] });
   });
   await page.getByRole('button', { name: 'Use view as scene camera' }).click();
@@ -114,7 +130,11 @@ test('a stored scene that does not parse is kept as a draft, reported, and offer
   await page.getByRole('button', { name: 'Torus', exact: true }).click();
   await waitSaved(page);
   // What an earlier version saved after Max distance 5000000 was typed.
-  const bad = serializeDocument({ ...((await currentDoc(page)) as Doc), name: 'Far out', render: { maxDistance: 5_000_000 } });
+  const bad = serializeDocument({
+    ...((await currentDoc(page)) as Doc),
+    name: 'Far out',
+    render: { maxDistance: 5_000_000 },
+  });
   await writeSlot(page, { text: bad, savedAt: Date.now(), rev: 7, tab: 'old' });
   await page.reload();
   await ready(page);
@@ -122,9 +142,14 @@ test('a stored scene that does not parse is kept as a draft, reported, and offer
   const banner = page.getByTestId('restore-banner');
   await expect(banner).toContainText('The autosaved scene could not be opened.');
   await expect(banner).toContainText('It is kept unchanged under Drafts');
-  await expect(banner.getByRole('list', { name: 'Problems of the saved scene' }).getByRole('listitem')).toHaveText([/^error: render\.maxDistance: render\.maxDistance must be /]);
+  await expect(banner.getByRole('list', { name: 'Problems of the saved scene' }).getByRole('listitem')).toHaveText([
+    /^error: render\.maxDistance: render\.maxDistance must be /,
+  ]);
   await shot(page, 'unreadable-autosave');
-  const [download] = await Promise.all([page.waitForEvent('download'), banner.getByRole('button', { name: 'Download saved scene' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    banner.getByRole('button', { name: 'Download saved scene' }).click(),
+  ]);
   expect(download.suggestedFilename()).toBe('far-out.sdfgraph.json');
   expect(await readFile((await download.path())!, 'utf8')).toBe(bad);
 
@@ -139,7 +164,10 @@ test('a stored scene that does not parse is kept as a draft, reported, and offer
   await expect(drafts).toHaveCount(1);
   await expect(drafts.first()).toContainText('Far out');
   await expect(drafts.first()).toContainText('the autosaved scene, which could not be opened');
-  const [again] = await Promise.all([page.waitForEvent('download'), drafts.first().getByRole('button', { name: 'Download' }).click()]);
+  const [again] = await Promise.all([
+    page.waitForEvent('download'),
+    drafts.first().getByRole('button', { name: 'Download' }).click(),
+  ]);
   expect(await readFile((await again.path())!, 'utf8')).toBe(bad);
 });
 
@@ -174,7 +202,9 @@ test('opening a share link over saved work keeps that work as a draft', async ({
   // (The load's own toast first goes, after its 3 s.)
   await expect(opened).toHaveCount(0);
   await page.evaluate((hash) => (window.location.hash = hash), encodeShareHash({ ...shared, name: 'Second link' }));
-  await expect(opened).toContainText('Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.');
+  await expect(opened).toContainText(
+    'Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.',
+  );
   expect(((await currentDoc(page)) as Doc).name).toBe('Second link');
   await waitSaved(page);
 
@@ -187,7 +217,15 @@ test('opening a share link over saved work keeps that work as a draft', async ({
   await expect(drafts).toHaveCount(2);
   await expect(drafts.filter({ hasText: 'kept when another scene was opened over it' })).toHaveCount(2);
   // Newest first: the edited first link's scene, then the work the first link replaced.
-  const texts = await page.evaluate(() => (window as unknown as { __sdfgraph: { editor: { autosave: { drafts: { state: { getState(): { drafts: { text: string }[] } } } } } } }).__sdfgraph.editor.autosave.drafts.state.getState().drafts.map((d) => JSON.parse(d.text)));
+  const texts = await page.evaluate(() =>
+    (
+      window as unknown as {
+        __sdfgraph: { editor: { autosave: { drafts: { state: { getState(): { drafts: { text: string }[] } } } } } };
+      }
+    ).__sdfgraph.editor.autosave.drafts.state
+      .getState()
+      .drafts.map((d) => JSON.parse(d.text)),
+  );
   expect(texts).toEqual([work, edited]);
   await drafts.nth(1).getByRole('button', { name: 'Open' }).click();
   expect(await currentDoc(page)).toEqual(work);

@@ -24,14 +24,19 @@ async function expectRecent(next: Page, killedAt: number, entries: [number, stri
   // It was current until the next change (or until the kill).
   const currentUntil = index + 1 < entries.length ? entries[index + 1][0] : killedAt;
   const age = killedAt - currentUntil;
-  expect(age, `the reopened graph was replaced ${age} ms before the kill`).toBeLessThanOrEqual(AUTOSAVE_INTERVAL_MS + WRITE_SLACK_MS);
+  expect(age, `the reopened graph was replaced ${age} ms before the kill`).toBeLessThanOrEqual(
+    AUTOSAVE_INTERVAL_MS + WRITE_SLACK_MS,
+  );
   return age;
 }
 
 // The drag grows the radius past the camera: a march that starts inside a solid once took its whole
 // step cap a pixel (2.8 s frames in SwiftShader, and a stalled drag); tests/visual/marching.spec.ts
 // now holds that case to a few dozen evaluations.
-test('a tab killed in the middle of a slider drag reopens with the graph of at most one autosave interval before', async ({ page, context }) => {
+test('a tab killed in the middle of a slider drag reopens with the graph of at most one autosave interval before', async ({
+  page,
+  context,
+}) => {
   // A small scene, so that each step of the drag is handled (and drawn) faster than the autosave
   // interval: a debounced save would then never run during the drag.
   await openEditor(page);
@@ -40,17 +45,26 @@ test('a tab killed in the middle of a slider drag reopens with the graph of at m
   // Wire it to the output (opened as a file: the drag under test is the slider's, not a wire's).
   const small = (await currentDoc(page)) as { output: string; edges: unknown[] };
   small.edges = [{ from: { node: 'sphere1', port: 'out' }, to: { node: small.output, port: 'shape' } }];
-  await page.locator('input[type=file]').setInputFiles({ name: 'small.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(small)) });
+  await page.locator('input[type=file]').setInputFiles({
+    name: 'small.sdfgraph.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(small)),
+  });
   await expect.poll(async () => ((await currentDoc(page)) as { edges: unknown[] }).edges.length).toBe(1);
   // Let the opened scene's shader compile first: a compile holds the page for seconds in a software
   // renderer, and the drag must be the only thing going on.
   let last = -1;
-  await expect.poll(async () => {
-    const now = await compileCount(page);
-    const settled = now === last;
-    last = now;
-    return settled;
-  }, { intervals: [1000] }).toBe(true);
+  await expect
+    .poll(
+      async () => {
+        const now = await compileCount(page);
+        const settled = now === last;
+        last = now;
+        return settled;
+      },
+      { intervals: [1000] },
+    )
+    .toBe(true);
   await page.getByTestId('node-sphere1').click();
   const slider = page.getByRole('slider', { name: 'radius', exact: true });
   const box = (await slider.boundingBox())!;
@@ -75,27 +89,42 @@ test('a tab killed in the middle of a slider drag reopens with the graph of at m
   const stretch = entries.slice(first);
   const gaps = stretch.slice(1).map(([t], i) => t - stretch[i][0]);
   expect(stretch.length, 'the drag changed the document many times in a row').toBeGreaterThan(6);
-  expect(now - stretch[0][0], 'the uninterrupted stretch lasted several autosave intervals').toBeGreaterThan(3 * AUTOSAVE_INTERVAL_MS);
-  expect(now - stretch[stretch.length - 1][0], 'the last change came less than an interval before the kill').toBeLessThan(AUTOSAVE_INTERVAL_MS);
+  expect(now - stretch[0][0], 'the uninterrupted stretch lasted several autosave intervals').toBeGreaterThan(
+    3 * AUTOSAVE_INTERVAL_MS,
+  );
+  expect(
+    now - stretch[stretch.length - 1][0],
+    'the last change came less than an interval before the kill',
+  ).toBeLessThan(AUTOSAVE_INTERVAL_MS);
   await crashPage(page);
 
   const next = await context.newPage();
   await openEditor(next);
   const age = await expectRecent(next, now, entries);
-  console.log(`slider drag: ${entries.length} states, the last ${stretch.length} at most ${Math.max(...gaps)} ms apart over ${now - stretch[0][0]} ms; the reopened one was replaced ${age} ms before the kill`);
+  console.log(
+    `slider drag: ${entries.length} states, the last ${stretch.length} at most ${Math.max(...gaps)} ms apart over ${now - stretch[0][0]} ms; the reopened one was replaced ${age} ms before the kill`,
+  );
 });
 
-test('a tab killed in the middle of a structural edit reopens with a valid graph of at most one autosave interval before', async ({ page, context }) => {
+test('a tab killed in the middle of a structural edit reopens with a valid graph of at most one autosave interval before', async ({
+  page,
+  context,
+}) => {
   await openEditor(page);
   await page.getByRole('button', { name: 'New', exact: true }).click();
   await recordDocs(page);
-  for (const title of ['Sphere', 'Box', 'Smooth Union']) await page.getByRole('button', { name: title, exact: true }).click();
+  for (const title of ['Sphere', 'Box', 'Smooth Union'])
+    await page.getByRole('button', { name: title, exact: true }).click();
   await page.getByRole('button', { name: 'Frame all' }).click();
   await expect(page.getByTestId('node-smoothUnion1')).toBeVisible();
   await page.waitForTimeout(400);
   // A wire dragged from the sphere towards the union, held: the connection is half made.
-  const from = (await page.locator('.react-flow__handle.source[data-nodeid="sphere1"][data-handleid="out"]').boundingBox())!;
-  const to = (await page.locator('.react-flow__handle.target[data-nodeid="smoothUnion1"][data-handleid="a"]').boundingBox())!;
+  const from = (await page
+    .locator('.react-flow__handle.source[data-nodeid="sphere1"][data-handleid="out"]')
+    .boundingBox())!;
+  const to = (await page
+    .locator('.react-flow__handle.target[data-nodeid="smoothUnion1"][data-handleid="a"]')
+    .boundingBox())!;
   await page.mouse.move(from.x + from.width / 2, from.y + from.height / 2);
   await page.mouse.down();
   await page.mouse.move((from.x + to.x) / 2, (from.y + to.y) / 2, { steps: 8 });

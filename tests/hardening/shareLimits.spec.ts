@@ -37,7 +37,9 @@ test('a decompression bomb in a share link is refused and the current scene stay
   await page2.close();
 });
 
-test('a share hash too long to be a scene is refused before decoding, also when pasted into an open editor', async ({ page }) => {
+test('a share hash too long to be a scene is refused before decoding, also when pasted into an open editor', async ({
+  page,
+}) => {
   await openEditor(page);
   await page.getByRole('button', { name: 'Capsule', exact: true }).click();
   await waitSaved(page);
@@ -48,10 +50,14 @@ test('a share hash too long to be a scene is refused before decoding, also when 
   const spent = await page.evaluate((h) => {
     const t = performance.now();
     window.location.hash = h;
-    return new Promise<number>((resolve) => window.addEventListener('hashchange', () => resolve(performance.now() - t), { once: true }));
+    return new Promise<number>((resolve) =>
+      window.addEventListener('hashchange', () => resolve(performance.now() - t), { once: true }),
+    );
   }, SHARE_PREFIX + payload);
   const dialog = page.getByRole('dialog', { name: 'Could not open the scene' });
-  await expect(dialog).toContainText('The share link is too long (1,048,577 characters; a scene link has at most 1,048,576); it was not opened.');
+  await expect(dialog).toContainText(
+    'The share link is too long (1,048,577 characters; a scene link has at most 1,048,576); it was not opened.',
+  );
   expect(spent).toBeLessThan(5_000);
   expect(await currentDoc(page)).toEqual(before);
   await dialog.getByRole('button', { name: 'Close', exact: true }).first().click();

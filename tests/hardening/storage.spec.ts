@@ -9,10 +9,20 @@ import { shot, waitSaved } from './support';
 type Doc = { name?: string; nodes: { id: string }[] };
 /** The texts of the drafts a tab has loaded. */
 const draftTexts = (page: import('@playwright/test').Page) =>
-  page.evaluate(() => (window as unknown as { __sdfgraph: { editor: { autosave: { drafts: { state: { getState(): { drafts: { text: string }[] } } } } } } }).__sdfgraph.editor.autosave.drafts.state.getState().drafts.map((d) => d.text));
+  page.evaluate(() =>
+    (
+      window as unknown as {
+        __sdfgraph: { editor: { autosave: { drafts: { state: { getState(): { drafts: { text: string }[] } } } } } };
+      }
+    ).__sdfgraph.editor.autosave.drafts.state
+      .getState()
+      .drafts.map((d) => d.text),
+  );
 const ids = async (page: import('@playwright/test').Page) => ((await currentDoc(page)) as Doc).nodes.map((n) => n.id);
 
-test('two tabs editing: the later save never overwrites the other tab\'s work; both versions are kept', async ({ context }) => {
+test("two tabs editing: the later save never overwrites the other tab's work; both versions are kept", async ({
+  context,
+}) => {
   const a = await context.newPage();
   await openEditor(a);
   const b = await context.newPage();
@@ -50,7 +60,10 @@ test('two tabs editing: the later save never overwrites the other tab\'s work; b
   await openEditor(d);
   expect(await ids(d)).toContain('capsule1');
   await d.getByRole('button', { name: 'Drafts (1)' }).click();
-  const kept = d.getByRole('list', { name: 'Drafts' }).getByRole('listitem').filter({ hasText: 'kept when a tab chose to keep its own version' });
+  const kept = d
+    .getByRole('list', { name: 'Drafts' })
+    .getByRole('listitem')
+    .filter({ hasText: 'kept when a tab chose to keep its own version' });
   await expect(kept).toHaveCount(1);
   expect(await draftTexts(d)).toEqual([expect.stringContaining('"torus1"')]);
   await d.close();
@@ -70,13 +83,18 @@ test('two tabs editing: the later save never overwrites the other tab\'s work; b
   const e = await context.newPage();
   await openEditor(e);
   await e.getByRole('button', { name: /^Drafts/ }).click();
-  const replaced = e.getByRole('list', { name: 'Drafts' }).getByRole('listitem').filter({ hasText: 'kept when a tab chose to keep its own version' });
+  const replaced = e
+    .getByRole('list', { name: 'Drafts' })
+    .getByRole('listitem')
+    .filter({ hasText: 'kept when a tab chose to keep its own version' });
   await replaced.getByRole('button', { name: 'Open' }).click();
   await expect.poll(() => ids(e)).toEqual(expect.arrayContaining(['torus1']));
   expect(await ids(e)).not.toContain('capsule1');
 });
 
-test('storage full: autosave failure is shown, the work stays in memory and can be saved to a file', async ({ page }) => {
+test('storage full: autosave failure is shown, the work stays in memory and can be saved to a file', async ({
+  page,
+}) => {
   await openEditor(page);
   const cdp = await page.context().newCDPSession(page);
   const origin = new URL(page.url()).origin;
@@ -87,7 +105,9 @@ test('storage full: autosave failure is shown, the work stays in memory and can 
   await expect(status).toHaveAttribute('data-status', 'error');
   await expect(status).toHaveText('Autosave failed');
   const banner = page.getByTestId('storage-banner');
-  await expect(banner).toContainText('Browser storage is full, so autosave failed. Save the scene to a file to keep your work.');
+  await expect(banner).toContainText(
+    'Browser storage is full, so autosave failed. Save the scene to a file to keep your work.',
+  );
   await expect(banner).toContainText('Your work is still here in this tab');
   await page.getByRole('tab', { name: /Problems/ }).click();
   await expect(page.getByRole('list', { name: 'Problems' })).toContainText('Browser storage is full');
@@ -100,7 +120,10 @@ test('storage full: autosave failure is shown, the work stays in memory and can 
   await expect(status).toHaveAttribute('data-status', 'error');
 
   // The offered way out: the scene as a file.
-  const [download] = await Promise.all([page.waitForEvent('download'), banner.getByRole('button', { name: 'Download scene file' }).click()]);
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    banner.getByRole('button', { name: 'Download scene file' }).click(),
+  ]);
   const text = await readFile((await download.path())!, 'utf8');
   expect(JSON.parse(text)).toEqual({ ...doc, format: 'sdfgraph', version: 1 });
 

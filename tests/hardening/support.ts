@@ -11,7 +11,10 @@ import { expect } from '../fixtures';
 type H = {
   store: { getState(): { doc: unknown }; subscribe(fn: (s: { doc: unknown }) => void): () => void };
   editor: { autosave: { state: { getState(): { status: string } } } };
-  renderer: { stats: { frames: number; scale: number; frameTimeMs: number | null }; getOptions(): Record<string, unknown> } | null;
+  renderer: {
+    stats: { frames: number; scale: number; frameTimeMs: number | null };
+    getOptions(): Record<string, unknown>;
+  } | null;
 };
 export const handle = (w: Window) => (w as unknown as { __sdfgraph: H }).__sdfgraph;
 
@@ -38,7 +41,10 @@ export async function recordDocs(page: Page): Promise<void> {
 
 /** The recorded documents and the page's clock now (read just before a crash). */
 export async function docTimeline(page: Page): Promise<{ now: number; entries: [number, string][] }> {
-  return page.evaluate(() => ({ now: Date.now(), entries: (window as unknown as { __docTimeline: [number, string][] }).__docTimeline }));
+  return page.evaluate(() => ({
+    now: Date.now(),
+    entries: (window as unknown as { __docTimeline: [number, string][] }).__docTimeline,
+  }));
 }
 
 /** Waits until the autosave reports every change saved. */

@@ -12,7 +12,10 @@ import { shot } from './support';
  * scale drops to what fits and the page answers clicks within seconds while it keeps rendering.
  */
 
-type R = { stats: { frames: number; scale: number; frameTimeMs: number | null; compilingMs: number | null }; getOptions(): Record<string, unknown> };
+type R = {
+  stats: { frames: number; scale: number; frameTimeMs: number | null; compilingMs: number | null };
+  getOptions(): Record<string, unknown>;
+};
 type W = { __sdfgraph: { renderer: R; store: { getState(): { doc: { name?: string } } } } };
 
 function worstScene(): string {
@@ -39,16 +42,34 @@ function worstScene(): string {
   return JSON.stringify(doc);
 }
 
-test('worst-case settings keep the page responsive: the render scale drops instead of the page freezing', async ({ page }) => {
+test('worst-case settings keep the page responsive: the render scale drops instead of the page freezing', async ({
+  page,
+}) => {
   test.setTimeout(480_000);
   // This browser's viewer preferences at their heaviest (adaptive resolution is on by default).
-  await page.addInitScript(() => localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer: { pixelRatio: 4, maxFrames: 4096 } })));
+  await page.addInitScript(() =>
+    localStorage.setItem('sdfgraph:layout', JSON.stringify({ viewer: { pixelRatio: 4, maxFrames: 4096 } })),
+  );
   await openEditor(page);
-  await page.locator('input[type=file]').setInputFiles({ name: 'worst.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(worstScene()) });
+  await page
+    .locator('input[type=file]')
+    .setInputFiles({ name: 'worst.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(worstScene()) });
   // Compiling the 4096-step, 9-sample, 3-bounce shader is the one long wait (seconds on SwiftShader).
-  await expect.poll(() => page.evaluate(() => (window as unknown as W).__sdfgraph.store.getState().doc.name), { timeout: 120_000 }).toBe('Worst case');
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as W).__sdfgraph.store.getState().doc.name), {
+      timeout: 120_000,
+    })
+    .toBe('Worst case');
   const options = await page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.getOptions());
-  expect(options).toMatchObject({ maxSteps: 4096, maxStepsCap: 4096, shadows: true, reflectionBounces: 3, aaSamples: 9, pixelRatio: 4, adaptiveResolution: true });
+  expect(options).toMatchObject({
+    maxSteps: 4096,
+    maxStepsCap: 4096,
+    shadows: true,
+    reflectionBounces: 3,
+    aaSamples: 9,
+    pixelRatio: 4,
+    adaptiveResolution: true,
+  });
 
   const stats = () => page.evaluate(() => ({ ...(window as unknown as W).__sdfgraph.renderer.stats }));
   // The shader compiles in the background (the old scene stays); SwiftShader finishes it on its
@@ -74,7 +95,12 @@ test('worst-case settings keep the page responsive: the render scale drops inste
   // Before the fix a click here waited over a minute; seconds are the floor on a busy SwiftShader.
   for (const t of times) expect(t).toBeLessThan(10_000);
   // Rendering goes on through the clicks (a pass, drawn in tiles, may take up to STILL_PASS_MS).
-  await expect.poll(async () => (await stats()).frames, { message: 'rendering went on during the clicks', timeout: 2 * STILL_PASS_MS + 20_000 }).toBeGreaterThan(before.frames);
+  await expect
+    .poll(async () => (await stats()).frames, {
+      message: 'rendering went on during the clicks',
+      timeout: 2 * STILL_PASS_MS + 20_000,
+    })
+    .toBeGreaterThan(before.frames);
   expect(after.scale).toBeLessThan(0.35);
   // Passes (drawn in short tiles) fit the still-view limit, or the scale is at its floor (1/64: on
   // SwiftShader this scene costs a millisecond or more a pixel). Either way a frame is 256 to 4096

@@ -43,7 +43,8 @@ export const test = editorTest.extend<{ harnessConsole: void }, { harness: Rende
       const page = await browser.newPage({ viewport: { width: 800, height: 600 }, deviceScaleFactor: 1 });
       // @playwright/test's Page and playwright-core's are the same class; the cast bridges two copies of its type.
       const { errors } = await installHarness(page as never);
-      const request = (req: RenderRequest) => page.evaluate((r) => (window as unknown as { sdfRender(r: RenderRequest): RenderResponse }).sdfRender(r), req);
+      const request = (req: RenderRequest) =>
+        page.evaluate((r) => (window as unknown as { sdfRender(r: RenderRequest): RenderResponse }).sdfRender(r), req);
       const render = async (req: RenderRequest): Promise<Rendered> => {
         const res = await request(req);
         if (!res.ok) throw new Error(`render failed (${res.stage}): ${res.error}`);
@@ -52,9 +53,20 @@ export const test = editorTest.extend<{ harnessConsole: void }, { harness: Rende
       const once = new Map<string, Promise<Rendered>>();
       const renderOnce = (req: RenderRequest) => {
         // Options as the harness merges them: defaults, then the document's render block, then the request's.
-        const fromDoc = normalizeOptions(((req.doc as { render?: object } | undefined)?.render ?? {}) as Partial<RenderOptions>);
+        const fromDoc = normalizeOptions(
+          ((req.doc as { render?: object } | undefined)?.render ?? {}) as Partial<RenderOptions>,
+        );
         const options = normalizeOptions((req.options ?? {}) as Partial<RenderOptions>, fromDoc);
-        const key = JSON.stringify([req.doc ?? null, req.scene ?? null, options, req.camera ?? null, req.size ?? null, req.time ?? 0, req.samples ?? 1, !!req.webgl1]);
+        const key = JSON.stringify([
+          req.doc ?? null,
+          req.scene ?? null,
+          options,
+          req.camera ?? null,
+          req.size ?? null,
+          req.time ?? 0,
+          req.samples ?? 1,
+          !!req.webgl1,
+        ]);
         if (!once.has(key)) once.set(key, render(req));
         return once.get(key)!;
       };
@@ -103,7 +115,11 @@ export function luma(img: Image, x: number, y: number): number {
 /** Largest per-channel difference at (x, y). */
 export function channelDiff(a: Image, b: Image, x: number, y: number): number {
   const o = (y * a.width + x) * 4;
-  return Math.max(Math.abs(a.data[o] - b.data[o]), Math.abs(a.data[o + 1] - b.data[o + 1]), Math.abs(a.data[o + 2] - b.data[o + 2]));
+  return Math.max(
+    Math.abs(a.data[o] - b.data[o]),
+    Math.abs(a.data[o + 1] - b.data[o + 1]),
+    Math.abs(a.data[o + 2] - b.data[o + 2]),
+  );
 }
 
 /** A set of pixels, as [x, y] pairs. */
@@ -117,7 +133,11 @@ export function region(w: number, h: number, inside: (x: number, y: number) => b
 }
 
 /** Over a region: the largest and mean per-channel difference and how many pixels differ at all. */
-export function diffStats(a: Image, b: Image, r: Region): { max: number; mean: number; changed: number; count: number } {
+export function diffStats(
+  a: Image,
+  b: Image,
+  r: Region,
+): { max: number; mean: number; changed: number; count: number } {
   let max = 0;
   let sum = 0;
   let changed = 0;

@@ -12,7 +12,11 @@ const SCENE = 'packages/presets/scenes/paper-round-boxes.sdfgraph.json';
 function sdfgraph(args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
   return new Promise((resolve) => {
     execFile(process.execPath, [CLI, ...args], { timeout: 90_000 }, (err, stdout, stderr) => {
-      const code = err ? (typeof (err as { code?: unknown }).code === 'number' ? ((err as { code: number }).code) : -1) : 0;
+      const code = err
+        ? typeof (err as { code?: unknown }).code === 'number'
+          ? (err as { code: number }).code
+          : -1
+        : 0;
       resolve({ code, stdout, stderr });
     });
   });
@@ -27,7 +31,7 @@ test.beforeAll(() => {
 });
 test.afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-test('render writes a PNG of the requested size that is the renderer\'s image of the scene', async ({ harness }) => {
+test("render writes a PNG of the requested size that is the renderer's image of the scene", async ({ harness }) => {
   const out = join(dir, 'boxes.png');
   const r = await sdfgraph(['render', SCENE, '-o', out, '--size', '200x160']);
   expect(r.stderr).toBe('');
@@ -56,7 +60,10 @@ test('render writes a PNG of the requested size that is the renderer\'s image of
   const topLuma = top.map(([x, y]) => luma(png, x, y));
   const topMean = topLuma.reduce((a, b) => a + b, 0) / topLuma.length;
   expect(Math.max(...topLuma) - Math.min(...topLuma), 'the fogged far rows are nearly uniform').toBeLessThan(25);
-  expect(top.every(([x, y]) => rgb(png, x, y)[2] >= rgb(png, x, y)[0]), 'and bluish like the fog colour').toBe(true);
+  expect(
+    top.every(([x, y]) => rgb(png, x, y)[2] >= rgb(png, x, y)[0]),
+    'and bluish like the fog colour',
+  ).toBe(true);
   const bottomLuma = rows(150, 160).map(([x, y]) => luma(png, x, y));
   expect(Math.max(...bottomLuma) - Math.min(...bottomLuma), 'near boxes and ground differ').toBeGreaterThan(60);
   expect(topMean).toBeGreaterThan(40);
@@ -71,7 +78,10 @@ test('bad files and bad flags are one-line user errors naming the problem, exit 
     [['render', join(dir, 'nope.sdfgraph.json'), '-o', out], /cannot read .*nope\.sdfgraph\.json: no such file/],
     [['render', notScene, '-o', out], /not-a-scene\.json is not a valid scene:\n.*"format" field must be "sdfgraph"/],
     [['render', SCENE, '-o', out, '--size', '0x160'], /--size must be WIDTHxHEIGHT .*\(got "0x160"\)/],
-    [['render', SCENE, '-o', out, '--mode', 'fancy'], /--mode must be one of color, depth, steps, normals, quality \(got "fancy"\)/],
+    [
+      ['render', SCENE, '-o', out, '--mode', 'fancy'],
+      /--mode must be one of color, depth, steps, normals, quality \(got "fancy"\)/,
+    ],
     [['render', SCENE, '-o', out, '--set', 'fogginess=1'], /--set fogginess=1: unknown option "fogginess"/],
   ];
   const unknownFlag = ['render', SCENE, '-o', out, '--fast'];

@@ -1,7 +1,35 @@
 import type { RenderOptions } from '@sdfgraph/renderer';
 import type { Vec3 } from '@sdfgraph/graph';
-import { channelDiff, diffStats, expect, luma, meanLuma, region, rgb, test, toByte, toLinear, type Image, type Region, type Rendered, type RenderHarness } from '../support/renderHarness';
-import { add, closestApproach, interior, norm, objectsDistance, primaryRay, scale, softShadowBound, STAGE, stageDoc, stageHits, type Hit } from './stage';
+import {
+  channelDiff,
+  diffStats,
+  expect,
+  luma,
+  meanLuma,
+  region,
+  rgb,
+  test,
+  toByte,
+  toLinear,
+  type Image,
+  type Region,
+  type Rendered,
+  type RenderHarness,
+} from '../support/renderHarness';
+import {
+  add,
+  closestApproach,
+  interior,
+  norm,
+  objectsDistance,
+  primaryRay,
+  scale,
+  softShadowBound,
+  STAGE,
+  stageDoc,
+  stageHits,
+  type Hit,
+} from './stage';
 
 /**
  * Each effect of the paper (section 3.5) on and off on the stage (stage.ts): where it must change
@@ -39,7 +67,7 @@ test('soft shadows darken the ground under the box and change nothing far from a
   // Deep shadow: the way to the light passes at least 0.15 inside the box or the sphere.
   const deep = interior(hits, W, H, 'ground', 2, (h) => {
     const p = (h as Solid).p;
-    for (let s = 0.05; s < 10; ) {
+    for (let s = 0.05; s < 10;) {
       const d = objectsDistance(add(p, scale(l, s)));
       if (d < -0.15) return true;
       s += Math.max(0.01, Math.abs(d + 0.15) * 0.5);
@@ -55,7 +83,12 @@ test('soft shadows darken the ground under the box and change nothing far from a
     const eps = Math.max(1e-3, pixelRadius * t);
     const lift = Math.max(4 * eps, 0.002);
     // 3 rather than 1: the template may estimate the closest approach between samples (Aaltonen).
-    return Math.min(softShadowBound(add(p, [0, lift - eps, 0]), l, 16, 20), softShadowBound(add(p, [0, lift + eps, 0]), l, 16, 20)) > 3;
+    return (
+      Math.min(
+        softShadowBound(add(p, [0, lift - eps, 0]), l, 16, 20),
+        softShadowBound(add(p, [0, lift + eps, 0]), l, 16, 20),
+      ) > 3
+    );
   });
   expect(deep.length).toBeGreaterThan(150);
   expect(lit.length).toBeGreaterThan(2500);
@@ -67,12 +100,15 @@ test('soft shadows darken the ground under the box and change nothing far from a
   expect(diffStats(on, off, openSky()).max).toBe(0);
 });
 
-test('fog keeps exp(-density t) of each surface colour: far pixels darken more than near ones, the sky not at all', async ({ harness }) => {
+test('fog keeps exp(-density t) of each surface colour: far pixels darken more than near ones, the sky not at all', async ({
+  harness,
+}) => {
   const density = 0.08;
   const fogged = await render(harness, { fogDensity: density });
   const clear = await render(harness, { fogDensity: 0 });
   const fog: Vec3 = [0.1, 0.12, 0.15]; // the default fogColor (shaders/raymarch/uniforms.glsl)
-  const solid = (kind: 'ground' | 'box', lo: number, hi: number) => interior(hits, W, H, kind, 2, (h) => (h as Solid).t >= lo && (h as Solid).t < hi);
+  const solid = (kind: 'ground' | 'box', lo: number, hi: number) =>
+    interior(hits, W, H, kind, 2, (h) => (h as Solid).t >= lo && (h as Solid).t < hi);
   const near = solid('ground', 5, 8);
   const far = solid('ground', 18, 30);
   expect(near.length).toBeGreaterThan(1000);
@@ -91,12 +127,17 @@ test('fog keeps exp(-density t) of each surface colour: far pixels darken more t
     const c = rgb(clear, x, y);
     return rgb(fogged, x, y).some((v, i) => Math.abs(v - toByte(keep * toLinear(c[i]) + (1 - keep) * fog[i])) > 3);
   });
-  expect(wrong.length, `${wrong.length} of ${checked.length} pixels off the fog equation, e.g. ${offenders(wrong.slice(0, 3), () => true, fogged, clear)}`).toBeLessThan(checked.length * 0.01);
+  expect(
+    wrong.length,
+    `${wrong.length} of ${checked.length} pixels off the fog equation, e.g. ${offenders(wrong.slice(0, 3), () => true, fogged, clear)}`,
+  ).toBeLessThan(checked.length * 0.01);
   // A ray that hits nothing shows the background, unfogged.
   expect(diffStats(fogged, clear, openSky()).max).toBe(0);
 });
 
-test('ambient occlusion darkens the crease between box and ground by equation (3) and leaves open ground alone', async ({ harness }) => {
+test('ambient occlusion darkens the crease between box and ground by equation (3) and leaves open ground alone', async ({
+  harness,
+}) => {
   // Without fog AO is a plain factor on the colour.
   const on = await render(harness, { aoStrength: 3, aoStep: 0.1, fogDensity: 0 });
   const off = await render(harness, { aoStrength: 0, fogDensity: 0 });
@@ -114,7 +155,10 @@ test('ambient occlusion darkens the crease between box and ground by equation (3
     const c = rgb(off, x, y);
     return rgb(on, x, y).some((v, i) => Math.abs(v - toByte(ao * toLinear(c[i]))) > 3);
   });
-  expect(wrong.length, `crease pixels off equation (3): ${offenders(wrong.slice(0, 5), () => true, on, off)}`).toBeLessThan(crease.length * 0.02);
+  expect(
+    wrong.length,
+    `crease pixels off equation (3): ${offenders(wrong.slice(0, 5), () => true, on, off)}`,
+  ).toBeLessThan(crease.length * 0.02);
   expect(meanLuma(on, crease) / meanLuma(off, crease)).toBeLessThan(0.85);
   // Ground more than 1 unit from both objects: every AO sample sees the open half-space, ao = 1.
   const open = interior(hits, W, H, 'ground', 2, (h) => (h as Solid).t < 30 && objectsDistance((h as Solid).p) > 1.05);
@@ -126,7 +170,9 @@ test('glow brightens the background next to silhouettes only', async ({ harness 
   const on = await render(harness, { glowStrength: 1.5, glowRadius: 0.15 });
   const off = await render(harness, { glowStrength: 0 });
   const sky = openSky();
-  const closest = new Map(sky.map(([x, y]) => [y * W + x, closestApproach(ray(x, y).ro, ray(x, y).rd, STAGE.maxDistance)]));
+  const closest = new Map(
+    sky.map(([x, y]) => [y * W + x, closestApproach(ray(x, y).ro, ray(x, y).rd, STAGE.maxDistance)]),
+  );
   const near = sky.filter(([x, y]) => closest.get(y * W + x)! < 0.1);
   const away = sky.filter(([x, y]) => closest.get(y * W + x)! > 1.2);
   expect(near.length).toBeGreaterThan(50);
@@ -136,11 +182,17 @@ test('glow brightens the background next to silhouettes only', async ({ harness 
   expect(dim.slice(0, 8), `${dim.length} of ${near.length} pixels next to a silhouette not brighter`).toEqual([]);
   expect(diffStats(on, off, away).max, 'sky far from every surface').toBeLessThanOrEqual(1);
   // Glow is added to missed rays only: no surface pixel changes.
-  const surfaces = [...interior(hits, W, H, 'ground', 1), ...interior(hits, W, H, 'box', 1), ...interior(hits, W, H, 'sphere', 1)];
+  const surfaces = [
+    ...interior(hits, W, H, 'ground', 1),
+    ...interior(hits, W, H, 'box', 1),
+    ...interior(hits, W, H, 'sphere', 1),
+  ];
   expect(diffStats(on, off, surfaces).max).toBe(0);
 });
 
-test('subsurface scattering lights up the thin box, adds its red tint, and leaves sky and open ground unchanged', async ({ harness }) => {
+test('subsurface scattering lights up the thin box, adds its red tint, and leaves sky and open ground unchanged', async ({
+  harness,
+}) => {
   const on = await render(harness, { sssStrength: 2, sssStep: 0.1 });
   const off = await render(harness, { sssStrength: 0 });
   // The box is 0.4 thick: samples 0.3..0.5 into it are shallower than a half-space would be, so light gets through.
@@ -153,7 +205,14 @@ test('subsurface scattering lights up the thin box, adds its red tint, and leave
   expect(mean(0)).toBeGreaterThan(mean(2) + 10);
   expect(diffStats(on, off, openSky()).max).toBe(0);
   // Flat ground seen from above matches the half-space exactly: nothing scatters.
-  const ground = interior(hits, W, H, 'ground', 2, (h, x, y) => objectsDistance((h as Solid).p) > 0.6 && -ray(x, y).rd[1] > 0.1);
+  const ground = interior(
+    hits,
+    W,
+    H,
+    'ground',
+    2,
+    (h, x, y) => objectsDistance((h as Solid).p) > 0.6 && -ray(x, y).rd[1] > 0.1,
+  );
   expect(ground.length).toBeGreaterThan(2500);
   expect(diffStats(on, off, ground).max).toBeLessThanOrEqual(1);
 });
@@ -164,10 +223,11 @@ function band(kind: Hit['kind'], r: number, keep: (x: number, y: number) => bool
     if (x < r || y < r || x >= W - r || y >= H - r || !keep(x, y)) return false;
     let inside = false;
     let outside = false;
-    for (let dy = -r; dy <= r; dy++) for (let dx = -r; dx <= r; dx++) {
-      if (at(x + dx, y + dy).kind === kind) inside = true;
-      else outside = true;
-    }
+    for (let dy = -r; dy <= r; dy++)
+      for (let dx = -r; dx <= r; dx++) {
+        if (at(x + dx, y + dy).kind === kind) inside = true;
+        else outside = true;
+      }
     return inside && outside;
   });
 }
@@ -187,7 +247,9 @@ function edgeEnergy(img: Image, r: Region): number {
   return s / r.length;
 }
 
-test('depth of field (accumulated): the box in the focus plane stays sharp while the distant sphere blurs', async ({ harness }) => {
+test('depth of field (accumulated): the box in the focus plane stays sharp while the distant sphere blurs', async ({
+  harness,
+}) => {
   // Focus on the box's front face: its distance along the view axis.
   const eye = STAGE.camera.eye;
   const fw = norm([STAGE.camera.target[0] - eye[0], STAGE.camera.target[1] - eye[1], STAGE.camera.target[2] - eye[2]]);
@@ -197,7 +259,13 @@ test('depth of field (accumulated): the box in the focus plane stays sharp while
   // A matte sphere: it stands out from the sky more than its mirror image of the sky does.
   const doc = stageDoc({ sphereReflectivity: 0 });
   const pinhole = await harness.render({ doc, options: { aperture: 0 }, size: STAGE.size, time: 0, samples });
-  const lens = await harness.render({ doc, options: { aperture: 0.3, focusDistance }, size: STAGE.size, time: 0, samples });
+  const lens = await harness.render({
+    doc,
+    options: { aperture: 0.3, focusDistance },
+    size: STAGE.size,
+    time: 0,
+    samples,
+  });
   expect(lens.res.stats.accumulatedFrames).toBe(samples);
   const boxEdge = band('box', 3, (x, y) => at(x, y).kind !== 'sphere');
   const sphereEdge = band('sphere', 4, (x, y) => at(x, y).kind !== 'box');

@@ -16,7 +16,12 @@ const groundOnly: SceneDocument = {
   version: 1,
   name: 'Ground plane',
   nodes: [
-    { id: 'ground', kind: 'sdf.plane', params: { normal: [0, 1, 0], offset: 0 }, position: { x: 0, y: 0 } } as GraphNode,
+    {
+      id: 'ground',
+      kind: 'sdf.plane',
+      params: { normal: [0, 1, 0], offset: 0 },
+      position: { x: 0, y: 0 },
+    } as GraphNode,
     { id: 'out', kind: 'scene.output', params: {}, position: { x: 220, y: 0 } } as GraphNode,
   ],
   edges: [{ from: { node: 'ground', port: 'out' }, to: { node: 'out', port: 'shape' } }],
@@ -25,10 +30,18 @@ const groundOnly: SceneDocument = {
 
 const depthByte = (t: number, range: number) => Math.round(255 * Math.min(1, t / range));
 
-test('depth mode: a plane 5 units below a camera looking straight down has the exact expected grey', async ({ harness }) => {
+test('depth mode: a plane 5 units below a camera looking straight down has the exact expected grey', async ({
+  harness,
+}) => {
   const [w, h] = [200, 160];
   const camera: Camera = { eye: [0, 5, 0], target: [0, 0, 0], up: [0, 0, -1], fov: 45 };
-  const img = await harness.render({ doc: groundOnly, camera, options: { mode: 'depth', depthRange: 20 }, size: [w, h], time: 0 });
+  const img = await harness.render({
+    doc: groundOnly,
+    camera,
+    options: { mode: 'depth', depthRange: 20 },
+    size: [w, h],
+    time: 0,
+  });
   expect([img.width, img.height]).toEqual([w, h]);
   // At the centre the ray is (almost exactly) the plane normal: t = 5, 255 * 5 / 20 = 63.75.
   const centre = rgb(img, w / 2, h / 2);
@@ -50,9 +63,16 @@ test('depth mode: a plane 5 units below a camera looking straight down has the e
   expect(rgb(img, 0, 0)[0]).toBeGreaterThan(centre[0] + 5);
 });
 
-test('depth mode of the stage matches the analytic distance of every pixel away from silhouettes', async ({ harness }) => {
+test('depth mode of the stage matches the analytic distance of every pixel away from silhouettes', async ({
+  harness,
+}) => {
   const [w, h] = STAGE.size;
-  const img = await harness.render({ doc: stageDoc(), options: { mode: 'depth', depthRange: 40 }, size: [w, h], time: 0 });
+  const img = await harness.render({
+    doc: stageDoc(),
+    options: { mode: 'depth', depthRange: 40 },
+    size: [w, h],
+    time: 0,
+  });
   const hits = stageHits(w, h);
   const pixelRadius = Math.tan((STAGE.camera.fov * Math.PI) / 360) / h;
   const bad: string[] = [];
@@ -112,8 +132,18 @@ test('a ray that misses the scene bounds takes exactly zero march steps', async 
   expect(insideBound.length).toBeGreaterThan(1000);
 
   // (marching.spec.ts compares the same two renders, renderOnce shares them.)
-  const on = await harness.renderOnce({ doc, options: { mode: 'steps', bounds: 'on', countEvals: true }, size: [w, h], time: 0 });
-  const off = await harness.renderOnce({ doc, options: { mode: 'steps', bounds: 'off', countEvals: true }, size: [w, h], time: 0 });
+  const on = await harness.renderOnce({
+    doc,
+    options: { mode: 'steps', bounds: 'on', countEvals: true },
+    size: [w, h],
+    time: 0,
+  });
+  const off = await harness.renderOnce({
+    doc,
+    options: { mode: 'steps', bounds: 'off', countEvals: true },
+    size: [w, h],
+    time: 0,
+  });
   const onMissing = missesBound.map(([x, y]) => evalCountAt(on, x, y));
   expect(new Set(onMissing)).toEqual(new Set([0]));
   // Without the bound the same rays march (and miss) the long way.
@@ -122,7 +152,12 @@ test('a ray that misses the scene bounds takes exactly zero march steps', async 
   expect(Math.min(...insideBound.map(([x, y]) => evalCountAt(on, x, y)))).toBeGreaterThan(0);
 
   // Steps mode without the counter: zero steps is the bottom of the heat map, sg_heat(0) = (0.05, 0.05, 0.3).
-  const steps = await harness.render({ doc, options: { mode: 'steps', bounds: 'on', stepsRange: 64 }, size: [w, h], time: 0 });
+  const steps = await harness.render({
+    doc,
+    options: { mode: 'steps', bounds: 'on', stepsRange: 64 },
+    size: [w, h],
+    time: 0,
+  });
   const zero = [0.05, 0.05, 0.3].map((c) => Math.round(255 * c));
   const colours = new Set(missesBound.map(([x, y]) => rgb(steps, x, y).join(',')));
   expect(colours.size, [...colours].slice(0, 5).join(' ')).toBe(1);

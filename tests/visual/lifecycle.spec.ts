@@ -41,7 +41,11 @@ test('after losing and restoring the WebGL context the renderer draws the identi
     if (!ext) return ['no WEBGL_lose_context'];
     const seen: string[] = [];
     // Either event within 10 s, or a note that it never came (rather than a hung test).
-    const event = (name: string) => Promise.race([new Promise<string>((res) => r.on(name, () => res(name))), new Promise<string>((res) => setTimeout(() => res(`no ${name}`), 10_000))]);
+    const event = (name: string) =>
+      Promise.race([
+        new Promise<string>((res) => r.on(name, () => res(name))),
+        new Promise<string>((res) => setTimeout(() => res(`no ${name}`), 10_000)),
+      ]);
     const lost = event('contextlost');
     ext.loseContext();
     seen.push(await lost);
@@ -71,7 +75,17 @@ test('a shader the driver rejects keeps the last good image and names the node',
   const outcome = await harness.page.evaluate((doc: SceneDocument) => {
     const w = window as unknown as PageWindow;
     const c = w.sdfgraph.compiler as unknown as {
-      compileGraph(d: unknown, o: object): { ok: boolean; sceneCode: string; lineMap: (string | null)[]; paramVec4Count: number; boundVec4Count: number; bounded: boolean };
+      compileGraph(
+        d: unknown,
+        o: object,
+      ): {
+        ok: boolean;
+        sceneCode: string;
+        lineMap: (string | null)[];
+        paramVec4Count: number;
+        boundVec4Count: number;
+        bounded: boolean;
+      };
       assembleShader(code: string, info: object, target: string, features: object): unknown;
       DEFAULT_FEATURES: object;
     };
@@ -81,7 +95,12 @@ test('a shader the driver rejects keeps the last good image and names the node',
     if (index < 0) return { error: 'no line for node sphere' };
     lines[index] = lines[index].replace('sdSphere(', 'sdSphereMissing(');
     const sceneCode = lines.join('\n');
-    const broken = { ...result, sceneCode, assemble: (target: string, features: object) => c.assembleShader(sceneCode, result, target, { ...c.DEFAULT_FEATURES, ...features }) };
+    const broken = {
+      ...result,
+      sceneCode,
+      assemble: (target: string, features: object) =>
+        c.assembleShader(sceneCode, result, target, { ...c.DEFAULT_FEATURES, ...features }),
+    };
     const r = w.sdfgraph.current();
     const errors: string[] = [];
     const off = r.on('error', () => errors.push('error event'));
@@ -106,7 +125,9 @@ test('a shader the driver rejects keeps the last good image and names the node',
   expect((await canvasNow(harness)).equals(Buffer.from(good.data))).toBe(true);
 });
 
-test('hand-written scene code that fails to compile is reported with its line and keeps the image', async ({ harness }) => {
+test('hand-written scene code that fails to compile is reported with its line and keeps the image', async ({
+  harness,
+}) => {
   const good = await harness.render({ doc: stageDoc(), size: SIZE, time: 0 });
   const sceneCode = [
     'uniform vec4 sg_P[1];',
@@ -117,7 +138,11 @@ test('hand-written scene code that fails to compile is reported with its line an
     '}',
     'vec4 sceneMaterial(vec3 p) { return vec4(0.8, 0.8, 0.8, 0.0); }',
   ].join('\n');
-  const res = await harness.request({ scene: { sceneCode, paramVec4Count: 1, boundVec4Count: 1, bounded: false }, size: SIZE, time: 0 });
+  const res = await harness.request({
+    scene: { sceneCode, paramVec4Count: 1, boundVec4Count: 1, bounded: false },
+    size: SIZE,
+    time: 0,
+  });
   expect(res.ok).toBe(false);
   if (res.ok) return;
   expect(res.stage).toBe('shader');

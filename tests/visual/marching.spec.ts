@@ -3,7 +3,7 @@ import { CULL_STYLES } from '../../packages/cli/src/bench/gpuExport';
 import { bakedScene, countingScene } from '../../packages/cli/src/bench/instrument';
 import { scalingScene } from '../../packages/cli/src/bench/scenes';
 import { evalCountAt } from '../../packages/cli/src/headless';
-import { channelDiff, diffStats, expect, rgb, test, type Image } from '../support/renderHarness';
+import { diffStats, expect, rgb, test, type Image } from '../support/renderHarness';
 import { interior, STAGE, stageDoc, stageHits, type Hit } from './stage';
 
 /**
@@ -33,15 +33,30 @@ test('the bounds option changes no pixel of a bounded scene but lowers its step 
   // With a ground plane the sphere bounds the objects and the plane is met by ray intersection
   // (march.glsl): the option still changes no pixel.
   const grounded = stageDoc();
-  const onGround = await harness.render({ doc: grounded, options: { ...effects, bounds: 'on' }, size: STAGE.size, time: 0 });
-  const offGround = await harness.render({ doc: grounded, options: { ...effects, bounds: 'off' }, size: STAGE.size, time: 0 });
+  const onGround = await harness.render({
+    doc: grounded,
+    options: { ...effects, bounds: 'on' },
+    size: STAGE.size,
+    time: 0,
+  });
+  const offGround = await harness.render({
+    doc: grounded,
+    options: { ...effects, bounds: 'off' },
+    size: STAGE.size,
+    time: 0,
+  });
   expect(diffStats(onGround, offGround, all).max, 'largest channel difference with a ground plane').toBe(0);
   // auto means on for a bounded scene.
   expect(diffStats(auto, on, all).max).toBe(0);
 
   // The step count, exactly, from the evaluation counter (steps mode counts only the primary march).
   const count = async (bounds: 'on' | 'off') => {
-    const img = await harness.renderOnce({ doc, options: { mode: 'steps', countEvals: true, bounds }, size: STAGE.size, time: 0 });
+    const img = await harness.renderOnce({
+      doc,
+      options: { mode: 'steps', countEvals: true, bounds },
+      size: STAGE.size,
+      time: 0,
+    });
     return all.map(([x, y]) => evalCountAt(img, x, y));
   };
   const stepsOn = await count('on');
@@ -75,8 +90,10 @@ function silhouette(): [number, number][] {
 test('supersampling smooths silhouettes and leaves flat interiors alone', async ({ harness }) => {
   // A matte sphere: more contrast against the sky than its mirror image of the sky.
   const matte = stageDoc({ ground: false, sphereReflectivity: 0 });
-  const depth = (aaSamples: number) => harness.render({ doc: matte, options: { mode: 'depth', depthRange: 20, aaSamples }, size: STAGE.size, time: 0 });
-  const colour = (aaSamples: number) => harness.render({ doc: matte, options: { aaSamples }, size: STAGE.size, time: 0 });
+  const depth = (aaSamples: number) =>
+    harness.render({ doc: matte, options: { mode: 'depth', depthRange: 20, aaSamples }, size: STAGE.size, time: 0 });
+  const colour = (aaSamples: number) =>
+    harness.render({ doc: matte, options: { aaSamples }, size: STAGE.size, time: 0 });
   const d1 = await depth(1);
   const c1 = await colour(1);
   const d4 = await depth(4);
@@ -86,10 +103,11 @@ test('supersampling smooths silhouettes and leaves flat interiors alone', async 
   expect(edge.length).toBeGreaterThan(100);
   // In depth mode the sphere is ~255 * 10 / 20 and the sky 255: anything well between is a blend.
   const sphereGrey = Math.round((255 * 10.6) / 20);
-  const blended = (img: Image) => edge.filter(([x, y]) => {
-    const v = rgb(img, x, y)[0];
-    return v > sphereGrey + 20 && v < 235;
-  });
+  const blended = (img: Image) =>
+    edge.filter(([x, y]) => {
+      const v = rgb(img, x, y)[0];
+      return v > sphereGrey + 20 && v < 235;
+    });
   const levels = (img: Image) => new Set(blended(img).map(([x, y]) => rgb(img, x, y)[0])).size;
   // One sample per pixel: a pixel is sphere or sky, nothing between.
   expect(blended(d1).length).toBeLessThan(edge.length * 0.02);
@@ -113,7 +131,9 @@ test('supersampling smooths silhouettes and leaves flat interiors alone', async 
   expect(e.mean).toBeGreaterThan(10 * sphere.mean);
 });
 
-test('a camera inside a solid sees its inner walls at their true distance, in a few evaluations a pixel', async ({ harness }) => {
+test('a camera inside a solid sees its inner walls at their true distance, in a few evaluations a pixel', async ({
+  harness,
+}) => {
   // A sphere of radius 10 around the camera (the lost-tab drag grows a sphere past the camera the same way).
   const R = 10;
   const eye: [number, number, number] = [0, 0, 4];
@@ -147,7 +167,9 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   // Every evaluation of the shaded picture (march, normal, AO): stepping backwards from the start,
   // as it once did, took the whole step cap (1024) in every pixel.
   const counts = await harness.renderOnce({ doc: room, options: { countEvals: true }, size, time: 0 });
-  const evals = Array.from({ length: size[0] * size[1] }, (_, i) => evalCountAt(counts, i % size[0], Math.floor(i / size[0])));
+  const evals = Array.from({ length: size[0] * size[1] }, (_, i) =>
+    evalCountAt(counts, i % size[0], Math.floor(i / size[0])),
+  );
   expect(Math.max(...evals), 'evaluations in the costliest pixel').toBeLessThan(120);
   // And the walls are shaded, not a flat fill (the red channel across the row).
   const colour = await harness.renderOnce({ doc: room, options: {}, size, time: 0 });
@@ -155,11 +177,16 @@ test('a camera inside a solid sees its inner walls at their true distance, in a 
   expect(Math.max(...reds) - Math.min(...reds), `wall shades ${reds}`).toBeGreaterThan(10);
 });
 
-test('every culling style draws the 64-shape scaling scene as the plain union (exact ones exactly), and nearest-first lazy culling culls most', async ({ harness }) => {
+test('every culling style draws the 64-shape scaling scene as the plain union (exact ones exactly), and nearest-first lazy culling culls most', async ({
+  harness,
+}) => {
   test.setTimeout(300_000);
   const scaling = scalingScene(64);
   const size: [number, number] = [120, 90];
-  const pixels = Array.from({ length: size[0] * size[1] }, (_, i) => [i % size[0], Math.floor(i / size[0])] as [number, number]);
+  const pixels = Array.from(
+    { length: size[0] * size[1] },
+    (_, i) => [i % size[0], Math.floor(i / size[0])] as [number, number],
+  );
   const compiled = (culling: Partial<CullStyle>) => {
     const baked = compileGraph(scaling, { bake: true, culling });
     if (!baked.ok) throw new Error('the scaling scene does not compile');
@@ -173,7 +200,13 @@ test('every culling style draws the 64-shape scaling scene as the plain union (e
   const draw = (culling: Partial<CullStyle>, counting = false) => {
     const baked = compiled(culling);
     const scene = counting ? countingScene(baked, scaling, 0) : bakedScene(baked, scaling);
-    return harness.render({ scene, camera: scaling.camera, size, time: 0, options: counting ? { countEvals: true } : { epsilon: HIT_BAND } });
+    return harness.render({
+      scene,
+      camera: scaling.camera,
+      size,
+      time: 0,
+      options: counting ? { countEvals: true } : { epsilon: HIT_BAND },
+    });
   };
   const plain = await draw(CULL_STYLES.none);
   // The scene is in view: most of the picture is shapes, not sky.
@@ -194,8 +227,14 @@ test('every culling style draws the 64-shape scaling scene as the plain union (e
     const img = await draw(style, true);
     return pixels.reduce((s, [x, y]) => s + evalCountAt(img, x, y), 0) / pixels.length;
   };
-  const [none, nearest, exact] = [await primitives(CULL_STYLES.none), await primitives(CULL_STYLES.nearest), await primitives(CULL_STYLES['nearest-exact'])];
+  const [none, nearest, exact] = [
+    await primitives(CULL_STYLES.none),
+    await primitives(CULL_STYLES.nearest),
+    await primitives(CULL_STYLES['nearest-exact']),
+  ];
   expect(nearest, `primitive evaluations a pixel: nearest ${nearest}, none ${none}`).toBeLessThan(0.15 * none);
   // Lazy culling skips groups the exact walk enters (bench/gpu/cull-counts.md: 28.0 against 46.1 at 500x400).
-  expect(nearest, `primitive evaluations a pixel: nearest ${nearest}, nearest-exact ${exact}`).toBeLessThan(0.8 * exact);
+  expect(nearest, `primitive evaluations a pixel: nearest ${nearest}, nearest-exact ${exact}`).toBeLessThan(
+    0.8 * exact,
+  );
 });

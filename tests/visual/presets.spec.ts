@@ -29,7 +29,9 @@ function assertStructure(img: Image, mode: (typeof MODES)[number], what: string)
   }
   const most = Math.max(...counts.values());
   expect(counts.size, `${what}: distinct colours`).toBeGreaterThan(MIN_COLOURS[mode]);
-  expect(most / (img.width * img.height), `${what}: share of the commonest colour`).toBeLessThan(mode === 'steps' ? 0.9 : 0.6);
+  expect(most / (img.width * img.height), `${what}: share of the commonest colour`).toBeLessThan(
+    mode === 'steps' ? 0.9 : 0.6,
+  );
 }
 
 for (const preset of PRESETS) {

@@ -15,7 +15,9 @@ const SIZE: [number, number] = [200, 160];
 const LIMIT = 2;
 
 for (const id of REFERENCE_PRESETS) {
-  test(`${id}: the hand-written reference draws the preset's picture (mean difference under ${LIMIT} / 255)`, async ({ harness }) => {
+  test(`${id}: the hand-written reference draws the preset's picture (mean difference under ${LIMIT} / 255)`, async ({
+    harness,
+  }) => {
     const doc = PRESETS.find((p) => p.id === id)!.document;
     const editor = await harness.render({ doc, size: SIZE, time: 0 });
     // @playwright/test's Page and playwright-core's are the same class; the cast bridges two copies of its type.

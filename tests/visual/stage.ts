@@ -19,8 +19,16 @@ export const STAGE = {
   maxDistance: 100,
 };
 
-const node = (id: string, kind: string, params: GraphNode['params'], x: number, y: number): GraphNode => ({ id, kind, params, position: { x: x * 220, y: y * 140 } });
-const edge = (from: string, to: string, port: string): GraphEdge => ({ from: { node: from, port: 'out' }, to: { node: to, port } });
+const node = (id: string, kind: string, params: GraphNode['params'], x: number, y: number): GraphNode => ({
+  id,
+  kind,
+  params,
+  position: { x: x * 220, y: y * 140 },
+});
+const edge = (from: string, to: string, port: string): GraphEdge => ({
+  from: { node: from, port: 'out' },
+  to: { node: to, port },
+});
 
 /** The stage as a document; `ground: false` leaves the plane out, which makes the scene bounded. */
 export function stageDoc(opts: { ground?: boolean; sphereReflectivity?: number } = {}): SceneDocument {
@@ -32,7 +40,13 @@ export function stageDoc(opts: { ground?: boolean; sphereReflectivity?: number }
     node('boxMat', 'mat.material', { color: s.box.color, reflectivity: 0 }, 2, 0),
     node('sphere', 'sdf.sphere', { radius: s.sphere.radius }, 0, 1),
     node('sphereMove', 'domain.translate', { offset: s.sphere.center }, 1, 1),
-    node('sphereMat', 'mat.material', { color: s.sphere.color, reflectivity: opts.sphereReflectivity ?? s.sphere.reflectivity }, 2, 1),
+    node(
+      'sphereMat',
+      'mat.material',
+      { color: s.sphere.color, reflectivity: opts.sphereReflectivity ?? s.sphere.reflectivity },
+      2,
+      1,
+    ),
     node('all', 'op.unionN', {}, 3, 1),
     node('out', 'scene.output', {}, 4, 1),
   ];
@@ -46,7 +60,10 @@ export function stageDoc(opts: { ground?: boolean; sphereReflectivity?: number }
     edge('all', 'out', 'shape'),
   ];
   if (ground) {
-    nodes.push(node('ground', 'sdf.plane', { normal: [0, 1, 0], offset: 0 }, 0, 2), node('groundMat', 'mat.material', { color: s.groundColor, reflectivity: 0 }, 2, 2));
+    nodes.push(
+      node('ground', 'sdf.plane', { normal: [0, 1, 0], offset: 0 }, 0, 2),
+      node('groundMat', 'mat.material', { color: s.groundColor, reflectivity: 0 }, 2, 2),
+    );
     edges.push(edge('ground', 'groundMat', 'shape'), edge('groundMat', 'all', 'shapes'));
   }
   return {
@@ -67,7 +84,11 @@ export const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] +
 export const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 export const scale = (a: Vec3, k: number): Vec3 => [a[0] * k, a[1] * k, a[2] * k];
 export const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 export const norm = (a: Vec3): Vec3 => scale(a, 1 / Math.hypot(a[0], a[1], a[2]));
 
 // ---- camera, as shaders/raymarch/main.glsl builds it ---------------------------------------------
@@ -171,7 +192,7 @@ export function objectsDistance(p: Vec3): number {
  */
 export function softShadowBound(ro: Vec3, rd: Vec3, k: number, far: number, s0 = 0.01): number {
   let res = Infinity;
-  for (let s = s0; s <= far; ) {
+  for (let s = s0; s <= far;) {
     const d = objectsDistance(add(ro, scale(rd, s)));
     res = Math.min(res, (k * d) / s);
     if (d < 0) return 0;
@@ -183,7 +204,7 @@ export function softShadowBound(ro: Vec3, rd: Vec3, k: number, far: number, s0 =
 /** Closest approach of a ray (0..far) to the box, sphere and ground, sampled finely. */
 export function closestApproach(ro: Vec3, rd: Vec3, far: number, ground = true): number {
   let best = Infinity;
-  for (let s = 0; s <= far; ) {
+  for (let s = 0; s <= far;) {
     const p = add(ro, scale(rd, s));
     const d = Math.min(objectsDistance(p), ground ? p[1] : Infinity);
     best = Math.min(best, d);
@@ -196,10 +217,11 @@ export function closestApproach(ro: Vec3, rd: Vec3, far: number, ground = true):
 /** Per pixel of the stage image: the analytic hit. */
 export function stageHits(w: number, h: number, ground = true, cam: Camera = STAGE.camera): Hit[] {
   const out: Hit[] = [];
-  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
-    const { ro, rd } = primaryRay(cam, w, h, x, y);
-    out.push(castStage(ro, rd, ground));
-  }
+  for (let y = 0; y < h; y++)
+    for (let x = 0; x < w; x++) {
+      const { ro, rd } = primaryRay(cam, w, h, x, y);
+      out.push(castStage(ro, rd, ground));
+    }
   return out;
 }
 
@@ -214,13 +236,21 @@ export function surfaceKey(hit: Hit): string {
  * analytic and the marched geometry (or a normal sampled across an edge) cannot put a pixel in the
  * wrong set.
  */
-export function interior(hits: Hit[], w: number, h: number, kind: Hit['kind'], margin: number, keep: (hit: Hit, x: number, y: number) => boolean = () => true): Region {
+export function interior(
+  hits: Hit[],
+  w: number,
+  h: number,
+  kind: Hit['kind'],
+  margin: number,
+  keep: (hit: Hit, x: number, y: number) => boolean = () => true,
+): Region {
   return region(w, h, (x, y) => {
     if (x < margin || y < margin || x >= w - margin || y >= h - margin) return false;
     const centre = hits[y * w + x];
     if (centre.kind !== kind) return false;
     const key = surfaceKey(centre);
-    for (let dy = -margin; dy <= margin; dy++) for (let dx = -margin; dx <= margin; dx++) if (surfaceKey(hits[(y + dy) * w + x + dx]) !== key) return false;
+    for (let dy = -margin; dy <= margin; dy++)
+      for (let dx = -margin; dx <= margin; dx++) if (surfaceKey(hits[(y + dy) * w + x + dx]) !== key) return false;
     return keep(centre, x, y);
   });
 }

@@ -49,14 +49,25 @@ export function deleteSelection(e: Editor): void {
   if (!output || !selection.includes(output.id)) return;
   const name = output.label || (CATALOG.get(output.kind)?.title ?? 'Scene Output');
   const why = `${name} stays: every scene has one output, and it draws whatever is connected to it.`;
-  e.ui.getState().toast(others > 0 ? `${why} The rest of the selection was deleted.` : `${why} To clear the scene, delete the nodes connected to it.`);
+  e.ui
+    .getState()
+    .toast(
+      others > 0
+        ? `${why} The rest of the selection was deleted.`
+        : `${why} To clear the scene, delete the nodes connected to it.`,
+    );
 }
 
 /** Pastes clipboard text (a fragment or a whole scene) next to where it was copied from. */
 export function pasteText(e: Editor, text: string | null): void {
   const source = text ?? localClipboard;
   if (source.length > LIMITS.fileBytes || textBytes(source) > LIMITS.fileBytes) {
-    e.ui.getState().toast(`The paste was refused: the clipboard holds ${(textBytes(source) / 1024 / 1024).toFixed(1)} MB, and a scene holds at most ${LIMITS.fileBytes / 1024 / 1024} MB.`, 'error');
+    e.ui
+      .getState()
+      .toast(
+        `The paste was refused: the clipboard holds ${(textBytes(source) / 1024 / 1024).toFixed(1)} MB, and a scene holds at most ${LIMITS.fileBytes / 1024 / 1024} MB.`,
+        'error',
+      );
     return;
   }
   const frag = parseFragment(source);
@@ -101,14 +112,26 @@ export function layoutGraph(e: Editor): void {
 
 export function newScene(e: Editor): void {
   const { keptDraft } = openOver(e, emptyScene());
-  e.ui.getState().toast(keptDraft ? 'New empty scene. The previous one is kept under Drafts, and Undo brings it back.' : 'New empty scene. Undo brings the previous one back.');
+  e.ui
+    .getState()
+    .toast(
+      keptDraft
+        ? 'New empty scene. The previous one is kept under Drafts, and Undo brings it back.'
+        : 'New empty scene. Undo brings the previous one back.',
+    );
   requestAnimationFrame(() => e.canvasActions.frameAll());
 }
 
 /** Opens a document (from a file, a preset or a link) as one undoable step; the work it replaces is kept as a draft. */
 export function openDocument(e: Editor, doc: SceneDocument, source: string): void {
   const { keptDraft } = openOver(e, structuredClone(doc));
-  e.ui.getState().toast(keptDraft ? `Opened ${source}. The previous scene is kept under Drafts, and Undo returns to it.` : `Opened ${source}. Undo returns to the previous scene.`);
+  e.ui
+    .getState()
+    .toast(
+      keptDraft
+        ? `Opened ${source}. The previous scene is kept under Drafts, and Undo returns to it.`
+        : `Opened ${source}. Undo returns to the previous scene.`,
+    );
   requestAnimationFrame(() => e.canvasActions.frameAll());
 }
 
@@ -154,14 +177,20 @@ export function shareUrl(e: Editor): string {
 export function currentCode(e: Editor, target: Target, bake: boolean): { ok: boolean; code: string } {
   const doc = e.docs.getState().doc;
   const r = compileGraph(doc, { target, bake, features: featuresOf(effectiveOptions(doc, {})) });
-  return { ok: r.ok, code: r.ok ? r.code : `// The graph does not compile:\n${r.diagnostics.map((d) => `// ${d.message}`).join('\n')}\n` };
+  return {
+    ok: r.ok,
+    code: r.ok ? r.code : `// The graph does not compile:\n${r.diagnostics.map((d) => `// ${d.message}`).join('\n')}\n`,
+  };
 }
 
 /** Inserts a copy of a saved group centred on `at` (default: the centre of the canvas view). */
 export function insertGroup(e: Editor, group: Group, at = e.canvasActions.center()): void {
   const xs = group.fragment.nodes.map((n) => n.position.x);
   const ys = group.fragment.nodes.map((n) => n.position.y);
-  const offset = { x: Math.round(at.x - (Math.min(...xs) + Math.max(...xs)) / 2), y: Math.round(at.y - (Math.min(...ys) + Math.max(...ys)) / 2) };
+  const offset = {
+    x: Math.round(at.x - (Math.min(...xs) + Math.max(...xs)) / 2),
+    y: Math.round(at.y - (Math.min(...ys) + Math.max(...ys)) / 2),
+  };
   const r = e.docs.getState().insertFragment(group.fragment, offset);
   if (typeof r === 'string') e.ui.getState().toast(r, 'error');
   else e.library.recordInstance(group, r);
@@ -171,17 +200,24 @@ export function insertGroup(e: Editor, group: Group, at = e.canvasActions.center
 export async function openOtherTabVersion(e: Editor): Promise<void> {
   const doc = await e.autosave.takeTheirs();
   if (!doc) {
-    e.ui.getState().toast('The other tab\'s version could not be read; this tab\'s version is still kept as a draft.', 'error');
+    e.ui
+      .getState()
+      .toast("The other tab's version could not be read; this tab's version is still kept as a draft.", 'error');
     return;
   }
   e.docs.getState().replaceDocument(doc);
-  e.ui.getState().toast('Opened the version saved in the other tab. This tab\'s version is kept under Drafts; Undo also brings it back.');
+  e.ui
+    .getState()
+    .toast(
+      "Opened the version saved in the other tab. This tab's version is kept under Drafts; Undo also brings it back.",
+    );
 }
 
 /** Conflict notice: this tab's version becomes the autosaved one (the other tab's is kept as a draft). */
 export async function keepThisTabVersion(e: Editor): Promise<void> {
   await e.autosave.keepMine();
-  if (e.autosave.state.getState().status !== 'error') e.ui.getState().toast('This tab\'s version is autosaved again. The other tab\'s version is kept under Drafts.');
+  if (e.autosave.state.getState().status !== 'error')
+    e.ui.getState().toast("This tab's version is autosaved again. The other tab's version is kept under Drafts.");
 }
 
 /** Opens a recovered draft as one undoable step (the draft stays in the list). */

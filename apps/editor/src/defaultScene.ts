@@ -1,4 +1,12 @@
-import { addNode, connect, OUTPUT_KIND, setParam, type Catalog, type ParamValue, type SceneDocument } from '@sdfgraph/graph';
+import {
+  addNode,
+  connect,
+  OUTPUT_KIND,
+  setParam,
+  type Catalog,
+  type ParamValue,
+  type SceneDocument,
+} from '@sdfgraph/graph';
 
 interface Spec {
   id: string;
@@ -31,7 +39,14 @@ const EDGES: [string, string, string][] = [
 
 /** A scene with only the Scene Output node. */
 export function emptyScene(): SceneDocument {
-  return { format: 'sdfgraph', version: 1, name: 'Untitled', nodes: [{ id: 'output', kind: OUTPUT_KIND, params: {}, position: { x: 400, y: 100 } }], edges: [], output: 'output' };
+  return {
+    format: 'sdfgraph',
+    version: 1,
+    name: 'Untitled',
+    nodes: [{ id: 'output', kind: OUTPUT_KIND, params: {}, position: { x: 400, y: 100 } }],
+    edges: [],
+    output: 'output',
+  };
 }
 
 /**
@@ -39,7 +54,15 @@ export function emptyScene(): SceneDocument {
  * the graph operations, so params come from the catalog; kinds the catalog lacks are left out.
  */
 export function defaultScene(catalog: Catalog): SceneDocument {
-  let doc: SceneDocument = { format: 'sdfgraph', version: 1, name: 'Sphere and box', nodes: [], edges: [], output: 'output', camera: { eye: [3.2, 2.2, 4.2], target: [0.3, 0, 0], fov: 45 } };
+  let doc: SceneDocument = {
+    format: 'sdfgraph',
+    version: 1,
+    name: 'Sphere and box',
+    nodes: [],
+    edges: [],
+    output: 'output',
+    camera: { eye: [3.2, 2.2, 4.2], target: [0.3, 0, 0], fov: 45 },
+  };
   for (const n of NODES) {
     const r = addNode(doc, catalog, n.kind, { x: n.x, y: n.y }, n.id);
     if (!r.ok) continue;

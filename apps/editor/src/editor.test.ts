@@ -10,14 +10,23 @@ import { DRAWING_PREFIX } from './viewport/crashGuard';
 
 function memory(): AsyncStorage & { data: Map<string, unknown> } {
   const data = new Map<string, unknown>();
-  return { data, get: async (k) => structuredClone(data.get(k)), set: async (k, v) => void data.set(k, structuredClone(v)) };
+  return {
+    data,
+    get: async (k) => structuredClone(data.get(k)),
+    set: async (k, v) => void data.set(k, structuredClone(v)),
+  };
 }
 
 const shared = { ...emptyScene(), name: 'Shared scene' };
 const work = () => {
   const doc = emptyScene();
   doc.name = 'My work';
-  doc.nodes.push({ id: 'torus1', kind: 'sdf.torus', params: { majorRadius: 1, minorRadius: 0.25 }, position: { x: 0, y: 0 } });
+  doc.nodes.push({
+    id: 'torus1',
+    kind: 'sdf.torus',
+    params: { majorRadius: 1, minorRadius: 0.25 },
+    position: { x: 0, y: 0 },
+  });
   return doc;
 };
 const storedDrafts = async (s: ReturnType<typeof memory>) => {
@@ -35,7 +44,9 @@ describe('opening a scene over the work in the editor', () => {
     await bootEditor(editor, encodeShareHash(shared));
     expect(editor.docs.getState().doc.name).toBe('Shared scene');
     expect(await storedDrafts(storage)).toEqual([['opened', 'My work']]);
-    expect(editor.ui.getState().toasts.at(-1)?.text).toBe('Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.');
+    expect(editor.ui.getState().toasts.at(-1)?.text).toBe(
+      'Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.',
+    );
   });
 
   it('keeps no draft of a scene that is an unchanged copy of what was opened', async () => {
@@ -51,7 +62,9 @@ describe('opening a scene over the work in the editor', () => {
     vi.stubGlobal('requestAnimationFrame', () => 0);
     openDocument(editor, work(), '"work.sdfgraph.json"');
     expect(await storedDrafts(storage)).toEqual([['opened', 'Another']]);
-    expect(editor.ui.getState().toasts.at(-1)?.text).toBe('Opened "work.sdfgraph.json". The previous scene is kept under Drafts, and Undo returns to it.');
+    expect(editor.ui.getState().toasts.at(-1)?.text).toBe(
+      'Opened "work.sdfgraph.json". The previous scene is kept under Drafts, and Undo returns to it.',
+    );
     vi.unstubAllGlobals();
   });
 });

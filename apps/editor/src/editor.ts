@@ -71,7 +71,11 @@ export function firstVisitScene(): SceneDocument {
 type BrowserStorage = KeyValueStorage & MarkerStorage & SyncStorage;
 
 export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStorage | null } = {}): Editor {
-  const storage: AsyncStorage = options.storage ?? { get: (k) => idbGet(k), set: (k, v) => idbSet(k, v), update: (k, fn) => idbUpdate(k, fn) };
+  const storage: AsyncStorage = options.storage ?? {
+    get: (k) => idbGet(k),
+    set: (k, v) => idbSet(k, v),
+    update: (k, fn) => idbUpdate(k, fn),
+  };
   const kv = options.kv === undefined ? safeLocalStorage() : options.kv;
   const first = firstVisitScene();
   const docs = createDocumentStore(first, CATALOG);
@@ -79,19 +83,29 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStor
   const crashGuard = createCrashGuard(kv);
   const faults = createShaderFaults();
   // The live view compiles with or without a renderer, so problems show even where WebGL is missing.
-  const live = createLiveView(docs, {
-    setScene: (result, doc) => {
-      const r = view.getState().renderer;
-      if (r) showScene(r, crashGuard, result, doc);
+  const live = createLiveView(
+    docs,
+    {
+      setScene: (result, doc) => {
+        const r = view.getState().renderer;
+        if (r) showScene(r, crashGuard, result, doc);
+      },
+      updateParams: (doc) => view.getState().renderer?.updateParams(doc),
     },
-    updateParams: (doc) => view.getState().renderer?.updateParams(doc),
-  }, (doc, o) => faults.apply(compileGraph(doc, o)));
+    (doc, o) => faults.apply(compileGraph(doc, o)),
+  );
   return {
     docs,
     ui: createUiStore(kv),
     autosave: createAutosave(docs, storage, CATALOG, { lastEdit: kv }),
     library: createLibrary(storage),
-    canvasActions: { frameAll: () => {}, center: () => ({ x: 0, y: 0 }), view: () => ({ x: -400, y: -300, width: 800, height: 600 }), reveal: () => {}, sizes: () => new Map() },
+    canvasActions: {
+      frameAll: () => {},
+      center: () => ({ x: 0, y: 0 }),
+      view: () => ({ x: -400, y: -300, width: 800, height: 600 }),
+      reveal: () => {},
+      sizes: () => new Map(),
+    },
     live,
     view,
     thumbnails: new Map(),
@@ -103,7 +117,12 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStor
 }
 
 /** Hands a compiled scene to the renderer, armed against a crash while it is first drawn. */
-export function showScene(renderer: ViewportRenderer, guard: CrashGuard, result: CompileResult, doc: SceneDocument): void {
+export function showScene(
+  renderer: ViewportRenderer,
+  guard: CrashGuard,
+  result: CompileResult,
+  doc: SceneDocument,
+): void {
   guard.arm(doc);
   // A shader the driver rejects draws nothing new: the proven one stays.
   if (!renderer.setScene(result, doc)) guard.disarm();
@@ -138,7 +157,11 @@ export async function bootEditor(editor: Editor, hash: string): Promise<void> {
  * becomes this tab's and so the autosave; the saved scene it replaces may be another tab's work, so
  * it is kept as a draft first.
  */
-async function crashedScene(editor: Editor, marker: DrawingMarker, restored: SceneDocument | null): Promise<SceneDocument | null> {
+async function crashedScene(
+  editor: Editor,
+  marker: DrawingMarker,
+  restored: SceneDocument | null,
+): Promise<SceneDocument | null> {
   editor.ui.getState().setSafeMode(true);
   const savedAt = editor.autosave.state.getState().lastSavedAt ?? 0;
   const fromMarker = marker.text ? parseSaved(marker.text, CATALOG) : null;
@@ -148,13 +171,29 @@ async function crashedScene(editor: Editor, marker: DrawingMarker, restored: Sce
 }
 
 /** Keeps the saved scene as a 'crash' draft unless the crashed scene is the same. */
-async function keepSavedAsDraft(editor: Editor, saved: SceneDocument, crashed: SceneDocument, now = Date.now()): Promise<void> {
+async function keepSavedAsDraft(
+  editor: Editor,
+  saved: SceneDocument,
+  crashed: SceneDocument,
+  now = Date.now(),
+): Promise<void> {
   const text = serializeForSave(saved);
   if (text === serializeForSave(crashed)) return;
   try {
-    await editor.autosave.drafts.put({ id: `crash-${now.toString(36)}`, name: saved.name ?? '', text, savedAt: now, reason: 'crash' });
+    await editor.autosave.drafts.put({
+      id: `crash-${now.toString(36)}`,
+      name: saved.name ?? '',
+      text,
+      savedAt: now,
+      reason: 'crash',
+    });
   } catch {
-    editor.ui.getState().toast('The saved scene could not be kept under Drafts (browser storage refused it); the next autosave replaces it with the scene opened now.', 'error');
+    editor.ui
+      .getState()
+      .toast(
+        'The saved scene could not be kept under Drafts (browser storage refused it); the next autosave replaces it with the scene opened now.',
+        'error',
+      );
   }
 }
 
@@ -167,7 +206,13 @@ export function openShareHash(editor: Editor, hash: string): void {
   if (!shared) return;
   if (shared.ok) {
     const { keptDraft } = openOver(editor, shared.value);
-    editor.ui.getState().toast(keptDraft ? 'Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.' : 'Opened the shared scene. Undo returns to your previous work.');
+    editor.ui
+      .getState()
+      .toast(
+        keptDraft
+          ? 'Opened the shared scene. Your previous work is kept under Drafts, and Undo returns to it.'
+          : 'Opened the shared scene. Undo returns to your previous work.',
+      );
   } else {
     editor.ui.getState().showImportErrors('The share link', formatDiagnostics(shared.errors).split('\n'));
   }

@@ -17,9 +17,16 @@ export function keepWorkAsDraft(e: Editor, next: SceneDocument, now = Date.now()
   const doc = e.docs.getState().doc;
   if (doc === next || e.reproducible.has(doc)) return false;
   const text = serializeForSave(doc);
-  e.autosave.drafts.put({ id: `opened-${now.toString(36)}`, name: doc.name ?? '', text, savedAt: now, reason: 'opened' }).catch(() => {
-    e.ui.getState().toast('Your previous scene could not be kept under Drafts (browser storage refused it); Undo still returns to it, or save it to a file.', 'error');
-  });
+  e.autosave.drafts
+    .put({ id: `opened-${now.toString(36)}`, name: doc.name ?? '', text, savedAt: now, reason: 'opened' })
+    .catch(() => {
+      e.ui
+        .getState()
+        .toast(
+          'Your previous scene could not be kept under Drafts (browser storage refused it); Undo still returns to it, or save it to a file.',
+          'error',
+        );
+    });
   return true;
 }
 

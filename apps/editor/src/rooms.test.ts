@@ -38,7 +38,8 @@ describe('editor folders', () => {
       for (const file of sources(join(src, room))) {
         for (const m of readFileSync(file, 'utf8').matchAll(/from '(\.[^']+)'/g)) {
           const target = roomOf(resolve(dirname(file), m[1]));
-          if (target && target !== room && !allowed.includes(target)) sideways.push(`${relative(src, file)} -> ${m[1]}`);
+          if (target && target !== room && !allowed.includes(target))
+            sideways.push(`${relative(src, file)} -> ${m[1]}`);
         }
       }
     }

@@ -1,6 +1,14 @@
 import { useEffect } from 'react';
 import type { Editor } from './editor';
-import { copySelection, cutSelection, deleteSelection, duplicateSelection, layoutGraph, pasteText, saveToFile } from './actions';
+import {
+  copySelection,
+  cutSelection,
+  deleteSelection,
+  duplicateSelection,
+  layoutGraph,
+  pasteText,
+  saveToFile,
+} from './actions';
 
 /** True when keys typed now belong to a text field (or CodeMirror), not to the graph. */
 function typingInField(target: EventTarget | null): boolean {
@@ -10,7 +18,8 @@ function typingInField(target: EventTarget | null): boolean {
   if (el.isContentEditable) return true;
   const tag = el.tagName;
   if (tag === 'TEXTAREA' || tag === 'SELECT') return true;
-  if (tag === 'INPUT') return !['checkbox', 'radio', 'button', 'range', 'color'].includes((el as HTMLInputElement).type);
+  if (tag === 'INPUT')
+    return !['checkbox', 'radio', 'button', 'range', 'color'].includes((el as HTMLInputElement).type);
   return false;
 }
 

@@ -71,7 +71,12 @@ describe('sdfgraph CLI', () => {
     const doc = { ...sampleDocument('op.smoothUnion'), render: { classic: true, mode: 'depth' as const } };
     const r = run('compile', file('classic.sdfgraph.json', serializeDocument(doc)), '--target', 'webgl2');
     expect(r.status).toBe(0);
-    expect(r.stdout).toBe(compileGraph(doc, { target: 'webgl2', features: { classic: true, mode: 'depth', shadows: false, ao: false, fog: false } }).code);
+    expect(r.stdout).toBe(
+      compileGraph(doc, {
+        target: 'webgl2',
+        features: { classic: true, mode: 'depth', shadows: false, ao: false, fog: false },
+      }).code,
+    );
     expect(r.stdout).toContain('// sdfgraph ray-march shader (webgl2): mode depth, classic march,');
   });
 
@@ -80,7 +85,11 @@ describe('sdfgraph CLI', () => {
     expect(r.status).toBe(0);
     const ev = createEvaluator(sampleDocument('op.smoothUnion'));
     if (!ev.ok) throw new Error('evaluator');
-    const expected = [[0, 0, 0], [3, 0, 0], [-1.5, 2, 0.25]].map((p) => ev.value.distance(p as [number, number, number]));
+    const expected = [
+      [0, 0, 0],
+      [3, 0, 0],
+      [-1.5, 2, 0.25],
+    ].map((p) => ev.value.distance(p as [number, number, number]));
     expect(r.stdout.trim().split('\n').map(Number)).toEqual(expected);
     const bad = run('eval', good, '1,2');
     expect(bad.status).toBe(1);

@@ -33,7 +33,10 @@ export async function guarded<T>(name: string, work: () => Promise<T>, timeoutS?
       ? undefined
       : setTimeout(() => {
           const ran = ((performance.now() - t0) / 1000).toFixed(1);
-          stop(`${name} stopped after ${ran} s, its time limit (--timeout ${timeoutS}); raise the limit with --timeout SECONDS (at most ${MAX_TIMEOUT_S})`, 1);
+          stop(
+            `${name} stopped after ${ran} s, its time limit (--timeout ${timeoutS}); raise the limit with --timeout SECONDS (at most ${MAX_TIMEOUT_S})`,
+            1,
+          );
         }, timeoutS * 1000);
   try {
     return await work();

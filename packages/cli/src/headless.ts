@@ -32,9 +32,16 @@ export const CHROMIUM_ARGS = [
 ];
 
 /** The page the harness runs in: one canvas, no margins, device scale 1. */
-export const HARNESS_HTML = '<!doctype html><html><head><meta charset="utf-8"><style>html,body{margin:0;background:#000}canvas{display:block}</style></head><body><canvas id="sg-canvas" width="500" height="400"></canvas></body></html>';
+export const HARNESS_HTML =
+  '<!doctype html><html><head><meta charset="utf-8"><style>html,body{margin:0;background:#000}canvas{display:block}</style></head><body><canvas id="sg-canvas" width="500" height="400"></canvas></body></html>';
 
-const STAGE_TEXT = { document: 'invalid scene', shader: 'shader compile failed', webgl: 'WebGL unavailable', time: 'over the time limit', internal: 'internal error in the render page' } as const satisfies Record<Extract<RenderResponse, { ok: false }>['stage'], string>;
+const STAGE_TEXT = {
+  document: 'invalid scene',
+  shader: 'shader compile failed',
+  webgl: 'WebGL unavailable',
+  time: 'over the time limit',
+  internal: 'internal error in the render page',
+} as const satisfies Record<Extract<RenderResponse, { ok: false }>['stage'], string>;
 
 /** A failure the user can act on (missing browser, bad harness, shader error). */
 export class HarnessError extends Error {
@@ -59,7 +66,8 @@ export function harnessScriptPath(): string {
   if (process.env.SDFGRAPH_HARNESS) return process.env.SDFGRAPH_HARNESS;
   let dir = dirname(fileURLToPath(import.meta.url));
   for (let i = 0; i < 8; i++) {
-    if (existsSync(join(dir, 'packages', 'renderer', 'package.json'))) return join(dir, 'packages', 'renderer', 'dist', 'harness.js');
+    if (existsSync(join(dir, 'packages', 'renderer', 'package.json')))
+      return join(dir, 'packages', 'renderer', 'dist', 'harness.js');
     const parent = dirname(dir);
     if (parent === dir) break;
     dir = parent;
@@ -76,7 +84,9 @@ export async function harnessScript(): Promise<string> {
       const { bundleHarness } = (await import(bundler)) as { bundleHarness: () => Promise<string> };
       await bundleHarness();
     } catch (e) {
-      throw new HarnessError(`the render harness ${path} is missing and could not be built (${(e as Error).message}); run \`npm run build\``);
+      throw new HarnessError(
+        `the render harness ${path} is missing and could not be built (${(e as Error).message}); run \`npm run build\``,
+      );
     }
   }
   return readFileSync(path, 'utf8');
@@ -126,13 +136,22 @@ export interface Harness {
 export async function launchHarness(opts: { executablePath?: string; extraArgs?: string[] } = {}): Promise<Harness> {
   const executablePath = opts.executablePath ?? chromiumPath();
   if (!existsSync(executablePath)) {
-    throw new HarnessError(`no Chromium at ${executablePath}: install chromium or set CHROMIUM_PATH to its executable (sdfgraph never downloads a browser)`);
+    throw new HarnessError(
+      `no Chromium at ${executablePath}: install chromium or set CHROMIUM_PATH to its executable (sdfgraph never downloads a browser)`,
+    );
   }
   let browser: Browser;
   try {
     // Signals are the caller's to handle (the CLI's guarded): Playwright's own SIGTERM handler closes
     // the browser under a running render, which then fails as if the page had crashed.
-    browser = await chromium.launch({ executablePath, args: [...CHROMIUM_ARGS, ...(opts.extraArgs ?? [])], headless: true, handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false });
+    browser = await chromium.launch({
+      executablePath,
+      args: [...CHROMIUM_ARGS, ...(opts.extraArgs ?? [])],
+      headless: true,
+      handleSIGINT: false,
+      handleSIGTERM: false,
+      handleSIGHUP: false,
+    });
   } catch (e) {
     throw new HarnessError(`could not start Chromium at ${executablePath}: ${(e as Error).message.split('\n')[0]}`);
   }
@@ -146,7 +165,14 @@ export async function launchHarness(opts: { executablePath?: string; extraArgs?:
       async render(req) {
         const res = await page.evaluate((r) => (globalThis as unknown as HarnessWindow).sdfRender(r), req);
         if (!res.ok) throw new HarnessError(`${STAGE_TEXT[res.stage]}: ${res.error}`, res);
-        return { width: res.width, height: res.height, data: new Uint8Array(Buffer.from(res.pixels, 'base64')), stats: res.stats, api: res.api, compiled: res.compiled };
+        return {
+          width: res.width,
+          height: res.height,
+          data: new Uint8Array(Buffer.from(res.pixels, 'base64')),
+          stats: res.stats,
+          api: res.api,
+          compiled: res.compiled,
+        };
       },
       time: (frames = 10) => page.evaluate((n) => (globalThis as unknown as HarnessWindow).sdfTime(n), frames),
       close: () => browser.close(),

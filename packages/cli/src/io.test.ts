@@ -31,7 +31,9 @@ describe('reading scene files', () => {
     const r = run('validate', big);
     const ms = performance.now() - t0;
     expect(r.status).toBe(1);
-    expect(r.stderr).toBe(`sdfgraph: cannot read ${big}: it has ${1900 * 1024 * 1024} bytes, more than ${LIMIT_TEXT}\n`);
+    expect(r.stderr).toBe(
+      `sdfgraph: cannot read ${big}: it has ${1900 * 1024 * 1024} bytes, more than ${LIMIT_TEXT}\n`,
+    );
     // Reading 1.9 GB takes seconds; a stat takes nothing (generous for 2 loaded cores).
     expect(ms).toBeLessThan(5000);
   });
@@ -39,7 +41,10 @@ describe('reading scene files', () => {
   it('refuses /dev/zero, whose size reads as 0, after at most the limit plus one byte', () => {
     // Under a 2 GB address-space limit, so that code which reads without end fails fast instead of
     // filling the machine's memory.
-    const r = spawnSync('bash', ['-c', `ulimit -v 2000000; exec "${process.execPath}" "${BIN}" validate /dev/zero`], { encoding: 'utf8', timeout: 20000 });
+    const r = spawnSync('bash', ['-c', `ulimit -v 2000000; exec "${process.execPath}" "${BIN}" validate /dev/zero`], {
+      encoding: 'utf8',
+      timeout: 20000,
+    });
     expect(r.error).toBeUndefined(); // not killed by the 20 s timeout
     expect(r.status).toBe(1);
     expect(r.stderr).toBe(`sdfgraph: cannot read /dev/zero: it has more than ${LIMIT_TEXT}\n`);
@@ -52,10 +57,17 @@ describe('reading scene files', () => {
     expect(run('validate', atLimit).stdout).toMatch(/: valid \(/);
     const over = join(dir, 'over.sdfgraph.json');
     writeFileSync(over, text + ' '.repeat(LIMITS.fileBytes - Buffer.byteLength(text) + 1));
-    for (const args of [['validate', over], ['compile', over], ['eval', over, '0,0,0'], ['render', over, '-o', join(dir, 'x.png')]]) {
+    for (const args of [
+      ['validate', over],
+      ['compile', over],
+      ['eval', over, '0,0,0'],
+      ['render', over, '-o', join(dir, 'x.png')],
+    ]) {
       const r = run(...args);
       expect(r.status).toBe(1);
-      expect(r.stderr).toBe(`sdfgraph: cannot read ${over}: it has ${LIMITS.fileBytes + 1} bytes, more than ${LIMIT_TEXT}\n`);
+      expect(r.stderr).toBe(
+        `sdfgraph: cannot read ${over}: it has ${LIMITS.fileBytes + 1} bytes, more than ${LIMIT_TEXT}\n`,
+      );
     }
   });
 

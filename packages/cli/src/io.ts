@@ -13,7 +13,9 @@ function cannotRead(file: string, e: unknown): UserError {
 
 function tooLarge(file: string, bytes?: number): UserError {
   const limit = `${LIMITS.fileBytes / 1024 / 1024} MB (${LIMITS.fileBytes} bytes)`;
-  return new UserError(`cannot read ${file}: ${bytes === undefined ? 'it has more than' : `it has ${bytes} bytes, more than`} ${limit}, the limit for a scene file`);
+  return new UserError(
+    `cannot read ${file}: ${bytes === undefined ? 'it has more than' : `it has ${bytes} bytes, more than`} ${limit}, the limit for a scene file`,
+  );
 }
 
 /**

@@ -20,9 +20,13 @@ export async function main(argv: string[]): Promise<number> {
     .description('Validate, compile, evaluate, render and mesh sdfgraph scene files.')
     .exitOverride()
     .configureOutput({ writeErr: (s) => process.stderr.write(s) });
-  program.command('validate').argument('<file>', 'scene file (.sdfgraph.json)').description('check a scene file; print every problem').action((file: string) => {
-    code = validateCommand(file);
-  });
+  program
+    .command('validate')
+    .argument('<file>', 'scene file (.sdfgraph.json)')
+    .description('check a scene file; print every problem')
+    .action((file: string) => {
+      code = validateCommand(file);
+    });
   program
     .command('compile')
     .argument('<file>', 'scene file')
@@ -42,9 +46,13 @@ export async function main(argv: string[]): Promise<number> {
     .action((file: string, points: string[], opts) => {
       code = evalCommand(file, points, opts);
     });
-  program.command('kinds').option('--json', 'print the catalog as JSON').description('list the node kinds').action((opts) => {
-    code = kindsCommand(opts);
-  });
+  program
+    .command('kinds')
+    .option('--json', 'print the catalog as JSON')
+    .description('list the node kinds')
+    .action((opts) => {
+      code = kindsCommand(opts);
+    });
   registerRender(program, (c) => (code = c));
   registerMesh(program, (c) => (code = c));
   registerBench(program, (c) => (code = c));

@@ -13,15 +13,21 @@ import { serializeDocument } from '@sdfgraph/graph';
 const BIN = join(__dirname, '../bin/sdfgraph.js');
 const dir = mkdtempSync(join(tmpdir(), 'sdfgraph-startup-'));
 const hooks = join(dir, 'hooks.mjs');
-writeFileSync(hooks, `import { appendFileSync } from 'node:fs';
+writeFileSync(
+  hooks,
+  `import { appendFileSync } from 'node:fs';
 export async function resolve(specifier, context, next) {
   const r = await next(specifier, context);
   appendFileSync(process.env.SDFGRAPH_LOAD_LOG, r.url + '\\n');
   return r;
 }
-`);
+`,
+);
 const register = join(dir, 'register.mjs');
-writeFileSync(register, `import { register } from 'node:module';\nregister(${JSON.stringify(pathToFileURL(hooks).href)});\n`);
+writeFileSync(
+  register,
+  `import { register } from 'node:module';\nregister(${JSON.stringify(pathToFileURL(hooks).href)});\n`,
+);
 const scene = join(dir, 'scene.sdfgraph.json');
 writeFileSync(scene, serializeDocument(sampleDocument('op.smoothUnion')));
 
@@ -29,11 +35,15 @@ writeFileSync(scene, serializeDocument(sampleDocument('op.smoothUnion')));
 function loaded(name: string, args: string[]): { status: number | null; urls: string[] } {
   const log = join(dir, `${name}.log`);
   writeFileSync(log, '');
-  const r = spawnSync(process.execPath, ['--import', pathToFileURL(register).href, BIN, ...args], { encoding: 'utf8', env: { ...process.env, SDFGRAPH_LOAD_LOG: log } });
+  const r = spawnSync(process.execPath, ['--import', pathToFileURL(register).href, BIN, ...args], {
+    encoding: 'utf8',
+    env: { ...process.env, SDFGRAPH_LOAD_LOG: log },
+  });
   return { status: r.status, urls: readFileSync(log, 'utf8').split('\n').filter(Boolean) };
 }
 
-const HEAVY = /\/node_modules\/(three|playwright-core|pngjs)\/|\/packages\/renderer\/(src|dist)\/(index|RaymarchRenderer|controls|viewController)\.|\/packages\/presets\/|\/packages\/cli\/(src|dist)\/(headless|bench\/|commands\/benchRun)/;
+const HEAVY =
+  /\/node_modules\/(three|playwright-core|pngjs)\/|\/packages\/renderer\/(src|dist)\/(index|RaymarchRenderer|controls|viewController)\.|\/packages\/presets\/|\/packages\/cli\/(src|dist)\/(headless|bench\/|commands\/benchRun)/;
 
 describe('CLI start-up', () => {
   const commands: [string, string[]][] = [
@@ -53,7 +63,7 @@ describe('CLI start-up', () => {
     });
   }
 
-  it('mesh refuses bad flags before loading three.js, and loads only three\'s core and exporters to write', () => {
+  it("mesh refuses bad flags before loading three.js, and loads only three's core and exporters to write", () => {
     const refused = loaded('mesh-refused', ['mesh', scene, '-o', join(dir, 'x.stl'), '--resolution', '0']);
     expect(refused.status).toBe(1);
     expect(refused.urls.filter((u) => HEAVY.test(u))).toEqual([]);
@@ -62,7 +72,9 @@ describe('CLI start-up', () => {
     const three = wrote.urls.filter((u) => /\/node_modules\/three\//.test(u));
     expect(three.some((u) => /exporters\/GLTFExporter\.js$/.test(u))).toBe(true);
     // three's build (its renderer code is part of three.module.js, never run) and the exporters only.
-    expect(three.filter((u) => !/\/three\/(build\/three\.(module|core)\.js|examples\/jsm\/(exporters|utils)\/)/.test(u))).toEqual([]);
+    expect(
+      three.filter((u) => !/\/three\/(build\/three\.(module|core)\.js|examples\/jsm\/(exporters|utils)\/)/.test(u)),
+    ).toEqual([]);
     expect(wrote.urls.filter((u) => HEAVY.test(u) && !/\/node_modules\/three\//.test(u))).toEqual([]);
   });
 

@@ -1,14 +1,27 @@
 import fc from 'fast-check';
 import { LIMITS, type SceneDocument } from '@sdfgraph/graph';
 import { documentArb } from '../testing/arbitraries.js';
-import { chain, diamond, invalidUtf8, jsonText, manyEdges, manyNodes, shuffleKeys, utf8, wideUnion, withKeyInText, withNesting } from './hostile.js';
+import {
+  chain,
+  diamond,
+  invalidUtf8,
+  jsonText,
+  manyEdges,
+  manyNodes,
+  shuffleKeys,
+  utf8,
+  wideUnion,
+  withKeyInText,
+  withNesting,
+} from './hostile.js';
 import * as m from './mutate.js';
 import type { Doc, Mutation } from './mutate.js';
 import { Rng } from './random.js';
 import { jsOnlyValue } from './jsValues.js';
 
 /** What one case hands to the system: file text, file bytes, or a value built in code (the editor's path). */
-export type FuzzInput = { type: 'text'; text: string } | { type: 'bytes'; bytes: Uint8Array } | { type: 'object'; value: unknown };
+export type FuzzInput =
+  { type: 'text'; text: string } | { type: 'bytes'; bytes: Uint8Array } | { type: 'object'; value: unknown };
 
 /** What the oracle must see, beyond "accepted and compiles, or rejected with good diagnostics". */
 export interface Expectation {
@@ -70,54 +83,150 @@ function present(rng: Rng, doc: unknown, note: string, objectOk = true): Made {
   return { note: `${note} (object)`, input: { type: 'object', value: doc } };
 }
 
-const mutation = (fn: Mutation, expectOk?: boolean) => (ctx: Ctx): Made => {
-  const { doc, from } = base(ctx);
-  const made = present(ctx.rng, doc, `${from}: ${fn(ctx.rng, doc)}`);
-  return expectOk === undefined ? made : { ...made, expect: { ok: expectOk } };
-};
+const mutation =
+  (fn: Mutation, expectOk?: boolean) =>
+  (ctx: Ctx): Made => {
+    const { doc, from } = base(ctx);
+    const made = present(ctx.rng, doc, `${from}: ${fn(ctx.rng, doc)}`);
+    return expectOk === undefined ? made : { ...made, expect: { ok: expectOk } };
+  };
 
 const MB = 1024 * 1024;
 
 /** Every fault class the suite produces. The first cases of a run take each class once, in this order. */
 export const FAULTS: readonly Fault[] = [
-  { id: 'valid-random', weight: 6, doc: 'random valid graphs (fast-check `documentArb`) as text, bytes or objects', make: (ctx) => ({ ...present(ctx.rng, fc.sample(documentArb, { numRuns: 1, seed: ctx.rng.seed() })[0], 'random graph'), expect: { ok: true } }) },
+  {
+    id: 'valid-random',
+    weight: 6,
+    doc: 'random valid graphs (fast-check `documentArb`) as text, bytes or objects',
+    make: (ctx) => ({
+      ...present(ctx.rng, fc.sample(documentArb, { numRuns: 1, seed: ctx.rng.seed() })[0], 'random graph'),
+      expect: { ok: true },
+    }),
+  },
   {
     id: 'valid-reformatted',
     weight: 2,
     doc: 'presets re-indented (tabs, CRLF), with keys in random order',
     make: (ctx) => {
-      const seed = ctx.seeds[ctx.index % ctx.seeds.length] ?? { id: 'random', document: fc.sample(documentArb, { numRuns: 1, seed: ctx.rng.seed() })[0] };
-      return { ...present(ctx.rng, shuffleKeys(ctx.rng, seed.document), `preset ${seed.id} reformatted`), expect: { ok: true } };
+      const seed = ctx.seeds[ctx.index % ctx.seeds.length] ?? {
+        id: 'random',
+        document: fc.sample(documentArb, { numRuns: 1, seed: ctx.rng.seed() })[0],
+      };
+      return {
+        ...present(ctx.rng, shuffleKeys(ctx.rng, seed.document), `preset ${seed.id} reformatted`),
+        expect: { ok: true },
+      };
     },
   },
-  { id: 'valid-driven-params', weight: 3, doc: 'value-node chains (Number, Time, Add, Sin ...) driving float, vec3 and colour params', make: mutation(m.paramEdgeValid) },
+  {
+    id: 'valid-driven-params',
+    weight: 3,
+    doc: 'value-node chains (Number, Time, Add, Sin ...) driving float, vec3 and colour params',
+    make: mutation(m.paramEdgeValid),
+  },
   { id: 'deleted-field', weight: 4, doc: 'a random field or list element deleted', make: mutation(m.deleteField) },
-  { id: 'wrong-type', weight: 4, doc: 'a random value replaced by one of another JSON type', make: mutation(m.wrongType) },
-  { id: 'huge-number', weight: 3, doc: 'a number set to 1e308, -1e308, 1e21, 2^53+2, 5e-324, -0 or just past 10^6', make: mutation(m.hugeNumber) },
+  {
+    id: 'wrong-type',
+    weight: 4,
+    doc: 'a random value replaced by one of another JSON type',
+    make: mutation(m.wrongType),
+  },
+  {
+    id: 'huge-number',
+    weight: 3,
+    doc: 'a number set to 1e308, -1e308, 1e21, 2^53+2, 5e-324, -0 or just past 10^6',
+    make: mutation(m.hugeNumber),
+  },
   {
     id: 'non-finite',
     weight: 2,
     doc: 'NaN, Infinity or -Infinity in an object, or 1e999 in text (JSON.parse makes it Infinity)',
     make: (ctx) => {
       const { doc, from } = base(ctx);
-      if (ctx.rng.chance(0.5)) return { note: `${from}: ${m.nonFinite(ctx.rng, doc)} (object)`, input: { type: 'object', value: doc }, expect: { ok: false } };
-      const path = ctx.rng.pick(m.locations(doc).filter((p) => typeof p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) === 'number'));
+      if (ctx.rng.chance(0.5))
+        return {
+          note: `${from}: ${m.nonFinite(ctx.rng, doc)} (object)`,
+          input: { type: 'object', value: doc },
+          expect: { ok: false },
+        };
+      const path = ctx.rng.pick(
+        m
+          .locations(doc)
+          .filter(
+            (p) => typeof p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) === 'number',
+          ),
+      );
       m.setAt(doc, path, '__fuzz_marker_number__');
       const text = JSON.stringify(doc).replace('"__fuzz_marker_number__"', ctx.rng.pick(['1e999', '-1e999']));
-      return { note: `${from}: ${path.join('.')} written as 1e999 (text)`, input: { type: 'text', text }, expect: { ok: false } };
+      return {
+        note: `${from}: ${path.join('.')} written as 1e999 (text)`,
+        input: { type: 'text', text },
+        expect: { ok: false },
+      };
     },
   },
-  { id: 'unknown-kind', weight: 3, doc: 'node kinds that do not exist: misspelt, empty, 65 characters, control characters, `constructor`', make: mutation(m.unknownKind, false) },
-  { id: 'self-edge', weight: 2, doc: "an edge from a node into one of its own inputs", make: mutation(m.selfEdge, false) },
+  {
+    id: 'unknown-kind',
+    weight: 3,
+    doc: 'node kinds that do not exist: misspelt, empty, 65 characters, control characters, `constructor`',
+    make: mutation(m.unknownKind, false),
+  },
+  {
+    id: 'self-edge',
+    weight: 2,
+    doc: 'an edge from a node into one of its own inputs',
+    make: mutation(m.selfEdge, false),
+  },
   { id: 'cycle', weight: 2, doc: 'an edge that closes a loop of one to five nodes', make: mutation(m.cycle, false) },
-  { id: 'duplicate-id', weight: 2, doc: 'two nodes with one id (renamed, or the same node listed twice)', make: mutation(m.duplicateId, false) },
-  { id: 'duplicate-edge', weight: 2, doc: 'an edge listed twice (rejected unless into the n-ary union)', make: mutation(m.duplicateEdge) },
-  { id: 'param-edge-type', weight: 3, doc: 'edges into params from values of the wrong type, and into int/bool/enum params (no ports)', make: mutation(m.paramEdgeWrongType, false) },
-  { id: 'fractional-int', weight: 2, doc: 'iteration counts such as 2.5 or 1e-9 + min', make: mutation(m.fractionalInt, false) },
-  { id: 'iteration-cap', weight: 2, doc: 'iteration counts at their hard cap (accepted, compiled) and past it (max + 1, 10 max, 1e6, 2^31, min - 1)', make: mutation(m.iterationCap) },
-  { id: 'out-of-range', weight: 2, doc: 'float, vec3 and colour params just outside their range; camera fov outside 10..120', make: mutation(m.outOfRange, false) },
-  { id: 'bad-version', weight: 1, doc: 'format version 0, 2, 1.5, "1", -1, null, 1e308 or missing', make: mutation(m.badVersion, false) },
-  { id: 'bad-edge', weight: 2, doc: 'edges with unknown ports or nodes, reversed, with extra fields, or from a value into the output', make: mutation(m.badEdge, false) },
+  {
+    id: 'duplicate-id',
+    weight: 2,
+    doc: 'two nodes with one id (renamed, or the same node listed twice)',
+    make: mutation(m.duplicateId, false),
+  },
+  {
+    id: 'duplicate-edge',
+    weight: 2,
+    doc: 'an edge listed twice (rejected unless into the n-ary union)',
+    make: mutation(m.duplicateEdge),
+  },
+  {
+    id: 'param-edge-type',
+    weight: 3,
+    doc: 'edges into params from values of the wrong type, and into int/bool/enum params (no ports)',
+    make: mutation(m.paramEdgeWrongType, false),
+  },
+  {
+    id: 'fractional-int',
+    weight: 2,
+    doc: 'iteration counts such as 2.5 or 1e-9 + min',
+    make: mutation(m.fractionalInt, false),
+  },
+  {
+    id: 'iteration-cap',
+    weight: 2,
+    doc: 'iteration counts at their hard cap (accepted, compiled) and past it (max + 1, 10 max, 1e6, 2^31, min - 1)',
+    make: mutation(m.iterationCap),
+  },
+  {
+    id: 'out-of-range',
+    weight: 2,
+    doc: 'float, vec3 and colour params just outside their range; camera fov outside 10..120',
+    make: mutation(m.outOfRange, false),
+  },
+  {
+    id: 'bad-version',
+    weight: 1,
+    doc: 'format version 0, 2, 1.5, "1", -1, null, 1e308 or missing',
+    make: mutation(m.badVersion, false),
+  },
+  {
+    id: 'bad-edge',
+    weight: 2,
+    doc: 'edges with unknown ports or nodes, reversed, with extra fields, or from a value into the output',
+    make: mutation(m.badEdge, false),
+  },
   {
     id: 'combined',
     weight: 4,
@@ -146,8 +255,13 @@ export const FAULTS: readonly Fault[] = [
       const note = `${from}: own key ${key}`;
       const r = ctx.rng.int(3);
       if (r === 0) return { note: `${note} (text)`, input: { type: 'text', text }, expect: { ok: false } };
-      if (r === 1) return { note: `${note} (bytes)`, input: { type: 'bytes', bytes: utf8(text) }, expect: { ok: false } };
-      return { note: `${note} (object from JSON.parse)`, input: { type: 'object', value: JSON.parse(text) }, expect: { ok: false } };
+      if (r === 1)
+        return { note: `${note} (bytes)`, input: { type: 'bytes', bytes: utf8(text) }, expect: { ok: false } };
+      return {
+        note: `${note} (object from JSON.parse)`,
+        input: { type: 'object', value: JSON.parse(text) },
+        expect: { ok: false },
+      };
     },
   },
   {
@@ -156,7 +270,11 @@ export const FAULTS: readonly Fault[] = [
     doc: 'stray, overlong, surrogate and cut-off UTF-8 sequences in the file bytes',
     make: (ctx) => {
       const { doc, from } = base(ctx);
-      return { note: `${from}: bad UTF-8 bytes`, input: { type: 'bytes', bytes: invalidUtf8(ctx.rng, jsonText(ctx.rng, doc)) }, expect: { ok: false, message: 'UTF-8' } };
+      return {
+        note: `${from}: bad UTF-8 bytes`,
+        input: { type: 'bytes', bytes: invalidUtf8(ctx.rng, jsonText(ctx.rng, doc)) },
+        expect: { ok: false, message: 'UTF-8' },
+      };
     },
   },
   {
@@ -168,9 +286,18 @@ export const FAULTS: readonly Fault[] = [
       doc.name = 'Größe 🌀 ∑';
       const bytes = utf8(jsonText(ctx.rng, doc).trimEnd());
       const cut = bytes.subarray(0, ctx.rng.int(bytes.length));
-      if (ctx.rng.chance(0.5)) return { note: `${from}: cut at byte ${cut.length} of ${bytes.length} (bytes)`, input: { type: 'bytes', bytes: cut }, expect: { ok: false } };
+      if (ctx.rng.chance(0.5))
+        return {
+          note: `${from}: cut at byte ${cut.length} of ${bytes.length} (bytes)`,
+          input: { type: 'bytes', bytes: cut },
+          expect: { ok: false },
+        };
       const text = new TextDecoder().decode(cut);
-      return { note: `${from}: cut at byte ${cut.length} of ${bytes.length} (text)`, input: { type: 'text', text }, expect: { ok: false } };
+      return {
+        note: `${from}: cut at byte ${cut.length} of ${bytes.length} (text)`,
+        input: { type: 'text', text },
+        expect: { ok: false },
+      };
     },
   },
   {
@@ -181,13 +308,28 @@ export const FAULTS: readonly Fault[] = [
       const { doc, from } = base(ctx);
       const text = jsonText(ctx.rng, doc);
       const r = ctx.rng.int(5);
-      if (r === 0) return { note: `${from}: BOM + text`, input: { type: 'text', text: `\uFEFF${text}` }, expect: { ok: true } };
-      if (r === 1) return { note: `${from}: BOM + bytes`, input: { type: 'bytes', bytes: utf8(`\uFEFF${text}`) }, expect: { ok: true } };
-      if (r === 2) return { note: `${from}: two BOMs (text)`, input: { type: 'text', text: `\uFEFF\uFEFF${text}` }, expect: { ok: false } };
+      if (r === 0)
+        return { note: `${from}: BOM + text`, input: { type: 'text', text: `\uFEFF${text}` }, expect: { ok: true } };
+      if (r === 1)
+        return {
+          note: `${from}: BOM + bytes`,
+          input: { type: 'bytes', bytes: utf8(`\uFEFF${text}`) },
+          expect: { ok: true },
+        };
+      if (r === 2)
+        return {
+          note: `${from}: two BOMs (text)`,
+          input: { type: 'text', text: `\uFEFF\uFEFF${text}` },
+          expect: { ok: false },
+        };
       const utf16 = new Uint8Array(2 + text.length * 2);
       utf16.set([0xff, 0xfe]);
       for (let i = 0; i < text.length; i++) utf16.set([text.charCodeAt(i) & 0xff, text.charCodeAt(i) >> 8], 2 + i * 2);
-      return { note: `${from}: UTF-16 LE with BOM (bytes)`, input: { type: 'bytes', bytes: utf16 }, expect: { ok: false } };
+      return {
+        note: `${from}: UTF-16 LE with BOM (bytes)`,
+        input: { type: 'bytes', bytes: utf16 },
+        expect: { ok: false },
+      };
     },
   },
   {
@@ -196,14 +338,35 @@ export const FAULTS: readonly Fault[] = [
     doc: 'empty files, bare JSON values, JSON with comments, NaN literals, trailing commas, random bytes',
     make: (ctx) => {
       const { rng } = ctx;
-      const texts = ['', ' \n', 'null', '[]', '{}', '"sdfgraph"', '1', 'true', '{"format":"sdfgraph"}', '{"format": "sdfgraph", // comment\n"version": 1}', '{"a": NaN}', "{'format': 'sdfgraph'}", '{"format":"sdfgraph","version":1,}', '\u0000'];
+      const texts = [
+        '',
+        ' \n',
+        'null',
+        '[]',
+        '{}',
+        '"sdfgraph"',
+        '1',
+        'true',
+        '{"format":"sdfgraph"}',
+        '{"format": "sdfgraph", // comment\n"version": 1}',
+        '{"a": NaN}',
+        "{'format': 'sdfgraph'}",
+        '{"format":"sdfgraph","version":1,}',
+        '\u0000',
+      ];
       if (rng.chance(0.3)) {
         const bytes = new Uint8Array(rng.int(200));
         for (let i = 0; i < bytes.length; i++) bytes[i] = rng.int(256);
         return { note: `${bytes.length} random bytes`, input: { type: 'bytes', bytes }, expect: { ok: false } };
       }
-      const text = rng.chance(0.5) ? rng.pick(texts) : JSON.stringify(fc.sample(fc.jsonValue({ maxDepth: 4 }), { numRuns: 1, seed: rng.seed() })[0]) ?? '';
-      return { note: `text ${JSON.stringify(text.slice(0, 40))}`, input: { type: 'text', text }, expect: { ok: false } };
+      const text = rng.chance(0.5)
+        ? rng.pick(texts)
+        : (JSON.stringify(fc.sample(fc.jsonValue({ maxDepth: 4 }), { numRuns: 1, seed: rng.seed() })[0]) ?? '');
+      return {
+        note: `text ${JSON.stringify(text.slice(0, 40))}`,
+        input: { type: 'text', text },
+        expect: { ok: false },
+      };
     },
   },
   {
@@ -212,7 +375,9 @@ export const FAULTS: readonly Fault[] = [
     doc: 'random JSON values, alone or as the fields of an sdfgraph document',
     make: (ctx) => {
       const value = fc.sample(fc.jsonValue({ maxDepth: 4 }), { numRuns: 1, seed: ctx.rng.seed() })[0];
-      const doc = ctx.rng.chance(0.5) ? value : { format: 'sdfgraph', version: 1, ...(typeof value === 'object' && value !== null ? value : { value }) };
+      const doc = ctx.rng.chance(0.5)
+        ? value
+        : { format: 'sdfgraph', version: 1, ...(typeof value === 'object' && value !== null ? value : { value }) };
       return { ...present(ctx.rng, doc, 'random JSON'), expect: { ok: false } };
     },
   },
@@ -223,7 +388,11 @@ export const FAULTS: readonly Fault[] = [
     make: (ctx) => {
       const { doc, from } = base(ctx);
       const made = jsOnlyValue(ctx.rng, doc);
-      return { note: `${from}: ${made.note} (object)`, input: { type: 'object', value: made.value }, throwsOnRead: made.throwsOnRead };
+      return {
+        note: `${from}: ${made.note} (object)`,
+        input: { type: 'object', value: made.value },
+        throwsOnRead: made.throwsOnRead,
+      };
     },
   },
   {
@@ -255,7 +424,12 @@ export const FAULTS: readonly Fault[] = [
       const objects = ctx.rng.chance(0.3);
       const r = withNesting(ctx.rng, doc, 100_000, objects, asText);
       const note = `${from}: 10^5 nested ${objects ? 'objects' : 'arrays'} at ${r.where}`;
-      if (r.text !== undefined) return { note: `${note} (text)`, input: ctx.rng.chance(0.5) ? { type: 'text', text: r.text } : { type: 'bytes', bytes: utf8(r.text) }, expect: { ok: false } };
+      if (r.text !== undefined)
+        return {
+          note: `${note} (text)`,
+          input: ctx.rng.chance(0.5) ? { type: 'text', text: r.text } : { type: 'bytes', bytes: utf8(r.text) },
+          expect: { ok: false },
+        };
       return { note: `${note} (object)`, input: { type: 'object', value: r.value }, expect: { ok: false } };
     },
   },
@@ -265,13 +439,33 @@ export const FAULTS: readonly Fault[] = [
     doc: '10^5 nodes (object, 8 MB text), 10^5 empty nodes in a small file, and 5001 nodes',
     make: (ctx) => {
       const r = ctx.rng.int(4);
-      if (r === 0) return { note: '10^5 nodes (object)', input: { type: 'object', value: manyNodes(100_000) }, expect: { ok: false, message: `at most ${LIMITS.nodes} nodes` } };
-      if (r === 1) return { note: '10^5 nodes (8 MB text)', input: { type: 'text', text: JSON.stringify(manyNodes(100_000)) }, expect: { ok: false, message: 'larger than 4 MB' } };
+      if (r === 0)
+        return {
+          note: '10^5 nodes (object)',
+          input: { type: 'object', value: manyNodes(100_000) },
+          expect: { ok: false, message: `at most ${LIMITS.nodes} nodes` },
+        };
+      if (r === 1)
+        return {
+          note: '10^5 nodes (8 MB text)',
+          input: { type: 'text', text: JSON.stringify(manyNodes(100_000)) },
+          expect: { ok: false, message: 'larger than 4 MB' },
+        };
       if (r === 2) {
-        const text = JSON.stringify({ format: 'sdfgraph', version: 1, nodes: [], edges: [], output: 'out' }).replace('"nodes":[]', `"nodes":[${'{},'.repeat(99_999)}{}]`);
-        return { note: '10^5 empty nodes (300 kB bytes)', input: { type: 'bytes', bytes: utf8(text) }, expect: { ok: false, message: `at most ${LIMITS.nodes} nodes` } };
+        const text = JSON.stringify({ format: 'sdfgraph', version: 1, nodes: [], edges: [], output: 'out' }).replace(
+          '"nodes":[]',
+          `"nodes":[${'{},'.repeat(99_999)}{}]`,
+        );
+        return {
+          note: '10^5 empty nodes (300 kB bytes)',
+          input: { type: 'bytes', bytes: utf8(text) },
+          expect: { ok: false, message: `at most ${LIMITS.nodes} nodes` },
+        };
       }
-      return { ...present(ctx.rng, manyNodes(LIMITS.nodes), `${LIMITS.nodes + 1} nodes`), expect: { ok: false, message: `at most ${LIMITS.nodes} nodes` } };
+      return {
+        ...present(ctx.rng, manyNodes(LIMITS.nodes), `${LIMITS.nodes + 1} nodes`),
+        expect: { ok: false, message: `at most ${LIMITS.nodes} nodes` },
+      };
     },
   },
   {
@@ -280,10 +474,30 @@ export const FAULTS: readonly Fault[] = [
     doc: '10^5 edges, 20001 edges, 20000 dangling edges (capped diagnostics) and thousands of repeated edges',
     make: (ctx) => {
       const r = ctx.rng.int(4);
-      if (r === 0) return { note: '10^5 edges (object)', input: { type: 'object', value: manyEdges(100_000, false) }, expect: { ok: false, message: `at most ${LIMITS.edges} edges` } };
-      if (r === 1) return { ...present(ctx.rng, manyEdges(LIMITS.edges - 1, true), `${LIMITS.edges + 1} edges`), expect: { ok: false, message: `at most ${LIMITS.edges} edges` } };
-      if (r === 2) return { ...present(ctx.rng, manyEdges(LIMITS.edges - 2, true), `${LIMITS.edges - 2} dangling edges`), expect: { ok: false, message: 'Only the first' } };
-      return { ...present(ctx.rng, manyEdges(1000 + ctx.rng.int(4000), false), 'thousands of repeated edges into the n-ary union'), expect: { ok: true } };
+      if (r === 0)
+        return {
+          note: '10^5 edges (object)',
+          input: { type: 'object', value: manyEdges(100_000, false) },
+          expect: { ok: false, message: `at most ${LIMITS.edges} edges` },
+        };
+      if (r === 1)
+        return {
+          ...present(ctx.rng, manyEdges(LIMITS.edges - 1, true), `${LIMITS.edges + 1} edges`),
+          expect: { ok: false, message: `at most ${LIMITS.edges} edges` },
+        };
+      if (r === 2)
+        return {
+          ...present(ctx.rng, manyEdges(LIMITS.edges - 2, true), `${LIMITS.edges - 2} dangling edges`),
+          expect: { ok: false, message: 'Only the first' },
+        };
+      return {
+        ...present(
+          ctx.rng,
+          manyEdges(1000 + ctx.rng.int(4000), false),
+          'thousands of repeated edges into the n-ary union',
+        ),
+        expect: { ok: true },
+      };
     },
   },
   {
@@ -293,13 +507,40 @@ export const FAULTS: readonly Fault[] = [
     make: (ctx) => {
       const { rng } = ctx;
       const r = rng.int(6);
-      if (r === 0) return { ...present(rng, wideUnion(rng, LIMITS.nodes - 2), `${LIMITS.nodes - 2} primitives in one union`), expect: { ok: true } };
+      if (r === 0)
+        return {
+          ...present(rng, wideUnion(rng, LIMITS.nodes - 2), `${LIMITS.nodes - 2} primitives in one union`),
+          expect: { ok: true },
+        };
       const kind = rng.pick(['domain.translate', 'mat.material', 'op.smoothUnion', 'value.add'] as const);
-      if (r === 1) return { ...present(rng, chain(LIMITS.depth, kind), `a ${kind} chain ${LIMITS.depth} deep`), expect: { ok: true } };
-      if (r === 2) return { ...present(rng, chain(rng.pick([LIMITS.depth + 1, LIMITS.nodes]), kind), `a ${kind} chain past the depth limit`), expect: { ok: false, message: 'too deep' } };
-      if (r === 3) return { ...present(rng, diamond(rng.pick([16, 24, 200]), true), 'a shared shape needed at 2^n points'), expect: { ok: false, message: 'too large' } };
-      if (r === 4) return { ...present(rng, diamond(rng.pick([16, 24, 200]), false), 'a shape used twice per level, at one point'), expect: { ok: true } };
-      return { ...present(rng, diamond(rng.pick([24, 48, 400]), false, true), 'a value used twice per level'), expect: { ok: true } };
+      if (r === 1)
+        return {
+          ...present(rng, chain(LIMITS.depth, kind), `a ${kind} chain ${LIMITS.depth} deep`),
+          expect: { ok: true },
+        };
+      if (r === 2)
+        return {
+          ...present(
+            rng,
+            chain(rng.pick([LIMITS.depth + 1, LIMITS.nodes]), kind),
+            `a ${kind} chain past the depth limit`,
+          ),
+          expect: { ok: false, message: 'too deep' },
+        };
+      if (r === 3)
+        return {
+          ...present(rng, diamond(rng.pick([16, 24, 200]), true), 'a shared shape needed at 2^n points'),
+          expect: { ok: false, message: 'too large' },
+        };
+      if (r === 4)
+        return {
+          ...present(rng, diamond(rng.pick([16, 24, 200]), false), 'a shape used twice per level, at one point'),
+          expect: { ok: true },
+        };
+      return {
+        ...present(rng, diamond(rng.pick([24, 48, 400]), false, true), 'a value used twice per level'),
+        expect: { ok: true },
+      };
     },
   },
   {
@@ -310,9 +551,23 @@ export const FAULTS: readonly Fault[] = [
       const { doc, from } = base(ctx);
       const text = JSON.stringify(doc);
       const r = ctx.rng.int(3);
-      if (r === 0) return { note: `${from}: padded to exactly 4 MB (bytes)`, input: { type: 'bytes', bytes: utf8(text + ' '.repeat(4 * MB - text.length)) }, expect: { ok: true } };
-      if (r === 1) return { note: `${from}: padded to 4 MB + 1 byte (text)`, input: { type: 'text', text: text + ' '.repeat(4 * MB - text.length + 1) }, expect: { ok: false, message: 'larger than 4 MB' } };
-      return { note: `${from}: a 2.2-million-"é" label (text)`, input: { type: 'text', text: JSON.stringify({ ...doc, name: 'é'.repeat(2_200_000) }) }, expect: { ok: false, message: 'larger than 4 MB' } };
+      if (r === 0)
+        return {
+          note: `${from}: padded to exactly 4 MB (bytes)`,
+          input: { type: 'bytes', bytes: utf8(text + ' '.repeat(4 * MB - text.length)) },
+          expect: { ok: true },
+        };
+      if (r === 1)
+        return {
+          note: `${from}: padded to 4 MB + 1 byte (text)`,
+          input: { type: 'text', text: text + ' '.repeat(4 * MB - text.length + 1) },
+          expect: { ok: false, message: 'larger than 4 MB' },
+        };
+      return {
+        note: `${from}: a 2.2-million-"é" label (text)`,
+        input: { type: 'text', text: JSON.stringify({ ...doc, name: 'é'.repeat(2_200_000) }) },
+        expect: { ok: false, message: 'larger than 4 MB' },
+      };
     },
   },
 ];

@@ -24,8 +24,24 @@ const USAGE = `usage: npm run fuzz -- [--cases N] [--seed S] [--from I] [--glsla
 
 /** Parses `--cases 5000 --seed 7 ...`; unknown flags are an error. */
 export function parseFuzzArgs(argv: readonly string[]): FuzzCliOptions {
-  const o: FuzzCliOptions = { cases: 5000, seed: Date.now() % 2147483647, from: 0, glslangEvery: 10, limitMs: 2000, hangMs: 20000, save: true, replay: true };
-  const numeric: Record<string, keyof FuzzCliOptions> = { '--cases': 'cases', '--seed': 'seed', '--from': 'from', '--glslang-every': 'glslangEvery', '--limit-ms': 'limitMs', '--hang-ms': 'hangMs' };
+  const o: FuzzCliOptions = {
+    cases: 5000,
+    seed: Date.now() % 2147483647,
+    from: 0,
+    glslangEvery: 10,
+    limitMs: 2000,
+    hangMs: 20000,
+    save: true,
+    replay: true,
+  };
+  const numeric: Record<string, keyof FuzzCliOptions> = {
+    '--cases': 'cases',
+    '--seed': 'seed',
+    '--from': 'from',
+    '--glslang-every': 'glslangEvery',
+    '--limit-ms': 'limitMs',
+    '--hang-ms': 'hangMs',
+  };
   for (let i = 0; i < argv.length; i++) {
     const flag = argv[i];
     if (flag === '--no-save') o.save = false;
@@ -40,12 +56,20 @@ export function parseFuzzArgs(argv: readonly string[]): FuzzCliOptions {
  * `npm run fuzz`: runs thousands of cases in a supervised worker, prints a summary per fault class,
  * and saves each failing case as a fixture that the vitest fuzz suite replays. Returns the exit code.
  */
-export async function runFuzzCli(argv: readonly string[], env: { root: string; workerFile: string; seeds: SeedDocument[] }): Promise<number> {
+export async function runFuzzCli(
+  argv: readonly string[],
+  env: { root: string; workerFile: string; seeds: SeedDocument[] },
+): Promise<number> {
   const o = parseFuzzArgs(argv);
   const dir = join(env.root, 'tests/fixtures/fuzz');
   const fixtures = o.replay ? fixtureFiles(dir) : [];
-  const jobs: FuzzJob[] = [...fixtures.map((fixture) => ({ fixture })), ...Array.from({ length: o.cases }, (_, i) => ({ index: o.from + i }))];
-  console.log(`fuzz: seed ${o.seed}, cases ${o.from}..${o.from + o.cases - 1}, ${fixtures.length} saved fixtures, ${FAULTS.length} fault classes`);
+  const jobs: FuzzJob[] = [
+    ...fixtures.map((fixture) => ({ fixture })),
+    ...Array.from({ length: o.cases }, (_, i) => ({ index: o.from + i })),
+  ];
+  console.log(
+    `fuzz: seed ${o.seed}, cases ${o.from}..${o.from + o.cases - 1}, ${fixtures.length} saved fixtures, ${FAULTS.length} fault classes`,
+  );
   const started = Date.now();
   let done = 0;
   const results: JobResult[] = await superviseFuzz({
@@ -57,7 +81,10 @@ export async function runFuzzCli(argv: readonly string[], env: { root: string; w
     limitMs: o.limitMs,
     hangMs: o.hangMs,
     onReport: (job, r) => {
-      if (r.problems.length > 0) console.log(`FAIL ${'index' in job ? `case ${job.index}` : job.fixture} [${r.fault}] ${r.note.slice(0, 160)}\n  ${r.problems.slice(0, 5).join('\n  ')}`);
+      if (r.problems.length > 0)
+        console.log(
+          `FAIL ${'index' in job ? `case ${job.index}` : job.fixture} [${r.fault}] ${r.note.slice(0, 160)}\n  ${r.problems.slice(0, 5).join('\n  ')}`,
+        );
       if (++done % 500 === 0) console.log(`  ${done}/${jobs.length} in ${Math.round((Date.now() - started) / 1000)} s`);
     },
   });
@@ -66,11 +93,17 @@ export async function runFuzzCli(argv: readonly string[], env: { root: string; w
   if (o.save) {
     for (const { job, report } of failed) {
       if (!('index' in job)) continue;
-      const file = saveFixture(dir, `${report.fault}-${o.seed}-${job.index}`, fuzzCase(o.seed, job.index, env.seeds), { seed: o.seed, index: job.index, problems: report.problems });
+      const file = saveFixture(dir, `${report.fault}-${o.seed}-${job.index}`, fuzzCase(o.seed, job.index, env.seeds), {
+        seed: o.seed,
+        index: job.index,
+        problems: report.problems,
+      });
       console.log(`saved ${file}`);
     }
   }
-  console.log(`${results.length} cases in ${Math.round((Date.now() - started) / 1000)} s: ${failed.length} failed (seed ${o.seed})`);
+  console.log(
+    `${results.length} cases in ${Math.round((Date.now() - started) / 1000)} s: ${failed.length} failed (seed ${o.seed})`,
+  );
   return failed.length > 0 ? 1 : 0;
 }
 
@@ -88,6 +121,8 @@ export function printSummary(reports: readonly CaseReport[]): void {
   }
   console.log('class                  cases accepted glslang failed  slowest');
   for (const [fault, r] of [...rows].sort()) {
-    console.log(`${fault.padEnd(22)} ${String(r.n).padStart(5)} ${String(r.accepted).padStart(8)} ${String(r.glslang).padStart(7)} ${String(r.failed).padStart(6)} ${String(Math.round(r.maxMs)).padStart(6)} ms`);
+    console.log(
+      `${fault.padEnd(22)} ${String(r.n).padStart(5)} ${String(r.accepted).padStart(8)} ${String(r.glslang).padStart(7)} ${String(r.failed).padStart(6)} ${String(Math.round(r.maxMs)).padStart(6)} ms`,
+    );
   }
 }

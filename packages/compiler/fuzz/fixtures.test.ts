@@ -4,8 +4,16 @@ import { decodeValue, encodeValue } from './fixtures.js';
 describe('fuzz fixtures', () => {
   it('keep what JSON cannot: NaN, -0, undefined, holes, shared and cyclic references, own __proto__ keys', () => {
     const shared = { x: NaN };
-    // eslint-disable-next-line no-sparse-arrays -- the hole is one of the values under test
-    const value: Record<string, unknown> = { a: shared, b: shared, c: [1, , -0], d: undefined, e: Infinity, n: 10n, proto: JSON.parse('{"__proto__": {"p": 1}}') };
+    const value: Record<string, unknown> = {
+      a: shared,
+      b: shared,
+      // eslint-disable-next-line no-sparse-arrays -- the hole is one of the values under test
+      c: [1, , -0],
+      d: undefined,
+      e: Infinity,
+      n: 10n,
+      proto: JSON.parse('{"__proto__": {"p": 1}}'),
+    };
     value.self = value;
     const back = decodeValue(JSON.parse(JSON.stringify(encodeValue(value)))) as typeof value;
     expect(back.a).toBe(back.b);
@@ -21,10 +29,19 @@ describe('fuzz fixtures', () => {
 
   it('keep null prototypes, frozen objects and throwing getters, and nest 10^5 deep without recursion', () => {
     const bare = Object.freeze(Object.assign(Object.create(null), { k: 1 }));
-    const getter = Object.defineProperty({}, 'kind', { enumerable: true, get: () => { throw new Error('x'); } });
+    const getter = Object.defineProperty({}, 'kind', {
+      enumerable: true,
+      get: () => {
+        throw new Error('x');
+      },
+    });
     let deep: unknown = 1;
     for (let i = 0; i < 100_000; i++) deep = [deep];
-    const back = decodeValue(encodeValue({ bare, getter, deep })) as { bare: object; getter: { kind: string }; deep: unknown };
+    const back = decodeValue(encodeValue({ bare, getter, deep })) as {
+      bare: object;
+      getter: { kind: string };
+      deep: unknown;
+    };
     expect(Object.getPrototypeOf(back.bare)).toBeNull();
     expect(Object.isFrozen(back.bare)).toBe(true);
     expect(() => back.getter.kind).toThrow();

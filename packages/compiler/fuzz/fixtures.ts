@@ -66,7 +66,8 @@ export function encodeValue(root: unknown): Entry[] {
 
 function entryOf(v: unknown, ref: (v: unknown) => number): Entry {
   if (v === undefined) return ['undefined'];
-  if (typeof v === 'number' && (!Number.isFinite(v) || Object.is(v, -0))) return ['number', Object.is(v, -0) ? '-0' : (String(v) as 'NaN')];
+  if (typeof v === 'number' && (!Number.isFinite(v) || Object.is(v, -0)))
+    return ['number', Object.is(v, -0) ? '-0' : (String(v) as 'NaN')];
   if (v === null || typeof v === 'string' || typeof v === 'number' || typeof v === 'boolean') return ['json', v];
   if (typeof v === 'bigint') return ['bigint', v.toString()];
   if (typeof v === 'symbol') return ['symbol', v.description ?? ''];
@@ -75,10 +76,18 @@ function entryOf(v: unknown, ref: (v: unknown) => number): Entry {
   if (v instanceof Date) return ['date', v.getTime()];
   if (v instanceof Map) return ['map', [...v].map(([k, x]): [number, number] => [ref(k), ref(x)])];
   if (v instanceof Set) return ['set', [...v].map(ref)];
-  if (ArrayBuffer.isView(v)) return ['typed', v.constructor.name, Array.from(v as unknown as ArrayLike<number>, Number)];
+  if (ArrayBuffer.isView(v))
+    return ['typed', v.constructor.name, Array.from(v as unknown as ArrayLike<number>, Number)];
   if (v instanceof Number || v instanceof String || v instanceof Boolean) return ['boxed', ref(v.valueOf())];
   const own = Object.getOwnPropertyDescriptors(v);
-  if (Array.isArray(v)) return ['array', v.length, Object.keys(v).filter((k) => /^\d+$/.test(k)).map((k): [number, number] => [Number(k), ref(own[k].value)])];
+  if (Array.isArray(v))
+    return [
+      'array',
+      v.length,
+      Object.keys(v)
+        .filter((k) => /^\d+$/.test(k))
+        .map((k): [number, number] => [Number(k), ref(own[k].value)]),
+    ];
   const entries = Object.keys(own)
     .filter((k) => own[k].enumerable)
     .map((k): [string, number | 'throwing-getter'] => [k, own[k].get ? 'throwing-getter' : ref(own[k].value)]);
@@ -108,7 +117,9 @@ export function decodeValue(table: Entry[]): unknown {
       case 'set':
         return new Set();
       case 'typed':
-        return new ((globalThis as unknown as Record<string, new (a: number[]) => unknown>)[e[1]] ?? Float64Array)(e[2]);
+        return new ((globalThis as unknown as Record<string, new (a: number[]) => unknown>)[e[1]] ?? Float64Array)(
+          e[2],
+        );
       case 'boxed':
         return undefined; // filled below, once its primitive exists
       case 'proxy-that-throws':
@@ -164,13 +175,31 @@ export function fixtureCase(f: Fixture): FuzzCase {
       : f.input.type === 'bytes'
         ? { type: 'bytes', bytes: new Uint8Array(Buffer.from(f.input.base64, 'base64')) }
         : { type: 'object', value: decodeValue(f.input.table) };
-  return { fault: f.fault, note: f.note, input, ...(f.expect ? { expect: f.expect } : {}), ...(f.throwsOnRead ? { throwsOnRead: true } : {}) };
+  return {
+    fault: f.fault,
+    note: f.note,
+    input,
+    ...(f.expect ? { expect: f.expect } : {}),
+    ...(f.throwsOnRead ? { throwsOnRead: true } : {}),
+  };
 }
 
 /** Writes a case as `<dir>/<name>.json`; returns the file. */
-export function saveFixture(dir: string, name: string, c: FuzzCase, origin: { seed: number | null; index: number | null; problems: string[] }): string {
+export function saveFixture(
+  dir: string,
+  name: string,
+  c: FuzzCase,
+  origin: { seed: number | null; index: number | null; problems: string[] },
+): string {
   mkdirSync(dir, { recursive: true });
-  const fixture: Fixture = { note: c.note, fault: c.fault, ...origin, ...(c.expect ? { expect: c.expect } : {}), ...(c.throwsOnRead ? { throwsOnRead: true } : {}), input: encodeInput(c.input) };
+  const fixture: Fixture = {
+    note: c.note,
+    fault: c.fault,
+    ...origin,
+    ...(c.expect ? { expect: c.expect } : {}),
+    ...(c.throwsOnRead ? { throwsOnRead: true } : {}),
+    input: encodeInput(c.input),
+  };
   const file = join(dir, `${name}.json`);
   writeFileSync(file, JSON.stringify(fixture, null, 1) + '\n');
   return file;

@@ -27,24 +27,49 @@ beforeAll(async () => {
 }, 60_000);
 
 const failures = (results: JobResult[]) =>
-  results.filter((r) => r.report.problems.length > 0).map((r) => `${'index' in r.job ? `case ${r.job.index}` : r.job.fixture} [${r.report.fault}] ${r.report.note}: ${r.report.problems.join(' / ')}`);
+  results
+    .filter((r) => r.report.problems.length > 0)
+    .map(
+      (r) =>
+        `${'index' in r.job ? `case ${r.job.index}` : r.job.fixture} [${r.report.fault}] ${r.report.note}: ${r.report.problems.join(' / ')}`,
+    );
 
 describe('fuzz: hostile and broken documents', () => {
   it(`${CASES} generated cases are accepted and compile to valid GLSL, or rejected with readable diagnostics, each within 2 s`, async () => {
     const jobs = Array.from({ length: CASES }, (_, index) => ({ index }));
-    const results = await superviseFuzz({ workerFile, jobs, seeds, seed: SEED, glslangEvery: 2, limitMs: 2000, hangMs: 20_000 });
+    const results = await superviseFuzz({
+      workerFile,
+      jobs,
+      seeds,
+      seed: SEED,
+      glslangEvery: 2,
+      limitMs: 2000,
+      hangMs: 20_000,
+    });
     printSummary(results.map((r) => r.report));
     expect(failures(results)).toEqual([]);
     expect(results).toHaveLength(CASES);
     expect(new Set(results.map((r) => r.report.fault))).toEqual(new Set(FAULTS.map((f) => f.id)));
-    for (const p of PRESETS) expect(results.some((r) => r.report.note.startsWith(`preset ${p.id}:`)), p.id).toBe(true);
+    for (const p of PRESETS)
+      expect(
+        results.some((r) => r.report.note.startsWith(`preset ${p.id}:`)),
+        p.id,
+      ).toBe(true);
     expect(results.filter((r) => r.report.glslang).length).toBeGreaterThanOrEqual(20);
   }, 120_000);
 
   it('replays every saved fixture', async () => {
     const jobs = fixtureFiles(FIXTURES).map((fixture) => ({ fixture }));
     expect(jobs.length).toBeGreaterThan(0);
-    const results = await superviseFuzz({ workerFile, jobs, seeds, seed: 0, glslangEvery: 1, limitMs: 2000, hangMs: 20_000 });
+    const results = await superviseFuzz({
+      workerFile,
+      jobs,
+      seeds,
+      seed: 0,
+      glslangEvery: 1,
+      limitMs: 2000,
+      hangMs: 20_000,
+    });
     expect(failures(results)).toEqual([]);
     expect(results).toHaveLength(jobs.length);
   }, 120_000);
@@ -64,7 +89,15 @@ describe('fuzz: hostile and broken documents', () => {
       parentPort.postMessage({ type: 'end' });`,
     );
     const jobs = [0, 1, 2, 3].map((index) => ({ index }));
-    const results = await superviseFuzz({ workerFile: fake, jobs, seeds: [], seed: 0, glslangEvery: 0, limitMs: 2000, hangMs: 500 });
+    const results = await superviseFuzz({
+      workerFile: fake,
+      jobs,
+      seeds: [],
+      seed: 0,
+      glslangEvery: 0,
+      limitMs: 2000,
+      hangMs: 500,
+    });
     expect(results.map((r) => [r.job, r.report.problems[0]?.replace(/:.*/, '')])).toEqual([
       [{ index: 0 }, undefined],
       [{ index: 1 }, 'hang'],

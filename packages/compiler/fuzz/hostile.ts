@@ -29,10 +29,11 @@ export function shuffleKeys(rng: Rng, value: unknown): unknown {
   return Object.fromEntries(entries.map(([k, v]) => [k, shuffleKeys(rng, v)]));
 }
 
-const objectLocations = (doc: unknown) => [[], ...locations(doc)].filter((p) => {
-  const v = p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc);
-  return v !== null && typeof v === 'object' && !Array.isArray(v);
-});
+const objectLocations = (doc: unknown) =>
+  [[], ...locations(doc)].filter((p) => {
+    const v = p.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc);
+    return v !== null && typeof v === 'object' && !Array.isArray(v);
+  });
 
 /**
  * JSON text with `key` as an own property of a random object (as JSON.parse makes it): an object
@@ -42,13 +43,28 @@ export function withKeyInText(rng: Rng, doc: Doc, key: string): string {
   const marker = '__fuzz_marker_key__';
   const path = rng.pick(objectLocations(doc));
   const value = rng.pick<unknown>([{ polluted: true }, 1, 'x', [1, 2, 3], { x: { polluted: true } }]);
-  const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<string, unknown>;
+  const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<
+    string,
+    unknown
+  >;
   target[marker] = value;
   return jsonText(rng, doc).replace(`"${marker}"`, JSON.stringify(key));
 }
 
 /** Byte sequences that are not UTF-8: stray bytes, lone continuations, overlong forms, surrogates, past U+10FFFF. */
-export const BAD_UTF8: readonly number[][] = [[0xff], [0xfe], [0x80], [0xbf, 0xbf], [0xc0, 0xaf], [0xc1, 0xbf], [0xe0, 0x80, 0x80], [0xed, 0xa0, 0x80], [0xf8, 0x88, 0x80, 0x80, 0x80], [0xf4, 0x90, 0x80, 0x80], [0xe2, 0x82]];
+export const BAD_UTF8: readonly number[][] = [
+  [0xff],
+  [0xfe],
+  [0x80],
+  [0xbf, 0xbf],
+  [0xc0, 0xaf],
+  [0xc1, 0xbf],
+  [0xe0, 0x80, 0x80],
+  [0xed, 0xa0, 0x80],
+  [0xf8, 0x88, 0x80, 0x80, 0x80],
+  [0xf4, 0x90, 0x80, 0x80],
+  [0xe2, 0x82],
+];
 
 /** The bytes of `text` with one bad sequence spliced in at a random place (or at the very end). */
 export function invalidUtf8(rng: Rng, text: string): Uint8Array {
@@ -75,7 +91,13 @@ export function nestedValue(depth: number, objects: boolean): unknown {
 }
 
 /** Puts a `depth`-deep nesting at a random place in `doc`: as text (spliced into the JSON) or as a value. */
-export function withNesting(rng: Rng, doc: Doc, depth: number, objects: boolean, asText: boolean): { text?: string; value?: Doc; where: string } {
+export function withNesting(
+  rng: Rng,
+  doc: Doc,
+  depth: number,
+  objects: boolean,
+  asText: boolean,
+): { text?: string; value?: Doc; where: string } {
   const path = rng.pick(locations(doc));
   const marker = '__fuzz_marker_deep__';
   if (asText) {
@@ -86,10 +108,24 @@ export function withNesting(rng: Rng, doc: Doc, depth: number, objects: boolean,
   return { value: doc, where: path.join('.') };
 }
 
-const node = (id: string, kind: string, y = 0): GraphNode => ({ id, kind, params: defaultParams(CATALOG.get(kind)!), position: { x: 0, y } });
-const edge = (from: string, to: string, port: string): GraphEdge => ({ from: { node: from, port: 'out' }, to: { node: to, port } });
+const node = (id: string, kind: string, y = 0): GraphNode => ({
+  id,
+  kind,
+  params: defaultParams(CATALOG.get(kind)!),
+  position: { x: 0, y },
+});
+const edge = (from: string, to: string, port: string): GraphEdge => ({
+  from: { node: from, port: 'out' },
+  to: { node: to, port },
+});
 const scene = (nodes: GraphNode[], edges: GraphEdge[], into: string): Doc =>
-  ({ format: 'sdfgraph', version: 1, nodes: [...nodes, node('out', 'scene.output')], edges: [...edges, edge(into, 'out', 'shape')], output: 'out' }) as Doc;
+  ({
+    format: 'sdfgraph',
+    version: 1,
+    nodes: [...nodes, node('out', 'scene.output')],
+    edges: [...edges, edge(into, 'out', 'shape')],
+    output: 'out',
+  }) as Doc;
 
 const PRIMITIVES = KINDS.filter((k) => k.role === 'primitive' && k.category === 'primitives').map((k) => k.id);
 
@@ -167,6 +203,7 @@ export function manyNodes(count: number): Doc {
 /** A small scene with `count` extra edges: dangling ones, or repeats of a valid edge into the n-ary union. */
 export function manyEdges(count: number, dangling: boolean): Doc {
   const doc = scene([node('u', 'op.unionN'), node('s', 'sdf.sphere')], [edge('s', 'u', 'shapes')], 'u');
-  for (let i = 0; i < count; i++) doc.edges.push(dangling ? edge(`ghost${i}`, 'u', 'shapes') : edge('s', 'u', 'shapes'));
+  for (let i = 0; i < count; i++)
+    doc.edges.push(dangling ? edge(`ghost${i}`, 'u', 'shapes') : edge('s', 'u', 'shapes'));
   return doc;
 }

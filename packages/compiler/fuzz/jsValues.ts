@@ -95,7 +95,10 @@ export function jsOnlyValue(rng: Rng, doc: Doc): { note: string; value: unknown;
   }
   if (r === 6) {
     const path = rng.pick(objectPaths.length > 0 ? objectPaths : [[]]);
-    const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<string, unknown>;
+    const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<
+      string,
+      unknown
+    >;
     const loop = rng.pick<[string, unknown]>([
       ['the document', doc],
       ['itself', target],
@@ -106,7 +109,10 @@ export function jsOnlyValue(rng: Rng, doc: Doc): { note: string; value: unknown;
   }
   if (r === 7) {
     const path = rng.pick([[], ...objectPaths]);
-    const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<string, unknown>;
+    const target = path.reduce<unknown>((o, k) => (o as Record<string | number, unknown>)[k], doc) as Record<
+      string,
+      unknown
+    >;
     const key = rng.pick([...Object.keys(target), 'extra']);
     throwingGetter(target, key);
     return { note: `a throwing getter for ${[...path, key].join('.')}`, value: doc, throwsOnRead: true };

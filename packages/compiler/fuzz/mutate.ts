@@ -1,4 +1,11 @@
-import { defaultParams, inputPorts, type GraphEdge, type GraphNode, type ParamSpec, type SceneDocument } from '@sdfgraph/graph';
+import {
+  defaultParams,
+  inputPorts,
+  type GraphEdge,
+  type GraphNode,
+  type ParamSpec,
+  type SceneDocument,
+} from '@sdfgraph/graph';
 import { CATALOG, KINDS } from '@sdfgraph/compiler';
 import type { Rng } from './random.js';
 
@@ -27,7 +34,10 @@ export function locations(root: unknown): Path[] {
 }
 
 const parentOf = (root: unknown, path: Path): Record<string | number, unknown> =>
-  path.slice(0, -1).reduce<unknown>((v, k) => (v as Record<string | number, unknown>)[k], root) as Record<string | number, unknown>;
+  path.slice(0, -1).reduce<unknown>((v, k) => (v as Record<string | number, unknown>)[k], root) as Record<
+    string | number,
+    unknown
+  >;
 
 /** Sets the value at `path` (which must exist up to its last segment). */
 export function setAt(root: unknown, path: Path, value: unknown): void {
@@ -42,12 +52,42 @@ export function deleteAt(root: unknown, path: Path): void {
   else delete parent[key];
 }
 
-const numericLocations = (doc: unknown): Path[] => locations(doc).filter((p) => typeof parentOf(doc, p)[p[p.length - 1]] === 'number');
+const numericLocations = (doc: unknown): Path[] =>
+  locations(doc).filter((p) => typeof parentOf(doc, p)[p[p.length - 1]] === 'number');
 
 /** Values of every JSON type, for "wrong type" mutations. */
-export const ODD_VALUES: readonly unknown[] = [null, true, false, 0, -1, 1.5, '', 'x', 'sdf.sphere', [], [1, 2, 3], [1, 2], ['a', 'b', 'c'], {}, { x: 1 }, [[1, 2, 3]]];
+export const ODD_VALUES: readonly unknown[] = [
+  null,
+  true,
+  false,
+  0,
+  -1,
+  1.5,
+  '',
+  'x',
+  'sdf.sphere',
+  [],
+  [1, 2, 3],
+  [1, 2],
+  ['a', 'b', 'c'],
+  {},
+  { x: 1 },
+  [[1, 2, 3]],
+];
 /** Numbers that JSON text can hold but a scene must not (or only just may). */
-export const HUGE_NUMBERS: readonly number[] = [1e308, -1e308, 1.7976931348623157e308, 1e6, 1e6 + 1, -1e7, 1e21, 2 ** 53 + 2, 5e-324, 1e-300, -0];
+export const HUGE_NUMBERS: readonly number[] = [
+  1e308,
+  -1e308,
+  1.7976931348623157e308,
+  1e6,
+  1e6 + 1,
+  -1e7,
+  1e21,
+  2 ** 53 + 2,
+  5e-324,
+  1e-300,
+  -0,
+];
 
 function freshId(doc: Doc, prefix: string): string {
   const taken = new Set(doc.nodes.map((n) => n.id));
@@ -63,7 +103,10 @@ export function addNode(doc: Doc, kind: string): string {
   return id;
 }
 
-const edge = (from: string, to: string, port: string): GraphEdge => ({ from: { node: from, port: 'out' }, to: { node: to, port } });
+const edge = (from: string, to: string, port: string): GraphEdge => ({
+  from: { node: from, port: 'out' },
+  to: { node: to, port },
+});
 
 /** Puts shape node `id` into the scene: the output's input and `id` become the inputs of a new n-ary union. */
 export function addToScene(doc: Doc, id: string): void {
@@ -119,7 +162,21 @@ export const nonFinite: Mutation = (rng, doc) => {
 };
 
 /** Kind ids that do not exist (one, `scene.output`, does, but a second output node is an error). */
-export const UNKNOWN_KINDS = ['sdf.nope', 'SDF.SPHERE', 'sdf.sphere ', '', 'x'.repeat(64), 'x'.repeat(65), 'sdf.\u0000', 'line\nbreak', '🦄.unicorn', 'constructor', '__proto__', 'toString', 'scene.output'];
+export const UNKNOWN_KINDS = [
+  'sdf.nope',
+  'SDF.SPHERE',
+  'sdf.sphere ',
+  '',
+  'x'.repeat(64),
+  'x'.repeat(65),
+  'sdf.\u0000',
+  'line\nbreak',
+  '🦄.unicorn',
+  'constructor',
+  '__proto__',
+  'toString',
+  'scene.output',
+];
 
 /** Gives a random node one of UNKNOWN_KINDS. */
 export const unknownKind: Mutation = (rng, doc) => {
@@ -187,17 +244,26 @@ export const paramEdgeWrongType: Mutation = (rng, doc) => {
     targets = withParams(doc, () => true);
   }
   const { n, p } = rng.pick(targets);
-  const shape = rng.chance(0.25) ? doc.nodes.find((m) => m.id !== n.id && CATALOG.get(m.kind)?.output === 'sdf') : undefined;
+  const shape = rng.chance(0.25)
+    ? doc.nodes.find((m) => m.id !== n.id && CATALOG.get(m.kind)?.output === 'sdf')
+    : undefined;
   const from = shape?.id ?? addNode(doc, rng.pick(WRONG_SOURCES[p.type]));
   doc.edges.push(edge(from, n.id, p.name));
   return `${from} drives ${n.id}.${p.name} (${p.type})`;
 };
 
-const FLOAT_OPS: Record<string, string> = { 'value.add': 'a', 'value.multiply': 'b', 'value.subtract': 'a', 'value.sin': 'x' };
+const FLOAT_OPS: Record<string, string> = {
+  'value.add': 'a',
+  'value.multiply': 'b',
+  'value.subtract': 'a',
+  'value.sin': 'x',
+};
 
 /** A valid extension: a chain of value nodes (sometimes from Time) drives a float, vec3 or colour param. */
 export const paramEdgeValid: Mutation = (rng, doc) => {
-  const free = withParams(doc, (p) => p.type === 'float' || p.type === 'vec3' || p.type === 'color').filter(({ n, p }) => !doc.edges.some((e) => e.to.node === n.id && e.to.port === p.name));
+  const free = withParams(doc, (p) => p.type === 'float' || p.type === 'vec3' || p.type === 'color').filter(
+    ({ n, p }) => !doc.edges.some((e) => e.to.node === n.id && e.to.port === p.name),
+  );
   if (free.length === 0) return 'no drivable param';
   const { n, p } = rng.pick(free);
   let from: string;
@@ -245,7 +311,14 @@ export const outOfRange: Mutation = (rng, doc) => {
     return `camera fov ${doc.camera.fov}`;
   }
   const { n, p } = rng.pick(numeric);
-  const [lo, hi] = p.type === 'color' ? [0, 1] : p.type === 'vec3' ? [p.min ?? -1e6, p.max ?? 1e6] : p.type === 'float' ? [p.min, p.max] : [0, 0];
+  const [lo, hi] =
+    p.type === 'color'
+      ? [0, 1]
+      : p.type === 'vec3'
+        ? [p.min ?? -1e6, p.max ?? 1e6]
+        : p.type === 'float'
+          ? [p.min, p.max]
+          : [0, 0];
   const bad = rng.chance(0.5) ? hi + Math.max(1e-6, Math.abs(hi) * 1e-6) : lo - Math.max(1e-6, Math.abs(lo) * 1e-6);
   n.params[p.name] = p.type === 'float' ? bad : [bad, lo, lo];
   return `${n.id}.${p.name} = ${JSON.stringify(n.params[p.name])} (range ${lo}..${hi})`;
@@ -264,7 +337,12 @@ export const badEdge: Mutation = (rng, doc) => {
   const e = rng.pick(doc.edges);
   const how = rng.int(6);
   if (how === 0) e.from.port = rng.pick(['shape', 'outx', 'a', 'Out']);
-  else if (how === 1) e.to.port = rng.pick(['nope', 'out', 'shapes', 'radius', 'x'.repeat(64)].filter((p) => !portsOf(doc.nodes.find((n) => n.id === e.to.node)).includes(p)));
+  else if (how === 1)
+    e.to.port = rng.pick(
+      ['nope', 'out', 'shapes', 'radius', 'x'.repeat(64)].filter(
+        (p) => !portsOf(doc.nodes.find((n) => n.id === e.to.node)).includes(p),
+      ),
+    );
   else if (how === 2) e.to.node = rng.pick(['ghost', 'out2', e.from.node + 'x']);
   else if (how === 3) [e.from, e.to] = [e.to, e.from];
   else if (how === 4) (e as unknown as Record<string, unknown>).weight = 1;
@@ -273,4 +351,18 @@ export const badEdge: Mutation = (rng, doc) => {
 };
 
 /** The mutations that break a document in one structural way, for the `combined` class. */
-export const BREAKING: readonly Mutation[] = [deleteField, wrongType, hugeNumber, unknownKind, selfEdge, cycle, duplicateId, duplicateEdge, paramEdgeWrongType, fractionalInt, iterationCap, outOfRange, badEdge];
+export const BREAKING: readonly Mutation[] = [
+  deleteField,
+  wrongType,
+  hugeNumber,
+  unknownKind,
+  selfEdge,
+  cycle,
+  duplicateId,
+  duplicateEdge,
+  paramEdgeWrongType,
+  fractionalInt,
+  iterationCap,
+  outOfRange,
+  badEdge,
+];

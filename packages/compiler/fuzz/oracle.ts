@@ -51,12 +51,14 @@ export function runCase(c: FuzzCase, options: CaseOptions): CaseReport {
       return { result, took: performance.now() - start };
     };
     let { result, took } = time();
-    if (took > options.limitMs) ({ result, took } = [{ result, took }, time()].reduce((a, b) => (b.took < a.took ? b : a)));
+    if (took > options.limitMs)
+      ({ result, took } = [{ result, took }, time()].reduce((a, b) => (b.took < a.took ? b : a)));
     ms = Math.max(ms, took);
     if (took > options.limitMs) problems.push(`${stage} took ${Math.round(took)} ms (limit ${options.limitMs} ms)`);
     return result;
   };
-  const compile = (stage: string, v: unknown) => timed(stage, () => compileGraph(v, { target: 'webgl2', bake: options.bake }));
+  const compile = (stage: string, v: unknown) =>
+    timed(stage, () => compileGraph(v, { target: 'webgl2', bake: options.bake }));
   try {
     if (c.input.type === 'object') {
       const value = c.input.value;
@@ -73,22 +75,35 @@ export function runCase(c: FuzzCase, options: CaseOptions): CaseReport {
 
   const raw = c.throwsOnRead ? undefined : rawValue(c.input);
   const check = (stage: string, diags: readonly Diagnostic[], mustFail: boolean) => {
-    if (mustFail && !diags.some((d) => d.severity === 'error')) problems.push(`${stage} failed without an error diagnostic`);
-    if (diags.length > LIMITS.diagnostics + 1) problems.push(`${stage} listed ${diags.length} diagnostics (cap ${LIMITS.diagnostics})`);
+    if (mustFail && !diags.some((d) => d.severity === 'error'))
+      problems.push(`${stage} failed without an error diagnostic`);
+    if (diags.length > LIMITS.diagnostics + 1)
+      problems.push(`${stage} listed ${diags.length} diagnostics (cap ${LIMITS.diagnostics})`);
     for (const d of diags.slice(0, 20)) {
-      for (const p of diagnosticProblems(d, raw, c.input.type)) problems.push(`${stage}: ${p}: ${JSON.stringify(d).slice(0, 300)}`);
-      if (d.code === 'unreadable' && !c.throwsOnRead) problems.push(`${stage}: "unreadable" for plain data: ${d.message}`);
+      for (const p of diagnosticProblems(d, raw, c.input.type))
+        problems.push(`${stage}: ${p}: ${JSON.stringify(d).slice(0, 300)}`);
+      if (d.code === 'unreadable' && !c.throwsOnRead)
+        problems.push(`${stage}: "unreadable" for plain data: ${d.message}`);
     }
   };
-  if (loaded) check(c.input.type === 'object' ? 'loadDocument' : 'parseDocument', loaded.ok ? loaded.warnings : loaded.errors, !loaded.ok);
+  if (loaded)
+    check(
+      c.input.type === 'object' ? 'loadDocument' : 'parseDocument',
+      loaded.ok ? loaded.warnings : loaded.errors,
+      !loaded.ok,
+    );
   if (compiled) check('compileGraph', compiled.diagnostics, !compiled.ok);
   if (direct) check('compileGraph(object)', direct.diagnostics, !direct.ok);
-  if (compiled && direct && compiled.ok !== direct.ok) problems.push(`compileGraph(value) ${direct.ok ? 'accepts' : 'rejects'} what compileGraph(loadDocument(value)) ${compiled.ok ? 'accepts' : 'rejects'}`);
+  if (compiled && direct && compiled.ok !== direct.ok)
+    problems.push(
+      `compileGraph(value) ${direct.ok ? 'accepts' : 'rejects'} what compileGraph(loadDocument(value)) ${compiled.ok ? 'accepts' : 'rejects'}`,
+    );
 
   const accepted = compiled?.ok === true;
   let glslang = false;
   if (compiled?.ok) {
-    if (!compiled.code.startsWith('#version 300 es') || !compiled.code.includes('float sdScene(vec3 p)')) problems.push('accepted, but the webgl2 code is not a full shader');
+    if (!compiled.code.startsWith('#version 300 es') || !compiled.code.includes('float sdScene(vec3 p)'))
+      problems.push('accepted, but the webgl2 code is not a full shader');
     else if (options.glslang) {
       glslang = true;
       const err = glslangErrors(compiled.code);
@@ -96,17 +111,31 @@ export function runCase(c: FuzzCase, options: CaseOptions): CaseReport {
     }
   }
   if (c.expect) {
-    const errors = [...(loaded && !loaded.ok ? loaded.errors : []), ...(compiled?.diagnostics ?? [])].filter((d) => d.severity === 'error');
-    if (c.expect.ok !== accepted) problems.push(`expected ${c.expect.ok ? 'acceptance' : 'rejection'}, got ${accepted ? 'acceptance' : `rejection: ${errors[0]?.message ?? '(no diagnostic)'}`}`);
-    else if (c.expect.message && !errors.some((d) => d.message.includes(c.expect!.message!))) problems.push(`expected a diagnostic saying "${c.expect.message}", got: ${errors[0]?.message ?? '(none)'}`);
+    const errors = [...(loaded && !loaded.ok ? loaded.errors : []), ...(compiled?.diagnostics ?? [])].filter(
+      (d) => d.severity === 'error',
+    );
+    if (c.expect.ok !== accepted)
+      problems.push(
+        `expected ${c.expect.ok ? 'acceptance' : 'rejection'}, got ${accepted ? 'acceptance' : `rejection: ${errors[0]?.message ?? '(no diagnostic)'}`}`,
+      );
+    else if (c.expect.message && !errors.some((d) => d.message.includes(c.expect!.message!)))
+      problems.push(`expected a diagnostic saying "${c.expect.message}", got: ${errors[0]?.message ?? '(none)'}`);
   }
-  if (Object.getOwnPropertyNames(Object.prototype).join() !== protoBefore || ({} as Record<string, unknown>).polluted !== undefined) problems.push('Object.prototype was changed');
+  if (
+    Object.getOwnPropertyNames(Object.prototype).join() !== protoBefore ||
+    ({} as Record<string, unknown>).polluted !== undefined
+  )
+    problems.push('Object.prototype was changed');
   return { fault: c.fault, note: c.note, accepted, ms, glslang, problems };
 }
 
 function describeError(e: unknown): string {
   if (!(e instanceof Error)) return String(e);
-  return `${e.name}: ${e.message.slice(0, 200)} ${(e.stack ?? '').split('\n').slice(1, 5).map((l) => l.trim()).join(' | ')}`;
+  return `${e.name}: ${e.message.slice(0, 200)} ${(e.stack ?? '')
+    .split('\n')
+    .slice(1, 5)
+    .map((l) => l.trim())
+    .join(' | ')}`;
 }
 
 /** The value a diagnostic path refers to: the object itself, or the file parsed as JSON (NO_RAW when it is not JSON). */
@@ -121,19 +150,22 @@ function rawValue(input: FuzzInput): unknown {
 }
 
 /** Phrases that mean a message was not written for a user (zod or JS leaking through). */
-const JARGON = /Invalid input|Invalid key|Invalid option|Invalid element|Too big|Too small|received|\[object |undefined|(?<!found )\bNaN\b(?! or Infinity)|function |Error:|\bat [\w.]+ \(| a (object|array|int|record)\b/;
+const JARGON =
+  /Invalid input|Invalid key|Invalid option|Invalid element|Too big|Too small|received|\[object |undefined|(?<!found )\bNaN\b(?! or Infinity)|function |Error:|\bat [\w.]+ \(| a (object|array|int|record)\b/;
 
 /** What is wrong with one diagnostic (empty when nothing is). `raw` is the document, undefined when its paths cannot be checked. */
 export function diagnosticProblems(d: Diagnostic, raw: unknown, inputType: FuzzInput['type']): string[] {
   const out: string[] = [];
   const { message: msg, path } = d;
-  if (typeof msg !== 'string' || typeof path !== 'string' || typeof d.code !== 'string') return ['a field of the diagnostic is not a string'];
+  if (typeof msg !== 'string' || typeof path !== 'string' || typeof d.code !== 'string')
+    return ['a field of the diagnostic is not a string'];
   if (d.severity !== 'error' && d.severity !== 'warning') out.push(`severity ${String(d.severity)}`);
   if (msg.length < 10 || msg.length > 400) out.push(`message of ${msg.length} characters`);
   if (!/^[A-Z"(]/.test(msg) && !msg.startsWith(path)) out.push('message does not start a sentence');
   if (!msg.endsWith('.')) out.push('message does not end with a full stop');
   // eslint-disable-next-line no-control-regex -- control characters are exactly what this check looks for
-  if (/[\u0000-\u001f\u007f-\u009f]/.test(msg) || /[\u0000-\u001f]/.test(path)) out.push('control characters in the message or path');
+  if (/[\u0000-\u001f\u007f-\u009f]/.test(msg) || /[\u0000-\u001f]/.test(path))
+    out.push('control characters in the message or path');
   // Quoted text comes from the file (a JSON error quotes it), so only the words around it are checked.
   const words = msg.replace(/"(?:[^"\\]|\\.)*"|'[^']*'/g, '""');
   if (JARGON.test(words)) out.push(`jargon in the message (${JARGON.exec(words)![0]})`);
@@ -151,7 +183,7 @@ export function diagnosticProblems(d: Diagnostic, raw: unknown, inputType: FuzzI
 export function parsePath(path: string): (string | number)[] | null {
   const segments: (string | number)[] = [];
   const token = /\.?([A-Za-z_$][A-Za-z0-9_$-]*)|\[(\d+)\]|\[("(?:[^"\\]|\\.)*")\]/y;
-  for (let at = 0; at < path.length; ) {
+  for (let at = 0; at < path.length;) {
     token.lastIndex = at;
     const m = token.exec(path);
     if (!m || (at === 0 && m[0].startsWith('.'))) return null;

@@ -40,7 +40,10 @@ export function superviseFuzz(options: SuperviseOptions): Promise<JobResult[]> {
       if (next >= jobs.length) return resolve(results);
       const from = next;
       const workerInput: WorkerInput = { ...input, jobs: jobs.slice(from) };
-      const worker = new Worker(workerFile, { workerData: workerInput, resourceLimits: { maxOldGenerationSizeMb: memoryMb } });
+      const worker = new Worker(workerFile, {
+        workerData: workerInput,
+        resourceLimits: { maxOldGenerationSizeMb: memoryMb },
+      });
       let current: { at: number; fault: string; note: string } | null = null;
       let timer: ReturnType<typeof setTimeout> | undefined;
       let over = false;
@@ -49,7 +52,14 @@ export function superviseFuzz(options: SuperviseOptions): Promise<JobResult[]> {
         over = true;
         clearTimeout(timer);
         const at = current?.at ?? next;
-        record(at, { fault: current?.fault ?? 'unknown', note: current?.note ?? '', accepted: false, ms: 0, glslang: false, problems: [why] });
+        record(at, {
+          fault: current?.fault ?? 'unknown',
+          note: current?.note ?? '',
+          accepted: false,
+          ms: 0,
+          glslang: false,
+          problems: [why],
+        });
         next = at + 1;
         void worker.terminate().then(startWorker);
       };
@@ -78,6 +88,15 @@ export function superviseFuzz(options: SuperviseOptions): Promise<JobResult[]> {
 /** Bundles the worker (TypeScript sources, `source` export condition) into `outfile` with esbuild. */
 export async function bundleWorker(workerTs: string, outfile: string): Promise<string> {
   const { build } = await import('esbuild');
-  await build({ entryPoints: [workerTs], outfile, bundle: true, platform: 'node', format: 'esm', target: 'node20', conditions: ['source'], logLevel: 'warning' });
+  await build({
+    entryPoints: [workerTs],
+    outfile,
+    bundle: true,
+    platform: 'node',
+    format: 'esm',
+    target: 'node20',
+    conditions: ['source'],
+    logLevel: 'warning',
+  });
   return outfile;
 }

@@ -42,7 +42,14 @@ function main(port: NonNullable<typeof parentPort>, input: WorkerInput): void {
     try {
       c = jobCase(job, input.seed, input.seeds);
     } catch (e) {
-      const report = { fault: 'generator', note: String(job), accepted: false, ms: 0, glslang: false, problems: [`the case could not be made: ${(e as Error).stack}`] };
+      const report = {
+        fault: 'generator',
+        note: String(job),
+        accepted: false,
+        ms: 0,
+        glslang: false,
+        problems: [`the case could not be made: ${(e as Error).stack}`],
+      };
       port.postMessage({ type: 'done', job: i, report } satisfies WorkerMessage);
       return;
     }

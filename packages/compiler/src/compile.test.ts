@@ -30,7 +30,10 @@ describe('compileGraph properties', () => {
         fc.pre(candidates.length > 0);
         const { n, p } = candidates[pick % candidates.length];
         const value = fc.sample(paramArb(p), { numRuns: 1, seed })[0];
-        const changed: SceneDocument = { ...doc, nodes: doc.nodes.map((m) => (m === n ? { ...m, params: { ...m.params, [p.name]: value } } : m)) };
+        const changed: SceneDocument = {
+          ...doc,
+          nodes: doc.nodes.map((m) => (m === n ? { ...m, params: { ...m.params, [p.name]: value } } : m)),
+        };
         for (const target of ['snippet', 'webgl2', 'webgl1'] as const) {
           expect(compileGraph(changed, { target }).code).toBe(compileGraph(doc, { target }).code);
         }
@@ -49,7 +52,11 @@ describe('compileGraph properties', () => {
           (c) => (c.nodes[i % c.nodes.length].kind = v),
           (c) => (c.nodes[i % c.nodes.length].params = v),
           (c) => (c.edges[i % c.edges.length].to.port = v),
-          (c) => c.edges.push({ from: { node: c.nodes[i % c.nodes.length].id, port: 'out' }, to: { node: c.nodes[i % c.nodes.length].id, port: 'shape' } }),
+          (c) =>
+            c.edges.push({
+              from: { node: c.nodes[i % c.nodes.length].id, port: 'out' },
+              to: { node: c.nodes[i % c.nodes.length].id, port: 'shape' },
+            }),
           (c) => (c.output = v),
           (c) => delete c.nodes[i % c.nodes.length].params,
           (c) => (c.nodes[i % c.nodes.length].id = c.nodes[(i + 1) % c.nodes.length].id),
@@ -97,12 +104,20 @@ describe('emission', () => {
 
 describe('lazy culling', () => {
   /** Eight spheres in a row under a union, as nodes and edges; `wrap` puts the union under other nodes. */
-  const row = (wrap: (union: string) => { nodes: SceneDocument['nodes']; edges: SceneDocument['edges']; top: string }): SceneDocument => {
+  const row = (
+    wrap: (union: string) => { nodes: SceneDocument['nodes']; edges: SceneDocument['edges']; top: string },
+  ): SceneDocument => {
     const nodes: SceneDocument['nodes'] = [{ id: 'all', kind: 'op.unionN', params: {}, position: { x: 0, y: 0 } }];
     const edges: SceneDocument['edges'] = [];
     for (let i = 0; i < 8; i++) {
-      nodes.push({ id: `s${i}`, kind: 'sdf.sphere', params: { radius: 0.3 }, position: { x: 0, y: 0 } }, { id: `t${i}`, kind: 'domain.translate', params: { offset: [i, 0, 0] }, position: { x: 0, y: 0 } });
-      edges.push({ from: { node: `s${i}`, port: 'out' }, to: { node: `t${i}`, port: 'shape' } }, { from: { node: `t${i}`, port: 'out' }, to: { node: 'all', port: 'shapes' } });
+      nodes.push(
+        { id: `s${i}`, kind: 'sdf.sphere', params: { radius: 0.3 }, position: { x: 0, y: 0 } },
+        { id: `t${i}`, kind: 'domain.translate', params: { offset: [i, 0, 0] }, position: { x: 0, y: 0 } },
+      );
+      edges.push(
+        { from: { node: `s${i}`, port: 'out' }, to: { node: `t${i}`, port: 'shape' } },
+        { from: { node: `t${i}`, port: 'out' }, to: { node: 'all', port: 'shapes' } },
+      );
     }
     const outer = wrap('all');
     nodes.push(...outer.nodes, { id: 'out', kind: 'scene.output', params: {}, position: { x: 0, y: 0 } });
@@ -115,10 +130,15 @@ describe('lazy culling', () => {
   };
 
   it('is written in the distance of an outer union, never in its material or under a subtraction', () => {
-    const outer = compileGraph(row((u) => ({ nodes: [], edges: [], top: u })), { target: 'snippet' });
+    const outer = compileGraph(
+      row((u) => ({ nodes: [], edges: [], top: u })),
+      { target: 'snippet' },
+    );
     expect(outer.ok).toBe(true);
     // Two groups of four, each a rounded box (its size in the second vec4), picked nearest first.
-    expect(body(outer.sceneCode, 'float sdScene(vec3 p) {')).toMatch(/if \(sg_n\d+ > sg_lazyFloor && sg_n\d+ > sg_lazy \* sg_B\[\d+\]\.w\) sg_d\d+ = min\(sg_d\d+, sg_n\d+\); else \{/);
+    expect(body(outer.sceneCode, 'float sdScene(vec3 p) {')).toMatch(
+      /if \(sg_n\d+ > sg_lazyFloor && sg_n\d+ > sg_lazy \* sg_B\[\d+\]\.w\) sg_d\d+ = min\(sg_d\d+, sg_n\d+\); else \{/,
+    );
     expect(body(outer.sceneCode, 'float sdScene(vec3 p) {')).toContain('sdBox(p - sg_B[');
     expect(body(outer.sceneCode, 'vec4 sceneMaterial(vec3 p) {')).not.toContain('sg_lazy');
     // Off unless a template turns it on: the snippet alone computes exact distances.
@@ -170,10 +190,15 @@ describe('ground split', () => {
     expect(r.sceneCode).toContain('#define SG_GROUND');
     const objects = r.sceneCode.slice(r.sceneCode.indexOf('float sdObjects(vec3 p) {'));
     expect(objects.slice(0, objects.indexOf('\n}'))).not.toContain('sdPlane');
-    expect(r.sceneCode).toMatch(/vec4 sceneGround\(\) \{\n {2}return vec4\(normalize\(sg_P\[\d+\]\.xyz\), sg_P\[\d+\]\.\w\);\n\}/);
+    expect(r.sceneCode).toMatch(
+      /vec4 sceneGround\(\) \{\n {2}return vec4\(normalize\(sg_P\[\d+\]\.xyz\), sg_P\[\d+\]\.\w\);\n\}/,
+    );
     // sdGroundPlane is the plane alone, with the very expression sdScene takes its minimum over (the
     // march samples min(sdObjects, sdGroundPlane) for sdScene: the same value).
-    const plane = /float sdGroundPlane\(vec3 p\) \{\n {2}float sg_d\d+ = (sdPlane\(p, [^;]*\));\n {2}return sg_d\d+;\n\}/.exec(r.sceneCode);
+    const plane =
+      /float sdGroundPlane\(vec3 p\) \{\n {2}float sg_d\d+ = (sdPlane\(p, [^;]*\));\n {2}return sg_d\d+;\n\}/.exec(
+        r.sceneCode,
+      );
     expect(plane).not.toBeNull();
     const scene = r.sceneCode.slice(r.sceneCode.indexOf('float sdScene(vec3 p) {'));
     expect(scene.slice(0, scene.indexOf('\n}'))).toContain(plane![1]);
@@ -184,11 +209,15 @@ describe('ground split', () => {
     expect(bound[3]).toBeGreaterThanOrEqual(0.75);
     expect(bound[3]).toBeLessThan(0.8);
     for (const version of ['100', '300'] as const) expect(glslangErrors(wrapScene(r.sceneCode, version))).toBeNull();
-    for (const target of ['webgl1', 'webgl2'] as const) expect(glslangErrors(compileGraph(doc, { target }).code)).toBeNull();
+    for (const target of ['webgl1', 'webgl2'] as const)
+      expect(glslangErrors(compileGraph(doc, { target }).code)).toBeNull();
   });
 
   it('leaves scenes without a plane child of the root union alone', () => {
-    const alone = compileGraph({ ...doc, edges: doc.edges.filter((e) => e.from.node !== 'ground') }, { target: 'snippet' });
+    const alone = compileGraph(
+      { ...doc, edges: doc.edges.filter((e) => e.from.node !== 'ground') },
+      { target: 'snippet' },
+    );
     expect(alone.sceneCode).not.toContain('SG_GROUND');
     expect(alone.sceneCode).not.toContain('sdObjects');
   });

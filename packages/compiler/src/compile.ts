@@ -13,7 +13,14 @@ import { shareCommon } from './ir/passes/shareCommon.js';
 import type { IrScene } from './ir/types.js';
 import { CATALOG } from './kinds/registry.js';
 import { packBounds, packUniforms } from './plan/pack.js';
-import { DEFAULT_CULL_STYLE, DEFAULT_FEATURES, type CompileOptions, type CompileResult, type PackedUniforms, type ShaderFeatures } from './types.js';
+import {
+  DEFAULT_CULL_STYLE,
+  DEFAULT_FEATURES,
+  type CompileOptions,
+  type CompileResult,
+  type PackedUniforms,
+  type ShaderFeatures,
+} from './types.js';
 
 /** A compiled scene plus the IR the CPU evaluator and uniform packer need. */
 export interface CompiledProgram {
@@ -50,7 +57,10 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
 
   const env = envFrom(doc, 0);
   const boundMemo = new Map();
-  const culling = planCulling(ir.root, (s) => shapeBound(s, env, boundMemo) !== null, { ...DEFAULT_CULL_STYLE, ...options.culling });
+  const culling = planCulling(ir.root, (s) => shapeBound(s, env, boundMemo) !== null, {
+    ...DEFAULT_CULL_STYLE,
+    ...options.culling,
+  });
   const ground = findGround(ir.root);
   let emitted: EmittedScene;
   try {
@@ -71,10 +81,14 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
   const head: Line[] = [
     { text: 'const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);', node: null },
     // Lazy culling (see cullPlan.ts): off (exact distances) unless a ray-march template turns it on.
-    ...['#ifndef SG_LAZY', '#define SG_LAZY', 'float sg_lazy = 1e20;', 'float sg_lazyFloor = 0.0;', '#endif'].map((text) => ({ text, node: null })),
+    ...['#ifndef SG_LAZY', '#define SG_LAZY', 'float sg_lazy = 1e20;', 'float sg_lazyFloor = 0.0;', '#endif'].map(
+      (text) => ({ text, node: null }),
+    ),
     // The culling loops start at SG_ZERO. The ray-march templates define it from a uniform that is
     // always 0, so that drivers keep them as loops instead of unrolling every nested body.
-    ...(emitted.usesCullLoop ? ['#ifndef SG_ZERO', '#define SG_ZERO 0', '#endif'].map((text) => ({ text, node: null })) : []),
+    ...(emitted.usesCullLoop
+      ? ['#ifndef SG_ZERO', '#define SG_ZERO 0', '#endif'].map((text) => ({ text, node: null }))
+      : []),
     // A ground plane split off (ground.ts): sdObjects and sceneGround follow sceneMaterial.
     ...(ground ? [{ text: '#define SG_GROUND', node: null }] : []),
   ];
@@ -82,11 +96,18 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
     .split('\n')
     .map((text) => ({ text, node: null }));
   // Each target's scene: its first line and inputs, then the same code.
-  const sceneWith = (first: string, inputs: readonly string[]): Line[] => [{ text: first, node: null }, ...inputs.map((text) => ({ text, node: null })), ...head, ...lib, ...emitted.lines];
+  const sceneWith = (first: string, inputs: readonly string[]): Line[] => [
+    { text: first, node: null },
+    ...inputs.map((text) => ({ text, node: null })),
+    ...head,
+    ...lib,
+    ...emitted.lines,
+  ];
   const lines = sceneWith(banner, uniformInputs);
   const sceneCode = textOf(lines);
   const lineMap = lines.map((l) => l.node);
-  const shadertoySceneCode = (packed: PackedUniforms) => textOf(sceneWith(banner, shadertoySceneInputs(paramVec4Count, boundVec4Count, packed.params, packed.bounds)));
+  const shadertoySceneCode = (packed: PackedUniforms) =>
+    textOf(sceneWith(banner, shadertoySceneInputs(paramVec4Count, boundVec4Count, packed.params, packed.bounds)));
   // With a ground split, bounded means the objects are: the plane is met by ray intersection.
   const bounded = shapeBound(ground ? ground.objects : ir.root, env) !== null;
 
@@ -112,14 +133,20 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
       const all = { ...DEFAULT_FEATURES, ...features } as ShaderFeatures;
       if (t !== 'shadertoy') return assembleShader(sceneCode, info, t, all);
       const packed = packUniforms(ir, culling, doc, 0);
-      return assembleShader(shadertoySceneCode(packed), info, t, all, { ...packed, uniforms: { ...cameraUniforms(doc), ...templateUniforms } });
+      return assembleShader(shadertoySceneCode(packed), info, t, all, {
+        ...packed,
+        uniforms: { ...cameraUniforms(doc), ...templateUniforms },
+      });
     },
     packUniforms: (d, time) => packUniforms(ir, culling, d, time),
     groundPlane: (d, time) => (ground ? groundPlaneOf(ground, envFrom(d, time)) : null),
   };
   // A baked snippet has its params and bounds as literals: of its inputs only sg_time stays, where it is read.
   const snippetInputs = bake ? (ir.usesTime ? [timeInput] : []) : uniformInputs;
-  result.code = target === 'snippet' ? textOf(sceneWith(snippetNote(bake), snippetInputs)) : result.assemble(target, options.features, options.templateUniforms).code;
+  result.code =
+    target === 'snippet'
+      ? textOf(sceneWith(snippetNote(bake), snippetInputs))
+      : result.assemble(target, options.features, options.templateUniforms).code;
   return { result, ir, culling };
 }
 
@@ -127,7 +154,12 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
 function cameraUniforms(doc: SceneDocument): Record<string, readonly number[] | number> {
   const c = doc.camera;
   if (!c) return {};
-  return { sg_eye: c.eye, sg_target: c.target, ...(c.up ? { sg_up: c.up } : {}), ...(c.fov !== undefined ? { sg_fov: c.fov } : {}) };
+  return {
+    sg_eye: c.eye,
+    sg_target: c.target,
+    ...(c.up ? { sg_up: c.up } : {}),
+    ...(c.fov !== undefined ? { sg_fov: c.fov } : {}),
+  };
 }
 
 /** Lines as one text, each ended by a newline. */
@@ -169,5 +201,9 @@ function failed(target: CompileResult['target'], diagnostics: Diagnostic[]): Com
     assemble: () => ({ code: '', sceneLineOffset: 1 }),
     packUniforms: () => ({ params: new Float32Array(4), bounds: new Float32Array(4), sceneBound: null, stepFactor: 1 }),
   };
-  return { result, ir: { root: { op: 'empty', id: '' }, paramVec4Count: 0, slots: [], usesTime: false }, culling: { plans: new Map(), slots: [], style: DEFAULT_CULL_STYLE } };
+  return {
+    result,
+    ir: { root: { op: 'empty', id: '' }, paramVec4Count: 0, slots: [], usesTime: false },
+    culling: { plans: new Map(), slots: [], style: DEFAULT_CULL_STYLE },
+  };
 }

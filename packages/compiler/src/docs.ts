@@ -23,7 +23,12 @@ const text = (s: string) => s.replace(/\|/g, '\\|');
 
 /** docs/kinds.md, generated from the catalog (`npm run docs`); a test keeps the committed file current. */
 export function kindsMarkdown(): string {
-  const out: string[] = ['# Node kinds', '', 'Generated from the node catalog (`packages/compiler/src/kinds`); do not edit by hand.', ''];
+  const out: string[] = [
+    '# Node kinds',
+    '',
+    'Generated from the node catalog (`packages/compiler/src/kinds`); do not edit by hand.',
+    '',
+  ];
   for (const cat of CATEGORIES) {
     const kinds = KINDS.filter((k) => k.category === cat);
     if (kinds.length === 0) continue;
@@ -35,12 +40,15 @@ export function kindsMarkdown(): string {
       const meta = [`output: ${sig.output ?? 'none'}`, exact, `source: ${k.source}`].filter(Boolean);
       out.push(meta.map((m) => `- ${text(m)}`).join('\n'), '');
       const sdfInputs = inputPorts(sig).filter((p) => p.type === 'sdf');
-      if (sdfInputs.length) out.push(`Inputs: ${sdfInputs.map((p) => `\`${p.name}\`${p.variadic ? ' (many)' : ''}`).join(', ')}`, '');
+      if (sdfInputs.length)
+        out.push(`Inputs: ${sdfInputs.map((p) => `\`${p.name}\`${p.variadic ? ' (many)' : ''}`).join(', ')}`, '');
       if (k.params.length) {
         out.push('| param | type | default | range | port |', '|---|---|---|---|---|');
         for (const p of k.params) {
           const drivable = p.type === 'float' || p.type === 'vec3' || p.type === 'color';
-          out.push(`| \`${p.name}\` | ${p.type} | ${JSON.stringify(p.default)} | ${text(range(p))} | ${drivable ? 'yes' : ''} |`);
+          out.push(
+            `| \`${p.name}\` | ${p.type} | ${JSON.stringify(p.default)} | ${text(range(p))} | ${drivable ? 'yes' : ''} |`,
+          );
         }
         out.push('');
       }

@@ -14,7 +14,11 @@ export interface SceneEvaluator {
   /** How many primitive distances one evaluation at `p` computes (what the culling bounds let through). */
   primitivesAt(p: Vec3): number;
   /** Sphere-traces a ray; returns the hit distance and node, or null on a miss. */
-  raycast(origin: Vec3, dir: Vec3, options?: { maxSteps?: number; maxDistance?: number; epsilon?: number }): { t: number; node: string | null } | null;
+  raycast(
+    origin: Vec3,
+    dir: Vec3,
+    options?: { maxSteps?: number; maxDistance?: number; epsilon?: number },
+  ): { t: number; node: string | null } | null;
 }
 
 /**
@@ -25,7 +29,10 @@ export interface SceneEvaluator {
  * const ev = createEvaluator(doc);
  * if (ev.ok) console.log(ev.value.distance([0, 2, 0]));
  */
-export function createEvaluator(doc: unknown, time = 0): { ok: true; value: SceneEvaluator } | { ok: false; diagnostics: import('@sdfgraph/graph').Diagnostic[] } {
+export function createEvaluator(
+  doc: unknown,
+  time = 0,
+): { ok: true; value: SceneEvaluator } | { ok: false; diagnostics: import('@sdfgraph/graph').Diagnostic[] } {
   const program = compileProgram(doc, { target: 'snippet' });
   if (!program.result.ok) return { ok: false, diagnostics: program.result.diagnostics };
   const env = envFrom(doc as SceneDocument, time);

@@ -59,7 +59,12 @@ export function findHiddenResults(doc: SceneDocument, options: HiddenResultOptio
   const whole = fieldOf(doc, root.from.node);
   if (!whole) return [];
   if (whole.empty || proveEmpty(whole, budget)) {
-    found.push({ kind: 'empty', node: root.from.node, message: 'Nothing is drawn: the shape connected to the output is empty everywhere (for example an intersection of shapes that do not meet, or a subtraction that removes everything).' });
+    found.push({
+      kind: 'empty',
+      node: root.from.node,
+      message:
+        'Nothing is drawn: the shape connected to the output is empty everywhere (for example an intersection of shapes that do not meet, or a subtraction that removes everything).',
+    });
   }
   for (const id of reachable(doc, doc.output)) {
     const node = doc.nodes.find((n) => n.id === id)!;
@@ -75,12 +80,20 @@ export function findHiddenResults(doc: SceneDocument, options: HiddenResultOptio
     const [na, nb, nn] = [name(ea.from.node), name(eb.from.node), name(id)];
     const push = (kind: HiddenResultKind, message: string) => found.push({ kind, node: id, message });
     if (role === 'union') {
-      if (proveInside(a, b, budget)) push('inside', `${nn}: ${na} lies entirely inside ${nb}, so it adds nothing to the union.`);
-      else if (proveInside(b, a, budget)) push('inside', `${nn}: ${nb} lies entirely inside ${na}, so it adds nothing to the union.`);
+      if (proveInside(a, b, budget))
+        push('inside', `${nn}: ${na} lies entirely inside ${nb}, so it adds nothing to the union.`);
+      else if (proveInside(b, a, budget))
+        push('inside', `${nn}: ${nb} lies entirely inside ${na}, so it adds nothing to the union.`);
     } else if (role === 'subtraction') {
-      if (proveInside(a, b, budget)) push('removesAll', `${nn}: ${na} lies entirely inside ${nb}, so subtracting ${nb} removes all of it.`);
-      else if (proveInside(b, a, budget)) push('hiddenCut', `${nn}: ${nb} lies entirely inside ${na}, so the cut is a hidden hollow and the outside looks unchanged.`);
-      else if (proveDisjoint(a, b, budget)) push('disjoint', `${nn}: ${nb} does not touch ${na}, so nothing is cut away.`);
+      if (proveInside(a, b, budget))
+        push('removesAll', `${nn}: ${na} lies entirely inside ${nb}, so subtracting ${nb} removes all of it.`);
+      else if (proveInside(b, a, budget))
+        push(
+          'hiddenCut',
+          `${nn}: ${nb} lies entirely inside ${na}, so the cut is a hidden hollow and the outside looks unchanged.`,
+        );
+      else if (proveDisjoint(a, b, budget))
+        push('disjoint', `${nn}: ${nb} does not touch ${na}, so nothing is cut away.`);
     } else if (proveDisjoint(a, b, budget)) {
       push('disjoint', `${nn}: ${na} and ${nb} do not meet, so their intersection is empty.`);
     }
@@ -111,7 +124,11 @@ function reachable(doc: SceneDocument, from: string): string[] {
   const todo = [from];
   while (todo.length > 0) {
     const id = todo.pop()!;
-    for (const e of doc.edges) if (e.to.node === id && !seen.has(e.from.node)) seen.add(e.from.node), todo.push(e.from.node);
+    for (const e of doc.edges)
+      if (e.to.node === id && !seen.has(e.from.node)) {
+        seen.add(e.from.node);
+        todo.push(e.from.node);
+      }
   }
   seen.delete(from);
   return [...seen];
@@ -119,7 +136,13 @@ function reachable(doc: SceneDocument, from: string): string[] {
 
 /** The field of the shape node `id` puts out, compiled as if it were connected to the output. */
 function fieldOf(doc: SceneDocument, id: string): Field | null {
-  const sub: SceneDocument = { ...doc, edges: [...doc.edges.filter((e) => e.to.node !== doc.output), { from: { node: id, port: OUTPUT_PORT }, to: { node: doc.output, port: 'shape' } }] };
+  const sub: SceneDocument = {
+    ...doc,
+    edges: [
+      ...doc.edges.filter((e) => e.to.node !== doc.output),
+      { from: { node: id, port: OUTPUT_PORT }, to: { node: doc.output, port: 'shape' } },
+    ],
+  };
   const program = compileProgram(sub, { target: 'snippet' });
   if (!program.result.ok) return null;
   const env = envFrom(sub, 0);
@@ -190,7 +213,14 @@ function proveCells(bound: Sphere, budget: number, test: CellTest): boolean {
     if (t) continue;
     if (cell.depth >= MAX_DEPTH) return false;
     const h = cell.size / 4;
-    for (const dx of [-h, h]) for (const dy of [-h, h]) for (const dz of [-h, h]) cells.push({ p: [cell.p[0] + dx, cell.p[1] + dy, cell.p[2] + dz], size: cell.size / 2, depth: cell.depth + 1 });
+    for (const dx of [-h, h])
+      for (const dy of [-h, h])
+        for (const dz of [-h, h])
+          cells.push({
+            p: [cell.p[0] + dx, cell.p[1] + dy, cell.p[2] + dz],
+            size: cell.size / 2,
+            depth: cell.depth + 1,
+          });
   }
   return true;
 }

@@ -6,7 +6,17 @@ import { describe, expect, it } from 'vitest';
 // The compiler's rooms (docs/architecture.md): each folder holds one layer, and imports point down.
 // A file's room is its first folder under src/; files directly in src/ are the top floor (compile,
 // evaluator, docs, index), except types.ts, the public vocabulary every layer may name.
-const FLOORS: Record<string, number> = { math: 0, generated: 0, 'types.ts': 0, kinds: 1, ir: 2, plan: 3, emit: 4, eval: 4, top: 5 };
+const FLOORS: Record<string, number> = {
+  math: 0,
+  generated: 0,
+  'types.ts': 0,
+  kinds: 1,
+  ir: 2,
+  plan: 3,
+  emit: 4,
+  eval: 4,
+  top: 5,
+};
 /** Packages the library may import (graph <- compiler; nothing above it, no three or React). */
 const ALLOWED_PACKAGES = ['@sdfgraph/graph'];
 
@@ -37,7 +47,8 @@ function layerProblems(files: ReadonlyMap<string, string>): Problem[] {
   for (const [from, text] of files) {
     for (const spec of specifiers(text)) {
       if (!spec.startsWith('.')) {
-        if (!spec.startsWith('node:') && !ALLOWED_PACKAGES.includes(spec)) problems.push({ from, to: spec, why: 'package' });
+        if (!spec.startsWith('node:') && !ALLOWED_PACKAGES.includes(spec))
+          problems.push({ from, to: spec, why: 'package' });
         continue;
       }
       const to = normalize(join(dirname(from), spec)).replace(/\.js$/, '.ts');
@@ -47,7 +58,8 @@ function layerProblems(files: ReadonlyMap<string, string>): Problem[] {
       }
       const [a, b] = [roomOf(from), roomOf(to)];
       if (FLOORS[b]! > FLOORS[a]!) problems.push({ from, to, why: `up: ${a} -> ${b}` });
-      else if (a !== b && FLOORS[b] === FLOORS[a] && a !== 'math' && b !== 'math') problems.push({ from, to, why: `sideways: ${a} -> ${b}` });
+      else if (a !== b && FLOORS[b] === FLOORS[a] && a !== 'math' && b !== 'math')
+        problems.push({ from, to, why: `sideways: ${a} -> ${b}` });
     }
   }
   return problems;
@@ -60,7 +72,8 @@ function librarySources(): Map<string, string> {
       const path = join(dir, e.name);
       if (e.isDirectory()) walk(path);
       // Tests may reach any floor (they drive the whole compiler); the library may not.
-      else if (e.name.endsWith('.ts') && !e.name.endsWith('.test.ts')) files.set(relative(SRC, path).split('\\').join('/'), readFileSync(path, 'utf8'));
+      else if (e.name.endsWith('.ts') && !e.name.endsWith('.test.ts'))
+        files.set(relative(SRC, path).split('\\').join('/'), readFileSync(path, 'utf8'));
     }
   };
   walk(SRC);
@@ -84,7 +97,10 @@ describe("the compiler's layers", () => {
     const files = new Map([
       ['math/trig.ts', "import { planCulling } from '../plan/cullPlan.js';"],
       ['emit/glsl.ts', "import type { Env } from '../plan/env.js';\nimport {\n  evaluateIr,\n} from '../eval/cpu.js';"],
-      ['plan/env.ts', "import { x } from '../../../renderer/src/index.js';\nimport * as THREE from 'three';\nimport { add } from '../math/glslMath.js';"],
+      [
+        'plan/env.ts',
+        "import { x } from '../../../renderer/src/index.js';\nimport * as THREE from 'three';\nimport { add } from '../math/glslMath.js';",
+      ],
     ]);
     expect(layerProblems(files)).toEqual([
       { from: 'math/trig.ts', to: 'plan/cullPlan.ts', why: 'up: math -> plan' },

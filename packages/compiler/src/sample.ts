@@ -1,12 +1,28 @@
-import { defaultParams, type GraphEdge, type GraphNode, type ParamSpec, type ParamValue, type SceneDocument, type Vec3 } from '@sdfgraph/graph';
+import {
+  defaultParams,
+  type GraphEdge,
+  type GraphNode,
+  type ParamSpec,
+  type ParamValue,
+  type SceneDocument,
+  type Vec3,
+} from '@sdfgraph/graph';
 import { getKind, signatureOf } from './kinds/registry.js';
 import type { KindDef } from './kinds/types.js';
 
 /** How far from the defaults the sample's params sit: 0 = defaults, 1 = a varied set. */
 export type SampleVariant = 0 | 1;
 
-const node = (id: string, kind: string, params: Record<string, ParamValue>, x: number, y = 0): GraphNode => ({ id, kind, params, position: { x: x * 220, y: y * 140 } });
-const edge = (from: string, to: string, port: string): GraphEdge => ({ from: { node: from, port: 'out' }, to: { node: to, port } });
+const node = (id: string, kind: string, params: Record<string, ParamValue>, x: number, y = 0): GraphNode => ({
+  id,
+  kind,
+  params,
+  position: { x: x * 220, y: y * 140 },
+});
+const edge = (from: string, to: string, port: string): GraphEdge => ({
+  from: { node: from, port: 'out' },
+  to: { node: to, port },
+});
 
 /** A param value away from its default, still inside its range (for the varied sample). */
 function varied(spec: ParamSpec): ParamValue {
@@ -35,7 +51,8 @@ function varied(spec: ParamSpec): ParamValue {
 export function sampleDocument(kindId: string, variant: SampleVariant = 0): SceneDocument {
   const def = getKind(kindId);
   if (!def) throw new Error(`unknown kind ${kindId}`);
-  const params = (k: KindDef) => (variant === 0 ? defaultParams(signatureOf(k)) : Object.fromEntries(k.params.map((p) => [p.name, varied(p)])));
+  const params = (k: KindDef) =>
+    variant === 0 ? defaultParams(signatureOf(k)) : Object.fromEntries(k.params.map((p) => [p.name, varied(p)]));
   const nodes: GraphNode[] = [];
   const edges: GraphEdge[] = [];
   const out = node('out', 'scene.output', {}, 4);
@@ -61,9 +78,29 @@ export function sampleDocument(kindId: string, variant: SampleVariant = 0): Scen
       edges.push(edge('matA', 'subject', 'a'), edge('matB', 'subject', 'b'), edge('subject', 'out', 'shape'));
       break;
     case 'union':
-      nodes.push(sphere, red, box, move, blue, node('ball', 'sdf.sphere', { radius: 0.3 }, 0, 2), node('lift', 'domain.translate', { offset: [-0.5, 1, 0.2] }, 1, 2), self, out);
-      edges.push(edge('sphere', 'matA', 'shape'), edge('box', 'move', 'shape'), edge('move', 'matB', 'shape'), edge('ball', 'lift', 'shape'));
-      edges.push(edge('matA', 'subject', 'shapes'), edge('matB', 'subject', 'shapes'), edge('lift', 'subject', 'shapes'), edge('subject', 'out', 'shape'));
+      nodes.push(
+        sphere,
+        red,
+        box,
+        move,
+        blue,
+        node('ball', 'sdf.sphere', { radius: 0.3 }, 0, 2),
+        node('lift', 'domain.translate', { offset: [-0.5, 1, 0.2] }, 1, 2),
+        self,
+        out,
+      );
+      edges.push(
+        edge('sphere', 'matA', 'shape'),
+        edge('box', 'move', 'shape'),
+        edge('move', 'matB', 'shape'),
+        edge('ball', 'lift', 'shape'),
+      );
+      edges.push(
+        edge('matA', 'subject', 'shapes'),
+        edge('matB', 'subject', 'shapes'),
+        edge('lift', 'subject', 'shapes'),
+        edge('subject', 'out', 'shape'),
+      );
       break;
     case 'value': {
       // A float drives the sphere's radius (kept positive by adding 1.5); vectors drive an offset; colours a material.

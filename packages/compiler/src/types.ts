@@ -85,7 +85,15 @@ export interface CullStyle {
   lazy: boolean;
 }
 
-export const DEFAULT_CULL_STYLE: CullStyle = { enabled: true, order: 'nearest', fanout: 4, leafGroup: 4, leafCost: 4, boxes: true, lazy: true };
+export const DEFAULT_CULL_STYLE: CullStyle = {
+  enabled: true,
+  order: 'nearest',
+  fanout: 4,
+  leafGroup: 4,
+  leafCost: 4,
+  boxes: true,
+  lazy: true,
+};
 
 export interface CompileOptions {
   target?: Target;
@@ -166,7 +174,11 @@ export interface CompileResult {
   /** Library functions emitted, in order. */
   libraryFunctions: string[];
   /** Builds a full fragment shader around `sceneCode` (`templateUniforms` as in CompileOptions, shadertoy only). */
-  assemble(target: 'webgl1' | 'webgl2' | 'shadertoy', features?: Partial<ShaderFeatures>, templateUniforms?: CompileOptions['templateUniforms']): AssembledShader;
+  assemble(
+    target: 'webgl1' | 'webgl2' | 'shadertoy',
+    features?: Partial<ShaderFeatures>,
+    templateUniforms?: CompileOptions['templateUniforms'],
+  ): AssembledShader;
   /** Computes every uniform for the given document values and time (params may change; structure may not). */
   packUniforms(doc: SceneDocument, time: number): PackedUniforms;
   /**

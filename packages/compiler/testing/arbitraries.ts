@@ -34,10 +34,22 @@ const byRole = (role: KindDef['role']) => KINDS.filter((k) => k.role === role);
 export const treeArb: fc.Arbitrary<Tree> = fc.letrec<{ tree: Tree }>((tie) => ({
   tree: fc.oneof(
     { depthSize: 'small', withCrossShrink: true },
-    fc.constantFrom(...byRole('primitive')).chain((kind) => paramsArb(kind).map((params) => ({ kind, params, children: [] }))),
-    fc.constantFrom(...byRole('domain'), ...byRole('material')).chain((kind) => fc.tuple(paramsArb(kind), tie('tree')).map(([params, c]) => ({ kind, params, children: [c] }))),
-    fc.constantFrom(...byRole('combine')).chain((kind) => fc.tuple(paramsArb(kind), tie('tree'), tie('tree')).map(([params, a, b]) => ({ kind, params, children: [a, b] }))),
-    fc.array(tie('tree'), { minLength: 1, maxLength: 6 }).map((children) => ({ kind: byRole('union')[0], params: {}, children })),
+    fc
+      .constantFrom(...byRole('primitive'))
+      .chain((kind) => paramsArb(kind).map((params) => ({ kind, params, children: [] }))),
+    fc
+      .constantFrom(...byRole('domain'), ...byRole('material'))
+      .chain((kind) => fc.tuple(paramsArb(kind), tie('tree')).map(([params, c]) => ({ kind, params, children: [c] }))),
+    fc
+      .constantFrom(...byRole('combine'))
+      .chain((kind) =>
+        fc
+          .tuple(paramsArb(kind), tie('tree'), tie('tree'))
+          .map(([params, a, b]) => ({ kind, params, children: [a, b] })),
+      ),
+    fc
+      .array(tie('tree'), { minLength: 1, maxLength: 6 })
+      .map((children) => ({ kind: byRole('union')[0], params: {}, children })),
   ),
 })).tree;
 
@@ -48,8 +60,11 @@ export function treeToDocument(tree: Tree): SceneDocument {
   const add = (t: Tree, depth: number): string => {
     const id = `n${nodes.length}`;
     nodes.push({ id, kind: t.kind.id, params: t.params, position: { x: -depth * 200, y: nodes.length * 60 } });
-    const ports = t.kind.role === 'combine' ? ['a', 'b'] : t.kind.role === 'union' ? t.children.map(() => 'shapes') : ['shape'];
-    t.children.forEach((c, i) => edges.push({ from: { node: add(c, depth + 1), port: 'out' }, to: { node: id, port: ports[i] } }));
+    const ports =
+      t.kind.role === 'combine' ? ['a', 'b'] : t.kind.role === 'union' ? t.children.map(() => 'shapes') : ['shape'];
+    t.children.forEach((c, i) =>
+      edges.push({ from: { node: add(c, depth + 1), port: 'out' }, to: { node: id, port: ports[i] } }),
+    );
     return id;
   };
   nodes.push({ id: 'out', kind: 'scene.output', params: {}, position: { x: 200, y: 0 } });

@@ -22,7 +22,8 @@ const asFile = (doc: SceneDocument) => {
   const r = parseDocument(serializeDocument(doc), catalog);
   return r.ok ? [] : r.errors.map((d) => [d.path, d.message]);
 };
-const asEdit = (doc: SceneDocument, touched: string[] = []) => checkEdit(doc, catalog, touched).map((d) => [d.path, d.message]);
+const asEdit = (doc: SceneDocument, touched: string[] = []) =>
+  checkEdit(doc, catalog, touched).map((d) => [d.path, d.message]);
 
 describe('checkEdit', () => {
   it('refuses a render option out of the format range, with the message a file gets', () => {
@@ -36,7 +37,10 @@ describe('checkEdit', () => {
   });
 
   it('refuses a camera too far out (the view after about 28 wheel ticks)', () => {
-    const doc = { ...base(), camera: { eye: [7_900_000, 1, 1] as [number, number, number], target: [0, 0, 0] as [number, number, number] } };
+    const doc = {
+      ...base(),
+      camera: { eye: [7_900_000, 1, 1] as [number, number, number], target: [0, 0, 0] as [number, number, number] },
+    };
     expect(asEdit(doc)).toEqual([['camera.eye[0]', 'camera.eye[0] must be between -1000000 and 1000000.']]);
     expect(asEdit(doc)).toEqual(asFile(doc));
   });

@@ -34,8 +34,12 @@ describe('parseDocument on hostile files', () => {
     expect(parseDocument(atLimit, catalog).ok).toBe(true);
     expect(firstError(parseDocument(`${atLimit} `, catalog))?.code).toBe('too-large');
     // 2.2 million "é" are fewer than 4 M characters but 4.4 MB of UTF-8
-    expect(firstError(parseDocument(JSON.stringify({ ...doc(), name: 'é'.repeat(2_200_000) }), catalog))?.code).toBe('too-large');
-    expect(firstError(parseDocument(JSON.stringify({ ...doc(), name: '🌀'.repeat(1_100_000) }), catalog))?.code).toBe('too-large');
+    expect(firstError(parseDocument(JSON.stringify({ ...doc(), name: 'é'.repeat(2_200_000) }), catalog))?.code).toBe(
+      'too-large',
+    );
+    expect(firstError(parseDocument(JSON.stringify({ ...doc(), name: '🌀'.repeat(1_100_000) }), catalog))?.code).toBe(
+      'too-large',
+    );
   });
 
   it('reads a 4 MB file of one array quickly and without a path per element', () => {
@@ -81,15 +85,24 @@ describe('parseDocument on hostile files', () => {
   it('finds a prototype key deep in a large array, with its path', () => {
     const items = Array.from({ length: 100_000 }, () => ({ a: [1, 2] }));
     const text = JSON.stringify({ ...doc(), extra: items }).replace('{"a":[1,2]}]', '{"a":[1,{"__proto__":0}]}]');
-    expect(firstError(parseDocument(text, catalog))).toMatchObject({ code: 'forbidden-key', path: 'extra[99999].a[1].__proto__' });
+    expect(firstError(parseDocument(text, catalog))).toMatchObject({
+      code: 'forbidden-key',
+      path: 'extra[99999].a[1].__proto__',
+    });
     const shared = { a: 1 };
     const code = { ...doc(), extra: [shared, shared, JSON.parse('{"deep":{"constructor":1}}')] };
-    expect(loadDocument(code, catalog)).toMatchObject({ ok: false, errors: [{ code: 'forbidden-key', path: 'extra[2].deep.constructor' }] });
+    expect(loadDocument(code, catalog)).toMatchObject({
+      ok: false,
+      errors: [{ code: 'forbidden-key', path: 'extra[2].deep.constructor' }],
+    });
   });
 
   it('writes prototype-key paths unambiguously, whatever the keys on the way', () => {
     const text = JSON.stringify(doc()).replace('"output"', '"render":{"a b":{"__proto__":1}},"output"');
-    expect(firstError(parseDocument(text, catalog))).toMatchObject({ code: 'forbidden-key', path: 'render["a b"].__proto__' });
+    expect(firstError(parseDocument(text, catalog))).toMatchObject({
+      code: 'forbidden-key',
+      path: 'render["a b"].__proto__',
+    });
   });
 });
 
@@ -105,7 +118,15 @@ describe('loadDocument on values built in code', () => {
   });
 
   it('reports a throwing getter as unreadable', () => {
-    const hostile = Object.defineProperty(doc(), 'format', { enumerable: true, get: () => { throw new Error('no'); } });
-    expect(loadDocument(hostile, catalog)).toMatchObject({ ok: false, errors: [{ code: 'unreadable', path: '(document)' }] });
+    const hostile = Object.defineProperty(doc(), 'format', {
+      enumerable: true,
+      get: () => {
+        throw new Error('no');
+      },
+    });
+    expect(loadDocument(hostile, catalog)).toMatchObject({
+      ok: false,
+      errors: [{ code: 'unreadable', path: '(document)' }],
+    });
   });
 });

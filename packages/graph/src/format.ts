@@ -5,7 +5,10 @@ import type { Catalog } from './signature.js';
 import type { Diagnostic, Result, SceneDocument } from './types.js';
 import { unreadable, validateGraph } from './validate.js';
 
-const fail = (code: string, path: string, message: string): Result<never> => ({ ok: false, errors: [{ severity: 'error', code, path, message }] });
+const fail = (code: string, path: string, message: string): Result<never> => ({
+  ok: false,
+  errors: [{ severity: 'error', code, path, message }],
+});
 
 /**
  * Reads a scene file: size limit (in UTF-8 bytes, checked before anything else), strict UTF-8, an
@@ -15,11 +18,13 @@ const fail = (code: string, path: string, message: string): Result<never> => ({ 
 export function parseDocument(input: string | Uint8Array, catalog: Catalog): Result<SceneDocument> {
   let text: string;
   if (typeof input === 'string') {
-    if (utf8Length(input, LIMITS.fileBytes) > LIMITS.fileBytes) return fail('too-large', '(file)', `The file is larger than ${LIMITS.fileBytes / 1024 / 1024} MB.`);
+    if (utf8Length(input, LIMITS.fileBytes) > LIMITS.fileBytes)
+      return fail('too-large', '(file)', `The file is larger than ${LIMITS.fileBytes / 1024 / 1024} MB.`);
     // TextDecoder drops a byte order mark from bytes; text read by other means may still start with one.
     text = input.charCodeAt(0) === 0xfeff ? input.slice(1) : input;
   } else {
-    if (input.byteLength > LIMITS.fileBytes) return fail('too-large', '(file)', `The file is larger than ${LIMITS.fileBytes / 1024 / 1024} MB.`);
+    if (input.byteLength > LIMITS.fileBytes)
+      return fail('too-large', '(file)', `The file is larger than ${LIMITS.fileBytes / 1024 / 1024} MB.`);
     try {
       text = new TextDecoder('utf-8', { fatal: true }).decode(input);
     } catch {
@@ -27,7 +32,11 @@ export function parseDocument(input: string | Uint8Array, catalog: Catalog): Res
     }
   }
   if (holdsMoreContainers(text, MAX_CONTAINERS)) {
-    return fail('too-complex', '(file)', `The file holds more than ${MAX_CONTAINERS} lists and objects, more than any valid scene can hold.`);
+    return fail(
+      'too-complex',
+      '(file)',
+      `The file holds more than ${MAX_CONTAINERS} lists and objects, more than any valid scene can hold.`,
+    );
   }
   let raw: unknown;
   try {
@@ -50,7 +59,8 @@ function holdsMoreContainers(text: string, limit: number): boolean {
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
     if (inString) {
-      if (c === 0x5c) i++; // a backslash escapes the next character, a quote included
+      if (c === 0x5c)
+        i++; // a backslash escapes the next character, a quote included
       else if (c === 0x22) inString = false;
     } else if (c === 0x22) {
       inString = true;
@@ -63,8 +73,11 @@ function holdsMoreContainers(text: string, limit: number): boolean {
 
 /** The engine's JSON error quotes the file: escape its newlines, control characters and byte order marks. */
 const printable = (message: string): string =>
-  // eslint-disable-next-line no-control-regex -- control characters are what gets escaped
-  message.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029\ufeff]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
+  message.replace(
+    // eslint-disable-next-line no-control-regex -- control characters are what gets escaped
+    /[\u0000-\u001f\u007f-\u009f\u2028\u2029\ufeff]/g,
+    (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`,
+  );
 
 /** The UTF-8 size of `text`, counted only as far as `limit` (a string of n code units takes n to 3n bytes). */
 function utf8Length(text: string, limit: number): number {
@@ -86,7 +99,8 @@ export function loadDocument(raw: unknown, catalog: Catalog): Result<SceneDocume
 
 /** loadDocument; `tree` when the value is fresh from JSON.parse (no object in it is shared). */
 function loadValue(raw: unknown, catalog: Catalog, tree: boolean): Result<SceneDocument> {
-  if (raw === null || typeof raw !== 'object' || Array.isArray(raw)) return fail('not-object', '(document)', 'A scene file must hold a JSON object.');
+  if (raw === null || typeof raw !== 'object' || Array.isArray(raw))
+    return fail('not-object', '(document)', 'A scene file must hold a JSON object.');
   let migrated: ReturnType<typeof migrateDocument>;
   try {
     // Over-long lists fail validation at once; walking all of their keys first would take seconds.
@@ -94,7 +108,8 @@ function loadValue(raw: unknown, catalog: Catalog, tree: boolean): Result<SceneD
     const forbidden = refused ? null : findForbiddenKey(raw, tree);
     if (forbidden) return fail('forbidden-key', forbidden, `The key at ${forbidden} is not allowed in a scene file.`);
     const obj = raw as Record<string, unknown>;
-    if (obj.format !== 'sdfgraph') return fail('not-sdfgraph', 'format', 'This is not an sdfgraph scene (the "format" field must be "sdfgraph").');
+    if (obj.format !== 'sdfgraph')
+      return fail('not-sdfgraph', 'format', 'This is not an sdfgraph scene (the "format" field must be "sdfgraph").');
     migrated = migrateDocument(obj);
   } catch (e) {
     return unreadable(e);
@@ -204,8 +219,11 @@ function pathTo(root: unknown, holder: object): string {
       return segments.reverse().reduce<string>((path, segment) => appendPath(path, segment), '');
     }
     const record = value as Record<string | number, unknown>;
-    if (isDenseArray(value)) for (let i = 0; i < value.length; i++) stack.push({ value: value[i] as object, parent: visit, key: i });
-    else for (const key of Object.keys(value)) stack.push({ value: record[key] as object, parent: visit, key: Array.isArray(value) ? Number(key) : key });
+    if (isDenseArray(value))
+      for (let i = 0; i < value.length; i++) stack.push({ value: value[i] as object, parent: visit, key: i });
+    else
+      for (const key of Object.keys(value))
+        stack.push({ value: record[key] as object, parent: visit, key: Array.isArray(value) ? Number(key) : key });
   }
   return '(document)';
 }

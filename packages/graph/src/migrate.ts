@@ -23,7 +23,15 @@ export function migrateDocument(
 ): { ok: true; doc: Record<string, unknown> } | { ok: false; error: Diagnostic } {
   const version = doc.version;
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) {
-    return { ok: false, error: { severity: 'error', code: 'bad-version', path: 'version', message: 'The file has no valid format version (expected a whole number such as 1).' } };
+    return {
+      ok: false,
+      error: {
+        severity: 'error',
+        code: 'bad-version',
+        path: 'version',
+        message: 'The file has no valid format version (expected a whole number such as 1).',
+      },
+    };
   }
   if (version > target) {
     return {
@@ -40,7 +48,15 @@ export function migrateDocument(
   for (let v = version; v < target; v++) {
     const step = migrations[v];
     if (!step) {
-      return { ok: false, error: { severity: 'error', code: 'no-migration', path: 'version', message: `No migration from format version ${v} to ${v + 1} exists.` } };
+      return {
+        ok: false,
+        error: {
+          severity: 'error',
+          code: 'no-migration',
+          path: 'version',
+          message: `No migration from format version ${v} to ${v + 1} exists.`,
+        },
+      };
     }
     current = { ...step(current), version: v + 1 };
   }

@@ -55,13 +55,20 @@ describe('graph operations', () => {
     d = must(addNode(d, catalog, 'op.union', { x: 0, y: 0 })).doc;
     d = must(addNode(d, catalog, 'sdf.sphere', { x: 0, y: 0 })).doc;
     d = must(addNode(d, catalog, 'sdf.sphere', { x: 0, y: 0 })).doc;
-    expect(canConnect(d, catalog, { node: 'number1', port: 'out' }, { node: 'union1', port: 'a' })).toBe('Number outputs float, but input "a" of Union takes sdf.');
+    expect(canConnect(d, catalog, { node: 'number1', port: 'out' }, { node: 'union1', port: 'a' })).toBe(
+      'Number outputs float, but input "a" of Union takes sdf.',
+    );
     expect(canConnect(d, catalog, { node: 'number1', port: 'out' }, { node: 'sphere1', port: 'radius' })).toBeNull();
     d = must(connect(d, catalog, { node: 'union1', port: 'out' }, { node: 'union2', port: 'a' })).doc;
-    expect(connect(d, catalog, { node: 'union2', port: 'out' }, { node: 'union1', port: 'a' })).toEqual({ ok: false, reason: 'That connection would make a cycle.' });
+    expect(connect(d, catalog, { node: 'union2', port: 'out' }, { node: 'union1', port: 'a' })).toEqual({
+      ok: false,
+      reason: 'That connection would make a cycle.',
+    });
     d = must(connect(d, catalog, { node: 'sphere1', port: 'out' }, { node: 'union1', port: 'b' })).doc;
     d = must(connect(d, catalog, { node: 'sphere2', port: 'out' }, { node: 'union1', port: 'b' })).doc;
-    expect(d.edges.filter((e) => e.to.node === 'union1' && e.to.port === 'b').map((e) => e.from.node)).toEqual(['sphere2']);
+    expect(d.edges.filter((e) => e.to.node === 'union1' && e.to.port === 'b').map((e) => e.from.node)).toEqual([
+      'sphere2',
+    ]);
     d = must(disconnect(d, d.edges[0])).doc;
     expect(d.edges).toHaveLength(1);
   });
@@ -69,13 +76,17 @@ describe('graph operations', () => {
   it('variadic inputs take many edges in order', () => {
     let d = must(addNode(empty(), catalog, 'op.unionN', { x: 0, y: 0 })).doc;
     for (let i = 0; i < 3; i++) d = must(addNode(d, catalog, 'sdf.sphere', { x: 0, y: 0 })).doc;
-    for (const id of ['sphere3', 'sphere1', 'sphere2']) d = must(connect(d, catalog, { node: id, port: 'out' }, { node: 'unionN1', port: 'shapes' })).doc;
+    for (const id of ['sphere3', 'sphere1', 'sphere2'])
+      d = must(connect(d, catalog, { node: id, port: 'out' }, { node: 'unionN1', port: 'shapes' })).doc;
     expect(d.edges.map((e) => e.from.node)).toEqual(['sphere3', 'sphere1', 'sphere2']);
   });
 
   it('setParam checks the spec; removeNodes drops edges and keeps the output', () => {
     const d = must(addNode(empty(), catalog, 'sdf.sphere', { x: 0, y: 0 })).doc;
-    expect(setParam(d, catalog, 'sphere1', 'radius', 1000)).toEqual({ ok: false, reason: 'radius must be between 0.001 and 100 (got 1000).' });
+    expect(setParam(d, catalog, 'sphere1', 'radius', 1000)).toEqual({
+      ok: false,
+      reason: 'radius must be between 0.001 and 100 (got 1000).',
+    });
     expect(must(setParam(d, catalog, 'sphere1', 'radius', 2)).doc.nodes[1].params.radius).toBe(2);
     const c = must(connect(d, catalog, { node: 'sphere1', port: 'out' }, { node: 'out', port: 'shape' })).doc;
     const r = must(removeNodes(c, ['sphere1', 'out'])).doc;

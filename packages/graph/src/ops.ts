@@ -1,7 +1,15 @@
 import { LIMITS } from './limits.js';
 import { defaultParams, inputPorts, OUTPUT_PORT, type Catalog } from './signature.js';
 import { topoSort } from './topoSort.js';
-import type { CameraSettings, GraphEdge, GraphNode, ParamValue, PortRef, RenderSettings, SceneDocument } from './types.js';
+import type {
+  CameraSettings,
+  GraphEdge,
+  GraphNode,
+  ParamValue,
+  PortRef,
+  RenderSettings,
+  SceneDocument,
+} from './types.js';
 import { checkParam } from './validate.js';
 
 /**
@@ -18,7 +26,13 @@ export function freshId(doc: SceneDocument, kind: string): string {
 }
 
 /** Adds a node of `kind` with default params at `position`. */
-export function addNode(doc: SceneDocument, catalog: Catalog, kind: string, position: { x: number; y: number }, id = freshId(doc, kind)): OpResult {
+export function addNode(
+  doc: SceneDocument,
+  catalog: Catalog,
+  kind: string,
+  position: { x: number; y: number },
+  id = freshId(doc, kind),
+): OpResult {
   const sig = catalog.get(kind);
   if (!sig) return { ok: false, reason: `Unknown node kind "${kind}".` };
   if (doc.nodes.some((n) => n.id === id)) return { ok: false, reason: `A node with id "${id}" already exists.` };
@@ -51,9 +65,13 @@ export function canConnect(doc: SceneDocument, catalog: Catalog, from: PortRef, 
   if (from.port !== OUTPUT_PORT || sa.output === null) return `${sa.title} has no output "${from.port}".`;
   const port = inputPorts(sb).find((p) => p.name === to.port);
   if (!port) return `${sb.title} has no input "${to.port}".`;
-  if (port.type !== sa.output) return `${sa.title} outputs ${sa.output}, but input "${port.name}" of ${sb.title} takes ${port.type}.`;
+  if (port.type !== sa.output)
+    return `${sa.title} outputs ${sa.output}, but input "${port.name}" of ${sb.title} takes ${port.type}.`;
   if (reaches(doc, b.id, a.id)) return 'That connection would make a cycle.';
-  if (!port.variadic && doc.edges.some((e) => e.to.node === to.node && e.to.port === to.port && e.from.node !== from.node)) {
+  if (
+    !port.variadic &&
+    doc.edges.some((e) => e.to.node === to.node && e.to.port === to.port && e.from.node !== from.node)
+  ) {
     return `Input "${port.name}" already has a connection; disconnect it first.`;
   }
   if (doc.edges.some((e) => sameEdge(e, { from, to }))) return 'These ports are already connected.';
@@ -66,8 +84,12 @@ export function canConnect(doc: SceneDocument, catalog: Catalog, from: PortRef, 
  */
 export function connect(doc: SceneDocument, catalog: Catalog, from: PortRef, to: PortRef): OpResult {
   const target = doc.nodes.find((n) => n.id === to.node);
-  const port = target && catalog.get(target.kind) ? inputPorts(catalog.get(target.kind)!).find((p) => p.name === to.port) : undefined;
-  const kept = port && !port.variadic ? doc.edges.filter((e) => !(e.to.node === to.node && e.to.port === to.port)) : doc.edges;
+  const port =
+    target && catalog.get(target.kind)
+      ? inputPorts(catalog.get(target.kind)!).find((p) => p.name === to.port)
+      : undefined;
+  const kept =
+    port && !port.variadic ? doc.edges.filter((e) => !(e.to.node === to.node && e.to.port === to.port)) : doc.edges;
   const reason = canConnect({ ...doc, edges: kept }, catalog, from, to);
   if (reason) return { ok: false, reason };
   return { ok: true, doc: { ...doc, edges: [...kept, { from: { ...from }, to: { ...to } }] } };
@@ -79,19 +101,34 @@ export function disconnect(doc: SceneDocument, edge: GraphEdge): OpResult {
 }
 
 /** Sets one param after checking it against the kind's spec. */
-export function setParam(doc: SceneDocument, catalog: Catalog, nodeId: string, name: string, value: ParamValue): OpResult {
+export function setParam(
+  doc: SceneDocument,
+  catalog: Catalog,
+  nodeId: string,
+  name: string,
+  value: ParamValue,
+): OpResult {
   const node = doc.nodes.find((n) => n.id === nodeId);
   if (!node) return { ok: false, reason: `No node "${nodeId}".` };
   const spec = catalog.get(node.kind)?.params.find((p) => p.name === name);
   if (!spec) return { ok: false, reason: `Node "${nodeId}" has no param "${name}".` };
   const problem = checkParam(spec, value);
   if (problem) return { ok: false, reason: `${name} ${problem}.` };
-  return { ok: true, doc: { ...doc, nodes: doc.nodes.map((n) => (n.id === nodeId ? { ...n, params: { ...n.params, [name]: value } } : n)) } };
+  return {
+    ok: true,
+    doc: {
+      ...doc,
+      nodes: doc.nodes.map((n) => (n.id === nodeId ? { ...n, params: { ...n.params, [name]: value } } : n)),
+    },
+  };
 }
 
 /** Moves nodes (editor positions only). */
 export function moveNodes(doc: SceneDocument, positions: ReadonlyMap<string, { x: number; y: number }>): SceneDocument {
-  return { ...doc, nodes: doc.nodes.map((n) => (positions.has(n.id) ? { ...n, position: { ...positions.get(n.id)! } } : n)) };
+  return {
+    ...doc,
+    nodes: doc.nodes.map((n) => (positions.has(n.id) ? { ...n, position: { ...positions.get(n.id)! } } : n)),
+  };
 }
 
 /**
@@ -135,11 +172,16 @@ export function clearRenderOptions(doc: SceneDocument): SceneDocument {
 
 /** Node ids in dependency order (inputs before the nodes that use them). */
 export function topologicalOrder(doc: SceneDocument): string[] {
-  return topoSort(doc.nodes.map((n) => n.id), doc.edges).order;
+  return topoSort(
+    doc.nodes.map((n) => n.id),
+    doc.edges,
+  ).order;
 }
 
 function sameEdge(a: GraphEdge, b: GraphEdge): boolean {
-  return a.from.node === b.from.node && a.from.port === b.from.port && a.to.node === b.to.node && a.to.port === b.to.port;
+  return (
+    a.from.node === b.from.node && a.from.port === b.from.port && a.to.node === b.to.node && a.to.port === b.to.port
+  );
 }
 
 /** True when `to` can be reached from `from` by following edges forward. */

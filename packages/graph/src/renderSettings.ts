@@ -84,7 +84,8 @@ function shown(input: unknown): string {
   return ` (found ${input === null ? 'null' : Array.isArray(input) ? 'a list' : typeof input === 'object' ? 'an object' : typeof input})`;
 }
 
-const list = (items: readonly string[]): string => (items.length < 2 ? items.join('') : `${items.slice(0, -1).join(', ')} or ${items[items.length - 1]}`);
+const list = (items: readonly string[]): string =>
+  items.length < 2 ? items.join('') : `${items.slice(0, -1).join(', ')} or ${items[items.length - 1]}`;
 
 /** The zod schema of one option; each message says what is allowed and what was found. */
 function optionSchema(spec: RenderSettingSpec): z.ZodType {
@@ -93,7 +94,10 @@ function optionSchema(spec: RenderSettingSpec): z.ZodType {
     case 'bool':
       return z.boolean(must('true or false'));
     case 'enum':
-      return z.enum(spec.options as [string, ...string[]], must(`one of ${spec.options.map((o) => `"${o}"`).join(', ')}`));
+      return z.enum(
+        spec.options as [string, ...string[]],
+        must(`one of ${spec.options.map((o) => `"${o}"`).join(', ')}`),
+      );
     case 'float':
     case 'int': {
       if (spec.choices) return z.literal(spec.choices as number[], must(list(spec.choices.map(String))));
@@ -122,7 +126,8 @@ export const renderSettingsSchema = z.strictObject(renderShape());
 
 function renderShape(): Record<RenderSettingKey, z.ZodOptional> {
   const shape = {} as Record<RenderSettingKey, z.ZodOptional>;
-  for (const key of Object.keys(RENDER_SETTINGS) as RenderSettingKey[]) shape[key] = optionSchema(RENDER_SETTINGS[key]).optional();
+  for (const key of Object.keys(RENDER_SETTINGS) as RenderSettingKey[])
+    shape[key] = optionSchema(RENDER_SETTINGS[key]).optional();
   return shape;
 }
 
@@ -150,7 +155,8 @@ function editDistance(a: string, b: string): number {
   let row = Array.from({ length: b.length + 1 }, (_, j) => j);
   for (let i = 1; i <= a.length; i++) {
     const next = [i];
-    for (let j = 1; j <= b.length; j++) next[j] = Math.min(row[j] + 1, next[j - 1] + 1, row[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+    for (let j = 1; j <= b.length; j++)
+      next[j] = Math.min(row[j] + 1, next[j - 1] + 1, row[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
     row = next;
   }
   return row[b.length];

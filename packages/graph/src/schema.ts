@@ -14,8 +14,17 @@ const NAME = /^[a-z][A-Za-z0-9]*$/;
 const COLOUR = /^#[0-9a-fA-F]{6}$/;
 
 const finite = z
-  .number({ error: (iss) => (typeof iss.input === 'number' ? 'must be a finite number (not NaN or Infinity)' : iss.input === undefined ? 'is missing' : 'must be a number') })
-  .refine((n) => Math.abs(n) <= LIMITS.maxAbsNumber, { message: `must be between -${LIMITS.maxAbsNumber} and ${LIMITS.maxAbsNumber}` });
+  .number({
+    error: (iss) =>
+      typeof iss.input === 'number'
+        ? 'must be a finite number (not NaN or Infinity)'
+        : iss.input === undefined
+          ? 'is missing'
+          : 'must be a number',
+  })
+  .refine((n) => Math.abs(n) <= LIMITS.maxAbsNumber, {
+    message: `must be between -${LIMITS.maxAbsNumber} and ${LIMITS.maxAbsNumber}`,
+  });
 
 const vec3 = z.tuple([finite, finite, finite], { error: 'must be a list of three numbers [x, y, z]' });
 
@@ -42,16 +51,16 @@ export const paramValueSchema = z.union([finite, z.boolean(), z.string().max(LIM
 
 export const nodeSchema = z.strictObject({
   id: identifier,
-  kind: z.string().min(1, 'must not be empty').max(LIMITS.kindLength, `must be at most ${LIMITS.kindLength} characters`),
-  params: z
-    .record(name, paramValueSchema)
-    .refine((r) => Object.keys(r).length <= LIMITS.paramsPerNode, { message: `may have at most ${LIMITS.paramsPerNode} params` }),
+  kind: z
+    .string()
+    .min(1, 'must not be empty')
+    .max(LIMITS.kindLength, `must be at most ${LIMITS.kindLength} characters`),
+  params: z.record(name, paramValueSchema).refine((r) => Object.keys(r).length <= LIMITS.paramsPerNode, {
+    message: `may have at most ${LIMITS.paramsPerNode} params`,
+  }),
   position: z.strictObject({ x: finite, y: finite }),
   label: z.string().max(LIMITS.labelLength, `must be at most ${LIMITS.labelLength} characters`).optional(),
-  color: z
-    .string()
-    .regex(COLOUR, 'must be a colour like "#ff8800"')
-    .optional(),
+  color: z.string().regex(COLOUR, 'must be a colour like "#ff8800"').optional(),
 });
 
 const portRef = z.strictObject({
@@ -71,8 +80,10 @@ export const cameraSchema = z.strictObject({
   fov: finite.refine((n) => n >= 10 && n <= 120, { message: 'must be between 10 and 120 degrees' }).optional(),
 });
 
-const nodeList = <T extends z.ZodType>(item: T) => z.array(item).max(LIMITS.nodes, `may hold at most ${LIMITS.nodes} nodes`);
-const edgeList = <T extends z.ZodType>(item: T) => z.array(item).max(LIMITS.edges, `may hold at most ${LIMITS.edges} edges`);
+const nodeList = <T extends z.ZodType>(item: T) =>
+  z.array(item).max(LIMITS.nodes, `may hold at most ${LIMITS.nodes} nodes`);
+const edgeList = <T extends z.ZodType>(item: T) =>
+  z.array(item).max(LIMITS.edges, `may hold at most ${LIMITS.edges} edges`);
 
 export const documentSchema = z.strictObject({
   format: z.literal('sdfgraph', { error: 'must be "sdfgraph"' }),
@@ -89,7 +100,10 @@ export const documentSchema = z.strictObject({
  * `documentSchema` with the node and edge elements left unchecked, so `validateGraph` can check the
  * elements one by one and stop once it has enough diagnostics (zod would build every issue first).
  */
-export const documentShellSchema = documentSchema.extend({ nodes: nodeList(z.unknown()), edges: edgeList(z.unknown()) });
+export const documentShellSchema = documentSchema.extend({
+  nodes: nodeList(z.unknown()),
+  edges: edgeList(z.unknown()),
+});
 
 /** The JSON Schema (draft 2020-12) of the document, generated from the zod schema. */
 export function documentJsonSchema(): Record<string, unknown> {
@@ -112,8 +126,10 @@ const isRecord = (v: unknown): v is Record<string, unknown> => {
   const proto = Object.getPrototypeOf(v);
   return proto === Object.prototype || proto === null;
 };
-const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= LIMITS.maxAbsNumber;
-const isIdentifier = (v: unknown): v is string => typeof v === 'string' && v.length >= 1 && v.length <= LIMITS.idLength && IDENTIFIER.test(v);
+const isFiniteNumber = (v: unknown): v is number =>
+  typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= LIMITS.maxAbsNumber;
+const isIdentifier = (v: unknown): v is string =>
+  typeof v === 'string' && v.length >= 1 && v.length <= LIMITS.idLength && IDENTIFIER.test(v);
 // (A key holding undefined, which JSON cannot write, is left to zod too.)
 const hasOnly = (v: Record<string, unknown>, keys: ReadonlySet<string>) =>
   Object.keys(v).every((k) => keys.has(k) && v[k] !== undefined) && Object.getOwnPropertySymbols(v).length === 0;
@@ -121,7 +137,8 @@ const hasOnly = (v: Record<string, unknown>, keys: ReadonlySet<string>) =>
 function plainParamValue(v: unknown): z.infer<typeof paramValueSchema> | undefined {
   if (typeof v === 'boolean' || isFiniteNumber(v)) return v;
   if (typeof v === 'string') return v.length <= LIMITS.kindLength ? v : undefined;
-  if (Array.isArray(v) && v.length === 3 && isFiniteNumber(v[0]) && isFiniteNumber(v[1]) && isFiniteNumber(v[2])) return [v[0], v[1], v[2]];
+  if (Array.isArray(v) && v.length === 3 && isFiniteNumber(v[0]) && isFiniteNumber(v[1]) && isFiniteNumber(v[2]))
+    return [v[0], v[1], v[2]];
   return undefined;
 }
 

@@ -44,7 +44,9 @@ describe('validateGraph', () => {
     expect(r.ok).toBe(false);
     if (r.ok) return;
     const byCode = Object.fromEntries(r.errors.map((e) => [e.code, e]));
-    expect(Object.keys(byCode).sort()).toEqual(['bad-param', 'dangling-edge', 'missing-param', 'multiple-edges', 'unknown-kind', 'unknown-param'].sort());
+    expect(Object.keys(byCode).sort()).toEqual(
+      ['bad-param', 'dangling-edge', 'missing-param', 'multiple-edges', 'unknown-kind', 'unknown-param'].sort(),
+    );
     expect(byCode['bad-param']).toMatchObject({ path: 'nodes[0].params.radius', nodeId: 's' });
     expect(byCode['bad-param'].message).toContain('between 0.001 and 100');
     expect(byCode['unknown-kind'].message).toBe('Node "x" has unknown kind "sdf.nope".');
@@ -52,13 +54,17 @@ describe('validateGraph', () => {
   });
 
   it('rejects non-finite and huge numbers with the JSON path', () => {
-    const doc = base() as unknown as { nodes: { params: Record<string, unknown>; position: Record<string, unknown> }[] };
+    const doc = base() as unknown as {
+      nodes: { params: Record<string, unknown>; position: Record<string, unknown> }[];
+    };
     doc.nodes[0].params.radius = Number.NaN;
     doc.nodes[1].position.x = 1e300;
     const r = validateGraph(doc, catalog);
     expect(r.ok).toBe(false);
     if (r.ok) return;
-    expect(r.errors.map((e) => e.path)).toEqual(expect.arrayContaining(['nodes[0].params.radius', 'nodes[1].position.x']));
+    expect(r.errors.map((e) => e.path)).toEqual(
+      expect.arrayContaining(['nodes[0].params.radius', 'nodes[1].position.x']),
+    );
     expect(r.errors.find((e) => e.path === 'nodes[0].params.radius')!.message).toContain('finite');
     expect(r.errors[0].nodeId).toBe('s');
   });
@@ -84,7 +90,12 @@ describe('validateGraph', () => {
 
   it('checks value types per param kind', () => {
     const doc = base();
-    doc.nodes.push({ id: 'm', kind: 'fractal.menger', params: { iterations: 2.5, mode: 'c', flag: 1 as never }, position: { x: 0, y: 0 } });
+    doc.nodes.push({
+      id: 'm',
+      kind: 'fractal.menger',
+      params: { iterations: 2.5, mode: 'c', flag: 1 as never },
+      position: { x: 0, y: 0 },
+    });
     const r = validateGraph(doc, catalog);
     expect(r.ok).toBe(false);
     if (r.ok) return;
@@ -98,7 +109,15 @@ describe('validateGraph', () => {
     const doc = base();
     doc.nodes[0].label = 'x'.repeat(201);
     expect(codes(doc)).toEqual(['schema']);
-    const many = { ...base(), nodes: Array.from({ length: 5001 }, (_, i) => ({ id: `n${i}`, kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } })) };
+    const many = {
+      ...base(),
+      nodes: Array.from({ length: 5001 }, (_, i) => ({
+        id: `n${i}`,
+        kind: 'sdf.sphere',
+        params: { radius: 1 },
+        position: { x: 0, y: 0 },
+      })),
+    };
     const r = validateGraph(many, catalog);
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.errors[0].message).toContain('at most 5000 nodes');
@@ -139,7 +158,10 @@ describe('parseDocument', () => {
 
 describe('migrateDocument', () => {
   it('applies each step in order and stamps the version', () => {
-    const steps = { 1: (d: Record<string, unknown>) => ({ ...d, a: 1 }), 2: (d: Record<string, unknown>) => ({ ...d, b: (d.a as number) + 1 }) };
+    const steps = {
+      1: (d: Record<string, unknown>) => ({ ...d, a: 1 }),
+      2: (d: Record<string, unknown>) => ({ ...d, b: (d.a as number) + 1 }),
+    };
     const r = migrateDocument({ version: 1 }, steps, 3);
     expect(r).toEqual({ ok: true, doc: { version: 3, a: 1, b: 2 } });
   });
@@ -151,15 +173,24 @@ describe('migrateDocument', () => {
 });
 
 describe('validateGraph on hostile documents', () => {
-  const edge = (from: string, to: string, port: string) => ({ from: { node: from, port: 'out' }, to: { node: to, port } });
+  const edge = (from: string, to: string, port: string) => ({
+    from: { node: from, port: 'out' },
+    to: { node: to, port },
+  });
   const errorsOf = (input: unknown) => {
     const r = validateGraph(input, catalog);
     return r.ok ? [] : r.errors;
   };
 
   it('caps the diagnostics and says so', () => {
-    const semantic = errorsOf({ ...base(), edges: Array.from({ length: 20000 }, (_, i) => edge(`ghost${i}`, 'u', 'a')) });
-    const broken = errorsOf({ ...base(), edges: Array.from({ length: 20000 }, () => ({ from: 1, to: { node: '', port: 'X' } })) });
+    const semantic = errorsOf({
+      ...base(),
+      edges: Array.from({ length: 20000 }, (_, i) => edge(`ghost${i}`, 'u', 'a')),
+    });
+    const broken = errorsOf({
+      ...base(),
+      edges: Array.from({ length: 20000 }, () => ({ from: 1, to: { node: '', port: 'X' } })),
+    });
     for (const errors of [semantic, broken]) {
       expect(errors).toHaveLength(201);
       expect(errors[200]).toMatchObject({ code: 'too-many-problems', path: '(document)' });
@@ -183,7 +214,9 @@ describe('validateGraph on hostile documents', () => {
     expect(errorsOf(chain(500))).toEqual([]);
     const [e] = errorsOf(chain(501));
     expect(e).toMatchObject({ code: 'too-deep', path: 'nodes[3]', nodeId: 'out' });
-    expect(e.message).toBe('The graph is too deep: node "out" ends a chain of 501 connected nodes, and at most 500 are allowed.');
+    expect(e.message).toBe(
+      'The graph is too deep: node "out" ends a chain of 501 connected nodes, and at most 500 are allowed.',
+    );
   });
 
   it('writes messages a user can read for bad keys, long keys, control characters and wrong types', () => {
@@ -195,7 +228,9 @@ describe('validateGraph on hostile documents', () => {
     doc.nodes[2] = [];
     const errors = errorsOf(doc);
     const at = (path: string) => errors.find((e) => e.path === path)!.message;
-    expect(at('nodes[0].params')).toBe('Node "s": nodes[0].params has an invalid param name "Radius": a name starts with a lowercase letter and holds only letters and digits.');
+    expect(at('nodes[0].params')).toBe(
+      'Node "s": nodes[0].params has an invalid param name "Radius": a name starts with a lowercase letter and holds only letters and digits.',
+    );
     expect(at('nodes[1].params')).toMatch(/invalid param name "x{64}…": a name is at most 64 characters long\.$/);
     expect(at('(document)')).toMatch(/^\(document\) has unknown field "k{64}…"\.$/);
     expect(at('nodes[2]')).toBe('nodes[2] must be an object (found array).');
@@ -205,7 +240,19 @@ describe('validateGraph on hostile documents', () => {
   });
 
   it('reports a value that throws when read instead of throwing', () => {
-    const doc = Object.defineProperty(base(), 'nodes', { enumerable: true, get: () => { throw new Error('no access'); } });
-    expect(errorsOf(doc)).toEqual([{ severity: 'error', code: 'unreadable', path: '(document)', message: 'The document could not be read: reading it failed with "no access".' }]);
+    const doc = Object.defineProperty(base(), 'nodes', {
+      enumerable: true,
+      get: () => {
+        throw new Error('no access');
+      },
+    });
+    expect(errorsOf(doc)).toEqual([
+      {
+        severity: 'error',
+        code: 'unreadable',
+        path: '(document)',
+        message: 'The document could not be read: reading it failed with "no access".',
+      },
+    ]);
   });
 });

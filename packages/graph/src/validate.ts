@@ -27,7 +27,11 @@ class Report {
   }
   done(): Diagnostic[] {
     if (!this.full) return this.list;
-    const note = error('too-many-problems', '(document)', `Only the first ${LIMITS.diagnostics} problems are listed; fix them and check the file again to see the rest.`);
+    const note = error(
+      'too-many-problems',
+      '(document)',
+      `Only the first ${LIMITS.diagnostics} problems are listed; fix them and check the file again to see the rest.`,
+    );
     return [...this.list, note];
   }
 }
@@ -60,7 +64,12 @@ export function validateGraph(input: unknown, catalog: Catalog): Result<SceneDoc
  */
 export function unreadable(e: unknown): Result<never> {
   const reason = e instanceof Error ? e.message : String(e);
-  return { ok: false, errors: [error('unreadable', '(document)', `The document could not be read: reading it failed with ${quote(reason)}.`)] };
+  return {
+    ok: false,
+    errors: [
+      error('unreadable', '(document)', `The document could not be read: reading it failed with ${quote(reason)}.`),
+    ],
+  };
 }
 
 type Issue = { code: string; message: string; path: PropertyKey[]; keys?: string[]; issues?: { message: string }[] };
@@ -70,9 +79,17 @@ function checkSchema(input: unknown): Result<SceneDocument> {
   const report = new Report();
   const addIssues = (issues: readonly Issue[], prefix: PropertyKey[]) => {
     for (const issue of issues) {
-      if (issue.code === 'unrecognized_keys' && issue.keys && prefix.length === 0 && issue.path.length === 1 && issue.path[0] === 'render') {
+      if (
+        issue.code === 'unrecognized_keys' &&
+        issue.keys &&
+        prefix.length === 0 &&
+        issue.path.length === 1 &&
+        issue.path[0] === 'render'
+      ) {
         // One diagnostic per unknown option, at its own path, so each names its key.
-        for (const key of issue.keys) if (!report.full) report.add(error('unknown-render-option', formatPath(['render', key]), unknownRenderOption(key)));
+        for (const key of issue.keys)
+          if (!report.full)
+            report.add(error('unknown-render-option', formatPath(['render', key]), unknownRenderOption(key)));
       } else report.add(schemaDiagnostic(input, issue, prefix));
     }
   };
@@ -157,41 +174,73 @@ function checkSemantics(doc: SceneDocument, catalog: Catalog): Diagnostic[] {
   const report = new Report();
   const index = new Map<string, number>();
   doc.nodes.forEach((node, i) => {
-    if (index.has(node.id)) report.add(error('duplicate-id', `nodes[${i}].id`, `Node id "${node.id}" is used by more than one node.`, node.id));
+    if (index.has(node.id))
+      report.add(
+        error('duplicate-id', `nodes[${i}].id`, `Node id "${node.id}" is used by more than one node.`, node.id),
+      );
     else index.set(node.id, i);
     const sig = catalog.get(node.kind);
     if (!sig) {
-      report.add(error('unknown-kind', `nodes[${i}].kind`, `Node "${node.id}" has unknown kind ${quote(node.kind)}.`, node.id));
+      report.add(
+        error('unknown-kind', `nodes[${i}].kind`, `Node "${node.id}" has unknown kind ${quote(node.kind)}.`, node.id),
+      );
       return;
     }
     const specs = new Map(sig.params.map((p) => [p.name, p]));
     for (const [name, value] of Object.entries(node.params)) {
       const spec = specs.get(name);
       const path = `nodes[${i}].params.${name}`;
-      if (!spec) report.add(error('unknown-param', path, `Node "${node.id}" (${sig.title}) has no param "${name}".`, node.id));
+      if (!spec)
+        report.add(error('unknown-param', path, `Node "${node.id}" (${sig.title}) has no param "${name}".`, node.id));
       else {
         const problem = checkParam(spec, value);
-        if (problem) report.add(error('bad-param', path, `Node "${node.id}" (${sig.title}): param "${name}" ${problem}.`, node.id));
+        if (problem)
+          report.add(
+            error('bad-param', path, `Node "${node.id}" (${sig.title}): param "${name}" ${problem}.`, node.id),
+          );
       }
     }
     for (const spec of sig.params) {
-      if (!(spec.name in node.params)) report.add(error('missing-param', `nodes[${i}].params`, `Node "${node.id}" (${sig.title}) is missing param "${spec.name}".`, node.id));
+      if (!(spec.name in node.params))
+        report.add(
+          error(
+            'missing-param',
+            `nodes[${i}].params`,
+            `Node "${node.id}" (${sig.title}) is missing param "${spec.name}".`,
+            node.id,
+          ),
+        );
     }
   });
 
   const outputIndex = index.get(doc.output);
-  if (outputIndex === undefined) report.add(error('no-output', 'output', `The output node "${doc.output}" does not exist.`));
-  else if (doc.nodes[outputIndex].kind !== OUTPUT_KIND) report.add(error('bad-output', 'output', `The output node "${doc.output}" must be a Scene Output node.`, doc.output));
+  if (outputIndex === undefined)
+    report.add(error('no-output', 'output', `The output node "${doc.output}" does not exist.`));
+  else if (doc.nodes[outputIndex].kind !== OUTPUT_KIND)
+    report.add(
+      error('bad-output', 'output', `The output node "${doc.output}" must be a Scene Output node.`, doc.output),
+    );
   const outputs = doc.nodes.filter((n) => n.kind === OUTPUT_KIND);
-  if (outputs.length > 1) report.add(error('many-outputs', 'nodes', `A scene has exactly one Scene Output node; found ${outputs.length}.`));
+  if (outputs.length > 1)
+    report.add(error('many-outputs', 'nodes', `A scene has exactly one Scene Output node; found ${outputs.length}.`));
 
   const taken = new Map<string, number>();
   doc.edges.forEach((edge, i) => {
     const path = `edges[${i}]`;
     const fromNode = index.has(edge.from.node) ? doc.nodes[index.get(edge.from.node)!] : undefined;
     const toNode = index.has(edge.to.node) ? doc.nodes[index.get(edge.to.node)!] : undefined;
-    if (!fromNode) report.add(error('dangling-edge', `${path}.from.node`, `Edge ${i} starts at node "${edge.from.node}", which does not exist.`));
-    if (!toNode) report.add(error('dangling-edge', `${path}.to.node`, `Edge ${i} ends at node "${edge.to.node}", which does not exist.`));
+    if (!fromNode)
+      report.add(
+        error(
+          'dangling-edge',
+          `${path}.from.node`,
+          `Edge ${i} starts at node "${edge.from.node}", which does not exist.`,
+        ),
+      );
+    if (!toNode)
+      report.add(
+        error('dangling-edge', `${path}.to.node`, `Edge ${i} ends at node "${edge.to.node}", which does not exist.`),
+      );
     if (!fromNode || !toNode) return;
     if (edge.from.node === edge.to.node) {
       report.add(error('self-edge', path, `Edge ${i} connects node "${edge.from.node}" to itself.`, edge.to.node));
@@ -201,20 +250,48 @@ function checkSemantics(doc: SceneDocument, catalog: Catalog): Diagnostic[] {
     const toSig = catalog.get(toNode.kind);
     if (!fromSig || !toSig) return;
     if (edge.from.port !== 'out' || fromSig.output === null) {
-      report.add(error('bad-port', `${path}.from.port`, `Node "${fromNode.id}" (${fromSig.title}) has no output port "${edge.from.port}".`, fromNode.id));
+      report.add(
+        error(
+          'bad-port',
+          `${path}.from.port`,
+          `Node "${fromNode.id}" (${fromSig.title}) has no output port "${edge.from.port}".`,
+          fromNode.id,
+        ),
+      );
       return;
     }
     const port = inputPorts(toSig).find((p) => p.name === edge.to.port);
     if (!port) {
-      report.add(error('bad-port', `${path}.to.port`, `Node "${toNode.id}" (${toSig.title}) has no input port "${edge.to.port}".`, toNode.id));
+      report.add(
+        error(
+          'bad-port',
+          `${path}.to.port`,
+          `Node "${toNode.id}" (${toSig.title}) has no input port "${edge.to.port}".`,
+          toNode.id,
+        ),
+      );
       return;
     }
     if (port.type !== fromSig.output) {
-      report.add(error('type-mismatch', path, `Cannot connect ${fromSig.title} "${fromNode.id}" (${fromSig.output}) to input "${port.name}" of ${toSig.title} "${toNode.id}" (${port.type}).`, toNode.id));
+      report.add(
+        error(
+          'type-mismatch',
+          path,
+          `Cannot connect ${fromSig.title} "${fromNode.id}" (${fromSig.output}) to input "${port.name}" of ${toSig.title} "${toNode.id}" (${port.type}).`,
+          toNode.id,
+        ),
+      );
     }
     const key = `${edge.to.node}\u0000${edge.to.port}`;
     if (!port.variadic && taken.has(key)) {
-      report.add(error('multiple-edges', path, `Input "${port.name}" of node "${toNode.id}" already has a connection (edge ${taken.get(key)}); an input takes one edge.`, toNode.id));
+      report.add(
+        error(
+          'multiple-edges',
+          path,
+          `Input "${port.name}" of node "${toNode.id}" already has a connection (edge ${taken.get(key)}); an input takes one edge.`,
+          toNode.id,
+        ),
+      );
     } else taken.set(key, i);
   });
 
@@ -224,12 +301,29 @@ function checkSemantics(doc: SceneDocument, catalog: Catalog): Diagnostic[] {
     links,
   );
   if (cyclic.length > 0) {
-    const shown = cyclic.slice(0, 8).map((id) => `"${id}"`).join(', ');
-    report.add(error('cycle', 'edges', `The graph has a cycle through ${shown}${cyclic.length > 8 ? ', ...' : ''}; edges must not loop back.`, cyclic[0]));
+    const shown = cyclic
+      .slice(0, 8)
+      .map((id) => `"${id}"`)
+      .join(', ');
+    report.add(
+      error(
+        'cycle',
+        'edges',
+        `The graph has a cycle through ${shown}${cyclic.length > 8 ? ', ...' : ''}; edges must not loop back.`,
+        cyclic[0],
+      ),
+    );
   } else {
     const deep = deepestChain(order, links);
     if (deep.length > LIMITS.depth) {
-      report.add(error('too-deep', `nodes[${index.get(deep.end)}]`, `The graph is too deep: node "${deep.end}" ends a chain of ${deep.length} connected nodes, and at most ${LIMITS.depth} are allowed.`, deep.end));
+      report.add(
+        error(
+          'too-deep',
+          `nodes[${index.get(deep.end)}]`,
+          `The graph is too deep: node "${deep.end}" ends a chain of ${deep.length} connected nodes, and at most ${LIMITS.depth} are allowed.`,
+          deep.end,
+        ),
+      );
     }
   }
   return report.done();
@@ -266,7 +360,9 @@ export function checkParam(spec: ParamSpec, value: ParamValue): string | null {
     case 'bool':
       return typeof value === 'boolean' ? null : 'must be true or false';
     case 'enum':
-      return typeof value === 'string' && spec.options.includes(value) ? null : `must be one of ${spec.options.map((o) => `"${o}"`).join(', ')}`;
+      return typeof value === 'string' && spec.options.includes(value)
+        ? null
+        : `must be one of ${spec.options.map((o) => `"${o}"`).join(', ')}`;
     case 'vec3':
     case 'color': {
       if (!Array.isArray(value) || value.length !== 3) return 'must be a list of three numbers';

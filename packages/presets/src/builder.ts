@@ -1,4 +1,12 @@
-import { defaultParams, type CameraSettings, type GraphEdge, type GraphNode, type ParamValue, type RenderSettings, type SceneDocument } from '@sdfgraph/graph';
+import {
+  defaultParams,
+  type CameraSettings,
+  type GraphEdge,
+  type GraphNode,
+  type ParamValue,
+  type RenderSettings,
+  type SceneDocument,
+} from '@sdfgraph/graph';
 import { CATALOG } from '@sdfgraph/compiler';
 
 /** A handle to a node being built; `.id` is its document id. */
@@ -21,7 +29,9 @@ export class SceneBuilder {
   node(kind: string, given: Record<string, ParamValue> = {}, label?: string): Ref {
     const sig = CATALOG.get(kind);
     if (!sig) throw new Error(`preset ${this.name}: unknown kind ${kind}`);
-    for (const name of Object.keys(given)) if (!sig.params.some((p) => p.name === name)) throw new Error(`preset ${this.name}: ${kind} has no param ${name}`);
+    for (const name of Object.keys(given))
+      if (!sig.params.some((p) => p.name === name))
+        throw new Error(`preset ${this.name}: ${kind} has no param ${name}`);
     const params = { ...defaultParams(sig), ...given };
     const base = kind.split('.')[1];
     const n = (this.counters.get(base) ?? 0) + 1;
@@ -61,13 +71,22 @@ export class SceneBuilder {
     const out = this.node('scene.output');
     this.connect(root, out, 'shape');
     this.layout(out.id);
-    return { format: 'sdfgraph', version: 1, name: this.name, nodes: this.nodes, edges: this.edges, output: out.id, camera, ...(render ? { render } : {}) };
+    return {
+      format: 'sdfgraph',
+      version: 1,
+      name: this.name,
+      nodes: this.nodes,
+      edges: this.edges,
+      output: out.id,
+      camera,
+      ...(render ? { render } : {}),
+    };
   }
 
   /** Columns by longest distance to the output; rows in insertion order. */
   private layout(outputId: string): void {
     const depth = new Map<string, number>([[outputId, 0]]);
-    for (let changed = true; changed; ) {
+    for (let changed = true; changed;) {
       changed = false;
       for (const e of this.edges) {
         const d = depth.get(e.to.node);

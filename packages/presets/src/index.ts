@@ -15,19 +15,43 @@ export interface Preset {
   document: SceneDocument;
 }
 
-const preset = (id: string, title: string, description: string, paper: boolean, document: SceneDocument): Preset => ({ id, title, description, paper, document });
+const preset = (id: string, title: string, description: string, paper: boolean, document: SceneDocument): Preset => ({
+  id,
+  title,
+  description,
+  paper,
+  document,
+});
 
 /** Every preset, paper scenes first. */
 export const PRESETS: readonly Preset[] = [
-  preset('paper-menger', 'Menger sponge', 'The paper\'s Menger sponge over a ground plane.', true, mengerSponge()),
-  preset('paper-round-boxes', 'Round boxes', 'The paper\'s infinite plane of round boxes (infinite repetition; unbounded).', true, roundBoxField()),
-  preset('paper-u-shape', 'U-shape', 'The paper\'s U-shape: a tube bent into a U.', true, uShape()),
-  preset('paper-knot', 'Knot', 'The paper\'s torus knot with a displacement function, spinning with time.', true, torusKnot()),
+  preset('paper-menger', 'Menger sponge', "The paper's Menger sponge over a ground plane.", true, mengerSponge()),
+  preset(
+    'paper-round-boxes',
+    'Round boxes',
+    "The paper's infinite plane of round boxes (infinite repetition; unbounded).",
+    true,
+    roundBoxField(),
+  ),
+  preset('paper-u-shape', 'U-shape', "The paper's U-shape: a tube bent into a U.", true, uShape()),
+  preset(
+    'paper-knot',
+    'Knot',
+    "The paper's torus knot with a displacement function, spinning with time.",
+    true,
+    torusKnot(),
+  ),
   preset('mandelbulb', 'Mandelbulb', 'A power-8 Mandelbulb.', false, mandelbulb()),
   preset('mandelbox', 'Mandelbox', 'A scale -2 Mandelbox, seen from above a corner.', false, mandelbox()),
   preset('julia', 'Quaternion Julia', 'A connected quaternion Julia set.', false, quaternionJulia()),
   preset('sierpinski', 'Sierpinski tetrahedron', 'A Sierpinski tetrahedron from folds.', false, sierpinski()),
-  preset('csg-showcase', 'CSG showcase', 'Smooth union, chamfered subtraction, round fillet, limited repetition and twist.', false, csgShowcase()),
+  preset(
+    'csg-showcase',
+    'CSG showcase',
+    'Smooth union, chamfered subtraction, round fillet, limited repetition and twist.',
+    false,
+    csgShowcase(),
+  ),
 ];
 
 /** The scene the editor opens with on a first visit. */

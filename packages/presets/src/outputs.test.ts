@@ -26,7 +26,9 @@ function compareHashes(expectedText: string, actualText: string) {
   const expected = parseHashes(expectedText);
   const actual = parseHashes(actualText);
   return {
-    changed: [...actual].filter(([name, hash]) => expected.has(name) && expected.get(name) !== hash).map(([name]) => name),
+    changed: [...actual]
+      .filter(([name, hash]) => expected.has(name) && expected.get(name) !== hash)
+      .map(([name]) => name),
     added: [...actual.keys()].filter((name) => !expected.has(name)),
     missing: [...expected.keys()].filter((name) => !actual.has(name)),
   };
@@ -41,8 +43,16 @@ describe('compiler outputs of every preset', () => {
   });
 
   it('name a changed, an added and a missing output', () => {
-    const before = outputHashes([{ name: 'a.snippet', text: 'x' }, { name: 'a.webgl2', text: 'y' }, { name: 'b.webgl1', text: 'z' }]);
-    const after = outputHashes([{ name: 'a.snippet', text: 'x' }, { name: 'a.webgl2', text: 'y ' }, { name: 'c.webgl1', text: 'z' }]);
+    const before = outputHashes([
+      { name: 'a.snippet', text: 'x' },
+      { name: 'a.webgl2', text: 'y' },
+      { name: 'b.webgl1', text: 'z' },
+    ]);
+    const after = outputHashes([
+      { name: 'a.snippet', text: 'x' },
+      { name: 'a.webgl2', text: 'y ' },
+      { name: 'c.webgl1', text: 'z' },
+    ]);
     expect(compareHashes(before, after)).toEqual({ changed: ['a.webgl2'], added: ['c.webgl1'], missing: ['b.webgl1'] });
   });
 });

@@ -1,6 +1,12 @@
 import { createHash } from 'node:crypto';
 import type { SceneDocument, Vec3 } from '@sdfgraph/graph';
-import { compileGraph, createEvaluator, type CompileOptions, type CompileResult, type ShaderFeatures } from '@sdfgraph/compiler';
+import {
+  compileGraph,
+  createEvaluator,
+  type CompileOptions,
+  type CompileResult,
+  type ShaderFeatures,
+} from '@sdfgraph/compiler';
 import { PRESETS } from './index.js';
 
 /** One compiler output of one preset, named `<preset>.<target>[.<variant>]`. */
@@ -50,7 +56,8 @@ const ASSEMBLED = ['webgl2', 'webgl1', 'shadertoy'] as const;
 export function presetOutputs(): PresetOutput[] {
   const out: PresetOutput[] = [];
   for (const { id, document } of PRESETS) {
-    for (const [name, options] of Object.entries(COMPILES)) out.push({ name: `${id}.${name}`, text: compileGraph(document, options).code });
+    for (const [name, options] of Object.entries(COMPILES))
+      out.push({ name: `${id}.${name}`, text: compileGraph(document, options).code });
     const r = compileGraph(document, { target: 'webgl2' });
     OUTPUT_VARIANTS.forEach((v, i) => {
       for (const t of ASSEMBLED) {
@@ -70,8 +77,29 @@ function sceneFacts(r: CompileResult, doc: SceneDocument): string {
     const p = r.packUniforms(doc, time);
     return { ...p, params: [...p.params], bounds: [...p.bounds] };
   };
-  const { diagnostics, sceneCode, lineMap, slots, paramVec4Count, boundVec4Count, bounded, usesTime, libraryFunctions } = r;
-  const facts = { diagnostics, lineMap, slots, paramVec4Count, boundVec4Count, bounded, usesTime, libraryFunctions, packed0: pack(0), packed1: pack(1.25) };
+  const {
+    diagnostics,
+    sceneCode,
+    lineMap,
+    slots,
+    paramVec4Count,
+    boundVec4Count,
+    bounded,
+    usesTime,
+    libraryFunctions,
+  } = r;
+  const facts = {
+    diagnostics,
+    lineMap,
+    slots,
+    paramVec4Count,
+    boundVec4Count,
+    bounded,
+    usesTime,
+    libraryFunctions,
+    packed0: pack(0),
+    packed1: pack(1.25),
+  };
   return `${JSON.stringify(facts, null, 1)}\n${sceneCode}`;
 }
 
@@ -91,7 +119,15 @@ function cpuSamples(doc: SceneDocument): string {
   }
   if (doc.camera) {
     const { eye, target } = doc.camera;
-    lines.push(JSON.stringify(ev.value.raycast(eye, [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]], { maxSteps: 512, maxDistance: 100, epsilon: 1e-3 })));
+    lines.push(
+      JSON.stringify(
+        ev.value.raycast(eye, [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]], {
+          maxSteps: 512,
+          maxDistance: 100,
+          epsilon: 1e-3,
+        }),
+      ),
+    );
   }
   return lines.join('\n') + '\n';
 }

@@ -30,7 +30,9 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
     const r = compileGraph(preset.document, { target: 'snippet' });
     expect(r.diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
     await expect(r.code).toMatchFileSnapshot(`../golden/${id}.snippet.glsl`);
-    await expect(compileGraph(preset.document, { target: 'snippet', bake: true }).code).toMatchFileSnapshot(`../golden/${id}.snippet-baked.glsl`);
+    await expect(compileGraph(preset.document, { target: 'snippet', bake: true }).code).toMatchFileSnapshot(
+      `../golden/${id}.snippet-baked.glsl`,
+    );
   });
 
   it('full shaders of every variant pass glslangValidator (GLSL ES 3.00, 1.00 and shadertoy)', () => {
@@ -40,7 +42,10 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
     for (const v of VARIANTS) {
       for (const target of ['webgl2', 'webgl1', 'shadertoy'] as const) {
         const code = r.assemble(target, v).code;
-        expect(glslangErrors(target === 'shadertoy' ? wrapShadertoy(code) : code), `${target} ${JSON.stringify(v)}`).toBeNull();
+        expect(
+          glslangErrors(target === 'shadertoy' ? wrapShadertoy(code) : code),
+          `${target} ${JSON.stringify(v)}`,
+        ).toBeNull();
       }
     }
   }, 120_000);
@@ -50,7 +55,11 @@ describe.each(PRESETS.map((p) => [p.id, p] as const))('preset %s', (id, preset) 
     expect(ev.ok).toBe(true);
     if (!ev.ok) return;
     const { eye, target } = preset.document.camera!;
-    const hit = ev.value.raycast(eye, [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]], { maxSteps: 512, maxDistance: 100, epsilon: 1e-3 });
+    const hit = ev.value.raycast(eye, [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]], {
+      maxSteps: 512,
+      maxDistance: 100,
+      epsilon: 1e-3,
+    });
     expect(hit).not.toBeNull();
   });
 });
@@ -65,7 +74,9 @@ describe('the assembled ray-march shader', () => {
     for (const target of ['webgl2', 'webgl1', 'shadertoy'] as const) {
       await expect(compileGraph(menger, { target }).code).toMatchFileSnapshot(`../golden/template.${target}.glsl`);
     }
-    await expect(compileGraph(menger, { target: 'webgl2', features: { classic: true } }).code).toMatchFileSnapshot('../golden/template.webgl2-classic.glsl');
+    await expect(compileGraph(menger, { target: 'webgl2', features: { classic: true } }).code).toMatchFileSnapshot(
+      '../golden/template.webgl2-classic.glsl',
+    );
   });
 
   it('keeps the default fast colour shader small', () => {

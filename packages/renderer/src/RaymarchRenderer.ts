@@ -3,11 +3,26 @@ import type { SceneDocument } from '@sdfgraph/graph';
 import { FrameCost, STILL_PASS_MS } from './adaptive.js';
 import { Gl1Backend } from './backend/gl1Backend.js';
 import { ThreeBackend } from './backend/threeBackend.js';
-import { contextAttributes, type Backend, type BackendProgram, type CompileOutcome, type DrawSize, type GpuFence, type Pixels } from './backend/types.js';
+import {
+  contextAttributes,
+  type Backend,
+  type BackendProgram,
+  type CompileOutcome,
+  type DrawSize,
+  type GpuFence,
+  type Pixels,
+} from './backend/types.js';
 import type { CameraState } from './camera.js';
 import { Emitter } from './events.js';
 import { frameUniforms } from './frameUniforms.js';
-import { DEFAULT_RENDER_OPTIONS, featuresDiffer, featuresOf, normalizeOptions, withCodeOptionsOf, type RenderOptions } from './options.js';
+import {
+  DEFAULT_RENDER_OPTIONS,
+  featuresDiffer,
+  featuresOf,
+  normalizeOptions,
+  withCodeOptionsOf,
+  type RenderOptions,
+} from './options.js';
 import { Pass } from './pass.js';
 import { Picker, type PickResult } from './picking.js';
 import { Programs } from './programs.js';
@@ -57,7 +72,12 @@ export interface RendererEvents extends Record<string, unknown> {
   contextrestored: undefined;
 }
 
-const EMPTY_PACKED: PackedUniforms = { params: new Float32Array(4), bounds: new Float32Array(4), sceneBound: null, stepFactor: 1 };
+const EMPTY_PACKED: PackedUniforms = {
+  params: new Float32Array(4),
+  bounds: new Float32Array(4),
+  sceneBound: null,
+  stepFactor: 1,
+};
 /** How long after the last camera movement (or, live, the last edit) the view counts as still. */
 const STILL_AFTER_MS = 200;
 /** How often a tile's fence is polled between animation frames. */
@@ -85,7 +105,12 @@ export interface RenderFramesOptions {
 
 function samePacked(a: PackedUniforms, b: PackedUniforms): boolean {
   const same = (x: Float32Array, y: Float32Array) => x.length === y.length && x.every((v, i) => Object.is(v, y[i]));
-  return same(a.params, b.params) && same(a.bounds, b.bounds) && a.stepFactor === b.stepFactor && JSON.stringify(a.sceneBound) === JSON.stringify(b.sceneBound);
+  return (
+    same(a.params, b.params) &&
+    same(a.bounds, b.bounds) &&
+    a.stepFactor === b.stepFactor &&
+    JSON.stringify(a.sceneBound) === JSON.stringify(b.sceneBound)
+  );
 }
 
 /**
@@ -164,7 +189,10 @@ export class RaymarchRenderer {
       this.backend = new ThreeBackend(canvas, gl2);
     } else {
       const gl1 = canvas.getContext('webgl', attrs) as WebGLRenderingContext | null;
-      if (!gl1) throw new Error('WebGL is not available: neither a WebGL2 nor a WebGL1 context could be created on this canvas');
+      if (!gl1)
+        throw new Error(
+          'WebGL is not available: neither a WebGL2 nor a WebGL1 context could be created on this canvas',
+        );
       this.backend = new Gl1Backend(gl1);
     }
     this.api = this.backend.target;
@@ -193,7 +221,16 @@ export class RaymarchRenderer {
   setScene(result: CompileResult, doc: SceneDocument | null): boolean {
     if (!result.ok) {
       const log = result.diagnostics.map((d) => `${d.severity}: ${d.message}`).join('\n');
-      this.fail({ kind: 'compile', log, problems: result.diagnostics.map((d) => ({ message: d.message, line: null, sceneLine: null, nodeId: d.nodeId ?? null })) });
+      this.fail({
+        kind: 'compile',
+        log,
+        problems: result.diagnostics.map((d) => ({
+          message: d.message,
+          line: null,
+          sceneLine: null,
+          nodeId: d.nodeId ?? null,
+        })),
+      });
       return false;
     }
     const shader = result.assemble(this.backend.target, featuresOf(this.options));
@@ -400,13 +437,27 @@ export class RaymarchRenderer {
     if (size.width !== this.lastSize.width || size.height !== this.lastSize.height) this.accumulated = 0;
     if (progressive && this.accumulated >= this.options.maxFrames) return null;
     const frame = progressive ? this.accumulated : 0;
-    const pass = new Pass(size, frame, this.uniformsFor(size, frame), this.scale, interactive, adaptive && frame === 0 && !this.cost.trusted);
+    const pass = new Pass(
+      size,
+      frame,
+      this.uniformsFor(size, frame),
+      this.scale,
+      interactive,
+      adaptive && frame === 0 && !this.cost.trusted,
+    );
     this.backend.beginPass(size, pass.weight);
     return pass;
   }
 
   private scaleFor(interactive: boolean, current = this.scale): number {
-    return this.cost.scale({ interactive, width: this.width, height: this.height, budgetMs: this.options.frameBudgetMs, minScale: this.options.minScale, current });
+    return this.cost.scale({
+      interactive,
+      width: this.width,
+      height: this.height,
+      budgetMs: this.options.frameBudgetMs,
+      minScale: this.options.minScale,
+      current,
+    });
   }
 
   /**
@@ -416,7 +467,8 @@ export class RaymarchRenderer {
    */
   private sharperFits(): boolean {
     const last = this.lastPass;
-    if (!this.options.adaptiveResolution || this.options.countEvals || this.scale >= 1 || !this.cost.trusted || !last) return false;
+    if (!this.options.adaptiveResolution || this.options.countEvals || this.scale >= 1 || !this.cost.trusted || !last)
+      return false;
     const next = this.scaleFor(false);
     // Judged by the last whole pass too, scaled by area: the tiles' average can be flattered by cheap regions.
     return next > this.scale && last.ms * (next / last.scale) ** 2 <= STILL_PASS_MS;
@@ -428,7 +480,14 @@ export class RaymarchRenderer {
     const tile = pass.nextTile(this.cost.tilePixels());
     this.backend.draw(this.program!, pass.uniforms, pass.size, pass.weight, tile);
     const pixels = tile.width * tile.height;
-    this.inFlight = { fence: this.backend.fence(), pass, pixels, whole: pixels === pass.pixels, startedAt, epoch: this.costEpoch };
+    this.inFlight = {
+      fence: this.backend.fence(),
+      pass,
+      pixels,
+      whole: pixels === pass.pixels,
+      startedAt,
+      epoch: this.costEpoch,
+    };
     if (pass.done) this.endPass(pass, true);
   }
 
@@ -474,7 +533,16 @@ export class RaymarchRenderer {
   }
 
   private uniformsFor(size: DrawSize, frame: number) {
-    return frameUniforms({ options: this.options, camera: this.view.get(), packed: this.packed, bounded: !!this.result?.bounded, width: size.width, height: size.height, frame, time: this.time });
+    return frameUniforms({
+      options: this.options,
+      camera: this.view.get(),
+      packed: this.packed,
+      bounded: !!this.result?.bounded,
+      width: size.width,
+      height: size.height,
+      frame,
+      time: this.time,
+    });
   }
 
   /** Whether the loop has anything left to draw or compile. */
@@ -567,7 +635,15 @@ export class RaymarchRenderer {
   /** What is under canvas point (x, y) in CSS pixels, traced on the CPU; null on a miss or without a document. */
   pick(x: number, y: number): PickResult | null {
     const o = this.options;
-    return this.picker.pick(this.doc, this.time, this.view.get(), x / this.cssSize.width, y / this.cssSize.height, this.width / this.height, { maxSteps: o.maxSteps, maxDistance: o.maxDistance, epsilon: o.epsilon });
+    return this.picker.pick(
+      this.doc,
+      this.time,
+      this.view.get(),
+      x / this.cssSize.width,
+      y / this.cssSize.height,
+      this.width / this.height,
+      { maxSteps: o.maxSteps, maxDistance: o.maxDistance, epsilon: o.epsilon },
+    );
   }
 
   /** Click to focus: sets focusDistance to the depth under (x, y); returns it, or null on a miss. */
@@ -609,15 +685,29 @@ export class RaymarchRenderer {
    * options whose code-choosing values to go back to if the compile fails (an option change). Returns what Programs.request
    * does: true or false when settled now, null while compiling.
    */
-  private want(shader: AssembledShader, result: CompileResult, doc: SceneDocument, revert: RenderOptions | null): boolean {
+  private want(
+    shader: AssembledShader,
+    result: CompileResult,
+    doc: SceneDocument,
+    revert: RenderOptions | null,
+  ): boolean {
     this.incoming = { result, doc };
     const settle = (outcome: CompileOutcome, info: { ms: number; cached: boolean }): boolean => {
       const scene = this.incoming ?? { result, doc };
       this.incoming = null;
-      this.events.emit('compile', { ok: outcome.ok, ms: info.ms, compiles: this.programs.compiles, cached: info.cached });
+      this.events.emit('compile', {
+        ok: outcome.ok,
+        ms: info.ms,
+        compiles: this.programs.compiles,
+        cached: info.cached,
+      });
       if (!outcome.ok) {
         if (revert) this.options = withCodeOptionsOf(this.options, revert);
-        this.fail({ kind: 'driver', log: outcome.log, problems: mapShaderLog(outcome.log, outcome.lineShift, shader.sceneLineOffset, scene.result.lineMap) });
+        this.fail({
+          kind: 'driver',
+          log: outcome.log,
+          problems: mapShaderLog(outcome.log, outcome.lineShift, shader.sceneLineOffset, scene.result.lineMap),
+        });
         return false;
       }
       this.use(outcome.program, shader, scene.result, scene.doc);
@@ -677,7 +767,9 @@ export class RaymarchRenderer {
   }
 
   private isInteractive(t: number): boolean {
-    return t - Math.max(this.view.lastMove, this.lastChange) < STILL_AFTER_MS || (this.playing && !!this.result?.usesTime);
+    return (
+      t - Math.max(this.view.lastMove, this.lastChange) < STILL_AFTER_MS || (this.playing && !!this.result?.usesTime)
+    );
   }
 
   private applySize(): void {

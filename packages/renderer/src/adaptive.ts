@@ -131,7 +131,8 @@ export class FrameCost {
     const limit = input.interactive ? input.budgetMs * MOVING_FLOOR_FACTOR : STILL_PASS_MS;
     const ideal = Math.sqrt(target / (this.perPixelMs * area));
     const next = input.interactive && ideal > input.current ? Math.min(ideal, input.current + QUANTUM) : ideal;
-    const floor = this.perPixelMs * area * input.minScale ** 2 > limit ? Math.min(GUARD_SCALE, input.minScale) : input.minScale;
+    const floor =
+      this.perPixelMs * area * input.minScale ** 2 > limit ? Math.min(GUARD_SCALE, input.minScale) : input.minScale;
     return Math.min(1, Math.max(floor, Math.floor(next / QUANTUM) * QUANTUM));
   }
 }

@@ -4,7 +4,11 @@ import { cameraFromDocument, cameraRay, DEFAULT_CAMERA, normalizeCamera } from '
 describe('camera', () => {
   it('defaults to the template camera and reads a document camera', () => {
     expect(cameraFromDocument(undefined)).toEqual(DEFAULT_CAMERA);
-    expect(cameraFromDocument({ camera: { eye: [1, 2, 3], target: [0, 0, 0] } })).toEqual({ ...DEFAULT_CAMERA, eye: [1, 2, 3], target: [0, 0, 0] });
+    expect(cameraFromDocument({ camera: { eye: [1, 2, 3], target: [0, 0, 0] } })).toEqual({
+      ...DEFAULT_CAMERA,
+      eye: [1, 2, 3],
+      target: [0, 0, 0],
+    });
   });
   it('ignores malformed parts and clamps fov', () => {
     const c = normalizeCamera({ eye: [Number.NaN, 0, 0] as never, fov: 500, up: [0, 0, 0] });

@@ -23,10 +23,14 @@ export const DEFAULT_CAMERA: Readonly<CameraState> = Object.freeze({
   fov: templateVec('sg_fov')[0],
 });
 
-const finite3 = (v: unknown): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c));
+const finite3 = (v: unknown): v is Vec3 =>
+  Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c));
 
 /** Merges a partial camera over `base`, ignoring malformed parts; fov is clamped to 1..179 degrees. */
-export function normalizeCamera(c: Partial<CameraState> | undefined, base: Readonly<CameraState> = DEFAULT_CAMERA): CameraState {
+export function normalizeCamera(
+  c: Partial<CameraState> | undefined,
+  base: Readonly<CameraState> = DEFAULT_CAMERA,
+): CameraState {
   const eye = finite3(c?.eye) ? ([...c.eye] as Vec3) : ([...base.eye] as Vec3);
   let target = finite3(c?.target) ? ([...c.target] as Vec3) : ([...base.target] as Vec3);
   if (eye.every((v, i) => v === target[i])) target = [target[0], target[1], target[2] - 1];
@@ -48,7 +52,11 @@ export function cameraUniforms(c: CameraState): Record<string, number | number[]
 /** The unit view basis (forward, right, up) the template builds from a camera. */
 export function cameraBasis(c: CameraState): { fw: Vec3; right: Vec3; up: Vec3 } {
   const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-  const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const cross = (a: Vec3, b: Vec3): Vec3 => [
+    a[1] * b[2] - a[2] * b[1],
+    a[2] * b[0] - a[0] * b[2],
+    a[0] * b[1] - a[1] * b[0],
+  ];
   const norm = (a: Vec3): Vec3 => {
     const l = Math.hypot(a[0], a[1], a[2]) || 1;
     return [a[0] / l, a[1] / l, a[2] / l];
@@ -67,7 +75,11 @@ export function cameraRay(c: CameraState, x: number, y: number, aspect: number):
   const tanHalf = Math.tan((c.fov * Math.PI) / 360);
   const u = (2 * x - 1) * aspect * tanHalf;
   const v = (1 - 2 * y) * tanHalf;
-  const d: Vec3 = [fw[0] + u * right[0] + v * up[0], fw[1] + u * right[1] + v * up[1], fw[2] + u * right[2] + v * up[2]];
+  const d: Vec3 = [
+    fw[0] + u * right[0] + v * up[0],
+    fw[1] + u * right[1] + v * up[1],
+    fw[2] + u * right[2] + v * up[2],
+  ];
   const l = Math.hypot(d[0], d[1], d[2]);
   return { origin: [...c.eye] as Vec3, dir: [d[0] / l, d[1] / l, d[2] / l] };
 }

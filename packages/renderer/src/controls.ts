@@ -22,7 +22,13 @@ export interface ViewControls {
  * it rolls and goes anywhere) or OrbitControls. The camera object only carries the view; the shader
  * reads it back through uniforms.
  */
-export function createControls(kind: ControlsKind, camera: PerspectiveCamera, element: HTMLElement, onChange: () => void, ground: () => GroundPlane | null = () => null): ViewControls {
+export function createControls(
+  kind: ControlsKind,
+  camera: PerspectiveCamera,
+  element: HTMLElement,
+  onChange: () => void,
+  ground: () => GroundPlane | null = () => null,
+): ViewControls {
   if (kind === 'turntable') {
     const c = new TurntableControls(camera, element, ground);
     c.addEventListener('change', onChange);

@@ -20,7 +20,11 @@ export interface FrameState {
  * Whether the bounding-sphere march applies (paper 3.3.3): `auto` turns it on for bounded scenes. The
  * shader's variant decides it at compile time (usesBounds) and skips a scene bound of radius 0 (none).
  */
-export function boundsActive(options: RenderOptions, bounded: boolean, sceneBound: PackedUniforms['sceneBound']): boolean {
+export function boundsActive(
+  options: RenderOptions,
+  bounded: boolean,
+  sceneBound: PackedUniforms['sceneBound'],
+): boolean {
   if (!sceneBound || options.bounds === 'off') return false;
   return options.bounds === 'on' || bounded;
 }
@@ -56,8 +60,13 @@ function withoutCulling(bounds: Float32Array): Float32Array {
  * baking into the shadertoy target:
  * `compileGraph(doc, { target: 'shadertoy', features: documentFeatures(doc), templateUniforms: documentUniforms(doc) })`.
  */
-export function documentUniforms(doc: Pick<SceneDocument, 'render' | 'camera'>): Record<string, number | boolean | number[]> {
-  return { ...optionUniforms(normalizeOptions(optionsFromSettings(doc.render).options)), ...cameraUniforms(cameraFromDocument(doc)) };
+export function documentUniforms(
+  doc: Pick<SceneDocument, 'render' | 'camera'>,
+): Record<string, number | boolean | number[]> {
+  return {
+    ...optionUniforms(normalizeOptions(optionsFromSettings(doc.render).options)),
+    ...cameraUniforms(cameraFromDocument(doc)),
+  };
 }
 
 /**

@@ -13,8 +13,24 @@ export {
   type OptionDescription,
   type OptionGroup,
 } from './options.js';
-export { DEFAULT_CAMERA, normalizeCamera, cameraFromDocument, cameraRay, cameraBasis, type CameraState } from './camera.js';
-export { orbitTurntable, dollyTurntable, panTurntable, keepAboveGround, groundMargin, heightAbove, MAX_PITCH, WORLD_UP } from './turntable.js';
+export {
+  DEFAULT_CAMERA,
+  normalizeCamera,
+  cameraFromDocument,
+  cameraRay,
+  cameraBasis,
+  type CameraState,
+} from './camera.js';
+export {
+  orbitTurntable,
+  dollyTurntable,
+  panTurntable,
+  keepAboveGround,
+  groundMargin,
+  heightAbove,
+  MAX_PITCH,
+  WORLD_UP,
+} from './turntable.js';
 export type { ControlsKind } from './controls.js';
 export type { GroundPlane } from '@sdfgraph/compiler';
 export { mapShaderLog, type ShaderProblem, type ShaderErrorReport } from './shaderErrors.js';
@@ -25,4 +41,11 @@ export type { PickResult } from './picking.js';
 export type { Pixels, UniformValues } from './backend/types.js';
 export { sceneCodeResult, type SceneCodeInput } from './sceneCodeResult.js';
 export type { RenderRequest, RenderResponse, TimingResponse } from './headless/protocol.js';
-export { createGpuSampler, gpuFieldInput, GpuSamplerError, type GpuFieldInput, type GpuFieldSampler, type GpuSamplerOptions } from './mesh/index.js';
+export {
+  createGpuSampler,
+  gpuFieldInput,
+  GpuSamplerError,
+  type GpuFieldInput,
+  type GpuFieldSampler,
+  type GpuSamplerOptions,
+} from './mesh/index.js';

@@ -1,7 +1,16 @@
 import { DEFAULT_FEATURES, TEMPLATE_UNIFORMS } from '@sdfgraph/compiler';
 import { describe, expect, it } from 'vitest';
 import { documentFeatures } from './frameUniforms.js';
-import { DEFAULT_RENDER_OPTIONS, featuresDiffer, featuresOf, normalizeOptions, optionsFromSettings, optionUniforms, RENDER_OPTION_TABLE, withCodeOptionsOf } from './options.js';
+import {
+  DEFAULT_RENDER_OPTIONS,
+  featuresDiffer,
+  featuresOf,
+  normalizeOptions,
+  optionsFromSettings,
+  optionUniforms,
+  RENDER_OPTION_TABLE,
+  withCodeOptionsOf,
+} from './options.js';
 
 describe('render options', () => {
   it('takes uniform-backed defaults from the template and feature defaults from the compiler', () => {
@@ -35,7 +44,15 @@ describe('render options', () => {
   });
 
   it('clamps, rounds, snaps and ignores bad values', () => {
-    const o = normalizeOptions({ smoothing: 5, maxSteps: 12.6, aaSamples: 5, mode: 'nope' as never, fogColor: [2, -1, 0.5], lightDirection: [0, 0, 0], reflectionBounces: 9 });
+    const o = normalizeOptions({
+      smoothing: 5,
+      maxSteps: 12.6,
+      aaSamples: 5,
+      mode: 'nope' as never,
+      fogColor: [2, -1, 0.5],
+      lightDirection: [0, 0, 0],
+      reflectionBounces: 9,
+    });
     expect(o.smoothing).toBe(1);
     expect(o.maxSteps).toBe(13);
     expect(o.aaSamples).toBe(4);
@@ -50,8 +67,26 @@ describe('render options', () => {
     const a = normalizeOptions({});
     expect(featuresOf(a)).toEqual(DEFAULT_FEATURES);
     // Values that vary smoothly stay uniforms: no recompile while a strength stays above 0.
-    expect(featuresDiffer(a, normalizeOptions({ fogDensity: 0.3, aoStrength: 7, lightDirection: [1, 1, 0], epsilon: 0.01, maxSteps: 50 }))).toBe(false);
-    for (const change of [{ aaSamples: 9 }, { countEvals: true }, { mode: 'steps' }, { classic: true }, { shadows: false }, { aoStrength: 0 }, { fogDensity: 0 }, { sssStrength: 0.5 }, { glowStrength: 1 }, { aperture: 0.2 }, { coneEpsilon: true }, { bounds: 'off' }] as const) {
+    expect(
+      featuresDiffer(
+        a,
+        normalizeOptions({ fogDensity: 0.3, aoStrength: 7, lightDirection: [1, 1, 0], epsilon: 0.01, maxSteps: 50 }),
+      ),
+    ).toBe(false);
+    for (const change of [
+      { aaSamples: 9 },
+      { countEvals: true },
+      { mode: 'steps' },
+      { classic: true },
+      { shadows: false },
+      { aoStrength: 0 },
+      { fogDensity: 0 },
+      { sssStrength: 0.5 },
+      { glowStrength: 1 },
+      { aperture: 0.2 },
+      { coneEpsilon: true },
+      { bounds: 'off' },
+    ] as const) {
       expect(featuresDiffer(a, normalizeOptions(change)), JSON.stringify(change)).toBe(true);
     }
   });
@@ -59,14 +94,23 @@ describe('render options', () => {
   it('gives options that draw the same picture the same variant', () => {
     // Outside colour mode nothing is shaded, and the classic march has no cone.
     const depth = normalizeOptions({ mode: 'depth' });
-    expect(featuresDiffer(depth, normalizeOptions({ mode: 'depth', fogDensity: 0, shadows: false, glowStrength: 2 }))).toBe(false);
+    expect(
+      featuresDiffer(depth, normalizeOptions({ mode: 'depth', fogDensity: 0, shadows: false, glowStrength: 2 })),
+    ).toBe(false);
     expect(featuresOf(depth)).toMatchObject({ mode: 'depth', shadows: false, ao: false, fog: false });
-    expect(featuresDiffer(normalizeOptions({ classic: true }), normalizeOptions({ classic: true, coneEpsilon: true }))).toBe(false);
+    expect(
+      featuresDiffer(normalizeOptions({ classic: true }), normalizeOptions({ classic: true, coneEpsilon: true })),
+    ).toBe(false);
   });
 
   it('reads the variant of a document from its render block', () => {
     expect(documentFeatures({})).toEqual(DEFAULT_FEATURES);
-    expect(documentFeatures({ render: { classic: true, fogDensity: 0, sssStrength: 0.4 } })).toEqual({ ...DEFAULT_FEATURES, classic: true, fog: false, sss: true });
+    expect(documentFeatures({ render: { classic: true, fogDensity: 0, sssStrength: 0.4 } })).toEqual({
+      ...DEFAULT_FEATURES,
+      classic: true,
+      fog: false,
+      sss: true,
+    });
   });
 
   it('puts back the code-choosing options only', () => {

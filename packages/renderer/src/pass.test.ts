@@ -15,7 +15,13 @@ function cover(width: number, height: number, pixels: (i: number) => number): nu
 
 describe('Pass', () => {
   it('covers every pixel exactly once whatever the tile sizes (bands, runs of a row, growing and shrinking)', () => {
-    for (const sizes of [() => 64, () => 7, (i: number) => 16 * 8 ** Math.min(i, 3), (i: number) => (i % 2 ? 5 : 900), () => 1e9]) {
+    for (const sizes of [
+      () => 64,
+      () => 7,
+      (i: number) => 16 * 8 ** Math.min(i, 3),
+      (i: number) => (i % 2 ? 5 : 900),
+      () => 1e9,
+    ]) {
       expect(new Set(cover(97, 31, sizes))).toEqual(new Set([1]));
     }
   });

@@ -22,7 +22,15 @@ export class Picker {
   private time = NaN;
   private evaluator: SceneEvaluator | null = null;
 
-  pick(doc: SceneDocument | null, time: number, camera: CameraState, x: number, y: number, aspect: number, limits: { maxSteps: number; maxDistance: number; epsilon: number }): PickResult | null {
+  pick(
+    doc: SceneDocument | null,
+    time: number,
+    camera: CameraState,
+    x: number,
+    y: number,
+    aspect: number,
+    limits: { maxSteps: number; maxDistance: number; epsilon: number },
+  ): PickResult | null {
     if (!doc) return null;
     if (doc !== this.doc || time !== this.time) {
       const ev = createEvaluator(doc, time);
@@ -32,7 +40,11 @@ export class Picker {
     }
     if (!this.evaluator) return null;
     const { origin, dir } = cameraRay(camera, x, y, aspect);
-    const hit = this.evaluator.raycast(origin, dir, { maxSteps: Math.max(256, limits.maxSteps * 2), maxDistance: limits.maxDistance, epsilon: Math.max(limits.epsilon, 1e-5) });
+    const hit = this.evaluator.raycast(origin, dir, {
+      maxSteps: Math.max(256, limits.maxSteps * 2),
+      maxDistance: limits.maxDistance,
+      epsilon: Math.max(limits.epsilon, 1e-5),
+    });
     if (!hit) return null;
     const point: Vec3 = [origin[0] + dir[0] * hit.t, origin[1] + dir[1] * hit.t, origin[2] + dir[2] * hit.t];
     const { fw } = cameraBasis(camera);

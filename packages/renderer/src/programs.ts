@@ -21,7 +21,13 @@ export class Programs {
   /** Shader programs handed to the driver since construction (cache answers do not count). */
   compiles = 0;
   private readonly cache: ProgramCache;
-  private pending: { job: ProgramJob; handle: PendingCompile; since: number; polls: number; linked?: { outcome: CompileOutcome; warm: GpuFence } } | null = null;
+  private pending: {
+    job: ProgramJob;
+    handle: PendingCompile;
+    since: number;
+    polls: number;
+    linked?: { outcome: CompileOutcome; warm: GpuFence };
+  } | null = null;
 
   constructor(
     private readonly backend: Backend,

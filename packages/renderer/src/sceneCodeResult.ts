@@ -7,7 +7,13 @@ export interface SceneCodeInput {
   boundVec4Count: number;
   bounded: boolean;
   /** Uniform values (defaults: zeros, no scene bound, step factor 1); plain arrays are accepted. */
-  packed?: { params?: ArrayLike<number>; bounds?: ArrayLike<number>; sceneBound?: PackedUniforms['sceneBound']; stepFactor?: number; slowBound?: PackedUniforms['slowBound'] };
+  packed?: {
+    params?: ArrayLike<number>;
+    bounds?: ArrayLike<number>;
+    sceneBound?: PackedUniforms['sceneBound'];
+    stepFactor?: number;
+    slowBound?: PackedUniforms['slowBound'];
+  };
   usesTime?: boolean;
 }
 
@@ -37,7 +43,14 @@ export function sceneCodeResult(input: SceneCodeInput): CompileResult {
     ...info,
     usesTime: !!input.usesTime,
     libraryFunctions: [],
-    assemble: (target, features) => assembleShader(input.sceneCode, info, target, { ...DEFAULT_FEATURES, ...features }, target === 'shadertoy' ? packed : undefined),
+    assemble: (target, features) =>
+      assembleShader(
+        input.sceneCode,
+        info,
+        target,
+        { ...DEFAULT_FEATURES, ...features },
+        target === 'shadertoy' ? packed : undefined,
+      ),
     packUniforms: () => packed,
   };
 }

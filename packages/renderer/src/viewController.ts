@@ -43,14 +43,23 @@ export class ViewController {
     this.controls = null;
     const el = this.element;
     if (kind === 'none' || typeof HTMLCanvasElement === 'undefined' || !(el instanceof HTMLCanvasElement)) return;
-    this.controls = createControls(kind, this.view, el, () => {
-      const p = this.view.position;
-      const u = this.view.up;
-      const t = this.controls!.target;
-      this.state = normalizeCamera({ eye: [p.x, p.y, p.z], up: [u.x, u.y, u.z], target: [t.x, t.y, t.z] }, this.state);
-      this.lastMove = now();
-      this.onMove(this.get());
-    }, () => this.ground);
+    this.controls = createControls(
+      kind,
+      this.view,
+      el,
+      () => {
+        const p = this.view.position;
+        const u = this.view.up;
+        const t = this.controls!.target;
+        this.state = normalizeCamera(
+          { eye: [p.x, p.y, p.z], up: [u.x, u.y, u.z], target: [t.x, t.y, t.z] },
+          this.state,
+        );
+        this.lastMove = now();
+        this.onMove(this.get());
+      },
+      () => this.ground,
+    );
     this.controls.target.set(...this.state.target);
   }
 

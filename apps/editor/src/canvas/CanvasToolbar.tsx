@@ -15,13 +15,28 @@ export function CanvasToolbar() {
         Auto-layout
       </button>
       <span className="sg-sep" />
-      <button type="button" disabled={nodeCount === 0} onClick={() => duplicateSelection(editor)} title="Duplicate the selected nodes (Ctrl+D)">
+      <button
+        type="button"
+        disabled={nodeCount === 0}
+        onClick={() => duplicateSelection(editor)}
+        title="Duplicate the selected nodes (Ctrl+D)"
+      >
         Duplicate
       </button>
-      <button type="button" disabled={count === 0} onClick={() => deleteSelection(editor)} title="Delete the selection (Delete)">
+      <button
+        type="button"
+        disabled={count === 0}
+        onClick={() => deleteSelection(editor)}
+        title="Delete the selection (Delete)"
+      >
         Delete
       </button>
-      <button type="button" disabled={nodeCount === 0} onClick={() => editor.ui.getState().openDialog('group')} title="Save the selected nodes as a reusable group (Ctrl+G)">
+      <button
+        type="button"
+        disabled={nodeCount === 0}
+        onClick={() => editor.ui.getState().openDialog('group')}
+        title="Save the selected nodes as a reusable group (Ctrl+G)"
+      >
         Make group
       </button>
       <span className="sg-canvas-hint">Drag: box-select · Right/middle drag or Space: pan · Wheel: zoom</span>

@@ -8,7 +8,10 @@ export const DEFAULT_NODE_SIZE = { width: 180, height: 90 };
  * Lays the graph out left to right (inputs left of the nodes that use them) with dagre.
  * `sizes` are measured node sizes; returns new top-left positions for every node.
  */
-export function autoLayout(doc: SceneDocument, sizes: ReadonlyMap<string, { width: number; height: number }> = new Map()): Map<string, { x: number; y: number }> {
+export function autoLayout(
+  doc: SceneDocument,
+  sizes: ReadonlyMap<string, { width: number; height: number }> = new Map(),
+): Map<string, { x: number; y: number }> {
   const g = new Graph();
   g.setGraph({ rankdir: 'LR', nodesep: 28, ranksep: 70, marginx: 0, marginy: 0 });
   g.setDefaultEdgeLabel(() => ({}));

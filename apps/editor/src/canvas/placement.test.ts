@@ -4,13 +4,22 @@ import { emptyScene } from '../defaultScene';
 import { estimatedNodeSize, placeNewNode, type Rect } from './placement';
 
 const SIZE = { width: 180, height: 90 };
-const overlaps = (a: Rect, b: Rect) => !(a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y);
-const inside = (a: Rect, v: Rect) => a.x >= v.x && a.y >= v.y && a.x + a.width <= v.x + v.width && a.y + a.height <= v.y + v.height;
+const overlaps = (a: Rect, b: Rect) =>
+  !(a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y);
+const inside = (a: Rect, v: Rect) =>
+  a.x >= v.x && a.y >= v.y && a.x + a.width <= v.x + v.width && a.y + a.height <= v.y + v.height;
 
 /** Adds `count` nodes one after another as palette clicks do (each new node becomes the selection when `follow`). */
-function clickIn(view: Rect, count: number, follow: boolean): { doc: SceneDocument; placed: Rect[]; inView: boolean[] } {
+function clickIn(
+  view: Rect,
+  count: number,
+  follow: boolean,
+): { doc: SceneDocument; placed: Rect[]; inView: boolean[] } {
   let doc = emptyScene();
-  doc = { ...doc, nodes: [{ ...doc.nodes[0], position: { x: view.x + view.width / 2 - 90, y: view.y + view.height / 2 - 45 } }] };
+  doc = {
+    ...doc,
+    nodes: [{ ...doc.nodes[0], position: { x: view.x + view.width / 2 - 90, y: view.y + view.height / 2 - 45 } }],
+  };
   const placed: Rect[] = [{ ...doc.nodes[0].position, ...SIZE }];
   const inView: boolean[] = [];
   let selection: string[] = follow ? [doc.nodes[0].id] : [];
@@ -18,7 +27,10 @@ function clickIn(view: Rect, count: number, follow: boolean): { doc: SceneDocume
     const at = placeNewNode(doc, view, new Map(), selection, SIZE);
     inView.push(at.inView);
     placed.push({ x: at.x, y: at.y, ...SIZE });
-    doc = { ...doc, nodes: [...doc.nodes, { id: `n${i}`, kind: 'sdf.sphere', params: {}, position: { x: at.x, y: at.y } }] };
+    doc = {
+      ...doc,
+      nodes: [...doc.nodes, { id: `n${i}`, kind: 'sdf.sphere', params: {}, position: { x: at.x, y: at.y } }],
+    };
     if (follow) selection = [`n${i}`];
   }
   return { doc, placed, inView };

@@ -24,10 +24,27 @@ const RINGS = 12;
  * keeps a gap to every node; among free cells, those wholly inside `view` win. When none is, the
  * nearest free cell is returned with `inView: false`, so the caller can bring it into sight.
  */
-export function placeNewNode(doc: SceneDocument, view: Rect, sizes: ReadonlyMap<string, Size> = new Map(), selection: readonly string[] = [], size: Size = DEFAULT_NODE_SIZE): Placement {
+export function placeNewNode(
+  doc: SceneDocument,
+  view: Rect,
+  sizes: ReadonlyMap<string, Size> = new Map(),
+  selection: readonly string[] = [],
+  size: Size = DEFAULT_NODE_SIZE,
+): Placement {
   const rects = doc.nodes.map((n) => ({ ...n.position, ...(sizes.get(n.id) ?? DEFAULT_NODE_SIZE) }));
-  const free = (p: Point) => rects.every((r) => p.x + size.width + GAP <= r.x || r.x + r.width + GAP <= p.x || p.y + size.height + GAP <= r.y || r.y + r.height + GAP <= p.y);
-  const visible = (p: Point) => p.x >= view.x && p.y >= view.y && p.x + size.width <= view.x + view.width && p.y + size.height <= view.y + view.height;
+  const free = (p: Point) =>
+    rects.every(
+      (r) =>
+        p.x + size.width + GAP <= r.x ||
+        r.x + r.width + GAP <= p.x ||
+        p.y + size.height + GAP <= r.y ||
+        r.y + r.height + GAP <= p.y,
+    );
+  const visible = (p: Point) =>
+    p.x >= view.x &&
+    p.y >= view.y &&
+    p.x + size.width <= view.x + view.width &&
+    p.y + size.height <= view.y + view.height;
   const anchors = anchorsOf(doc, view, sizes, selection, size);
   // Ring by ring, every anchor in order: a free cell just below the selection beats one five cells right of it.
   const cells = Array.from({ length: RINGS }, (_, ring) => anchors.flatMap((a) => ringCells(a, size, ring))).flat();
@@ -43,13 +60,28 @@ export function placeNewNode(doc: SceneDocument, view: Rect, sizes: ReadonlyMap<
 /** `p` moved the least to bring a node of `size` inside `view` (unchanged when it cannot fit). */
 function into(p: Point, view: Rect, size: Size): Point {
   const clamp = (v: number, lo: number, hi: number) => (hi < lo ? v : Math.min(hi, Math.max(lo, v)));
-  return { x: Math.round(clamp(p.x, Math.ceil(view.x), Math.floor(view.x + view.width - size.width))), y: Math.round(clamp(p.y, Math.ceil(view.y), Math.floor(view.y + view.height - size.height))) };
+  return {
+    x: Math.round(clamp(p.x, Math.ceil(view.x), Math.floor(view.x + view.width - size.width))),
+    y: Math.round(clamp(p.y, Math.ceil(view.y), Math.floor(view.y + view.height - size.height))),
+  };
 }
 
 /** Preferred top-left corners, best first: beside the last selected node, or centred in the view. */
-function anchorsOf(doc: SceneDocument, view: Rect, sizes: ReadonlyMap<string, Size>, selection: readonly string[], size: Size): Point[] {
-  const centred = { x: Math.round(view.x + view.width / 2 - size.width / 2), y: Math.round(view.y + view.height / 2 - size.height / 2) };
-  const picked = [...selection].reverse().map((id) => doc.nodes.find((n) => n.id === id)).find((n) => n !== undefined);
+function anchorsOf(
+  doc: SceneDocument,
+  view: Rect,
+  sizes: ReadonlyMap<string, Size>,
+  selection: readonly string[],
+  size: Size,
+): Point[] {
+  const centred = {
+    x: Math.round(view.x + view.width / 2 - size.width / 2),
+    y: Math.round(view.y + view.height / 2 - size.height / 2),
+  };
+  const picked = [...selection]
+    .reverse()
+    .map((id) => doc.nodes.find((n) => n.id === id))
+    .find((n) => n !== undefined);
   if (!picked) return [centred];
   const s = sizes.get(picked.id) ?? DEFAULT_NODE_SIZE;
   const { x, y } = picked.position;

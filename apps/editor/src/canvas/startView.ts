@@ -22,7 +22,11 @@ export interface Box {
  * inputs, ...), as many whole rings as fit, so the view opens on readable text where the scene
  * ends instead of on an overview too small to read. Frame all (F) still shows everything.
  */
-export function startViewNodes(doc: SceneDocument, boxes: ReadonlyMap<string, Box>, canvas: { width: number; height: number }): string[] {
+export function startViewNodes(
+  doc: SceneDocument,
+  boxes: ReadonlyMap<string, Box>,
+  canvas: { width: number; height: number },
+): string[] {
   const all = doc.nodes.map((n) => n.id).filter((id) => boxes.has(id));
   if (fits(all, boxes, canvas) || !boxes.has(doc.output)) return all;
   let kept = [doc.output];
@@ -30,7 +34,13 @@ export function startViewNodes(doc: SceneDocument, boxes: ReadonlyMap<string, Bo
   const seen = new Set(kept);
   while (ring.length > 0) {
     const inputs = new Set(ring);
-    ring = [...new Set(doc.edges.filter((e) => inputs.has(e.to.node) && !seen.has(e.from.node) && boxes.has(e.from.node)).map((e) => e.from.node))];
+    ring = [
+      ...new Set(
+        doc.edges
+          .filter((e) => inputs.has(e.to.node) && !seen.has(e.from.node) && boxes.has(e.from.node))
+          .map((e) => e.from.node),
+      ),
+    ];
     if (ring.length === 0 || !fits([...kept, ...ring], boxes, canvas)) break;
     for (const id of ring) seen.add(id);
     kept = [...kept, ...ring];
@@ -39,7 +49,11 @@ export function startViewNodes(doc: SceneDocument, boxes: ReadonlyMap<string, Bo
 }
 
 /** True when the boxes of `ids`, padded as fitView pads them, fit the canvas at READABLE_ZOOM or closer. */
-function fits(ids: readonly string[], boxes: ReadonlyMap<string, Box>, canvas: { width: number; height: number }): boolean {
+function fits(
+  ids: readonly string[],
+  boxes: ReadonlyMap<string, Box>,
+  canvas: { width: number; height: number },
+): boolean {
   const bs = ids.map((id) => boxes.get(id)!);
   const width = Math.max(...bs.map((b) => b.x + b.width)) - Math.min(...bs.map((b) => b.x));
   const height = Math.max(...bs.map((b) => b.y + b.height)) - Math.min(...bs.map((b) => b.y));

@@ -11,7 +11,9 @@ export function GroupInspector({ nodes }: { nodes: GraphNode[] }) {
   const { docs, library, ui } = useEditor();
   const instances = useSlice(library.state, (s) => s.instances);
   const ids = new Set(nodes.map((n) => n.id));
-  const instance = [...instances].reverse().find((i) => i.nodes.length === ids.size && i.nodes.every((id) => ids.has(id)));
+  const instance = [...instances]
+    .reverse()
+    .find((i) => i.nodes.length === ids.size && i.nodes.every((id) => ids.has(id)));
   return (
     <div className="sg-inspector">
       {instance && (
@@ -24,7 +26,15 @@ export function GroupInspector({ nodes }: { nodes: GraphNode[] }) {
             const node = nodes.find((n) => n.id === e.node);
             const spec = node && CATALOG.get(node.kind)?.params.find((p) => p.name === e.param);
             if (!node || !spec) return null;
-            return <ParamField key={`${e.node}.${e.param}`} spec={spec} label={e.label} value={node.params[e.param]} onChange={(v) => docs.getState().setParam(node.id, e.param, v)} />;
+            return (
+              <ParamField
+                key={`${e.node}.${e.param}`}
+                spec={spec}
+                label={e.label}
+                value={node.params[e.param]}
+                onChange={(v) => docs.getState().setParam(node.id, e.param, v)}
+              />
+            );
           })}
         </section>
       )}

@@ -17,7 +17,11 @@ export function InputsSection({ node, inputs }: { node: GraphNode; inputs: reado
       <h3>Inputs</h3>
       {inputs.map((input) => {
         const edges = doc.edges.filter((e) => e.to.node === node.id && e.to.port === input.name);
-        const candidates = doc.nodes.filter((n) => connectionProblem(doc, CATALOG, { node: n.id, port: 'out' }, { node: node.id, port: input.name }) === null && !edges.some((e) => e.from.node === n.id));
+        const candidates = doc.nodes.filter(
+          (n) =>
+            connectionProblem(doc, CATALOG, { node: n.id, port: 'out' }, { node: node.id, port: input.name }) ===
+              null && !edges.some((e) => e.from.node === n.id),
+        );
         return (
           <div className="sg-field" key={input.name}>
             <div className="sg-field-name">
@@ -28,7 +32,12 @@ export function InputsSection({ node, inputs }: { node: GraphNode; inputs: reado
               {edges.map((e) => (
                 <div className="sg-driven-field" key={e.from.node}>
                   <span>← {doc.nodes.find((n) => n.id === e.from.node)?.label || e.from.node}</span>
-                  <button type="button" className="sg-small" aria-label={`Disconnect ${e.from.node} from ${input.name}`} onClick={() => docs.getState().disconnect(e)}>
+                  <button
+                    type="button"
+                    className="sg-small"
+                    aria-label={`Disconnect ${e.from.node} from ${input.name}`}
+                    onClick={() => docs.getState().disconnect(e)}
+                  >
                     ✕
                   </button>
                 </div>
@@ -38,7 +47,9 @@ export function InputsSection({ node, inputs }: { node: GraphNode; inputs: reado
                   aria-label={`Connect to ${input.name}`}
                   value=""
                   onChange={(ev) => {
-                    const reason = docs.getState().connect({ node: ev.target.value, port: 'out' }, { node: node.id, port: input.name });
+                    const reason = docs
+                      .getState()
+                      .connect({ node: ev.target.value, port: 'out' }, { node: node.id, port: input.name });
                     if (reason) ui.getState().toast(reason, 'error');
                   }}
                 >

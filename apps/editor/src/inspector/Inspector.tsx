@@ -32,13 +32,23 @@ function SceneInspector() {
             name
           </label>
           <div className="sg-field-control">
-            <input id="sg-scene-name" type="text" value={doc.name ?? ''} maxLength={LIMITS.nameLength} onFocus={typing.start} onBlur={typing.end} onChange={(e) => docs.getState().setName(e.target.value)} />
+            <input
+              id="sg-scene-name"
+              type="text"
+              value={doc.name ?? ''}
+              maxLength={LIMITS.nameLength}
+              onFocus={typing.start}
+              onBlur={typing.end}
+              onChange={(e) => docs.getState().setName(e.target.value)}
+            />
           </div>
         </div>
         <p className="sg-muted">
           {doc.nodes.length} nodes · {doc.edges.length} connections
         </p>
-        <p className="sg-muted">Select a node to edit it. Add nodes from the palette by clicking or dragging them onto the canvas.</p>
+        <p className="sg-muted">
+          Select a node to edit it. Add nodes from the palette by clicking or dragging them onto the canvas.
+        </p>
       </section>
     </div>
   );
@@ -73,7 +83,16 @@ function NodeInspector({ node }: { node: GraphNode }) {
             label
           </label>
           <div className="sg-field-control">
-            <input id="sg-node-label" type="text" value={node.label ?? ''} placeholder={node.id} maxLength={LIMITS.labelLength} onFocus={typing.start} onBlur={typing.end} onChange={(e) => docs.getState().setLabel(node.id, e.target.value)} />
+            <input
+              id="sg-node-label"
+              type="text"
+              value={node.label ?? ''}
+              placeholder={node.id}
+              maxLength={LIMITS.labelLength}
+              onFocus={typing.start}
+              onBlur={typing.end}
+              onChange={(e) => docs.getState().setLabel(node.id, e.target.value)}
+            />
           </div>
         </div>
       </section>
@@ -96,7 +115,9 @@ function NodeInspector({ node }: { node: GraphNode }) {
         </section>
       )}
       <InputsSection node={node} inputs={sig.inputs} />
-      {sig.output === null && doc.edges.every((e) => e.to.node !== node.id) && <p className="sg-muted sg-pad">Connect a shape to this node's input to render it.</p>}
+      {sig.output === null && doc.edges.every((e) => e.to.node !== node.id) && (
+        <p className="sg-muted sg-pad">Connect a shape to this node's input to render it.</p>
+      )}
     </div>
   );
 }

@@ -56,6 +56,8 @@ export function MeshDialog() {
       abort.current?.abort();
       worker.stop();
     };
+    // Once, when the dialog opens: the scene's bounds as it was when export was asked for.
+    // eslint-disable-next-line react-hooks/exhaustive-deps
   }, []);
 
   const parsed = parseBounds(text);
@@ -66,11 +68,16 @@ export function MeshDialog() {
     if (!box || !resolutionOk) return setEstimate(null);
     let live = true;
     // After a pause in typing: each estimate is thousands of distances.
-    const timer = setTimeout(() => void client.current!.estimate(doc, resolution, box).then((n) => live && setEstimate(n)), 150);
+    const timer = setTimeout(
+      () => void client.current!.estimate(doc, resolution, box).then((n) => live && setEstimate(n)),
+      150,
+    );
     return () => {
       live = false;
       clearTimeout(timer);
     };
+    // The box by its numbers (boxKey): a new object of the same box must not start another estimate.
+    // eslint-disable-next-line react-hooks/exhaustive-deps
   }, [doc, resolution, boxKey]);
 
   const close = () => {
@@ -86,9 +93,15 @@ export function MeshDialog() {
     setError(null);
     setResult(null);
     try {
-      const out = await client.current!.export({ doc, format, resolution, bounds: box, time: 0, colors, gpu: true }, { signal: controller.signal, onProgress: setProgress });
+      const out = await client.current!.export(
+        { doc, format, resolution, bounds: box, time: 0, colors, gpu: true },
+        { signal: controller.signal, onProgress: setProgress },
+      );
       const fileName = fileNameFor(doc.name, `.${format}`);
-      downloadBlob(fileName, new Blob([out.bytes as Uint8Array<ArrayBuffer>], { type: FORMATS.find((f) => f.id === format)!.mime }));
+      downloadBlob(
+        fileName,
+        new Blob([out.bytes as Uint8Array<ArrayBuffer>], { type: FORMATS.find((f) => f.id === format)!.mime }),
+      );
       setResult({ ...out, fileName });
     } catch (e) {
       if (!controller.signal.aborted) setError((e as Error).message);
@@ -109,7 +122,12 @@ export function MeshDialog() {
       >
         <label className="sg-field">
           <span className="sg-field-name">format</span>
-          <select value={format} disabled={busy} onChange={(e) => setFormat(e.target.value as MeshFormat)} aria-label="Mesh format">
+          <select
+            value={format}
+            disabled={busy}
+            onChange={(e) => setFormat(e.target.value as MeshFormat)}
+            aria-label="Mesh format"
+          >
             {FORMATS.map((f) => (
               <option key={f.id} value={f.id}>
                 {f.label}
@@ -119,13 +137,21 @@ export function MeshDialog() {
         </label>
         <label className="sg-field">
           <span className="sg-field-name">resolution</span>
-          <input type="number" min={MIN_RES} max={MAX_RES} value={resolution} disabled={busy} onChange={(e) => setResolution(Math.round(Number(e.target.value)))} aria-label="Resolution (cells along the longest side)" />
+          <input
+            type="number"
+            min={MIN_RES}
+            max={MAX_RES}
+            value={resolution}
+            disabled={busy}
+            onChange={(e) => setResolution(Math.round(Number(e.target.value)))}
+            aria-label="Resolution (cells along the longest side)"
+          />
         </label>
         <p className="sg-muted" data-testid="mesh-estimate">
           {!resolutionOk
             ? `Resolution must be a whole number from ${MIN_RES} to ${MAX_RES}.`
             : !initial
-              ? 'Finding the scene\'s bounds…'
+              ? "Finding the scene's bounds…"
               : estimate !== null
                 ? `About ${estimate.toLocaleString('en')} triangles.`
                 : box
@@ -133,14 +159,29 @@ export function MeshDialog() {
                   : 'Give the bounds to see the triangle count.'}
         </p>
         <BoundsFields value={text} onChange={setText} disabled={busy} />
-        {initial?.problem && !box && <p className="sg-error-text" role="alert">{initial.problem}</p>}
+        {initial?.problem && !box && (
+          <p className="sg-error-text" role="alert">
+            {initial.problem}
+          </p>
+        )}
         {'error' in parsed && text.some((t) => t !== '') && <p className="sg-error-text">{parsed.error}</p>}
         <div className="sg-dialog-actions is-left">
-          <button type="button" disabled={busy || !initial?.box} onClick={() => setText(boundsText(initial?.box ?? null))} title="The bound of the scene's objects (the ground plane left out)">
+          <button
+            type="button"
+            disabled={busy || !initial?.box}
+            onClick={() => setText(boundsText(initial?.box ?? null))}
+            title="The bound of the scene's objects (the ground plane left out)"
+          >
             Scene bounds
           </button>
           <label className="sg-inline">
-            <input type="checkbox" checked={colors && format !== 'stl'} disabled={busy || format === 'stl'} onChange={(e) => setColors(e.target.checked)} /> vertex colours
+            <input
+              type="checkbox"
+              checked={colors && format !== 'stl'}
+              disabled={busy || format === 'stl'}
+              onChange={(e) => setColors(e.target.checked)}
+            />{' '}
+            vertex colours
           </label>
         </div>
         {busy && (
@@ -155,8 +196,13 @@ export function MeshDialog() {
         )}
         {result && (
           <p className="sg-muted" role="status" data-testid="mesh-result" data-triangles={result.stats.triangles}>
-            {result.fileName}: {result.stats.triangles.toLocaleString('en')} triangles, {result.stats.vertices.toLocaleString('en')} vertices, {result.stats.closed ? 'closed' : 'not closed'}, {result.stats.seconds.toFixed(2)} s
-            {result.sampler.kind === 'gpu' ? ' (field on the GPU)' : ` (field on the CPU${result.sampler.fallback ? `: ${result.sampler.fallback}` : ''})`}.
+            {result.fileName}: {result.stats.triangles.toLocaleString('en')} triangles,{' '}
+            {result.stats.vertices.toLocaleString('en')} vertices, {result.stats.closed ? 'closed' : 'not closed'},{' '}
+            {result.stats.seconds.toFixed(2)} s
+            {result.sampler.kind === 'gpu'
+              ? ' (field on the GPU)'
+              : ` (field on the CPU${result.sampler.fallback ? `: ${result.sampler.fallback}` : ''})`}
+            .
           </p>
         )}
         <div className="sg-dialog-actions">

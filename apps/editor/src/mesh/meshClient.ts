@@ -44,11 +44,22 @@ export class MeshWorkerClient {
 
   /** The mesher's triangle estimate, or null where it has none. */
   async estimate(doc: SceneDocument, resolution: number, bounds: Box): Promise<number | null> {
-    return (await this.ask<Extract<Answer, { type: 'estimate' }>>({ type: 'estimate', id: ++this.seq, doc, resolution, bounds })).triangles;
+    return (
+      await this.ask<Extract<Answer, { type: 'estimate' }>>({
+        type: 'estimate',
+        id: ++this.seq,
+        doc,
+        resolution,
+        bounds,
+      })
+    ).triangles;
   }
 
   /** Meshes and writes the file; rejects with MeshExportError, or an AbortError once `signal` aborts. */
-  export(req: Omit<ExportRequest, 'type'>, options: { onProgress?(fraction: number): void; signal?: AbortSignal } = {}): Promise<MeshExport> {
+  export(
+    req: Omit<ExportRequest, 'type'>,
+    options: { onProgress?(fraction: number): void; signal?: AbortSignal } = {},
+  ): Promise<MeshExport> {
     const { signal } = options;
     return new Promise((resolve, reject) => {
       if (signal?.aborted) return reject(cancelled());
@@ -62,7 +73,11 @@ export class MeshWorkerClient {
         this.job = null;
         f();
       };
-      this.job = { resolve: (e) => settle(() => resolve(e)), reject: (e) => settle(() => reject(e)), onProgress: options.onProgress };
+      this.job = {
+        resolve: (e) => settle(() => resolve(e)),
+        reject: (e) => settle(() => reject(e)),
+        onProgress: options.onProgress,
+      };
       this.post({ type: 'export', ...req });
     });
   }

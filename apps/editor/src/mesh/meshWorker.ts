@@ -24,7 +24,12 @@ scope.onmessage = (e) => {
   const req = e.data;
   if (req.type === 'export') void run(req);
   else if (req.type === 'bounds') scope.postMessage(boundsOf(req.doc, req.time, req.id));
-  else scope.postMessage({ type: 'estimate', id: req.id, triangles: estimateOrNull(() => estimateTriangles(req.doc, req.resolution, req.bounds)) });
+  else
+    scope.postMessage({
+      type: 'estimate',
+      id: req.id,
+      triangles: estimateOrNull(() => estimateTriangles(req.doc, req.resolution, req.bounds)),
+    });
 };
 
 /** The scene's own bound, or why it has none (MeshError's message: an infinite repeat, a lone plane). */
@@ -80,4 +85,3 @@ async function run(req: ExportRequest): Promise<void> {
     gpu?.dispose();
   }
 }
-

@@ -11,10 +11,17 @@ describe('projectBox', () => {
     const segments = projectBox(box, camera, w, h);
     expect(segments).toHaveLength(12);
     for (const s of segments) {
-      for (const [x, y] of [[s.x1, s.y1], [s.x2, s.y2]]) {
+      for (const [x, y] of [
+        [s.x1, s.y1],
+        [s.x2, s.y2],
+      ]) {
         const ray = cameraRay(camera, x / w, y / h, w / h);
         // The ray through the projected pixel passes within 1e-9 of one of the box's corners.
-        const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) => [i & 1 ? box.max[0] : box.min[0], i & 2 ? box.max[1] : box.min[1], i & 4 ? box.max[2] : box.min[2]]);
+        const corners = [0, 1, 2, 3, 4, 5, 6, 7].map((i) => [
+          i & 1 ? box.max[0] : box.min[0],
+          i & 2 ? box.max[1] : box.min[1],
+          i & 4 ? box.max[2] : box.min[2],
+        ]);
         const miss = Math.min(
           ...corners.map((c) => {
             const d = [c[0] - ray.origin[0], c[1] - ray.origin[1], c[2] - ray.origin[2]];

@@ -37,7 +37,10 @@ export function projectBox(box: Box, camera: CameraState, width: number, height:
     const dot = (a: Vec3) => d[0] * a[0] + d[1] * a[1] + d[2] * a[2];
     return [dot(right), dot(up), dot(fw)];
   };
-  const toImage = (v: Vec3) => ({ x: ((v[0] / v[2] / (aspect * tanHalf) + 1) / 2) * width, y: ((1 - v[1] / v[2] / tanHalf) / 2) * height });
+  const toImage = (v: Vec3) => ({
+    x: ((v[0] / v[2] / (aspect * tanHalf) + 1) / 2) * width,
+    y: ((1 - v[1] / v[2] / tanHalf) / 2) * height,
+  });
   const out: Segment[] = [];
   for (const [i, j] of EDGES) {
     let a = view(corner(box, i));

@@ -29,7 +29,12 @@ export function Banners() {
         </div>
       )}
       {unreadable && (
-        <div className="sg-banner is-error" role="alert" aria-label="Saved scene not opened" data-testid="restore-banner">
+        <div
+          className="sg-banner is-error"
+          role="alert"
+          aria-label="Saved scene not opened"
+          data-testid="restore-banner"
+        >
           <strong>The autosaved scene could not be opened.</strong>
           <div className="sg-banner-body">
             {unreadable.draftId
@@ -58,7 +63,8 @@ export function Banners() {
         <div className="sg-banner is-warn" role="alert" aria-label="Safe mode" data-testid="safe-mode-banner">
           <strong>Safe mode.</strong>
           <span>
-            The editor stopped while drawing this scene last time, so the view now uses few ray-march steps, no effects and a small image. Your scene and its settings are unchanged.
+            The editor stopped while drawing this scene last time, so the view now uses few ray-march steps, no effects
+            and a small image. Your scene and its settings are unchanged.
           </span>
           <button type="button" onClick={() => editor.ui.getState().setSafeMode(false)}>
             Draw normally
@@ -69,7 +75,8 @@ export function Banners() {
         <div className="sg-banner is-info" role="alert" aria-label="Save conflict" data-testid="conflict-banner">
           <strong>Changed in another tab.</strong>
           <span>
-            Another tab saved this scene after this tab opened it, so this tab&apos;s changes are saved as a draft instead of over that work. Choose which version stays autosaved; the other is kept under Drafts.
+            Another tab saved this scene after this tab opened it, so this tab&apos;s changes are saved as a draft
+            instead of over that work. Choose which version stays autosaved; the other is kept under Drafts.
           </span>
           <button type="button" onClick={() => void openOtherTabVersion(editor)}>
             Open the other tab&apos;s version

@@ -11,10 +11,20 @@ export function BottomPanel() {
   return (
     <section className="sg-bottom" aria-label="Code and problems">
       <div className="sg-tabs" role="tablist">
-        <button type="button" role="tab" aria-selected={tab === 'code'} onClick={() => ui.getState().setBottomTab('code')}>
+        <button
+          type="button"
+          role="tab"
+          aria-selected={tab === 'code'}
+          onClick={() => ui.getState().setBottomTab('code')}
+        >
           Code
         </button>
-        <button type="button" role="tab" aria-selected={tab === 'problems'} onClick={() => ui.getState().setBottomTab('problems')}>
+        <button
+          type="button"
+          role="tab"
+          aria-selected={tab === 'problems'}
+          onClick={() => ui.getState().setBottomTab('problems')}
+        >
           Problems {count > 0 && <span className="sg-badge">{count}</span>}
         </button>
       </div>

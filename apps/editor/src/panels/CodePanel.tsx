@@ -51,7 +51,11 @@ export function CodePanel() {
   };
   const download = () => {
     const r = currentCode(editor, target, bake);
-    downloadText(fileNameFor(docs.getState().doc.name, TARGETS.find((x) => x.id === target)!.ext), r.code, 'text/plain');
+    downloadText(
+      fileNameFor(docs.getState().doc.name, TARGETS.find((x) => x.id === target)!.ext),
+      r.code,
+      'text/plain',
+    );
   };
 
   return (
@@ -59,7 +63,11 @@ export function CodePanel() {
       <div className="sg-panel-bar">
         <label className="sg-inline">
           <span>Target</span>
-          <select aria-label="Target" value={target} onChange={(e) => ui.getState().setCodeTarget(e.target.value as Target)}>
+          <select
+            aria-label="Target"
+            value={target}
+            onChange={(e) => ui.getState().setCodeTarget(e.target.value as Target)}
+          >
             {TARGETS.map((t) => (
               <option key={t.id} value={t.id}>
                 {t.label}
@@ -68,7 +76,12 @@ export function CodePanel() {
           </select>
         </label>
         <label className="sg-inline">
-          <input type="checkbox" checked={bake} onChange={(e) => ui.getState().setCodeBake(e.target.checked)} aria-label="Bake values" />
+          <input
+            type="checkbox"
+            checked={bake}
+            onChange={(e) => ui.getState().setCodeBake(e.target.checked)}
+            aria-label="Bake values"
+          />
           <span>Bake values</span>
         </label>
         {!ok && <span className="sg-error-text">The graph does not compile; see Problems.</span>}

@@ -20,7 +20,10 @@ export function DraftsDialog() {
   return (
     <Modal title="Drafts" onClose={close} wide>
       {drafts.length === 0 ? (
-        <p className="sg-muted">No drafts. Drafts appear when two tabs save the same scene, when a scene is opened over unsaved work, or when a saved scene cannot be opened.</p>
+        <p className="sg-muted">
+          No drafts. Drafts appear when two tabs save the same scene, when a scene is opened over unsaved work, or when
+          a saved scene cannot be opened.
+        </p>
       ) : (
         <ul className="sg-drafts" aria-label="Drafts">
           {[...drafts].reverse().map((d) => (

@@ -33,7 +33,8 @@ export function GroupDialog() {
           }}
         >
           <p className="sg-muted">
-            {fragment.nodes.length} nodes and {fragment.edges.length} connections are saved in this browser. Inserting the group adds ordinary nodes, so scenes using it open anywhere.
+            {fragment.nodes.length} nodes and {fragment.edges.length} connections are saved in this browser. Inserting
+            the group adds ordinary nodes, so scenes using it open anywhere.
           </p>
           <label className="sg-field">
             <span className="sg-field-name">name</span>
@@ -46,7 +47,11 @@ export function GroupDialog() {
               const key = `${c.node}.${c.param}`;
               return (
                 <label key={key} className="sg-check">
-                  <input type="checkbox" checked={!!chosen[key]} onChange={(e) => setChosen({ ...chosen, [key]: e.target.checked })} />
+                  <input
+                    type="checkbox"
+                    checked={!!chosen[key]}
+                    onChange={(e) => setChosen({ ...chosen, [key]: e.target.checked })}
+                  />
                   <span>{c.label}</span>
                 </label>
               );

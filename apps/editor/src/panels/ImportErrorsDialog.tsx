@@ -8,7 +8,8 @@ export function ImportErrorsDialog() {
   return (
     <Modal title="Could not open the scene" onClose={() => ui.getState().openDialog(null)} wide>
       <p>
-        <strong>{source}</strong> was not opened because it has {lines.length} problem{lines.length === 1 ? '' : 's'}. Your current scene is unchanged.
+        <strong>{source}</strong> was not opened because it has {lines.length} problem{lines.length === 1 ? '' : 's'}.
+        Your current scene is unchanged.
       </p>
       <ul className="sg-import-errors" aria-label="Import problems">
         {lines.map((l, i) => (

@@ -25,7 +25,14 @@ export function Palette() {
     () =>
       CATEGORIES.filter((c) => c !== 'output').map((c) => ({
         category: c,
-        kinds: KINDS.filter((k) => k.category === c && (!q || k.title.toLowerCase().includes(q) || k.id.toLowerCase().includes(q) || k.doc.toLowerCase().includes(q))),
+        kinds: KINDS.filter(
+          (k) =>
+            k.category === c &&
+            (!q ||
+              k.title.toLowerCase().includes(q) ||
+              k.id.toLowerCase().includes(q) ||
+              k.doc.toLowerCase().includes(q)),
+        ),
       })),
     [q],
   );
@@ -57,9 +64,19 @@ export function Palette() {
           (s) =>
             s.kinds.length > 0 && (
               <section key={s.category} className="sg-palette-group">
-                <h3 style={{ borderLeftColor: CATEGORY_COLORS[s.category] }}>{CATEGORY_TITLES[s.category] ?? s.category}</h3>
+                <h3 style={{ borderLeftColor: CATEGORY_COLORS[s.category] }}>
+                  {CATEGORY_TITLES[s.category] ?? s.category}
+                </h3>
                 {s.kinds.map((k) => (
-                  <button key={k.id} type="button" className="sg-palette-item" title={`${k.doc}\n${k.id}`} draggable onDragStart={drag(KIND_DRAG_TYPE, k.id)} onClick={() => addNodeAtCenter(editor, k.id)}>
+                  <button
+                    key={k.id}
+                    type="button"
+                    className="sg-palette-item"
+                    title={`${k.doc}\n${k.id}`}
+                    draggable
+                    onDragStart={drag(KIND_DRAG_TYPE, k.id)}
+                    onClick={() => addNodeAtCenter(editor, k.id)}
+                  >
                     {k.title}
                   </button>
                 ))}
@@ -70,7 +87,9 @@ export function Palette() {
           <section className="sg-palette-group">
             <h3 style={{ borderLeftColor: '#d0d0d0' }}>My groups</h3>
             {libraryError && <p className="sg-error-text">{libraryError}</p>}
-            {groups.length === 0 && <p className="sg-muted sg-pad">Select nodes and choose Make group to save them here.</p>}
+            {groups.length === 0 && (
+              <p className="sg-muted sg-pad">Select nodes and choose Make group to save them here.</p>
+            )}
             {shownGroups.map((g) => (
               <div key={g.id} className="sg-palette-row">
                 <button
@@ -82,16 +101,25 @@ export function Palette() {
                   title={`${g.fragment.nodes.length} nodes${g.exposed.length ? `; exposes ${g.exposed.map((e) => e.label).join(', ')}` : ''}`}
                 >
                   {g.name}
-                  <span className="sg-palette-meta">{g.exposed.length ? g.exposed.map((e) => e.label).join(', ') : `${g.fragment.nodes.length} nodes`}</span>
+                  <span className="sg-palette-meta">
+                    {g.exposed.length ? g.exposed.map((e) => e.label).join(', ') : `${g.fragment.nodes.length} nodes`}
+                  </span>
                 </button>
-                <button type="button" className="sg-small" aria-label={`Remove group ${g.name}`} onClick={() => void editor.library.remove(g.id)}>
+                <button
+                  type="button"
+                  className="sg-small"
+                  aria-label={`Remove group ${g.name}`}
+                  onClick={() => void editor.library.remove(g.id)}
+                >
                   ✕
                 </button>
               </div>
             ))}
           </section>
         )}
-        {q && sections.every((s) => s.kinds.length === 0) && shownGroups.length === 0 && <p className="sg-muted sg-pad">No node matches “{query}”.</p>}
+        {q && sections.every((s) => s.kinds.length === 0) && shownGroups.length === 0 && (
+          <p className="sg-muted sg-pad">No node matches “{query}”.</p>
+        )}
       </div>
     </nav>
   );

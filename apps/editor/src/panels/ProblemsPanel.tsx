@@ -19,7 +19,12 @@ export function ProblemsPanel() {
         <li key={i} className={p.severity === 'error' ? 'is-error' : 'is-warning'}>
           <span className="sg-problem-sev">{p.severity}</span>
           {p.nodeId ? (
-            <button type="button" className="sg-link sg-problem-where" onClick={() => docs.getState().select([p.nodeId!])} title="Select this node">
+            <button
+              type="button"
+              className="sg-link sg-problem-where"
+              onClick={() => docs.getState().select([p.nodeId!])}
+              title="Select this node"
+            >
               {p.nodeId}
             </button>
           ) : (

@@ -35,7 +35,8 @@ export function Resizer({ size, axis, sign, label }: Props) {
   };
   const onKeyDown = (e: KeyboardEvent) => {
     const step = e.shiftKey ? 40 : 10;
-    const grow: Record<string, number> = axis === 'x' ? { ArrowRight: sign, ArrowLeft: -sign } : { ArrowDown: sign, ArrowUp: -sign };
+    const grow: Record<string, number> =
+      axis === 'x' ? { ArrowRight: sign, ArrowLeft: -sign } : { ArrowDown: sign, ArrowUp: -sign };
     const dir = grow[e.key];
     if (!dir) return;
     e.preventDefault();

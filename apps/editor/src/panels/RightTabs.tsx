@@ -9,10 +9,20 @@ export function RightTabs() {
   return (
     <section className="sg-right-tabs" aria-label="Inspector and render options">
       <div className="sg-tabs" role="tablist">
-        <button type="button" role="tab" aria-selected={tab === 'inspector'} onClick={() => ui.getState().setRightTab('inspector')}>
+        <button
+          type="button"
+          role="tab"
+          aria-selected={tab === 'inspector'}
+          onClick={() => ui.getState().setRightTab('inspector')}
+        >
           Inspector
         </button>
-        <button type="button" role="tab" aria-selected={tab === 'render'} onClick={() => ui.getState().setRightTab('render')}>
+        <button
+          type="button"
+          role="tab"
+          aria-selected={tab === 'render'}
+          onClick={() => ui.getState().setRightTab('render')}
+        >
           Render
         </button>
       </div>

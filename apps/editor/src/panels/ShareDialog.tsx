@@ -19,8 +19,17 @@ export function ShareDialog() {
   };
   return (
     <Modal title="Share this scene" onClose={close} wide>
-      <p className="sg-muted">The whole scene is in the link ({url.length.toLocaleString()} characters); nothing is uploaded.</p>
-      <input className="sg-share-url" type="text" readOnly value={url} aria-label="Share link" onFocus={(e) => e.target.select()} />
+      <p className="sg-muted">
+        The whole scene is in the link ({url.length.toLocaleString()} characters); nothing is uploaded.
+      </p>
+      <input
+        className="sg-share-url"
+        type="text"
+        readOnly
+        value={url}
+        aria-label="Share link"
+        onFocus={(e) => e.target.select()}
+      />
       <div className="sg-dialog-actions">
         <button type="button" onClick={() => void copy()} autoFocus>
           Copy link

@@ -9,7 +9,12 @@ export function Toasts() {
       {toasts.map((t) => (
         <div key={t.id} className={`sg-toast is-${t.kind}`} role={t.kind === 'error' ? 'alert' : 'status'}>
           <span>{t.text}</span>
-          <button type="button" className="sg-small" aria-label="Dismiss" onClick={() => ui.getState().dismissToast(t.id)}>
+          <button
+            type="button"
+            className="sg-small"
+            aria-label="Dismiss"
+            onClick={() => ui.getState().dismissToast(t.id)}
+          >
             ✕
           </button>
         </div>

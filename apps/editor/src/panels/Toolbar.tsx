@@ -25,17 +25,29 @@ export function Toolbar() {
         <button type="button" onClick={() => fileInput.current?.click()} title="Open a .sdfgraph.json file (Ctrl+O)">
           Open
         </button>
-        <button type="button" onClick={() => saveToFile(editor)} title="Save the scene as a .sdfgraph.json file (Ctrl+S)">
+        <button
+          type="button"
+          onClick={() => saveToFile(editor)}
+          title="Save the scene as a .sdfgraph.json file (Ctrl+S)"
+        >
           Save
         </button>
-        <button type="button" onClick={() => ui.getState().openDialog('share')} title="Make a link that opens this scene">
+        <button
+          type="button"
+          onClick={() => ui.getState().openDialog('share')}
+          title="Make a link that opens this scene"
+        >
           Share
         </button>
         <button type="button" onClick={() => ui.getState().openDialog('presets')} title="Browse the preset scenes">
           Presets
         </button>
         {drafts > 0 && (
-          <button type="button" onClick={() => ui.getState().openDialog('drafts')} title="Versions of the scene kept aside so that nothing is lost (save conflicts, scenes opened over your work, a saved scene that did not open)">
+          <button
+            type="button"
+            onClick={() => ui.getState().openDialog('drafts')}
+            title="Versions of the scene kept aside so that nothing is lost (save conflicts, scenes opened over your work, a saved scene that did not open)"
+          >
             Drafts ({drafts})
           </button>
         )}
@@ -49,10 +61,18 @@ export function Toolbar() {
         </button>
       </div>
       <div className="sg-toolbar-group">
-        <button type="button" onClick={() => ui.getState().openDialog('export')} title="Export the current view as a PNG image">
+        <button
+          type="button"
+          onClick={() => ui.getState().openDialog('export')}
+          title="Export the current view as a PNG image"
+        >
           Export PNG
         </button>
-        <button type="button" onClick={() => ui.getState().openDialog('mesh')} title="Export the scene as a mesh (STL, OBJ, PLY or glTF) for printing or other 3D tools">
+        <button
+          type="button"
+          onClick={() => ui.getState().openDialog('mesh')}
+          title="Export the scene as a mesh (STL, OBJ, PLY or glTF) for printing or other 3D tools"
+        >
           Export mesh
         </button>
         <button type="button" onClick={() => ui.getState().openDialog('help')} title="Keyboard shortcuts (?)">

@@ -36,7 +36,16 @@ export function createGlslView(parent: HTMLElement, doc: string): EditorView {
     parent,
     state: EditorState.create({
       doc,
-      extensions: [lineNumbers(), highlightActiveLine(), cpp(), syntaxHighlighting(highlight), theme, EditorState.readOnly.of(true), EditorView.editable.of(false), EditorView.contentAttributes.of({ 'aria-label': 'Generated GLSL', tabindex: '0' })],
+      extensions: [
+        lineNumbers(),
+        highlightActiveLine(),
+        cpp(),
+        syntaxHighlighting(highlight),
+        theme,
+        EditorState.readOnly.of(true),
+        EditorView.editable.of(false),
+        EditorView.contentAttributes.of({ 'aria-label': 'Generated GLSL', tabindex: '0' }),
+      ],
     }),
   });
 }

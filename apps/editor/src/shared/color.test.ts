@@ -10,7 +10,8 @@ describe('typed hex colours', () => {
   });
 
   it('refuses anything else', () => {
-    for (const bad of ['', '#', '#12', '#1234', '#12345g', 'red', '#1234567', 'rgb(1,2,3)']) expect(parseHexColor(bad), bad).toBeNull();
+    for (const bad of ['', '#', '#12', '#1234', '#12345g', 'red', '#1234567', 'rgb(1,2,3)'])
+      expect(parseHexColor(bad), bad).toBeNull();
   });
 
   it('round-trips through the linear values the document stores', () => {

@@ -6,7 +6,17 @@ const toLinear = (c: number) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055)
 
 /** Linear RGB -> "#rrggbb" (sRGB). */
 export function linearToHex(v: readonly number[]): string {
-  return '#' + v.slice(0, 3).map((c) => Math.round(Math.min(1, Math.max(0, toSrgb(c))) * 255).toString(16).padStart(2, '0')).join('');
+  return (
+    '#' +
+    v
+      .slice(0, 3)
+      .map((c) =>
+        Math.round(Math.min(1, Math.max(0, toSrgb(c))) * 255)
+          .toString(16)
+          .padStart(2, '0'),
+      )
+      .join('')
+  );
 }
 
 /** "#rrggbb" (sRGB) -> linear RGB, rounded to 4 decimals; null for anything else. */

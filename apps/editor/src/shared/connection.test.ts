@@ -8,11 +8,17 @@ import { hexToLinear, linearToHex } from './color';
 describe('connection checks', () => {
   const doc = defaultScene(CATALOG);
   it('lets a wire replace the one on a taken single input', () => {
-    expect(connectionProblem(doc, CATALOG, { node: 'box1', port: 'out' }, { node: 'smoothUnion1', port: 'a' })).toBeNull();
+    expect(
+      connectionProblem(doc, CATALOG, { node: 'box1', port: 'out' }, { node: 'smoothUnion1', port: 'a' }),
+    ).toBeNull();
   });
   it('explains type mismatches and cycles', () => {
-    expect(connectionProblem(doc, CATALOG, { node: 'sphere1', port: 'out' }, { node: 'smoothUnion1', port: 'k' })).toMatch(/outputs sdf.*takes float/);
-    expect(connectionProblem(doc, CATALOG, { node: 'union1', port: 'out' }, { node: 'translate1', port: 'shape' })).toMatch(/cycle/);
+    expect(
+      connectionProblem(doc, CATALOG, { node: 'sphere1', port: 'out' }, { node: 'smoothUnion1', port: 'k' }),
+    ).toMatch(/outputs sdf.*takes float/);
+    expect(
+      connectionProblem(doc, CATALOG, { node: 'union1', port: 'out' }, { node: 'translate1', port: 'shape' }),
+    ).toMatch(/cycle/);
   });
 });
 

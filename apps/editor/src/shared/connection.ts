@@ -8,6 +8,7 @@ export function connectionProblem(doc: SceneDocument, catalog: Catalog, from: Po
   const target = doc.nodes.find((n) => n.id === to.node);
   const sig = target ? catalog.get(target.kind) : undefined;
   const port = sig ? inputPorts(sig).find((p) => p.name === to.port) : undefined;
-  const edges = port && !port.variadic ? doc.edges.filter((e) => !(e.to.node === to.node && e.to.port === to.port)) : doc.edges;
+  const edges =
+    port && !port.variadic ? doc.edges.filter((e) => !(e.to.node === to.node && e.to.port === to.port)) : doc.edges;
   return canConnect({ ...doc, edges }, catalog, from, to);
 }

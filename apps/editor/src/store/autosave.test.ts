@@ -85,7 +85,7 @@ describe('autosave', () => {
     vi.useRealTimers();
   });
 
-  it('never writes over another tab\'s newer save: the later tab\'s version goes to a draft', async () => {
+  it("never writes over another tab's newer save: the later tab's version goes to a draft", async () => {
     const storage = memory();
     const tabA = createDocumentStore(emptyScene(), CATALOG);
     const tabB = createDocumentStore(emptyScene(), CATALOG);
@@ -99,7 +99,10 @@ describe('autosave', () => {
     tabB.getState().addNode('sdf.box', { x: 0, y: 0 });
     await b.flush();
     expect(b.state.getState().status).toBe('conflict');
-    const slot = () => JSON.parse((storage.data.get('sdfgraph:autosave') as { text: string }).text).nodes.map((n: { id: string }) => n.id);
+    const slot = () =>
+      JSON.parse((storage.data.get('sdfgraph:autosave') as { text: string }).text).nodes.map(
+        (n: { id: string }) => n.id,
+      );
     expect(slot()).toEqual(['output', 'sphere1']);
     expect(b.drafts.state.getState().drafts.map((d) => [d.id, d.reason])).toEqual([['B', 'conflict']]);
     // Later edits in B keep updating its draft, never the slot.
@@ -139,7 +142,9 @@ describe('autosave', () => {
     expect(problem.lines[0]).toMatch(/^error: render\.maxDistance: render\.maxDistance must be /);
     expect(problem).toMatchObject({ name: 'Far away', text: bad, draftId: 'unreadable-saved-rev3' });
     const drafts = storage.data.get('sdfgraph:drafts') as Draft[];
-    expect(drafts).toEqual([{ id: 'unreadable-saved-rev3', name: 'Far away', text: bad, savedAt: 1234, reason: 'unreadable' }]);
+    expect(drafts).toEqual([
+      { id: 'unreadable-saved-rev3', name: 'Far away', text: bad, savedAt: 1234, reason: 'unreadable' },
+    ]);
     // The next edit takes the slot (at the revision it held: no conflict), and the draft stays.
     docs.getState().addNode('sdf.sphere', { x: 0, y: 0 });
     await a.flush();
@@ -154,7 +159,10 @@ describe('autosave', () => {
     const a = createAutosave(createDocumentStore(emptyScene(), CATALOG), storage, CATALOG);
     storage.fail = Object.assign(new Error('full'), { name: 'QuotaExceededError' });
     expect(await a.restore()).toBeNull();
-    expect(a.state.getState().restoreProblem).toMatchObject({ draftId: null, text: '{"format":"sdfgraph","version":1}' });
+    expect(a.state.getState().restoreProblem).toMatchObject({
+      draftId: null,
+      text: '{"format":"sdfgraph","version":1}',
+    });
     expect(a.state.getState().restoreProblem!.lines[0]).toMatch(/nodes/);
   });
 

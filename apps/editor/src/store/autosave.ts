@@ -2,7 +2,14 @@ import { createStore, type StoreApi } from 'zustand/vanilla';
 import { formatDiagnostics, LIMITS, type Catalog, type Diagnostic, type SceneDocument } from '@sdfgraph/graph';
 import type { DocumentStore } from './documentStore';
 import { createDrafts, updateIn, type Draft, type Drafts } from './drafts';
-import { clearLastEdit, dropLastEdit, readLastEdits, reconcileLastEdits, writeLastEdit, type SyncStorage } from './lastEdit';
+import {
+  clearLastEdit,
+  dropLastEdit,
+  readLastEdits,
+  reconcileLastEdits,
+  writeLastEdit,
+  type SyncStorage,
+} from './lastEdit';
 import { parseSaved, serializeForSave } from './savedText';
 
 /** The asynchronous key-value store autosave writes to (idb-keyval in the app, a Map in tests). */
@@ -83,7 +90,8 @@ function asSaved(raw: unknown): Saved | null {
 /** Explains a storage failure to the user; a full disk is the usual cause. */
 export function describeStorageError(e: unknown): string {
   const name = (e as { name?: string })?.name;
-  if (name === 'QuotaExceededError') return 'Browser storage is full, so autosave failed. Save the scene to a file to keep your work.';
+  if (name === 'QuotaExceededError')
+    return 'Browser storage is full, so autosave failed. Save the scene to a file to keep your work.';
   const msg = (e as { message?: string })?.message ?? String(e);
   return `Autosave failed (${msg}). Save the scene to a file to keep your work.`;
 }
@@ -109,7 +117,14 @@ export function createAutosave(
   docs: DocumentStore,
   storage: AsyncStorage,
   catalog: Catalog,
-  options: { debounceMs?: number; key?: string; now?: () => number; tabId?: string; drafts?: Drafts; lastEdit?: SyncStorage | null } = {},
+  options: {
+    debounceMs?: number;
+    key?: string;
+    now?: () => number;
+    tabId?: string;
+    drafts?: Drafts;
+    lastEdit?: SyncStorage | null;
+  } = {},
 ): Autosave {
   const copies = options.lastEdit ?? null;
   const debounceMs = options.debounceMs ?? AUTOSAVE_INTERVAL_MS;
@@ -117,7 +132,13 @@ export function createAutosave(
   const now = options.now ?? Date.now;
   const tabId = options.tabId ?? `tab-${now().toString(36)}-${Math.floor(Math.random() * 1e9).toString(36)}`;
   const drafts = options.drafts ?? createDrafts(storage);
-  const state = createStore<SaveState>()(() => ({ status: 'saved', error: null, lastSavedAt: null, conflict: null, restoreProblem: null }));
+  const state = createStore<SaveState>()(() => ({
+    status: 'saved',
+    error: null,
+    lastSavedAt: null,
+    conflict: null,
+    restoreProblem: null,
+  }));
   let savedDoc: SceneDocument = docs.getState().doc;
   /** The revision this tab last read or wrote; a slot at another revision was saved by another tab. */
   let baseRev = 0;
@@ -173,7 +194,12 @@ export function createAutosave(
         openedCopy = null;
         const dirty = docs.getState().doc !== doc;
         const status = dirty ? 'unsaved' : other !== null ? 'conflict' : 'saved';
-        state.setState({ status, error: null, lastSavedAt: savedAt, conflict: other !== null ? { otherSavedAt: other } : null });
+        state.setState({
+          status,
+          error: null,
+          lastSavedAt: savedAt,
+          conflict: other !== null ? { otherSavedAt: other } : null,
+        });
         if (dirty) schedule();
       } catch (e) {
         state.setState({ status: 'error', error: describeStorageError(e) });
@@ -190,9 +216,20 @@ export function createAutosave(
   };
 
   /** A stored scene that does not parse: kept as a draft and reported, never dropped. */
-  const keepUnreadable = async (text: string, savedAt: number, id: string, errors: readonly Diagnostic[]): Promise<boolean> => {
+  const keepUnreadable = async (
+    text: string,
+    savedAt: number,
+    id: string,
+    errors: readonly Diagnostic[],
+  ): Promise<boolean> => {
     const draftId = `unreadable-${id}`;
-    const kept = await keepDraft({ id: draftId, name: nameIn(text), text, savedAt: savedAt || now(), reason: 'unreadable' });
+    const kept = await keepDraft({
+      id: draftId,
+      name: nameIn(text),
+      text,
+      savedAt: savedAt || now(),
+      reason: 'unreadable',
+    });
     const lines = formatDiagnostics(errors.slice(0, 5)).split('\n');
     if (errors.length > 5) lines.push(`... and ${errors.length - 5} more problems.`);
     state.setState({ restoreProblem: { lines, name: nameIn(text), text, draftId: kept ? draftId : null } });
@@ -233,7 +270,8 @@ export function createAutosave(
       const found = reconcileLastEdits(readLastEdits(copies), raw && { text: raw.text, rev: baseRev, tab: raw.tab });
       for (const e of found.saved) dropLastEdit(copies, e.tab);
       for (const e of found.drafts) {
-        if (await keepDraft({ id: e.tab, name: nameIn(e.text), text: e.text, savedAt: e.savedAt, reason: 'unload' })) dropLastEdit(copies, e.tab);
+        if (await keepDraft({ id: e.tab, name: nameIn(e.text), text: e.text, savedAt: e.savedAt, reason: 'unload' }))
+          dropLastEdit(copies, e.tab);
       }
       let fromSlot: SceneDocument | null = null;
       if (raw) {
@@ -251,7 +289,8 @@ export function createAutosave(
           openedCopy = found.open.tab;
           return r.value;
         }
-        if (await keepUnreadable(found.open.text, found.open.savedAt, found.open.tab, r.errors)) dropLastEdit(copies, found.open.tab);
+        if (await keepUnreadable(found.open.text, found.open.savedAt, found.open.tab, r.errors))
+          dropLastEdit(copies, found.open.tab);
       }
       return fromSlot;
     },
@@ -271,11 +310,22 @@ export function createAutosave(
         baseRev = rev;
         const other = displaced as Saved | null;
         if (other && other.tab !== tabId && other.text !== text) {
-          await drafts.put({ id: `${other.tab ?? 'tab'}-rev${other.rev ?? 0}`, name: nameIn(other.text), text: other.text, savedAt: other.savedAt, reason: 'replaced' });
+          await drafts.put({
+            id: `${other.tab ?? 'tab'}-rev${other.rev ?? 0}`,
+            name: nameIn(other.text),
+            text: other.text,
+            savedAt: other.savedAt,
+            reason: 'replaced',
+          });
         }
         await drafts.remove(tabId);
         savedDoc = doc;
-        state.setState({ status: docs.getState().doc === doc ? 'saved' : 'unsaved', error: null, lastSavedAt: savedAt, conflict: null });
+        state.setState({
+          status: docs.getState().doc === doc ? 'saved' : 'unsaved',
+          error: null,
+          lastSavedAt: savedAt,
+          conflict: null,
+        });
       } catch (e) {
         state.setState({ status: 'error', error: describeStorageError(e) });
       }

@@ -116,7 +116,15 @@ describe('document store', () => {
 
   it('refuses to paste invalid nodes', () => {
     const s = fresh();
-    const r = s.getState().insertFragment({ format: 'sdfgraph-fragment', version: 1, nodes: [{ id: 'x', kind: 'sdf.nope', params: {}, position: { x: 0, y: 0 } }], edges: [] }, { x: 0, y: 0 });
+    const r = s.getState().insertFragment(
+      {
+        format: 'sdfgraph-fragment',
+        version: 1,
+        nodes: [{ id: 'x', kind: 'sdf.nope', params: {}, position: { x: 0, y: 0 } }],
+        edges: [],
+      },
+      { x: 0, y: 0 },
+    );
     expect(typeof r).toBe('string');
     expect(s.getState().doc.nodes).toHaveLength(1);
   });
@@ -172,7 +180,7 @@ describe('document store', () => {
   describe('never holds a document that a file could not hold', () => {
     const opensAsFile = (s: ReturnType<typeof fresh>) => parseDocument(serializeDocument(s.getState().doc), CATALOG).ok;
 
-    it('refuses Max distance 5000000 with the format\'s message and keeps the old value', () => {
+    it("refuses Max distance 5000000 with the format's message and keeps the old value", () => {
       const s = fresh();
       expect(s.getState().setRenderOption('maxDistance', 100)).toBeNull();
       const before = s.getState().doc;
@@ -184,7 +192,9 @@ describe('document store', () => {
 
     it('refuses a scene camera about 7.9e6 out (Use view as scene camera after 28 wheel ticks)', () => {
       const s = fresh();
-      const reason = s.getState().setCamera({ eye: [0, 3_400_000, 7_900_000], target: [0, 0, 0], up: [0, 1, 0], fov: 45 });
+      const reason = s
+        .getState()
+        .setCamera({ eye: [0, 3_400_000, 7_900_000], target: [0, 0, 0], up: [0, 1, 0], fov: 45 });
       expect(reason).toBe('camera.eye[1] must be between -1000000 and 1000000.');
       expect(s.getState().doc.camera).toBeUndefined();
       expect(s.temporal.getState().pastStates).toHaveLength(0);
@@ -208,7 +218,9 @@ describe('document store', () => {
       // 900 nodes of about 700 bytes each: 0.6 MB more.
       const many = { ...frag, nodes: Array.from({ length: 900 }, (_, i) => ({ ...frag.nodes[0], id: `n${i}` })) };
       const before = s.getState().doc;
-      expect(s.getState().insertFragment(many, { x: 0, y: 0 })).toMatch(/^The paste was refused\. The scene would be 4\.\d MB, and a scene file holds at most 4\.0 MB\.$/);
+      expect(s.getState().insertFragment(many, { x: 0, y: 0 })).toMatch(
+        /^The paste was refused\. The scene would be 4\.\d MB, and a scene file holds at most 4\.0 MB\.$/,
+      );
       expect(s.getState().doc).toBe(before);
     });
   });

@@ -83,7 +83,8 @@ export type DocumentStore = StoreApi<DocumentState> & {
 export const HISTORY_LIMIT = 200;
 
 /** Positions stay inside the format's number range (a node dragged or laid out far away is kept at its edge). */
-const clampCoordinate = (v: number, old: number) => (Number.isFinite(v) ? Math.min(LIMITS.maxAbsNumber, Math.max(-LIMITS.maxAbsNumber, v)) : old);
+const clampCoordinate = (v: number, old: number) =>
+  Number.isFinite(v) ? Math.min(LIMITS.maxAbsNumber, Math.max(-LIMITS.maxAbsNumber, v)) : old;
 
 /**
  * Creates the editor's document store (zustand vanilla + zundo). Every action goes through the pure
@@ -112,7 +113,8 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         addNode(kind, position) {
           const r = addNode(get().doc, catalog, kind, position);
           if (!r.ok) return { reason: r.reason };
-          if (r.doc.nodes.length > LIMITS.nodes) return { reason: `A scene holds at most ${LIMITS.nodes.toLocaleString('en')} nodes.` };
+          if (r.doc.nodes.length > LIMITS.nodes)
+            return { reason: `A scene holds at most ${LIMITS.nodes.toLocaleString('en')} nodes.` };
           const id = r.doc.nodes[r.doc.nodes.length - 1].id;
           const problem = checkEdit(r.doc, catalog, [id])[0]?.message ?? sizeProblem(r.doc);
           if (problem) return { reason: problem };
@@ -218,7 +220,10 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
           // While paused, zundo recorded nothing; one entry holding the pre-gesture document makes the
           // whole gesture a single undo step.
           if (get().doc !== start) {
-            store.temporal.setState({ pastStates: [...t.pastStates, { doc: start }].slice(-HISTORY_LIMIT), futureStates: [] });
+            store.temporal.setState({
+              pastStates: [...t.pastStates, { doc: start }].slice(-HISTORY_LIMIT),
+              futureStates: [],
+            });
           }
         },
         undo() {

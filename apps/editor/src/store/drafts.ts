@@ -39,13 +39,15 @@ export const MAX_DRAFTS = 20;
 
 function readDrafts(raw: unknown): Draft[] {
   if (!Array.isArray(raw)) return [];
-  return raw.filter((d): d is Draft => !!d && typeof d.id === 'string' && typeof d.text === 'string').map((d) => ({
-    id: d.id,
-    name: typeof d.name === 'string' ? d.name.slice(0, LIMITS.nameLength) : '',
-    text: d.text,
-    savedAt: Number(d.savedAt) || 0,
-    reason: DRAFT_REASONS.includes(d.reason) ? d.reason : 'conflict',
-  }));
+  return raw
+    .filter((d): d is Draft => !!d && typeof d.id === 'string' && typeof d.text === 'string')
+    .map((d) => ({
+      id: d.id,
+      name: typeof d.name === 'string' ? d.name.slice(0, LIMITS.nameLength) : '',
+      text: d.text,
+      savedAt: Number(d.savedAt) || 0,
+      reason: DRAFT_REASONS.includes(d.reason) ? d.reason : 'conflict',
+    }));
 }
 
 /** Read-modify-write in one step where the storage can (IndexedDB: one transaction, so tabs cannot interleave). */

@@ -1,6 +1,11 @@
 /** Turns a scene name into a safe file name, e.g. "My scene!" -> "my-scene.sdfgraph.json". */
 export function fileNameFor(name: string | undefined, ext: string): string {
-  const base = (name ?? '').toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-+|-+$/g, '').slice(0, 60) || 'scene';
+  const base =
+    (name ?? '')
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-+|-+$/g, '')
+      .slice(0, 60) || 'scene';
   return base + ext;
 }
 

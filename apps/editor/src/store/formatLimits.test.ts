@@ -22,7 +22,9 @@ describe('text limits come from the format', () => {
   });
 
   it('cuts the names of stored drafts', async () => {
-    const stored = new Map<string, unknown>([[DRAFTS_KEY, [{ id: 'd1', name: 'Stone arch', text: '{}', savedAt: 1, reason: 'conflict' }]]]);
+    const stored = new Map<string, unknown>([
+      [DRAFTS_KEY, [{ id: 'd1', name: 'Stone arch', text: '{}', savedAt: 1, reason: 'conflict' }]],
+    ]);
     const drafts = createDrafts({ get: async (k) => stored.get(k), set: async (k, v) => void stored.set(k, v) });
     await drafts.load();
     expect(drafts.state.getState().drafts.map((d) => d.name)).toEqual(['Stone ar']);

@@ -26,9 +26,17 @@ describe('fragments (clipboard and groups)', () => {
 
   it('validates pasted nodes against the catalog', () => {
     const doc = defaultScene(CATALOG);
-    const hostile = { format: 'sdfgraph-fragment' as const, version: 1 as const, nodes: [{ id: 'x', kind: 'sdf.sphere', params: { radius: 1e9 }, position: { x: 0, y: 0 } }], edges: [] };
+    const hostile = {
+      format: 'sdfgraph-fragment' as const,
+      version: 1 as const,
+      nodes: [{ id: 'x', kind: 'sdf.sphere', params: { radius: 1e9 }, position: { x: 0, y: 0 } }],
+      edges: [],
+    };
     expect(insertFragment(doc, CATALOG, hostile, { x: 0, y: 0 })).toMatch(/not valid/);
-    const labelled = { ...hostile, nodes: [{ ...hostile.nodes[0], params: { radius: 1 }, label: '<script>alert(1)</script>' }] };
+    const labelled = {
+      ...hostile,
+      nodes: [{ ...hostile.nodes[0], params: { radius: 1 }, label: '<script>alert(1)</script>' }],
+    };
     const ok = insertFragment(doc, CATALOG, labelled, { x: 0, y: 0 });
     expect(typeof ok).toBe('object');
   });
@@ -40,7 +48,9 @@ describe('fragments (clipboard and groups)', () => {
     const r = insertFragment(doc, CATALOG, sphereFragment(20_000), { x: 0, y: 0 });
     // A bound for a blow-up, not a benchmark: the old code took tens of seconds here.
     expect(performance.now() - start).toBeLessThan(1000);
-    expect(r).toBe(`The paste was refused: it holds 20,000 nodes, and with the scene's ${doc.nodes.length} that makes ${(20_000 + doc.nodes.length).toLocaleString('en')}; a scene holds at most 5,000.`);
+    expect(r).toBe(
+      `The paste was refused: it holds 20,000 nodes, and with the scene's ${doc.nodes.length} that makes ${(20_000 + doc.nodes.length).toLocaleString('en')}; a scene holds at most 5,000.`,
+    );
   });
 
   it('inserts thousands of nodes in linear time, with the ids freshId would give', () => {
@@ -55,7 +65,10 @@ describe('fragments (clipboard and groups)', () => {
     expect(ids[4_998]).toBe('sphere4999');
     expect(new Set(ids).size).toBe(4_999);
     // Same ids one at a time: the lowest free number, around ids already taken.
-    const taken = { ...doc, nodes: [...doc.nodes, { id: 'sphere2', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } }] };
+    const taken = {
+      ...doc,
+      nodes: [...doc.nodes, { id: 'sphere2', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } }],
+    };
     const r2 = insertFragment(taken, CATALOG, sphereFragment(3), { x: 0, y: 0 });
     expect(typeof r2 === 'object' && [...r2.ids.values()]).toEqual(['sphere1', 'sphere3', 'sphere4']);
     expect(freshId(taken, 'sdf.sphere')).toBe('sphere1');

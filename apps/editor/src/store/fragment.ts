@@ -1,4 +1,12 @@
-import { LIMITS, OUTPUT_KIND, validateGraph, type Catalog, type GraphEdge, type GraphNode, type SceneDocument } from '@sdfgraph/graph';
+import {
+  LIMITS,
+  OUTPUT_KIND,
+  validateGraph,
+  type Catalog,
+  type GraphEdge,
+  type GraphNode,
+  type SceneDocument,
+} from '@sdfgraph/graph';
 
 /** Part of a graph as it travels through the clipboard or the snippet library. */
 export interface Fragment {
@@ -36,7 +44,9 @@ export function parseFragment(text: string): Fragment | null {
   if (!Array.isArray(obj.nodes) || !Array.isArray(obj.edges)) return null;
   const nodes = (obj.nodes as GraphNode[]).filter((n) => n && typeof n === 'object' && n.kind !== OUTPUT_KIND);
   const ids = new Set(nodes.map((n) => n?.id));
-  const edges = (obj.edges as GraphEdge[]).filter((e) => e && typeof e === 'object' && ids.has(e.from?.node) && ids.has(e.to?.node));
+  const edges = (obj.edges as GraphEdge[]).filter(
+    (e) => e && typeof e === 'object' && ids.has(e.from?.node) && ids.has(e.to?.node),
+  );
   return { format: 'sdfgraph-fragment', version: 1, nodes, edges };
 }
 
@@ -91,7 +101,10 @@ export function insertFragment(
     const pos = n.position && typeof n.position === 'object' ? n.position : { x: 0, y: 0 };
     added.push({ ...structuredClone(n), id, position: { x: Number(pos.x) + offset.x, y: Number(pos.y) + offset.y } });
   }
-  const edges = fragment.edges.map((e) => ({ from: { node: ids.get(e.from.node)!, port: e.from.port }, to: { node: ids.get(e.to.node)!, port: e.to.port } }));
+  const edges = fragment.edges.map((e) => ({
+    from: { node: ids.get(e.from.node)!, port: e.from.port },
+    to: { node: ids.get(e.to.node)!, port: e.to.port },
+  }));
   const candidate: SceneDocument = { ...doc, nodes: [...doc.nodes, ...added], edges: [...doc.edges, ...edges] };
   const checked = validateGraph(candidate, catalog);
   if (!checked.ok) return `The pasted nodes are not valid: ${checked.errors[0].message}`;

@@ -18,7 +18,8 @@ function idb(): AsyncStorage & { data: Map<string, unknown>; unloading: boolean 
     unloading: false,
     get: async (k: string) => structuredClone(data.get(k)),
     set: (k: string, v: unknown) => (m.unloading ? never : Promise.resolve(void data.set(k, structuredClone(v)))),
-    update: (k: string, fn: (old: unknown) => unknown) => (m.unloading ? never : Promise.resolve(void data.set(k, structuredClone(fn(structuredClone(data.get(k))))))),
+    update: (k: string, fn: (old: unknown) => unknown) =>
+      m.unloading ? never : Promise.resolve(void data.set(k, structuredClone(fn(structuredClone(data.get(k)))))),
   };
   return m;
 }
@@ -109,14 +110,19 @@ describe('the last edit before a reload or close', () => {
     const next = page(db, ls, 'C');
     expect(ids(await next.autosave.restore())).toEqual(['output', 'box1']);
     const drafts = db.data.get('sdfgraph:drafts') as Draft[];
-    expect(drafts.map((d) => [d.id, d.reason, ids(JSON.parse(d.text))])).toEqual([['A', 'unload', ['output', 'torus1']]]);
+    expect(drafts.map((d) => [d.id, d.reason, ids(JSON.parse(d.text))])).toEqual([
+      ['A', 'unload', ['output', 'torus1']],
+    ]);
     expect(ls.data.size).toBe(0);
   });
 
   it('opens the newest copy made on top of the saved revision; older ones become drafts', () => {
     const copy = (tab: string, savedAt: number, baseRev: number) => ({ tab, text: `t${tab}`, savedAt, baseRev });
     const slot = { text: 'saved', rev: 4, tab: 'Z' };
-    const r = reconcileLastEdits([copy('A', 1, 4), copy('B', 2, 3), copy('C', 3, 4), { ...copy('D', 4, 2), text: 'saved' }], slot);
+    const r = reconcileLastEdits(
+      [copy('A', 1, 4), copy('B', 2, 3), copy('C', 3, 4), { ...copy('D', 4, 2), text: 'saved' }],
+      slot,
+    );
     expect(r.open?.tab).toBe('C');
     expect(r.drafts.map((e) => e.tab)).toEqual(['A', 'B']);
     expect(r.saved.map((e) => e.tab)).toEqual(['D']);

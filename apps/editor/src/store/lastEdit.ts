@@ -87,7 +87,9 @@ export function reconcileLastEdits(
   const unsaved = edits.filter((e) => !saved.includes(e));
   // The slot written last by the copy's own tab is older than the copy (a save that finished after
   // the copy was made, of changes before it), so the copy is on top of it too.
-  const onTop = unsaved.filter((e) => e.baseRev === (slot?.rev ?? 0) || (slot?.tab !== undefined && slot.tab === e.tab));
+  const onTop = unsaved.filter(
+    (e) => e.baseRev === (slot?.rev ?? 0) || (slot?.tab !== undefined && slot.tab === e.tab),
+  );
   const open = onTop.length > 0 ? onTop[onTop.length - 1] : null;
   return { open, drafts: unsaved.filter((e) => e !== open), saved };
 }

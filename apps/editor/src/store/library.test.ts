@@ -7,11 +7,18 @@ import { createLibrary, exposableParams, makeGroup } from './library';
 describe('group library', () => {
   it('saves a group, reloads it and inserts real nodes with exposed params mapped', async () => {
     const data = new Map<string, unknown>();
-    const storage = { get: async (k: string) => structuredClone(data.get(k)), set: async (k: string, v: unknown) => void data.set(k, structuredClone(v)) };
+    const storage = {
+      get: async (k: string) => structuredClone(data.get(k)),
+      set: async (k: string, v: unknown) => void data.set(k, structuredClone(v)),
+    };
     const doc = defaultScene(CATALOG);
-    const candidates = exposableParams(makeGroup(doc, ['sphere1', 'box1', 'translate1', 'smoothUnion1'], 'x', []).fragment);
+    const candidates = exposableParams(
+      makeGroup(doc, ['sphere1', 'box1', 'translate1', 'smoothUnion1'], 'x', []).fragment,
+    );
     expect(candidates.map((c) => `${c.node}.${c.param}`)).toContain('smoothUnion1.k');
-    const group = makeGroup(doc, ['sphere1', 'box1', 'translate1', 'smoothUnion1', 'output'], 'Blob', [{ node: 'smoothUnion1', param: 'k', label: 'blend' }]);
+    const group = makeGroup(doc, ['sphere1', 'box1', 'translate1', 'smoothUnion1', 'output'], 'Blob', [
+      { node: 'smoothUnion1', param: 'k', label: 'blend' },
+    ]);
     expect(group.fragment.nodes).toHaveLength(4);
     expect(group.fragment.edges).toHaveLength(3);
 
@@ -33,7 +40,10 @@ describe('group library', () => {
   // Issue 17, item 5: each tab wrote its whole list, so of two tabs each making a group one was lost.
   it('keeps the groups two tabs make at the same time, and a removal in one tab removes only that group', async () => {
     const data = new Map<string, unknown>();
-    const storage = { get: async (k: string) => structuredClone(data.get(k)), set: async (k: string, v: unknown) => void data.set(k, structuredClone(v)) };
+    const storage = {
+      get: async (k: string) => structuredClone(data.get(k)),
+      set: async (k: string, v: unknown) => void data.set(k, structuredClone(v)),
+    };
     const doc = defaultScene(CATALOG);
     const tabA = createLibrary(storage);
     const tabB = createLibrary(storage);

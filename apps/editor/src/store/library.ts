@@ -52,7 +52,13 @@ export interface Library {
 export const LIBRARY_KEY = 'sdfgraph:library';
 
 /** Builds a group from the selected nodes of `doc`. */
-export function makeGroup(doc: SceneDocument, ids: readonly string[], name: string, exposed: ExposedParam[], now = Date.now()): Group {
+export function makeGroup(
+  doc: SceneDocument,
+  ids: readonly string[],
+  name: string,
+  exposed: ExposedParam[],
+  now = Date.now(),
+): Group {
   const fragment = extractFragment(doc, ids);
   const present = new Set(fragment.nodes.map((n) => n.id));
   return {
@@ -81,7 +87,11 @@ function readGroups(raw: unknown): Group[] {
     if (!g || typeof g.id !== 'string' || typeof g.name !== 'string') continue;
     const fragment = parseFragment(JSON.stringify(g.fragment ?? null));
     if (!fragment) continue;
-    const exposed = Array.isArray(g.exposed) ? g.exposed.filter((e) => e && typeof e.node === 'string' && typeof e.param === 'string').map((e) => ({ node: e.node, param: e.param, label: String(e.label ?? e.param).slice(0, 80) })) : [];
+    const exposed = Array.isArray(g.exposed)
+      ? g.exposed
+          .filter((e) => e && typeof e.node === 'string' && typeof e.param === 'string')
+          .map((e) => ({ node: e.node, param: e.param, label: String(e.label ?? e.param).slice(0, 80) }))
+      : [];
     out.push({ id: g.id, name: g.name.slice(0, 80), fragment, exposed, createdAt: Number(g.createdAt) || 0 });
   }
   return out;

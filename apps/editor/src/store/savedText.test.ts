@@ -38,7 +38,10 @@ describe('the text the editor saves', () => {
   it('names the size of a scene too large to save', () => {
     const doc = largeScene();
     // Three-byte characters: 600 bytes a label.
-    const big = { ...doc, nodes: doc.nodes.map((n) => (n.kind === 'sdf.sphere' ? { ...n, label: '€'.repeat(200) } : n)) };
+    const big = {
+      ...doc,
+      nodes: doc.nodes.map((n) => (n.kind === 'sdf.sphere' ? { ...n, label: '€'.repeat(200) } : n)),
+    };
     expect(sizeProblem(big)).toMatch(/^The scene would be 4\.\d MB, and a scene file holds at most 4\.0 MB\.$/);
     expect(parseSaved(serializeForSave(big), CATALOG)).toMatchObject({ ok: false, errors: [{ code: 'too-large' }] });
   });

@@ -1,4 +1,13 @@
-import { CURRENT_VERSION, LIMITS, loadDocument, parseDocument, serializeDocument, type Catalog, type Result, type SceneDocument } from '@sdfgraph/graph';
+import {
+  CURRENT_VERSION,
+  LIMITS,
+  loadDocument,
+  parseDocument,
+  serializeDocument,
+  type Catalog,
+  type Result,
+  type SceneDocument,
+} from '@sdfgraph/graph';
 
 /**
  * The text the editor writes for a document (autosave, drafts, files, share links), and the reader

@@ -2,7 +2,15 @@ import { describe, expect, it } from 'vitest';
 import { deflateSync } from 'fflate';
 import { CATALOG } from '@sdfgraph/compiler';
 import { defaultScene } from '../defaultScene';
-import { decodeShareHash, encodeShareHash, fromBase64Url, inflateLimited, MAX_HASH_CHARS, SHARE_PREFIX, toBase64Url } from './share';
+import {
+  decodeShareHash,
+  encodeShareHash,
+  fromBase64Url,
+  inflateLimited,
+  MAX_HASH_CHARS,
+  SHARE_PREFIX,
+  toBase64Url,
+} from './share';
 
 describe('share links', () => {
   it('round-trips a scene through the URL hash', () => {
@@ -43,14 +51,25 @@ describe('share links', () => {
   it('names the share link, not a file, when the link holds nothing', () => {
     for (const hash of [SHARE_PREFIX, SHARE_PREFIX + toBase64Url(deflateSync(new Uint8Array(0)))]) {
       const r = decodeShareHash(hash, CATALOG);
-      expect(!r!.ok && r!.errors).toEqual([{ severity: 'error', code: 'bad-link', path: '(link)', message: 'The share link is empty: it holds no scene after "#scene=".' }]);
+      expect(!r!.ok && r!.errors).toEqual([
+        {
+          severity: 'error',
+          code: 'bad-link',
+          path: '(link)',
+          message: 'The share link is empty: it holds no scene after "#scene=".',
+        },
+      ]);
     }
   });
 
   it('reports damaged and invalid links with every problem', () => {
     const damaged = decodeShareHash(SHARE_PREFIX + 'AAAA', CATALOG);
     expect(damaged?.ok).toBe(false);
-    const invalid = decodeShareHash(SHARE_PREFIX + toBase64Url(deflateSync(new TextEncoder().encode('{"format":"sdfgraph","version":1,"nodes":[],"edges":[]}'))), CATALOG);
+    const invalid = decodeShareHash(
+      SHARE_PREFIX +
+        toBase64Url(deflateSync(new TextEncoder().encode('{"format":"sdfgraph","version":1,"nodes":[],"edges":[]}'))),
+      CATALOG,
+    );
     expect(invalid?.ok).toBe(false);
     expect(!invalid!.ok && invalid!.errors.length).toBeGreaterThan(0);
   });

@@ -49,7 +49,8 @@ export function inflateLimited(data: Uint8Array, limit: number): Uint8Array | 't
   });
   try {
     const slice = 1024;
-    for (let i = 0; i < data.length && !over; i += slice) inflater.push(data.subarray(i, i + slice), i + slice >= data.length);
+    for (let i = 0; i < data.length && !over; i += slice)
+      inflater.push(data.subarray(i, i + slice), i + slice >= data.length);
   } catch {
     return over ? 'too-large' : 'corrupt';
   }
@@ -68,7 +69,10 @@ export function encodeShareHash(doc: SceneDocument): string {
   return SHARE_PREFIX + toBase64Url(deflateSync(strToU8(serializeForSave(doc)), { level: 9 }));
 }
 
-const fail = (message: string): Result<never> => ({ ok: false, errors: [{ severity: 'error', code: 'bad-link', path: '(link)', message } satisfies Diagnostic] });
+const fail = (message: string): Result<never> => ({
+  ok: false,
+  errors: [{ severity: 'error', code: 'bad-link', path: '(link)', message } satisfies Diagnostic],
+});
 
 /**
  * Reads a shared scene from a URL hash. Returns null when the hash carries no scene, otherwise the
@@ -78,12 +82,15 @@ export function decodeShareHash(hash: string, catalog: Catalog): Result<SceneDoc
   if (!hash.startsWith(SHARE_PREFIX)) return null;
   const payload = hash.slice(SHARE_PREFIX.length);
   if (payload.length > MAX_HASH_CHARS) {
-    return fail(`The share link is too long (${payload.length.toLocaleString('en')} characters; a scene link has at most ${MAX_HASH_CHARS.toLocaleString('en')}); it was not opened.`);
+    return fail(
+      `The share link is too long (${payload.length.toLocaleString('en')} characters; a scene link has at most ${MAX_HASH_CHARS.toLocaleString('en')}); it was not opened.`,
+    );
   }
   const bytes = fromBase64Url(payload);
   if (!bytes) return fail('The share link is damaged (it is not valid base64url).');
   const inflated = inflateLimited(bytes, MAX_SHARED_BYTES);
-  if (inflated === 'too-large') return fail(`The share link expands to more than ${MAX_SHARED_BYTES / 1024 / 1024} MB; it was not opened.`);
+  if (inflated === 'too-large')
+    return fail(`The share link expands to more than ${MAX_SHARED_BYTES / 1024 / 1024} MB; it was not opened.`);
   if (inflated === 'corrupt') return fail('The share link is damaged (its data does not decompress).');
   if (inflated.length === 0) return fail('The share link is empty: it holds no scene after "#scene=".');
   try {

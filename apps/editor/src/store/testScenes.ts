@@ -9,14 +9,27 @@ import { emptyScene } from '../defaultScene';
 export function largeScene(n = 4990, label = 'é'.repeat(180) + 'x'.repeat(20)): SceneDocument {
   const doc = emptyScene();
   // (Two-byte characters in the label: the byte count, what the file limit counts, is not its length.)
-  for (let i = 1; i <= n; i++) doc.nodes.push({ id: `sphere${i}`, kind: 'sdf.sphere', params: { radius: 1 }, position: { x: i, y: 2 * i }, label });
+  for (let i = 1; i <= n; i++)
+    doc.nodes.push({
+      id: `sphere${i}`,
+      kind: 'sdf.sphere',
+      params: { radius: 1 },
+      position: { x: i, y: 2 * i },
+      label,
+    });
   doc.nodes.push({ id: 'unionN1', kind: 'op.unionN', params: {}, position: { x: 0, y: 0 } });
-  for (let i = 0; i < 20000; i++) doc.edges.push({ from: { node: `sphere${(i % n) + 1}`, port: 'out' }, to: { node: 'unionN1', port: 'shapes' } });
+  for (let i = 0; i < 20000; i++)
+    doc.edges.push({ from: { node: `sphere${(i % n) + 1}`, port: 'out' }, to: { node: 'unionN1', port: 'shapes' } });
   return doc;
 }
 
 /** A fragment of `count` spheres (what a large clipboard holds). */
 export function sphereFragment(count: number) {
-  const nodes = Array.from({ length: count }, (_, i) => ({ id: `s${i}`, kind: 'sdf.sphere', params: { radius: 1 }, position: { x: i, y: 0 } }));
+  const nodes = Array.from({ length: count }, (_, i) => ({
+    id: `s${i}`,
+    kind: 'sdf.sphere',
+    params: { radius: 1 },
+    position: { x: i, y: 0 },
+  }));
   return { format: 'sdfgraph-fragment' as const, version: 1 as const, nodes, edges: [] };
 }

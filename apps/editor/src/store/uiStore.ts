@@ -75,7 +75,8 @@ function clampLayout(l: Partial<Layout>): Layout {
   const out = { ...DEFAULT_LAYOUT };
   for (const k of Object.keys(LAYOUT_LIMITS) as (keyof Layout)[]) {
     const v = l[k];
-    if (typeof v === 'number' && Number.isFinite(v)) out[k] = Math.min(LAYOUT_LIMITS[k][1], Math.max(LAYOUT_LIMITS[k][0], Math.round(v)));
+    if (typeof v === 'number' && Number.isFinite(v))
+      out[k] = Math.min(LAYOUT_LIMITS[k][1], Math.max(LAYOUT_LIMITS[k][0], Math.round(v)));
   }
   return out;
 }
@@ -88,9 +89,11 @@ function readSaved(storage: KeyValueStorage | null): Partial<UiState> {
     const out: Partial<UiState> = { layout: clampLayout((saved.layout ?? {}) as Partial<Layout>) };
     if (saved.bottomTab === 'code' || saved.bottomTab === 'problems') out.bottomTab = saved.bottomTab;
     if (saved.rightTab === 'inspector' || saved.rightTab === 'render') out.rightTab = saved.rightTab;
-    if (['snippet', 'webgl2', 'webgl1', 'shadertoy'].includes(saved.codeTarget as string)) out.codeTarget = saved.codeTarget as Target;
+    if (['snippet', 'webgl2', 'webgl1', 'shadertoy'].includes(saved.codeTarget as string))
+      out.codeTarget = saved.codeTarget as Target;
     if (typeof saved.codeBake === 'boolean') out.codeBake = saved.codeBake;
-    if (saved.viewer && typeof saved.viewer === 'object' && !Array.isArray(saved.viewer)) out.viewer = saved.viewer as Record<string, ViewerValue>;
+    if (saved.viewer && typeof saved.viewer === 'object' && !Array.isArray(saved.viewer))
+      out.viewer = saved.viewer as Record<string, ViewerValue>;
     return out;
   } catch {
     return {};

@@ -23,7 +23,8 @@ export function ModeLegend() {
           <span>{top}</span>
         </div>
         <div className="sg-mode-legend-note">
-          Blue: few steps; red: {top} (the Steps legend option); white: more. Hot spots are where rays crawl, near edges and thin features.
+          Blue: few steps; red: {top} (the Steps legend option); white: more. Hot spots are where rays crawl, near edges
+          and thin features.
         </div>
       </div>
     );
@@ -38,7 +39,10 @@ export function ModeLegend() {
           <span>0.5</span>
           <span>≥ 1</span>
         </div>
-        <div className="sg-mode-legend-note">Green: an exact distance; yellow: off by a quarter; red: off by its own size or more, so the march may overshoot or crawl. Dark: no surface.</div>
+        <div className="sg-mode-legend-note">
+          Green: an exact distance; yellow: off by a quarter; red: off by its own size or more, so the march may
+          overshoot or crawl. Dark: no surface.
+        </div>
       </div>
     );
   }

@@ -63,14 +63,20 @@ export function PresetsDialog() {
   };
   return (
     <Modal title="Presets" onClose={close} wide>
-      <p className="sg-muted">Opening a preset replaces the scene as one undoable step; your current scene is also autosaved.</p>
+      <p className="sg-muted">
+        Opening a preset replaces the scene as one undoable step; your current scene is also autosaved.
+      </p>
       <ul className="sg-gallery">
         {PRESETS.map((p) => {
           const src = thumbs.get(p.id);
           return (
             <li key={p.id}>
               <button type="button" className="sg-gallery-item" onClick={() => open(p)} aria-label={p.title}>
-                {src ? <img src={src} alt="" width={THUMB.width} height={THUMB.height} /> : <span className="sg-thumb-wait">{src === '' ? 'no preview' : 'rendering…'}</span>}
+                {src ? (
+                  <img src={src} alt="" width={THUMB.width} height={THUMB.height} />
+                ) : (
+                  <span className="sg-thumb-wait">{src === '' ? 'no preview' : 'rendering…'}</span>
+                )}
                 <span className="sg-gallery-title">
                   {p.title}
                   {p.paper && <span className="sg-tag">paper</span>}

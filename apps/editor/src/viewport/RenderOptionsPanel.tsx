@@ -1,4 +1,9 @@
-import { DEFAULT_RENDER_OPTIONS, RENDER_OPTION_TABLE, type OptionDescription, type OptionGroup } from '@sdfgraph/renderer';
+import {
+  DEFAULT_RENDER_OPTIONS,
+  RENDER_OPTION_TABLE,
+  type OptionDescription,
+  type OptionGroup,
+} from '@sdfgraph/renderer';
 import { checkParam, type ParamSpec, type ParamValue, type Vec3 } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { ParamField } from '../shared/fields/ParamField';
@@ -19,7 +24,16 @@ function asSpec(d: OptionDescription): ParamSpec {
   switch (d.type) {
     case 'float':
     case 'int':
-      return { name: d.key, type: d.type, default: d.default as number, min: d.min, max: d.max, step: d.step ?? (d.type === 'int' ? 1 : undefined), log: d.log, doc: d.doc };
+      return {
+        name: d.key,
+        type: d.type,
+        default: d.default as number,
+        min: d.min,
+        max: d.max,
+        step: d.step ?? (d.type === 'int' ? 1 : undefined),
+        log: d.log,
+        doc: d.doc,
+      };
     case 'bool':
       return { name: d.key, type: 'bool', default: d.default as boolean, doc: d.doc };
     case 'enum':
@@ -52,19 +66,24 @@ export function RenderOptionsPanel() {
         <section key={g} className="sg-section">
           <h3>{GROUP_TITLES[g]}</h3>
           {RENDER_OPTION_TABLE.filter((d) => d.group === g).map((d) => (
-            <ParamField key={d.key} spec={asSpec(d)} label={d.label} value={options[d.key] as ParamValue} onChange={(v) => set(d, v)} />
+            <ParamField
+              key={d.key}
+              spec={asSpec(d)}
+              label={d.label}
+              value={options[d.key] as ParamValue}
+              onChange={(v) => set(d, v)}
+            />
           ))}
         </section>
       ))}
       <section className="sg-section">
-        <button
-          type="button"
-          onClick={() => docs.getState().clearRenderOptions()}
-          disabled={!doc.render}
-        >
+        <button type="button" onClick={() => docs.getState().clearRenderOptions()} disabled={!doc.render}>
           Reset scene options
         </button>
-        <p className="sg-muted">Defaults: {Object.keys(DEFAULT_RENDER_OPTIONS).length} options. Scene options are saved with the scene; viewer options stay in this browser.</p>
+        <p className="sg-muted">
+          Defaults: {Object.keys(DEFAULT_RENDER_OPTIONS).length} options. Scene options are saved with the scene; viewer
+          options stay in this browser.
+        </p>
       </section>
     </div>
   );

@@ -24,9 +24,18 @@ export function ResultNotice({ suppressed }: { suppressed: boolean }) {
   // "Nothing is drawn" says what happened; a finding about a combinator says why, so it leads when there is one.
   const empty = results.find((r) => r.kind === 'empty');
   const why = results.filter((r) => r.kind !== 'empty');
-  const text = empty && why.length > 0 ? `Nothing is drawn. ${why.map((r) => r.message).join(' ')}` : results.map((r) => r.message).join(' ');
+  const text =
+    empty && why.length > 0
+      ? `Nothing is drawn. ${why.map((r) => r.message).join(' ')}`
+      : results.map((r) => r.message).join(' ');
   return (
-    <div className="sg-result-notice" role="status" aria-label="Scene notice" data-testid="result-notice" data-kind={results[0].kind}>
+    <div
+      className="sg-result-notice"
+      role="status"
+      aria-label="Scene notice"
+      data-testid="result-notice"
+      data-kind={results[0].kind}
+    >
       <strong className="sg-result-notice-tag">Note</strong>
       <span>{text}</span>
     </div>

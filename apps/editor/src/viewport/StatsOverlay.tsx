@@ -32,7 +32,15 @@ export function StatsOverlay() {
       const t = performance.now();
       const fps = ((s.frames - last.frames) * 1000) / Math.max(1, t - last.t);
       last = { frames: s.frames, t };
-      setShown({ fps, ms: s.frameTimeMs, timer: s.timer, scale: s.scale, frames: s.accumulatedFrames, compiles: s.compiles, compilingMs: s.compilingMs });
+      setShown({
+        fps,
+        ms: s.frameTimeMs,
+        timer: s.timer,
+        scale: s.scale,
+        frames: s.accumulatedFrames,
+        compiles: s.compiles,
+        compilingMs: s.compilingMs,
+      });
     }, REFRESH_MS);
     return () => clearInterval(id);
   }, [renderer]);
@@ -42,19 +50,34 @@ export function StatsOverlay() {
   const scale = `${Math.round(shown.scale * 100)}%`;
   return (
     <div className="sg-stats" role="group" aria-label="Render statistics" data-testid="stats">
-      <Stat label={`Frame rate: ${fps}`} tip="Frames drawn per second. Idle: nothing changed, so nothing is being redrawn.">
+      <Stat
+        label={`Frame rate: ${fps}`}
+        tip="Frames drawn per second. Idle: nothing changed, so nothing is being redrawn."
+      >
         {fps}
       </Stat>
-      <Stat label={`Frame time: ${ms}`} tip={`Time to draw the last frame, measured on the ${shown.timer === 'gpu' ? 'GPU (a timer query)' : 'CPU (no GPU timer here, so it includes waiting)'}.`}>
+      <Stat
+        label={`Frame time: ${ms}`}
+        tip={`Time to draw the last frame, measured on the ${shown.timer === 'gpu' ? 'GPU (a timer query)' : 'CPU (no GPU timer here, so it includes waiting)'}.`}
+      >
         {ms}
       </Stat>
-      <Stat label={`Render scale: ${scale}`} tip="Resolution the view draws at, as a share of its size; lowered while you drag so the view keeps up, raised again when you stop.">
+      <Stat
+        label={`Render scale: ${scale}`}
+        tip="Resolution the view draws at, as a share of its size; lowered while you drag so the view keeps up, raised again when you stop."
+      >
         {scale}
       </Stat>
-      <Stat label={`Frames accumulated: ${shown.frames}`} tip="Frames added up for the still picture (anti-aliasing and soft effects sharpen as they accumulate).">
+      <Stat
+        label={`Frames accumulated: ${shown.frames}`}
+        tip="Frames added up for the still picture (anti-aliasing and soft effects sharpen as they accumulate)."
+      >
         {`${shown.frames}×`}
       </Stat>
-      <Stat label={`Shader compiles: ${shown.compiles}`} tip="Shaders compiled so far: structure changes recompile, param changes never do.">
+      <Stat
+        label={`Shader compiles: ${shown.compiles}`}
+        tip="Shaders compiled so far: structure changes recompile, param changes never do."
+      >
         {`${shown.compiles}c`}
       </Stat>
       {shown.compilingMs !== null ? (

@@ -25,7 +25,10 @@ export function Viewport() {
   const [lost, setLost] = useState(false);
   // Bumped by "Restart the 3D view": a new canvas gets a new WebGL context.
   const [generation, setGeneration] = useState(0);
-  const failing = useSlice(editor.live.state, (s) => s.diagnostics.find((d) => d.severity === 'error')?.message ?? null);
+  const failing = useSlice(
+    editor.live.state,
+    (s) => s.diagnostics.find((d) => d.severity === 'error')?.message ?? null,
+  );
   const shaderFailure = useSlice(editor.live.state, (s) => s.shaderErrors[0] ?? null);
   const hasImage = useSlice(editor.live.state, (s) => s.result !== null);
   // Nothing reaches the output: the hint says what to do, instead of the compile error over the old image.
@@ -132,13 +135,17 @@ export function Viewport() {
         {shaderFailure && !failing && !error && !lost && (
           <div className="sg-viewport-message is-stale" role="status" data-testid="shader-failure">
             Showing the last good image — the GPU rejected the shader
-            {shaderFailure.nodeId ? ` at node ${shaderFailure.nodeId}` : ''}: {shaderFailure.message.replace(/^Shader: /, '')}
+            {shaderFailure.nodeId ? ` at node ${shaderFailure.nodeId}` : ''}:{' '}
+            {shaderFailure.message.replace(/^Shader: /, '')}
           </div>
         )}
         {lost && (
           <div className="sg-viewport-paused" role="alert" data-testid="view-paused">
             <strong>3D view paused</strong>
-            <span>The graphics context was lost (the GPU was reset or is busy). Keep editing: nothing is lost, and the view comes back when the browser restores the context.</span>
+            <span>
+              The graphics context was lost (the GPU was reset or is busy). Keep editing: nothing is lost, and the view
+              comes back when the browser restores the context.
+            </span>
             <button type="button" onClick={() => setGeneration((g) => g + 1)}>
               Restart the 3D view
             </button>

@@ -28,8 +28,14 @@ export function ViewportBar() {
   const store = () => {
     if (!renderer) return;
     const c = renderer.getCamera();
-    const problem = docs.getState().setCamera({ eye: round(c.eye), target: round(c.target), up: round(c.up), fov: Math.round(c.fov * 10) / 10 });
-    if (problem) ui.getState().toast(`This view was not stored as the scene camera, since a scene file could not hold it: ${problem} Zoom in and try again.`, 'error');
+    const problem = docs
+      .getState()
+      .setCamera({ eye: round(c.eye), target: round(c.target), up: round(c.up), fov: Math.round(c.fov * 10) / 10 });
+    if (problem)
+      ui.getState().toast(
+        `This view was not stored as the scene camera, since a scene file could not hold it: ${problem} Zoom in and try again.`,
+        'error',
+      );
     else ui.getState().toast('The scene now opens with this view.');
   };
   return (
@@ -37,7 +43,12 @@ export function ViewportBar() {
       <button type="button" disabled={!renderer} onClick={reset} title="Back to the scene's camera">
         Reset camera
       </button>
-      <button type="button" disabled={!renderer} onClick={store} title="Store this view as the camera the scene opens with (undoable)">
+      <button
+        type="button"
+        disabled={!renderer}
+        onClick={store}
+        title="Store this view as the camera the scene opens with (undoable)"
+      >
         Use view as scene camera
       </button>
       <span className="sg-grow" />
@@ -62,7 +73,11 @@ export function ViewportBar() {
         </select>
       </label>
       <label className="sg-inline">
-        <select aria-label="View mode" value={mode} onChange={(e) => docs.getState().setRenderOption('mode', e.target.value)}>
+        <select
+          aria-label="View mode"
+          value={mode}
+          onChange={(e) => docs.getState().setRenderOption('mode', e.target.value)}
+        >
           {RENDER_MODES.map((m) => (
             <option key={m} value={m}>
               {m}

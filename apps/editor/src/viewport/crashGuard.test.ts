@@ -27,7 +27,11 @@ function tabs() {
 }
 
 /** Options for a guard in tab `tab` of `browser`, with animation frames that never come unless given. */
-const inTab = (browser: ReturnType<typeof tabs>, tab: string, raf: (fn: () => void) => void = () => {}) => ({ tab, liveness: browser.liveness, raf });
+const inTab = (browser: ReturnType<typeof tabs>, tab: string, raf: (fn: () => void) => void = () => {}) => ({
+  tab,
+  liveness: browser.liveness,
+  raf,
+});
 const KEY = `${DRAWING_PREFIX}a`;
 
 /** A requestAnimationFrame stand-in that runs queued callbacks one animation frame at a time. */
@@ -77,7 +81,7 @@ describe('crash guard', () => {
     expect(await createCrashGuard(storage, inTab(browser, 'c')).takeLeftover()).toBeNull();
   });
 
-  it("a tab still drawing is no crash for a tab opened beside it; once that tab dies, its marker is", async () => {
+  it('a tab still drawing is no crash for a tab opened beside it; once that tab dies, its marker is', async () => {
     const storage = memory();
     const browser = tabs();
     // Tab a compiles in the background: armed, no frame yet.
@@ -94,7 +98,7 @@ describe('crash guard', () => {
     expect(await b.takeLeftover()).toBeNull();
   });
 
-  it('without a way to tell live tabs (no Web Locks), every other page\'s marker counts, as a crash might', async () => {
+  it("without a way to tell live tabs (no Web Locks), every other page's marker counts, as a crash might", async () => {
     const storage = memory();
     const unknown: TabLiveness = { hold: () => {}, aliveTabs: async () => null };
     const a = createCrashGuard(storage, { tab: 'a', liveness: unknown, raf: () => {} });

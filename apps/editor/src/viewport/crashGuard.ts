@@ -63,7 +63,9 @@ function readMarkers(storage: MarkerStorage | null): Map<string, DrawingMarker> 
   const found = new Map<string, DrawingMarker>();
   try {
     if (!storage) return found;
-    const keys = Array.from({ length: storage.length }, (_, i) => storage.key(i)).filter((k): k is string => k === LEGACY_KEY || !!k?.startsWith(DRAWING_PREFIX));
+    const keys = Array.from({ length: storage.length }, (_, i) => storage.key(i)).filter(
+      (k): k is string => k === LEGACY_KEY || !!k?.startsWith(DRAWING_PREFIX),
+    );
     for (const key of keys) {
       const marker = parseMarker(storage.getItem(key), key === LEGACY_KEY ? '' : key.slice(DRAWING_PREFIX.length));
       if (marker) found.set(key, marker);

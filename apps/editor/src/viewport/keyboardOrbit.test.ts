@@ -1,7 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { orbitByKey } from './keyboardOrbit';
 
-const view = { eye: [0, 0, 5] as [number, number, number], target: [0, 0, 0] as [number, number, number], up: [0, 1, 0] as [number, number, number], fov: 45 };
+const view = {
+  eye: [0, 0, 5] as [number, number, number],
+  target: [0, 0, 0] as [number, number, number],
+  up: [0, 1, 0] as [number, number, number],
+  fov: 45,
+};
 const dist = (v: { eye: number[]; target: number[] }) => Math.hypot(...v.eye.map((e, i) => e - v.target[i]));
 
 describe('keyboard orbit', () => {

@@ -12,7 +12,11 @@ const sub = (a: Vec3, b: Vec3): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const scale = (a: Vec3, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
 const dot = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 const norm = (a: Vec3): Vec3 => scale(a, 1 / (Math.hypot(a[0], a[1], a[2]) || 1));
 
 /** Rotates `v` about the unit axis `k` by `angle` radians (Rodrigues' rotation formula). */
@@ -30,7 +34,12 @@ const STEP = (5 * Math.PI) / 180;
  * the eye above `ground`, as the pointer does; otherwise it turns about the view's own axes.
  * Returns the new view, or null for keys it does not handle.
  */
-export function orbitByKey(view: View, key: string, controls: ControlsKind | 'none' = 'trackball', ground: GroundPlane | null = null): View | null {
+export function orbitByKey(
+  view: View,
+  key: string,
+  controls: ControlsKind | 'none' = 'trackball',
+  ground: GroundPlane | null = null,
+): View | null {
   if (controls === 'turntable') return turntableByKey(view, key, ground);
   const offset = sub(view.eye, view.target);
   const up = norm(view.up);

@@ -10,7 +10,11 @@ const smoothstep = (a: number, b: number, x: number) => {
   const t = clamp01((x - a) / (b - a));
   return t * t * (3 - 2 * t);
 };
-const mix = (a: Rgb, b: Rgb, t: number): Rgb => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+const mix = (a: Rgb, b: Rgb, t: number): Rgb => [
+  a[0] + (b[0] - a[0]) * t,
+  a[1] + (b[1] - a[1]) * t,
+  a[2] + (b[2] - a[2]) * t,
+];
 
 /** sg_heat: blue -> cyan -> green -> yellow -> red over 0..1; above 1, white. */
 export function heat(x: number): Rgb {
@@ -32,6 +36,9 @@ export const cssRgb = (c: Rgb) => `rgb(${c.map((v) => Math.round(v * 255)).join(
 
 /** A CSS linear-gradient sampling `map` at `stops` points of its 0..`top` domain. */
 export function gradientOf(map: (x: number) => Rgb, top = 1, stops = 9): string {
-  const parts = Array.from({ length: stops }, (_, i) => `${cssRgb(map((i / (stops - 1)) * top))} ${((i / (stops - 1)) * 100).toFixed(1)}%`);
+  const parts = Array.from(
+    { length: stops },
+    (_, i) => `${cssRgb(map((i / (stops - 1)) * top))} ${((i / (stops - 1)) * 100).toFixed(1)}%`,
+  );
   return `linear-gradient(to right, ${parts.join(', ')})`;
 }

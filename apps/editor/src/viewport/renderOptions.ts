@@ -1,4 +1,10 @@
-import { normalizeOptions, optionsFromSettings, RENDER_OPTION_TABLE, type OptionDescription, type RenderOptions } from '@sdfgraph/renderer';
+import {
+  normalizeOptions,
+  optionsFromSettings,
+  RENDER_OPTION_TABLE,
+  type OptionDescription,
+  type RenderOptions,
+} from '@sdfgraph/renderer';
 import type { SceneDocument } from '@sdfgraph/graph';
 
 /**

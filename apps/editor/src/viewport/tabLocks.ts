@@ -25,7 +25,9 @@ export function webLockLiveness(locks: LockManager | null | undefined = globalTh
       if (!locks) return null;
       try {
         const { held = [] } = await locks.query();
-        return new Set(held.flatMap((l) => (l.name?.startsWith(LOCK_PREFIX) ? [l.name.slice(LOCK_PREFIX.length)] : [])));
+        return new Set(
+          held.flatMap((l) => (l.name?.startsWith(LOCK_PREFIX) ? [l.name.slice(LOCK_PREFIX.length)] : [])),
+        );
       } catch {
         return null;
       }

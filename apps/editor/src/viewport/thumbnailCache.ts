@@ -30,7 +30,9 @@ export function createThumbnailCache(storage: AsyncStorage, key = THUMBNAIL_KEY)
   return {
     async get(id, doc) {
       const entry = (await load())[id];
-      return entry && entry.hash === documentHash(doc) && entry.url.startsWith('data:image/png') ? entry.url : undefined;
+      return entry && entry.hash === documentHash(doc) && entry.url.startsWith('data:image/png')
+        ? entry.url
+        : undefined;
     },
     async put(id, doc, url) {
       const all = await load();

@@ -2,7 +2,14 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { compileGraph, type CullStyle } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { cameraFromDocument, featuresOf, frameUniforms, normalizeOptions, optionsFromSettings, sceneCodeResult } from '@sdfgraph/renderer';
+import {
+  cameraFromDocument,
+  featuresOf,
+  frameUniforms,
+  normalizeOptions,
+  optionsFromSettings,
+  sceneCodeResult,
+} from '@sdfgraph/renderer';
 import { bakedScene, compileScaling, countingScene } from './instrument.js';
 import { boundsOption, MODE_OPTIONS, type BenchMode } from './modes.js';
 import { referenceSource, shadertoyExport, type ReferenceKind } from './reference.js';
@@ -22,18 +29,52 @@ import { scalingScene } from './scenes.js';
  * count 1 files are the countEvals build (R + 256 G + 65536 B evaluations per pixel), so the native run
  * can check that a GPU makes the same evaluations as the browser.
  */
-export function gpuSceneText(id: string, doc: SceneDocument, mode: BenchMode, size: [number, number], count: boolean, scene?: ReturnType<typeof bakedScene>): string {
+export function gpuSceneText(
+  id: string,
+  doc: SceneDocument,
+  mode: BenchMode,
+  size: [number, number],
+  count: boolean,
+  scene?: ReturnType<typeof bakedScene>,
+): string {
   const result = scene ? sceneCodeResult(scene) : compileGraph(doc, { target: 'webgl2' });
   if (!result.ok) throw new Error(`preset ${id} does not compile`);
-  const options = normalizeOptions({ ...optionsFromSettings(doc.render).options, ...MODE_OPTIONS[mode], ...boundsOption(!!scene), countEvals: count });
+  const options = normalizeOptions({
+    ...optionsFromSettings(doc.render).options,
+    ...MODE_OPTIONS[mode],
+    ...boundsOption(!!scene),
+    countEvals: count,
+  });
   const shader = result.assemble('webgl2', featuresOf(options));
-  const uniforms = frameUniforms({ options, camera: cameraFromDocument(doc), packed: result.packUniforms(doc, 0), bounded: result.bounded, width: size[0], height: size[1], frame: 0, time: 0 });
+  const uniforms = frameUniforms({
+    options,
+    camera: cameraFromDocument(doc),
+    packed: result.packUniforms(doc, 0),
+    bounded: result.bounded,
+    width: size[0],
+    height: size[1],
+    frame: 0,
+    time: 0,
+  });
   return sceneFileText(id, mode, size, count, uniforms, shader.code);
 }
 
 /** The scene file format above, from its parts. */
-function sceneFileText(id: string, mode: string, size: [number, number], count: boolean, uniforms: Record<string, number | boolean | ArrayLike<number>>, shader: string): string {
-  const lines = ['sdfgraph-gpu 1', `name ${id}`, `mode ${mode}`, `size ${size[0]} ${size[1]}`, `count ${count ? 1 : 0}`];
+function sceneFileText(
+  id: string,
+  mode: string,
+  size: [number, number],
+  count: boolean,
+  uniforms: Record<string, number | boolean | ArrayLike<number>>,
+  shader: string,
+): string {
+  const lines = [
+    'sdfgraph-gpu 1',
+    `name ${id}`,
+    `mode ${mode}`,
+    `size ${size[0]} ${size[1]}`,
+    `count ${count ? 1 : 0}`,
+  ];
   for (const [name, value] of Object.entries(uniforms)) {
     const v = typeof value === 'boolean' ? [value ? 1 : 0] : typeof value === 'number' ? [value] : Array.from(value);
     lines.push(`u ${name} ${v.length} ${v.map((x) => String(Math.fround(x))).join(' ')}`);
@@ -48,21 +89,46 @@ function sceneFileText(id: string, mode: string, size: [number, number], count: 
  * RaymarchRenderer assembles it (featuresOf), and the two Shadertoy-style ones in the harness's
  * WebGL2 wrapper with iResolution set to the size.
  */
-export function referenceSceneText(id: string, doc: SceneDocument, kind: ReferenceKind, size: [number, number]): string {
+export function referenceSceneText(
+  id: string,
+  doc: SceneDocument,
+  kind: ReferenceKind,
+  size: [number, number],
+): string {
   if (kind !== 'editor') {
     const source = kind === 'shadertoy' ? shadertoyExport(doc) : referenceSource(id);
-    return sceneFileText(id, kind, size, false, { iResolution: [size[0], size[1], 1], iTime: 0, iFrame: 0 }, shadertoyWebgl2(source));
+    return sceneFileText(
+      id,
+      kind,
+      size,
+      false,
+      { iResolution: [size[0], size[1], 1], iTime: 0, iFrame: 0 },
+      shadertoyWebgl2(source),
+    );
   }
   const result = compileGraph(doc, { target: 'webgl2' });
   if (!result.ok) throw new Error(`preset ${id} does not compile`);
   const options = normalizeOptions(optionsFromSettings(doc.render).options);
   const shader = result.assemble('webgl2', featuresOf(options));
-  const uniforms = frameUniforms({ options, camera: cameraFromDocument(doc), packed: result.packUniforms(doc, 0), bounded: result.bounded, width: size[0], height: size[1], frame: 0, time: 0 });
+  const uniforms = frameUniforms({
+    options,
+    camera: cameraFromDocument(doc),
+    packed: result.packUniforms(doc, 0),
+    bounded: result.bounded,
+    width: size[0],
+    height: size[1],
+    frame: 0,
+    time: 0,
+  });
   return sceneFileText(id, kind, size, false, uniforms, shader.code);
 }
 
 /** Writes `<preset>.<kind>.txt` for each preset with a reference and each kind into `dir`; returns the file names. */
-export function writeReferenceScenes(dir: string, presets: readonly { id: string; document: SceneDocument }[], size: [number, number]): string[] {
+export function writeReferenceScenes(
+  dir: string,
+  presets: readonly { id: string; document: SceneDocument }[],
+  size: [number, number],
+): string[] {
   mkdirSync(dir, { recursive: true });
   return presets.flatMap((p) =>
     (['editor', 'shadertoy', 'reference'] as const).map((kind) => {
@@ -77,7 +143,13 @@ export function writeReferenceScenes(dir: string, presets: readonly { id: string
 type Variant = [id: string, count: boolean, scene?: ReturnType<typeof bakedScene>];
 
 /** Writes `<id>.<mode>[.count].txt` for each variant of `doc` into `dir`; returns the file names. */
-function writeVariants(dir: string, doc: SceneDocument, mode: BenchMode, size: [number, number], variants: readonly Variant[]): string[] {
+function writeVariants(
+  dir: string,
+  doc: SceneDocument,
+  mode: BenchMode,
+  size: [number, number],
+  variants: readonly Variant[],
+): string[] {
   return variants.map(([id, count, scene]) => {
     const name = `${id}.${mode}${count ? '.count' : ''}.txt`;
     writeFileSync(join(dir, name), gpuSceneText(id, doc, mode, size, count, scene));
@@ -86,12 +158,21 @@ function writeVariants(dir: string, doc: SceneDocument, mode: BenchMode, size: [
 }
 
 /** Writes `<preset>.<mode>[.count].txt` for every preset into `dir`; returns the file names. */
-export function writeGpuScenes(dir: string, presets: readonly { id: string; document: SceneDocument }[], size: [number, number]): string[] {
+export function writeGpuScenes(
+  dir: string,
+  presets: readonly { id: string; document: SceneDocument }[],
+  size: [number, number],
+): string[] {
   mkdirSync(dir, { recursive: true });
   const files: string[] = [];
   for (const p of presets) {
     for (const mode of ['paper', 'fast'] as const) {
-      files.push(...writeVariants(dir, p.document, mode, size, [[p.id, false], [p.id, true]]));
+      files.push(
+        ...writeVariants(dir, p.document, mode, size, [
+          [p.id, false],
+          [p.id, true],
+        ]),
+      );
     }
   }
   // The scaling scenes, baked as in benchScaling: timing, evaluation counts and primitive counts.
@@ -99,11 +180,13 @@ export function writeGpuScenes(dir: string, presets: readonly { id: string; docu
     const doc = scalingScene(n);
     for (const mode of ['paper', 'fast'] as const) {
       const baked = compileScaling(doc, mode);
-      files.push(...writeVariants(dir, doc, mode, size, [
-        [`scaling-${n}`, false, bakedScene(baked, doc)],
-        [`scaling-${n}`, true, bakedScene(baked, doc)],
-        [`scaling-${n}-primitives`, true, countingScene(baked, doc, 0)],
-      ]));
+      files.push(
+        ...writeVariants(dir, doc, mode, size, [
+          [`scaling-${n}`, false, bakedScene(baked, doc)],
+          [`scaling-${n}`, true, bakedScene(baked, doc)],
+          [`scaling-${n}-primitives`, true, countingScene(baked, doc, 0)],
+        ]),
+      );
     }
   }
   return files;
@@ -137,7 +220,12 @@ export function writeCullStyleScenes(dir: string, size: [number, number], counts
       const baked = compileGraph(doc, { bake: true, culling });
       const id = `cull-${n}-${style}`;
       const variants: Variant[] = [[id, false, bakedScene(baked, doc)]];
-      if (counts) variants.push([id, true, bakedScene(baked, doc)], [`${id}-primitives`, true, countingScene(baked, doc, 0)], [`${id}-bounds`, true, countingScene(baked, doc, 0, 'bounds')]);
+      if (counts)
+        variants.push(
+          [id, true, bakedScene(baked, doc)],
+          [`${id}-primitives`, true, countingScene(baked, doc, 0)],
+          [`${id}-bounds`, true, countingScene(baked, doc, 0, 'bounds')],
+        );
       files.push(...writeVariants(dir, doc, 'fast', size, variants));
     }
   }

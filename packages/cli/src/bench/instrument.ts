@@ -12,7 +12,12 @@ import type { SceneCodeInput } from '@sdfgraph/renderer';
  * `bounds` counts the culling-bound distances computed instead (emitGlsl writes each as
  * `float sg_c.. = length(...` or `sdBox(...` for a rounded box, or, for a lone test, `if (length(...`).
  */
-export function countingScene(result: CompileResult, doc: SceneDocument, time = 0, what: 'primitives' | 'bounds' = 'primitives'): SceneCodeInput {
+export function countingScene(
+  result: CompileResult,
+  doc: SceneDocument,
+  time = 0,
+  what: 'primitives' | 'bounds' = 'primitives',
+): SceneCodeInput {
   const kindOf = new Map(doc.nodes.map((n) => [n.id, n.kind]));
   const isLeaf = (id: string | null) => {
     const def = id ? CATALOG.get(kindOf.get(id) ?? '') : undefined;
@@ -23,9 +28,12 @@ export function countingScene(result: CompileResult, doc: SceneDocument, time = 
   const out = lines.map((line, i) => {
     if (/^float (sdScene|sdObjects|sdGroundPlane)\(/.test(line)) inScene = true;
     else if (inScene && line === '}') inScene = false;
-    else if (inScene && what === 'primitives' && isLeaf(result.lineMap[i]) && /^\s*float sg_d\w* = .*;$/.test(line)) return `${line} sg_primEvals += 1.0;`;
-    else if (inScene && what === 'bounds' && /^\s*float sg_c\w* = (length|sdBox)\(/.test(line)) return `${line} sg_primEvals += 1.0;`;
-    else if (inScene && what === 'bounds' && /^\s*if \((length|sdBox)\(/.test(line)) return `sg_primEvals += 1.0; ${line}`;
+    else if (inScene && what === 'primitives' && isLeaf(result.lineMap[i]) && /^\s*float sg_d\w* = .*;$/.test(line))
+      return `${line} sg_primEvals += 1.0;`;
+    else if (inScene && what === 'bounds' && /^\s*float sg_c\w* = (length|sdBox)\(/.test(line))
+      return `${line} sg_primEvals += 1.0;`;
+    else if (inScene && what === 'bounds' && /^\s*if \((length|sdBox)\(/.test(line))
+      return `sg_primEvals += 1.0; ${line}`;
     return line;
   });
   const packed = result.packUniforms(doc, time);
@@ -35,7 +43,13 @@ export function countingScene(result: CompileResult, doc: SceneDocument, time = 
     boundVec4Count: result.boundVec4Count,
     bounded: result.bounded,
     usesTime: result.usesTime,
-    packed: { params: Array.from(packed.params), bounds: Array.from(packed.bounds), sceneBound: packed.sceneBound, stepFactor: packed.stepFactor, ...(packed.slowBound ? { slowBound: packed.slowBound } : {}) },
+    packed: {
+      params: Array.from(packed.params),
+      bounds: Array.from(packed.bounds),
+      sceneBound: packed.sceneBound,
+      stepFactor: packed.stepFactor,
+      ...(packed.slowBound ? { slowBound: packed.slowBound } : {}),
+    },
   };
 }
 
@@ -52,7 +66,13 @@ export function plainScene(result: CompileResult, doc: SceneDocument, time = 0):
     boundVec4Count: result.boundVec4Count,
     bounded: result.bounded,
     usesTime: result.usesTime,
-    packed: { params: Array.from(packed.params), bounds: Array.from(packed.bounds), sceneBound: packed.sceneBound, stepFactor: packed.stepFactor, slowBound: [0, 0, 0, 1e10] },
+    packed: {
+      params: Array.from(packed.params),
+      bounds: Array.from(packed.bounds),
+      sceneBound: packed.sceneBound,
+      stepFactor: packed.stepFactor,
+      slowBound: [0, 0, 0, 1e10],
+    },
   };
 }
 
@@ -67,7 +87,11 @@ export function bakedScene(baked: CompileResult, doc: SceneDocument): SceneCodeI
     paramVec4Count: baked.paramVec4Count,
     boundVec4Count: baked.boundVec4Count,
     bounded: baked.bounded,
-    packed: { sceneBound: packed.sceneBound, stepFactor: packed.stepFactor, ...(packed.slowBound ? { slowBound: packed.slowBound } : {}) },
+    packed: {
+      sceneBound: packed.sceneBound,
+      stepFactor: packed.stepFactor,
+      ...(packed.slowBound ? { slowBound: packed.slowBound } : {}),
+    },
   };
 }
 

@@ -13,7 +13,9 @@ interface GlLike {
   readonly SHADING_LANGUAGE_VERSION: number;
   readonly RGBA: number;
   readonly UNSIGNED_BYTE: number;
-  getExtension(name: 'WEBGL_debug_renderer_info'): { UNMASKED_RENDERER_WEBGL: number; UNMASKED_VENDOR_WEBGL: number } | null;
+  getExtension(
+    name: 'WEBGL_debug_renderer_info',
+  ): { UNMASKED_RENDERER_WEBGL: number; UNMASKED_VENDOR_WEBGL: number } | null;
   getParameter(p: number): unknown;
   readPixels(x: number, y: number, w: number, h: number, format: number, type: number, out: Uint8Array): void;
 }
@@ -29,7 +31,9 @@ interface BenchWindow {
 }
 
 /** The GPU renderer and vendor strings the page's WebGL reports (unmasked when the browser allows). */
-export async function gpuStrings(page: Page): Promise<{ renderer: string; vendor: string; version: string; shadingLanguage: string; gpuTimer: boolean }> {
+export async function gpuStrings(
+  page: Page,
+): Promise<{ renderer: string; vendor: string; version: string; shadingLanguage: string; gpuTimer: boolean }> {
   return page.evaluate(() => {
     const r = (globalThis as unknown as BenchWindow).sdfgraph.current();
     if (!r) throw new Error('render something first');
@@ -82,5 +86,9 @@ export async function timeFrames(page: Page, frames: number): Promise<FrameTimin
   }, frames);
   const samples = r.timer === 'gpu' && r.gpu.length > 0 ? r.gpu : r.cpu;
   const sorted = [...samples].sort((a, b) => a - b);
-  return { timer: r.timer === 'gpu' && r.gpu.length > 0 ? 'gpu' : 'cpu', medianMs: sorted[Math.floor((sorted.length - 1) / 2)], samples };
+  return {
+    timer: r.timer === 'gpu' && r.gpu.length > 0 ? 'gpu' : 'cpu',
+    medianMs: sorted[Math.floor((sorted.length - 1) / 2)],
+    samples,
+  };
 }

@@ -34,7 +34,8 @@ export function shadertoyWebgl2(source: string, nonce = 0): string {
 }
 
 /** The vertex shader: one triangle that covers the viewport, from gl_VertexID (no buffers). */
-const VERTEX = '#version 300 es\nvoid main() {\n  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);\n  gl_Position = vec4(p, 0.0, 1.0);\n}\n';
+const VERTEX =
+  '#version 300 es\nvoid main() {\n  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);\n  gl_Position = vec4(p, 0.0, 1.0);\n}\n';
 
 /** A new program's first frame (compile, link, the driver's pipeline, draw, finish) and the same frame again, ms. */
 export interface FirstFrame {
@@ -79,7 +80,13 @@ interface RawState {
 }
 interface RawWindow {
   sgRaw?: RawState;
-  document: { createElement(tag: 'canvas'): { width: number; height: number; getContext(kind: 'webgl2', attrs: object): Gl2 | null } };
+  document: {
+    createElement(tag: 'canvas'): {
+      width: number;
+      height: number;
+      getContext(kind: 'webgl2', attrs: object): Gl2 | null;
+    };
+  };
 }
 
 /**
@@ -112,7 +119,8 @@ export async function rawFirstFrame(page: Page, fragment: string, size: [number,
         const sh = gl.createShader(type);
         gl.shaderSource(sh, src);
         gl.compileShader(sh);
-        if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS)) throw new Error(`shader compile failed: ${gl.getShaderInfoLog(sh)}`);
+        if (!gl.getShaderParameter(sh, gl.COMPILE_STATUS))
+          throw new Error(`shader compile failed: ${gl.getShaderInfoLog(sh)}`);
         return sh;
       };
       const vs = shader(gl.VERTEX_SHADER, vertex);
@@ -123,7 +131,8 @@ export async function rawFirstFrame(page: Page, fragment: string, size: [number,
       gl.linkProgram(program);
       gl.deleteShader(vs);
       gl.deleteShader(fs);
-      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(`program link failed: ${gl.getProgramInfoLog(program)}`);
+      if (!gl.getProgramParameter(program, gl.LINK_STATUS))
+        throw new Error(`program link failed: ${gl.getProgramInfoLog(program)}`);
       s.program = program;
       gl.useProgram(program);
       gl.uniform3f(gl.getUniformLocation(program, 'iResolution'), size[0], size[1], 1);

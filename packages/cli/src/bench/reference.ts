@@ -61,7 +61,9 @@ export function referenceDir(): string {
     if (parent === dir) break;
     dir = parent;
   }
-  throw new Error('bench/reference/ not found above packages/cli: the reference comparison runs from a checkout of the repository');
+  throw new Error(
+    'bench/reference/ not found above packages/cli: the reference comparison runs from a checkout of the repository',
+  );
 }
 
 /** The hand-written Shadertoy source (a mainImage) of a preset. */
@@ -92,7 +94,13 @@ interface Measured {
  * that each round compiles a new program (same picture) instead of reusing a cached one. (The
  * response's `compiled` flag says only whether the scene changed; a new cap recompiles without it.)
  */
-async function measureEditor(h: Harness, doc: SceneDocument, size: [number, number], round: number, frames: number): Promise<Measured> {
+async function measureEditor(
+  h: Harness,
+  doc: SceneDocument,
+  size: [number, number],
+  round: number,
+  frames: number,
+): Promise<Measured> {
   const req = { doc, size, time: 0, samples: 1, options: { maxStepsCap: 1023 - round } };
   const started = performance.now();
   const image: RenderedImage = await h.render(req);
@@ -106,7 +114,13 @@ async function measureEditor(h: Harness, doc: SceneDocument, size: [number, numb
 }
 
 /** A Shadertoy-style shader on the page's raw canvas; `nonce` makes its text unique to the round. */
-async function measureRaw(h: Harness, source: string, size: [number, number], nonce: number, frames: number): Promise<Measured> {
+async function measureRaw(
+  h: Harness,
+  source: string,
+  size: [number, number],
+  nonce: number,
+  frames: number,
+): Promise<Measured> {
   const first = await rawFirstFrame(h.page, shadertoyWebgl2(source, nonce), size);
   const samples = await rawTimeFrames(h.page, frames);
   // The frame without the compile: the same frame again, or the timed frames' median where that is
@@ -120,8 +134,16 @@ async function measureRaw(h: Harness, source: string, size: [number, number], no
  * editor, shadertoy and reference shader in an order that rotates per round, so that none is always
  * first after another preset's compile. Returns a row per preset and kind.
  */
-export async function benchReference(h: Harness, presets: readonly { id: string; document: SceneDocument }[], s: ReferenceSettings): Promise<ReferenceRow[]> {
-  const sources = presets.map((p) => ({ ...p, shadertoy: shadertoyExport(p.document), reference: referenceSource(p.id) }));
+export async function benchReference(
+  h: Harness,
+  presets: readonly { id: string; document: SceneDocument }[],
+  s: ReferenceSettings,
+): Promise<ReferenceRow[]> {
+  const sources = presets.map((p) => ({
+    ...p,
+    shadertoy: shadertoyExport(p.document),
+    reference: referenceSource(p.id),
+  }));
   const results = new Map<string, Measured[]>();
   const images = new Map<string, Rgba>();
   for (let round = 0; round < s.rounds; round++) {
@@ -129,7 +151,10 @@ export async function benchReference(h: Harness, presets: readonly { id: string;
       for (let k = 0; k < REFERENCE_KINDS.length; k++) {
         const kind = REFERENCE_KINDS[(k + round + pi) % REFERENCE_KINDS.length];
         const nonce = round * REFERENCE_KINDS.length + k;
-        const m = kind === 'editor' ? await measureEditor(h, p.document, s.size, round, s.frames) : await measureRaw(h, p[kind], s.size, nonce, s.frames);
+        const m =
+          kind === 'editor'
+            ? await measureEditor(h, p.document, s.size, round, s.frames)
+            : await measureRaw(h, p[kind], s.size, nonce, s.frames);
         const key = `${p.id}/${kind}`;
         results.set(key, [...(results.get(key) ?? []), m]);
         if (round === 0) {

@@ -32,17 +32,32 @@ export const SECTIONS = ['reference', 'mesh'] as const;
  * 500 wide in a full run: a software renderer takes seconds per frame; default 500x400, --quick
  * 200x160), --rounds (default 3, --quick 1), --frames (default 3, --quick 1), --presets.
  */
-export function referenceRunOptions(opts: { only?: string; rounds?: string; frames?: string; sizes?: string; presets?: string; quick?: boolean; images?: boolean }, out: string): ReferenceRunOptions {
-  if (opts.only !== undefined && !(SECTIONS as readonly string[]).includes(opts.only)) throw new UserError(`--only takes one of: ${SECTIONS.join(', ')} (got "${opts.only}")`);
+export function referenceRunOptions(
+  opts: {
+    only?: string;
+    rounds?: string;
+    frames?: string;
+    sizes?: string;
+    presets?: string;
+    quick?: boolean;
+    images?: boolean;
+  },
+  out: string,
+): ReferenceRunOptions {
+  if (opts.only !== undefined && !(SECTIONS as readonly string[]).includes(opts.only))
+    throw new UserError(`--only takes one of: ${SECTIONS.join(', ')} (got "${opts.only}")`);
   const whole = (flag: string, value: string | undefined, dflt: number, max: number) => {
     const n = value !== undefined ? Number(value) : dflt;
-    if (!(Number.isInteger(n) && n >= 1 && n <= max)) throw new UserError(`${flag} must be a whole number 1..${max} (got "${value}")`);
+    if (!(Number.isInteger(n) && n >= 1 && n <= max))
+      throw new UserError(`${flag} must be a whole number 1..${max} (got "${value}")`);
     return n;
   };
   const first = /^(\d+)x(\d+)/.exec((opts.sizes ?? '').trim());
   const given: [number, number] | null = first ? [Number(first[1]), Number(first[2])] : null;
-  const size: [number, number] = given && (opts.only === 'reference' || given[0] <= 500) ? given : opts.quick ? [200, 160] : [500, 400];
-  if (!(size[0] >= 1 && size[1] >= 1 && size[0] <= 4096 && size[1] <= 4096)) throw new UserError(`--sizes takes WIDTHxHEIGHT up to 4096x4096 (got "${opts.sizes}")`);
+  const size: [number, number] =
+    given && (opts.only === 'reference' || given[0] <= 500) ? given : opts.quick ? [200, 160] : [500, 400];
+  if (!(size[0] >= 1 && size[1] >= 1 && size[0] <= 4096 && size[1] <= 4096))
+    throw new UserError(`--sizes takes WIDTHxHEIGHT up to 4096x4096 (got "${opts.sizes}")`);
   return {
     size,
     rounds: whole('--rounds', opts.rounds, opts.quick ? 1 : 3, 100),
@@ -55,7 +70,9 @@ export function referenceRunOptions(opts: { only?: string; rounds?: string; fram
 
 /** The presets with a hand-written reference, of those wanted (null: all). */
 export function referencePresets(wanted: readonly string[] | null) {
-  return PRESETS.filter((p) => (REFERENCE_PRESETS as readonly string[]).includes(p.id) && (!wanted || wanted.includes(p.id)));
+  return PRESETS.filter(
+    (p) => (REFERENCE_PRESETS as readonly string[]).includes(p.id) && (!wanted || wanted.includes(p.id)),
+  );
 }
 
 /** Writes each compared image as PNG under the run's image folder (bench/out/images for the default out). */
@@ -71,8 +88,10 @@ export function imageWriter(out: string): (name: string, img: Image) => void {
  */
 function codeVersion(): string | null {
   try {
-    const git = (...args: string[]) => execFileSync('git', args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
-    const dirty = git('status', '--porcelain', '--', 'shaders', 'packages/compiler/src', 'packages/renderer/src') !== '';
+    const git = (...args: string[]) =>
+      execFileSync('git', args, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+    const dirty =
+      git('status', '--porcelain', '--', 'shaders', 'packages/compiler/src', 'packages/renderer/src') !== '';
     return `commit ${git('rev-parse', '--short', 'HEAD')}${dirty ? ' with uncommitted changes to the template, compiler or renderer' : ''}`;
   } catch {
     return null;
@@ -80,15 +99,29 @@ function codeVersion(): string | null {
 }
 
 /** The reference comparison in a running harness, with what RESULTS.md says about the run. */
-export async function runReference(harness: Harness, o: ReferenceRunOptions, log: (line: string) => void): Promise<ReferenceResults> {
+export async function runReference(
+  harness: Harness,
+  o: ReferenceRunOptions,
+  log: (line: string) => void,
+): Promise<ReferenceResults> {
   const presets = referencePresets(o.wanted);
   await prepare(harness, presets[0].document);
   const gpu = await gpuStrings(harness.page);
   const cpu = cpus();
-  const rows = await benchReference(harness, presets, { size: o.size, rounds: o.rounds, frames: o.frames, log, image: o.images ? imageWriter(o.out) : undefined });
+  const rows = await benchReference(harness, presets, {
+    size: o.size,
+    rounds: o.rounds,
+    frames: o.frames,
+    log,
+    image: o.images ? imageWriter(o.out) : undefined,
+  });
   for (const p of presets) {
-    const [e, s, r] = (['editor', 'shadertoy', 'reference'] as const).map((k) => rows.find((x) => x.preset === p.id && x.kind === k)!);
-    log(`${p.id}: frame editor / reference ${(e.msPerFrame / r.msPerFrame).toFixed(2)}, shadertoy / reference ${(s.msPerFrame / r.msPerFrame).toFixed(2)}; compile + first frame ${(e.compileMs / r.compileMs).toFixed(2)}, ${(s.compileMs / r.compileMs).toFixed(2)}; picture difference ${e.meanAbsError.toFixed(2)}, ${s.meanAbsError.toFixed(2)} / 255`);
+    const [e, s, r] = (['editor', 'shadertoy', 'reference'] as const).map((k) =>
+      rows.find((x) => x.preset === p.id && x.kind === k)!,
+    );
+    log(
+      `${p.id}: frame editor / reference ${(e.msPerFrame / r.msPerFrame).toFixed(2)}, shadertoy / reference ${(s.msPerFrame / r.msPerFrame).toFixed(2)}; compile + first frame ${(e.compileMs / r.compileMs).toFixed(2)}, ${(s.compileMs / r.compileMs).toFixed(2)}; picture difference ${e.meanAbsError.toFixed(2)}, ${s.meanAbsError.toFixed(2)} / 255`,
+    );
   }
   return {
     renderer: gpu.renderer,
@@ -109,7 +142,10 @@ export function writeReference(o: ReferenceRunOptions, results: ReferenceResults
 
 /** `sdfgraph bench --only reference`: the reference comparison alone; replaces its section of RESULTS.md and keeps the rest. */
 export async function referenceOnly(o: ReferenceRunOptions, log: (line: string) => void): Promise<number> {
-  if (!referencePresets(o.wanted).length) throw new UserError(`no preset with a hand-written reference among ${o.wanted?.join(', ')}; those with one: ${REFERENCE_PRESETS.join(', ')}`);
+  if (!referencePresets(o.wanted).length)
+    throw new UserError(
+      `no preset with a hand-written reference among ${o.wanted?.join(', ')}; those with one: ${REFERENCE_PRESETS.join(', ')}`,
+    );
   mkdirSync(o.out, { recursive: true });
   let harness: Harness;
   try {

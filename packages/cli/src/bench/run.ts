@@ -123,7 +123,11 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
     const maxDistance = DEFAULT_RENDER_OPTIONS.maxDistance;
     const configs = (['paper', 'fast'] as const).flatMap((mode) => [false, true].map((bounds) => ({ mode, bounds })));
     const measured = configs.filter((c) => boundsApplies || !c.bounds);
-    const opts = (c: { mode: BenchMode; bounds: boolean }, extra: Partial<RenderOptions> = {}) => ({ ...MODE_OPTIONS[c.mode], ...boundsOption(c.bounds), ...extra });
+    const opts = (c: { mode: BenchMode; bounds: boolean }, extra: Partial<RenderOptions> = {}) => ({
+      ...MODE_OPTIONS[c.mode],
+      ...boundsOption(c.bounds),
+      ...extra,
+    });
     const t0 = Date.now();
 
     // Colour shader: images for the error, hit masks, frame times.
@@ -137,7 +141,12 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
         const ref = plainScene(result, doc);
         const camera = doc.camera;
         const color = await render(h, { scene: ref, camera, size, options: REFERENCE_OPTIONS });
-        const depth = await render(h, { scene: ref, camera, size, options: { ...REFERENCE_OPTIONS, ...hitMaskOptions(maxDistance) } });
+        const depth = await render(h, {
+          scene: ref,
+          camera,
+          size,
+          options: { ...REFERENCE_OPTIONS, ...hitMaskOptions(maxDistance) },
+        });
         s.image?.(`${scene.id}.${sizeName(size)}.reference`, color);
         reference = { color, mask: hitMask(depth) };
       }
@@ -154,7 +163,12 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
           compileMs = Math.max(0, first - (performance.now() - again));
         }
         const timing = await timeFrames(h.page, framesFor(s, size));
-        const row: Partial<BenchRow> = { msPerFrame: timing.medianMs, timer: timing.timer, holes: null, meanAbsError: null };
+        const row: Partial<BenchRow> = {
+          msPerFrame: timing.medianMs,
+          timer: timing.timer,
+          holes: null,
+          meanAbsError: null,
+        };
         if (reference) {
           s.image?.(`${scene.id}.${sizeName(size)}.${c.mode}${c.bounds ? '.bounds' : ''}`, img);
           const depth = await render(h, { doc, size, options: opts(c, hitMaskOptions(maxDistance)) });
@@ -171,20 +185,39 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
       for (const c of measured) {
         const stats: CountStats = countStats(await render(h, { doc, size, options: opts(c, { countEvals: true }) }));
         const key = `${sizeName(size)}/${c.mode}/${c.bounds}`;
-        Object.assign(partial.get(key)!, { evalsPerPixelMean: stats.mean, evalsPerPixelP95: stats.p95, evalsPerPixelMax: stats.max });
+        Object.assign(partial.get(key)!, {
+          evalsPerPixelMean: stats.mean,
+          evalsPerPixelP95: stats.p95,
+          evalsPerPixelMax: stats.max,
+        });
       }
     }
 
     for (const size of s.sizes) {
       for (const c of configs) {
         const key = `${sizeName(size)}/${c.mode}/${boundsApplies ? c.bounds : false}`;
-        rows.push({ preset: scene.id, size: sizeName(size), mode: c.mode, bounds: c.bounds, boundsApplies, compileMs, tsCompileMs: ts.wallMs, tsCompileCpuMs: ts.cpuMs, ...(partial.get(key) as Omit<BenchRow, 'preset' | 'size' | 'mode' | 'bounds' | 'boundsApplies' | 'compileMs' | 'tsCompileMs' | 'tsCompileCpuMs'>) });
+        rows.push({
+          preset: scene.id,
+          size: sizeName(size),
+          mode: c.mode,
+          bounds: c.bounds,
+          boundsApplies,
+          compileMs,
+          tsCompileMs: ts.wallMs,
+          tsCompileCpuMs: ts.cpuMs,
+          ...(partial.get(key) as Omit<
+            BenchRow,
+            'preset' | 'size' | 'mode' | 'bounds' | 'boundsApplies' | 'compileMs' | 'tsCompileMs' | 'tsCompileCpuMs'
+          >),
+        });
       }
     }
     const fast = rows.filter((r) => r.preset === scene.id && r.mode === 'fast' && !r.bounds);
     const paper = rows.filter((r) => r.preset === scene.id && r.mode === 'paper' && !r.bounds);
     s.progress?.(rows);
-    s.log(`${scene.id}: evals/pixel paper ${paper.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')}, fast ${fast.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')} (${((Date.now() - t0) / 1000).toFixed(0)} s)`);
+    s.log(
+      `${scene.id}: evals/pixel paper ${paper.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')}, fast ${fast.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')} (${((Date.now() - t0) / 1000).toFixed(0)} s)`,
+    );
   }
   return rows;
 }
@@ -195,7 +228,12 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
  * have uniforms; paper mode is compiled without culling bounds (a plain union inside the paper's
  * one bounding sphere).
  */
-export async function benchScaling(h: Harness, scenes: readonly { primitives: number; document: SceneDocument }[], size: [number, number], s: RunSettings): Promise<ScalingRow[]> {
+export async function benchScaling(
+  h: Harness,
+  scenes: readonly { primitives: number; document: SceneDocument }[],
+  size: [number, number],
+  s: RunSettings,
+): Promise<ScalingRow[]> {
   const rows: ScalingRow[] = [];
   for (const { primitives, document: doc } of scenes) {
     const ts = tsCompileMedian(doc, Math.max(3, Math.round(s.tsRuns / 4)));
@@ -209,27 +247,56 @@ export async function benchScaling(h: Harness, scenes: readonly { primitives: nu
       // SwiftShader can lose the context on the largest scenes (the shader inlines the scene at a dozen
       // call sites); such a row is left out and the page's renderer replaced.
       if (await contextLost(h)) {
-        s.log(`scaling ${primitives} ${mode}: the WebGL context was lost (the shader is too large for this renderer); left out`);
+        s.log(
+          `scaling ${primitives} ${mode}: the WebGL context was lost (the shader is too large for this renderer); left out`,
+        );
         await h.page.evaluate(() => (globalThis as unknown as { sdfgraph: { reset(): void } }).sdfgraph.reset());
         continue;
       }
       const timing = await timeFrames(h.page, framesFor(s, size));
-      const evals = countStats(await render(h, { scene: bakedScene(baked, doc), camera, size, options: { ...options, countEvals: true } }));
-      const prims = countStats(await render(h, { scene: countingScene(baked, doc, 0), camera, size, options: { ...options, countEvals: true } }));
+      const evals = countStats(
+        await render(h, { scene: bakedScene(baked, doc), camera, size, options: { ...options, countEvals: true } }),
+      );
+      const prims = countStats(
+        await render(h, {
+          scene: countingScene(baked, doc, 0),
+          camera,
+          size,
+          options: { ...options, countEvals: true },
+        }),
+      );
       if (await contextLost(h)) {
         s.log(`scaling ${primitives} ${mode}: the WebGL context was lost while counting; left out`);
         await h.page.evaluate(() => (globalThis as unknown as { sdfgraph: { reset(): void } }).sdfgraph.reset());
         continue;
       }
-      rows.push({ primitives, mode, bounds: true, size: sizeName(size), msPerFrame: timing.medianMs, evalsPerPixelMean: evals.mean, evalsPerPixelP95: evals.p95, primitiveEvalsPerPixelMean: prims.mean, tsCompileMs: ts.wallMs, tsCompileCpuMs: ts.cpuMs });
-      s.log(`scaling ${primitives} ${mode}: ${evals.mean.toFixed(1)} evaluations, ${prims.mean.toFixed(1)} primitive evaluations per pixel, ${timing.medianMs.toFixed(1)} ms`);
+      rows.push({
+        primitives,
+        mode,
+        bounds: true,
+        size: sizeName(size),
+        msPerFrame: timing.medianMs,
+        evalsPerPixelMean: evals.mean,
+        evalsPerPixelP95: evals.p95,
+        primitiveEvalsPerPixelMean: prims.mean,
+        tsCompileMs: ts.wallMs,
+        tsCompileCpuMs: ts.cpuMs,
+      });
+      s.log(
+        `scaling ${primitives} ${mode}: ${evals.mean.toFixed(1)} evaluations, ${prims.mean.toFixed(1)} primitive evaluations per pixel, ${timing.medianMs.toFixed(1)} ms`,
+      );
     }
   }
   return rows;
 }
 
 async function contextLost(h: Harness): Promise<boolean> {
-  return h.page.evaluate(() => (globalThis as unknown as { sdfgraph: { current(): { gl: { isContextLost(): boolean } } | null } }).sdfgraph.current()?.gl.isContextLost() ?? false);
+  return h.page.evaluate(
+    () =>
+      (globalThis as unknown as { sdfgraph: { current(): { gl: { isContextLost(): boolean } } | null } }).sdfgraph
+        .current()
+        ?.gl.isContextLost() ?? false,
+  );
 }
 
 /** One small render first, so that the page has its renderer (for the GPU strings). */

@@ -13,7 +13,8 @@ function probes(): [number, number, number][] {
   const out: [number, number, number][] = [];
   for (let i = 0; i < 9; i++)
     for (let j = 0; j < 9; j++)
-      for (const y of [0.05, 0.4, 1.2]) out.push([(i / 8 - 0.5) * SCALING_EXTENT * 1.1, y, (j / 8 - 0.5) * SCALING_EXTENT * 1.1]);
+      for (const y of [0.05, 0.4, 1.2])
+        out.push([(i / 8 - 0.5) * SCALING_EXTENT * 1.1, y, (j / 8 - 0.5) * SCALING_EXTENT * 1.1]);
   return out;
 }
 
@@ -56,7 +57,10 @@ describe('culling of the scaling scenes', () => {
 const singleShapes = new Map<string, (p: [number, number, number]) => number>();
 
 /** A one-shape evaluator: the document reduced to the chain above `shapeId` (material, translate, shape). */
-function scalingSceneOf(doc: ReturnType<typeof scalingScene>, shapeId: string): (p: [number, number, number]) => number {
+function scalingSceneOf(
+  doc: ReturnType<typeof scalingScene>,
+  shapeId: string,
+): (p: [number, number, number]) => number {
   const key = `${doc.name}/${shapeId}`;
   const hit = singleShapes.get(key);
   if (hit) return hit;
@@ -66,7 +70,10 @@ function scalingSceneOf(doc: ReturnType<typeof scalingScene>, shapeId: string): 
   const single = {
     ...doc,
     nodes: doc.nodes.filter((n) => keep.has(n.id)),
-    edges: [...doc.edges.filter((e) => keep.has(e.from.node) && keep.has(e.to.node)), { from: { node: material, port: 'out' }, to: { node: doc.output, port: 'shape' } }],
+    edges: [
+      ...doc.edges.filter((e) => keep.has(e.from.node) && keep.has(e.to.node)),
+      { from: { node: material, port: 'out' }, to: { node: doc.output, port: 'shape' } },
+    ],
   };
   const ev = createEvaluator(single);
   if (!ev.ok) throw new Error(`shape ${shapeId} alone does not compile`);

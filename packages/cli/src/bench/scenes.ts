@@ -86,7 +86,11 @@ export function scalingScene(count: number): SceneDocument {
   const union = b.node('op.unionN');
   mortonCells(side).forEach(([x, y], i) => {
     const kind = SHAPES[(x + 2 * y) % SHAPES.length];
-    const centre: Vec3 = [(x + 0.5) * cell - SCALING_EXTENT / 2, 0.35 * cell * (1 + ((x * 7 + y * 3) % 3)), (y + 0.5) * cell - SCALING_EXTENT / 2];
+    const centre: Vec3 = [
+      (x + 0.5) * cell - SCALING_EXTENT / 2,
+      0.35 * cell * (1 + ((x * 7 + y * 3) % 3)),
+      (y + 0.5) * cell - SCALING_EXTENT / 2,
+    ];
     const shape = b.node(kind, shapeParams(kind, cell));
     const placed = b.wrap('domain.translate', { offset: centre }, shape);
     const hue = (i * 0.618034) % 1;
@@ -109,7 +113,11 @@ export function largeGraph(nodes = 500): SceneDocument {
   const chain = () => {
     const kind = SHAPES[i % SHAPES.length];
     const shape = b.node(kind, shapeParams(kind, 0.5));
-    const placed = b.wrap('domain.translate', { offset: [(i % 16) * 0.6 - 4.8, 0.3, Math.floor(i / 16) * 0.6 - 4.8] }, shape);
+    const placed = b.wrap(
+      'domain.translate',
+      { offset: [(i % 16) * 0.6 - 4.8, 0.3, Math.floor(i / 16) * 0.6 - 4.8] },
+      shape,
+    );
     i++;
     return b.wrap('mat.material', { color: [0.8, 0.4, 0.2], reflectivity: 0 }, placed);
   };

@@ -20,7 +20,8 @@ export function median(values: readonly number[]): number {
 /** Per-pixel counts of a countEvals render: R + 256 G + 65536 B. */
 export function evalCounts(img: Rgba): Uint32Array {
   const out = new Uint32Array(img.width * img.height);
-  for (let i = 0, o = 0; i < out.length; i++, o += 4) out[i] = img.data[o] + 256 * img.data[o + 1] + 65536 * img.data[o + 2];
+  for (let i = 0, o = 0; i < out.length; i++, o += 4)
+    out[i] = img.data[o] + 256 * img.data[o + 1] + 65536 * img.data[o + 2];
   return out;
 }
 
@@ -43,7 +44,11 @@ export function countStats(img: Rgba): CountStats {
 export function meanAbsError(a: Rgba, b: Rgba): number {
   if (a.width !== b.width || a.height !== b.height) throw new Error('meanAbsError: sizes differ');
   let sum = 0;
-  for (let o = 0; o < a.data.length; o += 4) sum += Math.abs(a.data[o] - b.data[o]) + Math.abs(a.data[o + 1] - b.data[o + 1]) + Math.abs(a.data[o + 2] - b.data[o + 2]);
+  for (let o = 0; o < a.data.length; o += 4)
+    sum +=
+      Math.abs(a.data[o] - b.data[o]) +
+      Math.abs(a.data[o + 1] - b.data[o + 1]) +
+      Math.abs(a.data[o + 2] - b.data[o + 2]);
   return sum / ((a.data.length / 4) * 3);
 }
 

@@ -32,11 +32,23 @@ export function registerBench(program: Command, setCode: (code: number) => void)
     .option('--out <dir>', 'where results.json and RESULTS.md go (default bench/)')
     .option('--images', 'also write every compared image as PNG under bench/out/images')
     .option('--resume', 'keep the presets an interrupted run with the same settings already measured')
-    .option('--export-gpu [dir]', 'only write the per-preset shader and uniform files for bench/gpu (default bench/gpu/scenes)')
-    .option('--cull-styles [dir]', 'only write the scaling scenes in every culling style for bench/gpu (default bench/gpu/cull)')
+    .option(
+      '--export-gpu [dir]',
+      'only write the per-preset shader and uniform files for bench/gpu (default bench/gpu/scenes)',
+    )
+    .option(
+      '--cull-styles [dir]',
+      'only write the scaling scenes in every culling style for bench/gpu (default bench/gpu/cull)',
+    )
     .option('--counts', 'with --cull-styles: also the builds that count evaluations, primitives and culling spheres')
-    .option('--only <section>', 'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and hand-written shaders), mesh (mesh export at resolution 256, CPU path)')
-    .option('--rounds <n>', 'interleaved rounds of the reference comparison: best frame, median compile (default 3; --quick 1)')
+    .option(
+      '--only <section>',
+      'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and hand-written shaders), mesh (mesh export at resolution 256, CPU path)',
+    )
+    .option(
+      '--rounds <n>',
+      'interleaved rounds of the reference comparison: best frame, median compile (default 3; --quick 1)',
+    )
     .description('benchmark marching: evaluations per pixel, frame and compile times, error against a reference')
     .action(async (opts: BenchCommandOptions) => {
       // The benchmark loads the browser side, the presets and the bench modules: only when it runs.

@@ -6,7 +6,13 @@ import { encodePng, launchHarness } from '../headless.js';
 import { UserError } from '../io.js';
 import { writeCullStyleScenes, writeGpuScenes, writeReferenceScenes } from '../bench/gpuExport.js';
 import { meshMarkdown, meshOnly, runMeshBench, spliceMeshSection } from '../bench/meshBench.js';
-import { referenceOnly, referencePresets, referenceRunOptions, runReference, writeReference } from '../bench/referenceRun.js';
+import {
+  referenceOnly,
+  referencePresets,
+  referenceRunOptions,
+  runReference,
+  writeReference,
+} from '../bench/referenceRun.js';
 import { gpuStrings } from '../bench/page.js';
 import { resultsMarkdown, summarize, type BenchResults } from '../bench/report.js';
 import { benchPresets, benchScaling, prepare, tsCompileMedian, type BenchRow, type RunSettings } from '../bench/run.js';
@@ -18,7 +24,8 @@ function parseSizes(s: string): [number, number][] {
     const m = /^(\d+)x(\d+)$/.exec(part.trim());
     const w = m ? Number(m[1]) : NaN;
     const h = m ? Number(m[2]) : NaN;
-    if (!(w >= 1 && h >= 1 && w <= 4096 && h <= 4096)) throw new UserError(`--sizes takes WIDTHxHEIGHT[,WIDTHxHEIGHT...] (got "${s}")`);
+    if (!(w >= 1 && h >= 1 && w <= 4096 && h <= 4096))
+      throw new UserError(`--sizes takes WIDTHxHEIGHT[,WIDTHxHEIGHT...] (got "${s}")`);
     return [w, h];
   });
 }
@@ -28,7 +35,8 @@ function parseCounts(s: string): number[] {
   return s.split(',').map((p) => {
     const n = Number(p.trim());
     const side = Math.round(Math.sqrt(n));
-    if (!(n >= 1 && n <= 4096 && side * side === n)) throw new UserError(`--scaling takes square primitive counts, e.g. 16,64,256 (got "${p}")`);
+    if (!(n >= 1 && n <= 4096 && side * side === n))
+      throw new UserError(`--scaling takes square primitive counts, e.g. 16,64,256 (got "${p}")`);
     return n;
   });
 }
@@ -63,10 +71,17 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
   if (opts.only === 'reference') return referenceOnly(reference, (line) => process.stdout.write(line + '\n'));
   if (opts.only === 'mesh') return meshOnly(out, (line) => process.stdout.write(line + '\n'), quick);
   const sizes = parseSizes(opts.sizes ?? (quick ? '250x200' : '500x400,1920x1080'));
-  const qualitySizes = opts.qualitySizes !== undefined ? opts.qualitySizes.split(',').map((x) => x.trim()).filter(Boolean) : [`${sizes[0][0]}x${sizes[0][1]}`];
+  const qualitySizes =
+    opts.qualitySizes !== undefined
+      ? opts.qualitySizes
+          .split(',')
+          .map((x) => x.trim())
+          .filter(Boolean)
+      : [`${sizes[0][0]}x${sizes[0][1]}`];
   const wanted = opts.presets ? opts.presets.split(',').map((x) => x.trim()) : null;
   const unknown = wanted?.filter((id) => !PRESETS.some((p) => p.id === id)) ?? [];
-  if (unknown.length) throw new UserError(`unknown preset ${unknown.join(', ')}; presets: ${PRESETS.map((p) => p.id).join(', ')}`);
+  if (unknown.length)
+    throw new UserError(`unknown preset ${unknown.join(', ')}; presets: ${PRESETS.map((p) => p.id).join(', ')}`);
   const presets = PRESETS.filter((p) => !wanted || wanted.includes(p.id));
   const counts = parseCounts(opts.scaling ?? (quick ? '16,64' : '16,64,256'));
   const frames = opts.frames !== undefined ? Number(opts.frames) : quick ? 3 : 9;
@@ -84,13 +99,18 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     tsRuns: quick ? 10 : 40,
     log,
     image: opts.images ? (name, img) => writeFileSync(join(imageDir, `${name}.png`), encodePng(img)) : undefined,
-    done: opts.resume && existsSync(partialFile(out)) ? (JSON.parse(readFileSync(partialFile(out), 'utf8')) as BenchRow[]) : undefined,
+    done:
+      opts.resume && existsSync(partialFile(out))
+        ? (JSON.parse(readFileSync(partialFile(out), 'utf8')) as BenchRow[])
+        : undefined,
     progress: (rows) => writeFileSync(partialFile(out), JSON.stringify(rows, null, 1) + '\n'),
   };
   const runs = quick ? 20 : 100;
   const c500 = tsCompileMedian(largeGraph(500), runs);
   const compile500 = { nodes: 500, runs, medianMs: c500.wallMs, cpuMedianMs: c500.cpuMs };
-  log(`500-node graph: compileGraph ${c500.wallMs.toFixed(2)} ms wall (median), ${c500.cpuMs.toFixed(2)} ms CPU (mean)`);
+  log(
+    `500-node graph: compileGraph ${c500.wallMs.toFixed(2)} ms wall (median), ${c500.cpuMs.toFixed(2)} ms CPU (mean)`,
+  );
 
   let harness;
   try {
@@ -108,10 +128,18 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     for (const p of presets) {
       for (let attempt = 0; ; attempt++) {
         try {
-          rows.push(...(await benchPresets(harness, [{ id: p.id, document: p.document }], { ...settings, done: [...(settings.done ?? []), ...rows], progress: (r) => settings.progress?.([...rows, ...r]) })));
+          rows.push(
+            ...(await benchPresets(harness, [{ id: p.id, document: p.document }], {
+              ...settings,
+              done: [...(settings.done ?? []), ...rows],
+              progress: (r) => settings.progress?.([...rows, ...r]),
+            })),
+          );
           break;
         } catch (e) {
-          log(`${p.id}: ${(e as Error).message.split('\n')[0]}${attempt === 0 ? '; starting the browser again' : '; left out'}`);
+          log(
+            `${p.id}: ${(e as Error).message.split('\n')[0]}${attempt === 0 ? '; starting the browser again' : '; left out'}`,
+          );
           await harness.close().catch(() => undefined);
           harness = await launchHarness();
           await prepare(harness, presets[0].document);
@@ -119,14 +147,25 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
         }
       }
     }
-    const scaling = await benchScaling(harness, counts.map((n) => ({ primitives: n, document: scalingScene(n) })), sizes[0][0] <= 500 ? sizes[0] : [500, 400], settings);
+    const scaling = await benchScaling(
+      harness,
+      counts.map((n) => ({ primitives: n, document: scalingScene(n) })),
+      sizes[0][0] <= 500 ? sizes[0] : [500, 400],
+      settings,
+    );
     const cpu = cpus();
     const results: BenchResults = {
       renderer: gpu.renderer,
       vendor: gpu.vendor,
       browser: `Chromium ${harness.browser.version()}`,
       webgl: `${gpu.version}, ${gpu.shadingLanguage}${gpu.gpuTimer ? ', GPU timer queries' : ', no GPU timer (frame = draw + finish, median)'}`,
-      machine: { cpu: cpu[0]?.model.trim() ?? 'unknown', cores: cpu.length, memoryGiB: Math.round(totalmem() / 2 ** 30), os: `${type()} ${release()}`, node: process.version },
+      machine: {
+        cpu: cpu[0]?.model.trim() ?? 'unknown',
+        cores: cpu.length,
+        memoryGiB: Math.round(totalmem() / 2 ** 30),
+        os: `${type()} ${release()}`,
+        node: process.version,
+      },
       date: new Date().toISOString(),
       quick,
       settings: { sizes: sizes.map(([w, h]) => `${w}x${h}`), qualitySizes, frames, tsRuns: settings.tsRuns },
@@ -138,14 +177,21 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     writeFileSync(join(out, 'results.json'), JSON.stringify(results, null, 1) + '\n');
     const gpuTable = join('bench', 'gpu', 'results.md');
     const optional = (file: string) => (existsSync(file) ? readFileSync(file, 'utf8') : null);
-    const cull = { counts: optional(join('bench', 'gpu', 'cull-counts.md')), times: optional(join('bench', 'gpu', 'cull.md')) };
+    const cull = {
+      counts: optional(join('bench', 'gpu', 'cull-counts.md')),
+      times: optional(join('bench', 'gpu', 'cull.md')),
+    };
     let markdown = resultsMarkdown(results, optional(gpuTable), cull);
-    if (referencePresets(reference.wanted).length) markdown = writeReference(reference, await runReference(harness, reference, log), markdown);
+    if (referencePresets(reference.wanted).length)
+      markdown = writeReference(reference, await runReference(harness, reference, log), markdown);
     const mesh = await runMeshBench(log, quick ? 64 : undefined);
     writeFileSync(join(out, 'mesh.json'), JSON.stringify(mesh, null, 1) + '\n');
     markdown = spliceMeshSection(markdown, meshMarkdown(mesh));
     writeFileSync(join(out, 'RESULTS.md'), markdown);
-    for (const z of results.summary.sizes) log(`${z.size}, bounds ${z.bounds ? "on" : "off"}: fast/paper evaluations ${z.evalsRatio.toFixed(3)} (paper ${z.paperEvalsMean.toFixed(1)}, fast ${z.fastEvalsMean.toFixed(1)})${z.paperHoles === null ? '' : `, holes ${z.paperHoles}/${z.fastHoles}, error ${z.paperMeanAbsError?.toFixed(3)}/${z.fastMeanAbsError?.toFixed(3)}`}`);
+    for (const z of results.summary.sizes)
+      log(
+        `${z.size}, bounds ${z.bounds ? 'on' : 'off'}: fast/paper evaluations ${z.evalsRatio.toFixed(3)} (paper ${z.paperEvalsMean.toFixed(1)}, fast ${z.fastEvalsMean.toFixed(1)})${z.paperHoles === null ? '' : `, holes ${z.paperHoles}/${z.fastHoles}, error ${z.paperMeanAbsError?.toFixed(3)}/${z.fastMeanAbsError?.toFixed(3)}`}`,
+      );
     log(`wrote ${join(out, 'results.json')} and ${join(out, 'RESULTS.md')}`);
     return 0;
   } finally {

@@ -3,7 +3,12 @@ import { KINDS, signatureOf } from '@sdfgraph/compiler';
 /** `sdfgraph kinds [--json]`: the node catalog. */
 export function kindsCommand(opts: { json?: boolean }): number {
   if (opts.json) {
-    const list = KINDS.map((k) => ({ ...signatureOf(k), doc: k.doc, source: k.source, exact: 'exact' in k ? k.exact : undefined }));
+    const list = KINDS.map((k) => ({
+      ...signatureOf(k),
+      doc: k.doc,
+      source: k.source,
+      exact: 'exact' in k ? k.exact : undefined,
+    }));
     process.stdout.write(JSON.stringify(list, null, 2) + '\n');
     return 0;
   }

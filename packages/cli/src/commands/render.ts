@@ -1,6 +1,14 @@
 import { writeFileSync } from 'node:fs';
 import type { Command } from 'commander';
-import { MAX_SAMPLES, RENDER_MODES, RENDER_OPTION_TABLE, type OptionDescription, type RenderMode, type RenderOptions, type RenderRequest } from '@sdfgraph/renderer/settings';
+import {
+  MAX_SAMPLES,
+  RENDER_MODES,
+  RENDER_OPTION_TABLE,
+  type OptionDescription,
+  type RenderMode,
+  type RenderOptions,
+  type RenderRequest,
+} from '@sdfgraph/renderer/settings';
 import { guarded, MAX_TIMEOUT_S } from '../guard.js';
 import { readScene, UserError } from '../io.js';
 
@@ -26,7 +34,8 @@ function parseSize(s: string): [number, number] {
   const m = /^(\d+)x(\d+)$/.exec(s.trim());
   const w = m ? Number(m[1]) : NaN;
   const h = m ? Number(m[2]) : NaN;
-  if (!(w >= 1 && h >= 1 && w <= MAX_SIDE && h <= MAX_SIDE)) throw new UserError(`--size must be WIDTHxHEIGHT with sides 1..${MAX_SIDE}, e.g. 500x400 (got "${s}")`);
+  if (!(w >= 1 && h >= 1 && w <= MAX_SIDE && h <= MAX_SIDE))
+    throw new UserError(`--size must be WIDTHxHEIGHT with sides 1..${MAX_SIDE}, e.g. 500x400 (got "${s}")`);
   return [w, h];
 }
 
@@ -41,7 +50,8 @@ function parseCamera(s: string): RenderRequest['camera'] {
 
 function parseNumber(name: string, s: string, lo: number, hi: number, int = false): number {
   const n = Number(s);
-  if (!Number.isFinite(n) || n < lo || n > hi || (int && !Number.isInteger(n))) throw new UserError(`--${name} must be ${int ? 'an integer' : 'a number'} in ${lo}..${hi} (got "${s}")`);
+  if (!Number.isFinite(n) || n < lo || n > hi || (int && !Number.isInteger(n)))
+    throw new UserError(`--${name} must be ${int ? 'an integer' : 'a number'} in ${lo}..${hi} (got "${s}")`);
   return n;
 }
 
@@ -52,7 +62,10 @@ function parseSet(items: string[]): Partial<RenderOptions> {
     const eq = item.indexOf('=');
     const key = eq > 0 ? item.slice(0, eq) : '';
     const spec = RENDER_OPTION_TABLE.find((d) => d.key === key);
-    if (!spec) throw new UserError(`--set ${item}: unknown option "${key}"; options: ${RENDER_OPTION_TABLE.map((d) => d.key).join(', ')}`);
+    if (!spec)
+      throw new UserError(
+        `--set ${item}: unknown option "${key}"; options: ${RENDER_OPTION_TABLE.map((d) => d.key).join(', ')}`,
+      );
     const raw = item.slice(eq + 1);
     let value: unknown = raw;
     if (spec.type !== 'enum') {
@@ -78,13 +91,19 @@ function optionProblem(spec: OptionDescription, value: unknown): string | null {
       return spec.options.includes(value as string) ? null : `must be one of ${spec.options.join(', ')}`;
     case 'vec3':
     case 'color': {
-      const ok = Array.isArray(value) && value.length === 3 && value.every((c) => typeof c === 'number' && Number.isFinite(c) && (spec.type === 'vec3' || (c >= 0 && c <= 1)));
-      return ok ? null : `must be three ${spec.type === 'color' ? 'numbers in 0..1' : 'finite numbers'}, e.g. ${spec.key}=${(spec.default as number[]).join(',')}`;
+      const ok =
+        Array.isArray(value) &&
+        value.length === 3 &&
+        value.every((c) => typeof c === 'number' && Number.isFinite(c) && (spec.type === 'vec3' || (c >= 0 && c <= 1)));
+      return ok
+        ? null
+        : `must be three ${spec.type === 'color' ? 'numbers in 0..1' : 'finite numbers'}, e.g. ${spec.key}=${(spec.default as number[]).join(',')}`;
     }
     default: {
       const n = value as number;
       if (spec.choices) return spec.choices.includes(n) ? null : `must be one of ${spec.choices.join(', ')}`;
-      const ok = typeof n === 'number' && n >= spec.min && n <= spec.max && (spec.type === 'float' || Number.isInteger(n));
+      const ok =
+        typeof n === 'number' && n >= spec.min && n <= spec.max && (spec.type === 'float' || Number.isInteger(n));
       return ok ? null : `must be ${spec.type === 'int' ? 'an integer' : 'a number'} in ${spec.min}..${spec.max}`;
     }
   }
@@ -95,7 +114,8 @@ function optionProblem(spec: OptionDescription, value: unknown): string | null {
  * stopping past --timeout seconds (default DEFAULT_TIMEOUT_S) or on a signal (see guarded).
  */
 export async function renderCommand(file: string, opts: RenderCommandOptions): Promise<number> {
-  const timeoutS = opts.timeout === undefined ? DEFAULT_TIMEOUT_S : parseNumber('timeout', opts.timeout, 1, MAX_TIMEOUT_S);
+  const timeoutS =
+    opts.timeout === undefined ? DEFAULT_TIMEOUT_S : parseNumber('timeout', opts.timeout, 1, MAX_TIMEOUT_S);
   const req = renderRequest(file, opts);
   return guarded('render', () => renderToFile(file, opts.output!, req, performance.now() + timeoutS * 1000), timeoutS);
 }
@@ -106,7 +126,8 @@ function renderRequest(file: string, opts: RenderCommandOptions): RenderRequest 
   const doc = readScene(file);
   const options: Partial<RenderOptions> = parseSet(opts.set ?? []);
   if (opts.mode !== undefined) {
-    if (!RENDER_MODES.includes(opts.mode as RenderMode)) throw new UserError(`--mode must be one of ${RENDER_MODES.join(', ')} (got "${opts.mode}")`);
+    if (!RENDER_MODES.includes(opts.mode as RenderMode))
+      throw new UserError(`--mode must be one of ${RENDER_MODES.join(', ')} (got "${opts.mode}")`);
     options.mode = opts.mode as RenderMode;
   }
   const req: RenderRequest = {
@@ -138,7 +159,9 @@ async function renderToFile(file: string, output: string, req: RenderRequest, de
     } catch (e) {
       throw new UserError(`cannot write ${output}: ${(e as Error).message}`);
     }
-    process.stdout.write(`wrote ${output} (${img.width}x${img.height}, ${img.api}, ${req.samples} sample${req.samples === 1 ? '' : 's'}, ${Date.now() - t0} ms)\n`);
+    process.stdout.write(
+      `wrote ${output} (${img.width}x${img.height}, ${img.api}, ${req.samples} sample${req.samples === 1 ? '' : 's'}, ${Date.now() - t0} ms)\n`,
+    );
     return 0;
   } catch (e) {
     if (e instanceof HarnessError) {
@@ -146,7 +169,10 @@ async function renderToFile(file: string, output: string, req: RenderRequest, de
         .filter((p) => p.nodeId || p.line)
         .map((p) => `  ${p.nodeId ? `node ${p.nodeId}` : `line ${p.line}`}: ${p.message}`)
         .join('\n');
-      const hint = e.response?.stage === 'time' ? '\n  lower --size or --samples, lighten the scene (--set maxSteps=..., aaSamples=1, reflectionBounces=0, shadows=false), or raise --timeout' : '';
+      const hint =
+        e.response?.stage === 'time'
+          ? '\n  lower --size or --samples, lighten the scene (--set maxSteps=..., aaSamples=1, reflectionBounces=0, shadows=false), or raise --timeout'
+          : '';
       throw new UserError(`cannot render ${file}: ${e.message.split('\n')[0]}${where ? `\n${where}` : ''}${hint}`);
     }
     throw e;

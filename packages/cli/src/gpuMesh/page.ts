@@ -17,11 +17,27 @@ async function sdfMesh(req: MeshPageRequest): Promise<MeshPageReply> {
     const setupMs = performance.now() - t0;
     const sampler: FieldSampler | undefined = gpu ?? undefined;
     const timed = sampler ? timedSampler(sampler) : null;
-    const { mesh, stats } = await meshDocument(req.doc, { ...req.options, ...(timed ? { sampler: timed.sampler } : {}) });
+    const { mesh, stats } = await meshDocument(req.doc, {
+      ...req.options,
+      ...(timed ? { sampler: timed.sampler } : {}),
+    });
     const bytes = req.format ? await writeMesh(mesh, req.format) : null;
-    return { ok: true, stats, draws: gpu?.draws ?? 0, setupMs, sampleMs: timed?.ms.sampleMs ?? null, pointsMs: timed?.ms.pointsMs ?? null, totalMs: performance.now() - t0, bytes: bytes ? base64(bytes) : null };
+    return {
+      ok: true,
+      stats,
+      draws: gpu?.draws ?? 0,
+      setupMs,
+      sampleMs: timed?.ms.sampleMs ?? null,
+      pointsMs: timed?.ms.pointsMs ?? null,
+      totalMs: performance.now() - t0,
+      bytes: bytes ? base64(bytes) : null,
+    };
   } catch (e) {
-    return { ok: false, code: e instanceof MeshError ? e.code : ((e as { code?: string }).code ?? 'internal'), message: (e as Error).message };
+    return {
+      ok: false,
+      code: e instanceof MeshError ? e.code : ((e as { code?: string }).code ?? 'internal'),
+      message: (e as Error).message,
+    };
   } finally {
     gpu?.dispose();
   }

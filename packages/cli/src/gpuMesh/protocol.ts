@@ -13,5 +13,14 @@ export interface MeshPageRequest {
 
 /** The page's answer: stats, draws and times (sampler calls: GPU only), the file as base64; or the failure's code and message. */
 export type MeshPageReply =
-  | { ok: true; stats: MeshStats; draws: number; setupMs: number; sampleMs: number | null; pointsMs: number | null; totalMs: number; bytes: string | null }
+  | {
+      ok: true;
+      stats: MeshStats;
+      draws: number;
+      setupMs: number;
+      sampleMs: number | null;
+      pointsMs: number | null;
+      totalMs: number;
+      bytes: string | null;
+    }
   | { ok: false; code: string; message: string };

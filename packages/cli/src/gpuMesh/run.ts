@@ -27,7 +27,9 @@ async function meshPageScript(): Promise<string> {
       const { bundleMeshPage } = (await import(bundler)) as { bundleMeshPage: () => Promise<string> };
       await bundleMeshPage();
     } catch (e) {
-      throw new HarnessError(`the GPU mesh page ${path} is missing and could not be built (${(e as Error).message}); run \`npm run build\``);
+      throw new HarnessError(
+        `the GPU mesh page ${path} is missing and could not be built (${(e as Error).message}); run \`npm run build\``,
+      );
     }
   }
   return readFileSync(path, 'utf8');
@@ -42,7 +44,10 @@ export async function installMeshPage(page: Page): Promise<void> {
 
 /** Runs one job on a page with the mesh page installed. */
 export function meshOnPage(page: Page, req: MeshPageRequest): Promise<MeshPageReply> {
-  return page.evaluate((r) => (globalThis as unknown as { sdfMesh(r: MeshPageRequest): Promise<MeshPageReply> }).sdfMesh(r), req);
+  return page.evaluate(
+    (r) => (globalThis as unknown as { sdfMesh(r: MeshPageRequest): Promise<MeshPageReply> }).sdfMesh(r),
+    req,
+  );
 }
 
 /** A headless Chromium page with the mesh page loaded; run jobs on it, then close it. */
@@ -54,8 +59,18 @@ export interface GpuMesher {
 /** Starts headless Chromium (SwiftShader WebGL2 unless the machine has a GPU Chromium uses) with the mesh page. */
 export async function launchGpuMesher(opts: { executablePath?: string } = {}): Promise<GpuMesher> {
   const executablePath = opts.executablePath ?? chromiumPath();
-  if (!existsSync(executablePath)) throw new HarnessError(`no Chromium at ${executablePath}: install chromium or set CHROMIUM_PATH to its executable (sdfgraph never downloads a browser)`);
-  const browser: Browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS, headless: true, handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false });
+  if (!existsSync(executablePath))
+    throw new HarnessError(
+      `no Chromium at ${executablePath}: install chromium or set CHROMIUM_PATH to its executable (sdfgraph never downloads a browser)`,
+    );
+  const browser: Browser = await chromium.launch({
+    executablePath,
+    args: CHROMIUM_ARGS,
+    headless: true,
+    handleSIGINT: false,
+    handleSIGTERM: false,
+    handleSIGHUP: false,
+  });
   try {
     const page = await browser.newPage();
     await installMeshPage(page);

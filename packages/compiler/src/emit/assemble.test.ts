@@ -24,19 +24,39 @@ const INFO = { paramVec4Count: 2, boundVec4Count: 1, bounded: false };
 const TOY_VALUES = { sceneBound: null, stepFactor: 1 };
 // The scene as the shadertoy target takes it: its inputs as constants, line for line.
 const TOY_SCENE = SCENE.split('\n')
-  .map((line, i) => (i >= 1 && i <= 3 ? shadertoySceneInputs(2, 1, new Float32Array([0, 1, 0, 1, 2, 0.5, 0, 0.5]), new Float32Array(4))[i - 1] : line))
+  .map((line, i) =>
+    i >= 1 && i <= 3
+      ? shadertoySceneInputs(2, 1, new Float32Array([0, 1, 0, 1, 2, 0.5, 0, 0.5]), new Float32Array(4))[i - 1]
+      : line,
+  )
   .join('\n');
 
 const shadertoyHarness = wrapShadertoy;
 
-function check(target: 'webgl1' | 'webgl2' | 'shadertoy', features: ShaderFeatures, scene = SCENE, info: typeof INFO & { ground?: boolean } = INFO) {
+function check(
+  target: 'webgl1' | 'webgl2' | 'shadertoy',
+  features: ShaderFeatures,
+  scene = SCENE,
+  info: typeof INFO & { ground?: boolean } = INFO,
+) {
   if (target === 'shadertoy' && scene === SCENE) scene = TOY_SCENE;
-  const { code, sceneLineOffset } = assembleShader(scene, info, target, features, target === 'shadertoy' ? TOY_VALUES : undefined);
-  expect(glslangErrors(target === 'shadertoy' ? shadertoyHarness(code) : code), `${target} ${JSON.stringify(features)}`).toBeNull();
+  const { code, sceneLineOffset } = assembleShader(
+    scene,
+    info,
+    target,
+    features,
+    target === 'shadertoy' ? TOY_VALUES : undefined,
+  );
+  expect(
+    glslangErrors(target === 'shadertoy' ? shadertoyHarness(code) : code),
+    `${target} ${JSON.stringify(features)}`,
+  ).toBeNull();
   // Ends with a newline (drivers warn about a directive at end of file otherwise).
   expect(code.endsWith('}\n')).toBe(true);
   // The variant's conditionals are resolved: none is left for the driver.
-  expect(code).not.toMatch(/^#(el)?if.*SG_(MODE|CLASSIC|SHADOWS|AO|SSS|GLOW|FOG|DOF|CONE|BOUNDS|REFLECTION_BOUNCES|SHADERTOY)/m);
+  expect(code).not.toMatch(
+    /^#(el)?if.*SG_(MODE|CLASSIC|SHADOWS|AO|SSS|GLOW|FOG|DOF|CONE|BOUNDS|REFLECTION_BOUNCES|SHADERTOY)/m,
+  );
   // The scene's first line sits exactly at sceneLineOffset.
   expect(code.split('\n')[sceneLineOffset - 1]).toBe(scene.split('\n')[0]);
   return code;
@@ -92,7 +112,14 @@ describe('assembleShader', () => {
     expect(fast).not.toContain('sg_subsurface(p, rd, n, d0)');
     expect(check('webgl2', { ...DEFAULT_FEATURES, sss: true })).toContain('sg_subsurface(p, rd, n, d0)');
     const bare = check('webgl2', { ...DEFAULT_FEATURES, shadows: false, ao: false, fog: false });
-    for (const call of ['sg_softShadow(p', 'sg_ambientOcclusion(p', 'sg_fogKeep(h.t)', 'sg_concentricDisk(lens)', 'h.closest / max']) expect(bare, call).not.toContain(call);
+    for (const call of [
+      'sg_softShadow(p',
+      'sg_ambientOcclusion(p',
+      'sg_fogKeep(h.t)',
+      'sg_concentricDisk(lens)',
+      'h.closest / max',
+    ])
+      expect(bare, call).not.toContain(call);
     expect(check('webgl2', { ...DEFAULT_FEATURES, dof: true })).toContain('sg_concentricDisk(lens)');
     // Depth mode: no shading at all.
     const depth = check('webgl2', { ...DEFAULT_FEATURES, mode: 'depth' });
@@ -108,7 +135,13 @@ describe('assembleShader', () => {
   });
 
   it('turns features into defines and nothing else into code', () => {
-    const a = check('webgl2', { ...DEFAULT_FEATURES, reflectionBounces: 2, aaSamples: 9, countEvals: true, maxStepsCap: 300 });
+    const a = check('webgl2', {
+      ...DEFAULT_FEATURES,
+      reflectionBounces: 2,
+      aaSamples: 9,
+      countEvals: true,
+      maxStepsCap: 300,
+    });
     expect(a).toContain('#define SG_REFLECTION_BOUNCES 2');
     expect(a).toContain('#define SG_AA_GRID 3');
     expect(a).toContain('#define SG_COUNT_EVALS');
@@ -118,7 +151,10 @@ describe('assembleShader', () => {
   });
 
   it('bakes every uniform as a constant for shadertoy', () => {
-    const code = assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowK: 8 } });
+    const code = assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, {
+      ...TOY_VALUES,
+      uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowK: 8 },
+    });
     expect(code.code).not.toMatch(/^\s*uniform /m);
     expect(code.code).toContain('const vec4 sg_P[2] = vec4[2](vec4(0.0, 1.0, 0.0, 1.0), vec4(2.0, 0.5, 0.0, 0.5));');
     expect(code.code).toContain('const vec3 sg_eye = vec3(1.0, 2.0, 3.0);');
@@ -131,16 +167,25 @@ describe('assembleShader', () => {
 
   it('marches inside the bound only for bounded scenes (bounds auto) or bounds on', () => {
     const startsAtEntry = 'tmin = tEnter;';
-    const bounded = assembleShader(TOY_SCENE, { ...INFO, bounded: true }, 'shadertoy', DEFAULT_FEATURES, { ...TOY_VALUES, sceneBound: [0, 1, 0, 3] }).code;
+    const bounded = assembleShader(TOY_SCENE, { ...INFO, bounded: true }, 'shadertoy', DEFAULT_FEATURES, {
+      ...TOY_VALUES,
+      sceneBound: [0, 1, 0, 3],
+    }).code;
     expect(bounded).toContain(startsAtEntry);
     expect(bounded).toContain('const vec4 sg_sceneBound = vec4(0.0, 1.0, 0.0, 3.0);');
-    expect(assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, TOY_VALUES).code).not.toContain(startsAtEntry);
+    expect(assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, TOY_VALUES).code).not.toContain(
+      startsAtEntry,
+    );
     expect(assembleShader(SCENE, INFO, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'on' }).code).toContain(startsAtEntry);
-    expect(assembleShader(SCENE, { ...INFO, bounded: true }, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'off' }).code).not.toContain(startsAtEntry);
+    expect(
+      assembleShader(SCENE, { ...INFO, bounded: true }, 'webgl2', { ...DEFAULT_FEATURES, bounds: 'off' }).code,
+    ).not.toContain(startsAtEntry);
   });
 
   it('is deterministic', () => {
-    expect(assembleShader(SCENE, INFO, 'webgl2', DEFAULT_FEATURES).code).toBe(assembleShader(SCENE, INFO, 'webgl2', DEFAULT_FEATURES).code);
+    expect(assembleShader(SCENE, INFO, 'webgl2', DEFAULT_FEATURES).code).toBe(
+      assembleShader(SCENE, INFO, 'webgl2', DEFAULT_FEATURES).code,
+    );
   });
 
   it('assembles real compiled scenes for all three targets', () => {
@@ -167,8 +212,12 @@ describe('assembleShader', () => {
       if (i < 1 || i > 3) expect(toy[i], `line ${i + 1}`).toBe(line);
     });
     const params = r.packUniforms(doc, 0).params;
-    expect(toy[1]).toBe(`const vec4 sg_P[${r.paramVec4Count}] = vec4[${r.paramVec4Count}](${Array.from({ length: r.paramVec4Count }, (_, i) => `vec4(${Array.from(params.subarray(4 * i, 4 * i + 4), glslFloat).join(', ')})`).join(', ')});`);
-    expect(toy[2]).toMatch(new RegExp(`^const vec4 sg_B\\[${r.boundVec4Count}\\] = vec4\\[${r.boundVec4Count}\\]\\(vec4\\(`));
+    expect(toy[1]).toBe(
+      `const vec4 sg_P[${r.paramVec4Count}] = vec4[${r.paramVec4Count}](${Array.from({ length: r.paramVec4Count }, (_, i) => `vec4(${Array.from(params.subarray(4 * i, 4 * i + 4), glslFloat).join(', ')})`).join(', ')});`,
+    );
+    expect(toy[2]).toMatch(
+      new RegExp(`^const vec4 sg_B\\[${r.boundVec4Count}\\] = vec4\\[${r.boundVec4Count}\\]\\(vec4\\(`),
+    );
     expect(toy[3]).toBe('#define sg_time iTime');
   });
 });
@@ -192,14 +241,36 @@ describe('template uniforms', () => {
 
 describe('normalizeFeatures', () => {
   it('clamps to what the template supports', () => {
-    expect(normalizeFeatures({ ...DEFAULT_FEATURES, reflectionBounces: 7, aaSamples: 5, maxStepsCap: 1e9 })).toEqual({ ...DEFAULT_FEATURES, reflectionBounces: 3, aaSamples: 4, maxStepsCap: 4096 });
-    expect(normalizeFeatures({ ...DEFAULT_FEATURES, reflectionBounces: -1, aaSamples: 16, countEvals: true, maxStepsCap: 0 })).toEqual({ ...DEFAULT_FEATURES, reflectionBounces: 0, aaSamples: 9, countEvals: true, maxStepsCap: 1 });
-    expect(normalizeFeatures({ ...DEFAULT_FEATURES, mode: 'nope' as never, bounds: 'maybe' as never })).toEqual(DEFAULT_FEATURES);
+    expect(normalizeFeatures({ ...DEFAULT_FEATURES, reflectionBounces: 7, aaSamples: 5, maxStepsCap: 1e9 })).toEqual({
+      ...DEFAULT_FEATURES,
+      reflectionBounces: 3,
+      aaSamples: 4,
+      maxStepsCap: 4096,
+    });
+    expect(
+      normalizeFeatures({
+        ...DEFAULT_FEATURES,
+        reflectionBounces: -1,
+        aaSamples: 16,
+        countEvals: true,
+        maxStepsCap: 0,
+      }),
+    ).toEqual({ ...DEFAULT_FEATURES, reflectionBounces: 0, aaSamples: 9, countEvals: true, maxStepsCap: 1 });
+    expect(normalizeFeatures({ ...DEFAULT_FEATURES, mode: 'nope' as never, bounds: 'maybe' as never })).toEqual(
+      DEFAULT_FEATURES,
+    );
   });
 
   it('turns off what the variant cannot show', () => {
     const lit = { ...DEFAULT_FEATURES, sss: true, glow: true, coneEpsilon: true };
-    expect(normalizeFeatures({ ...lit, mode: 'steps' })).toEqual({ ...DEFAULT_FEATURES, mode: 'steps', shadows: false, ao: false, fog: false, coneEpsilon: true });
+    expect(normalizeFeatures({ ...lit, mode: 'steps' })).toEqual({
+      ...DEFAULT_FEATURES,
+      mode: 'steps',
+      shadows: false,
+      ao: false,
+      fog: false,
+      coneEpsilon: true,
+    });
     expect(normalizeFeatures({ ...lit, classic: true }).coneEpsilon).toBe(false);
   });
 });

@@ -31,7 +31,8 @@ export function resolveConditionals(text: string, macros: MacroValues): string {
     const [, directive, rest] = m as unknown as [string, string, string];
     const top = stack[stack.length - 1];
     if (directive === 'if' || directive === 'ifdef' || directive === 'ifndef') {
-      const cond = directive === 'if' ? evaluate(rest, macros) : definedness(rest.trim(), macros, directive === 'ifndef');
+      const cond =
+        directive === 'if' ? evaluate(rest, macros) : definedness(rest.trim(), macros, directive === 'ifndef');
       if (cond === undefined) {
         stack.push({ kept: true, outer: active, active, taken: false });
         if (active) out.push(line);
@@ -111,7 +112,12 @@ function evaluate(expression: string, macros: MacroValues): number | undefined {
   };
   const b = (x: boolean) => (x ? 1 : 0);
   const add = binary(primary, { '+': (x, y) => x + y, '-': (x, y) => x - y });
-  const rel = binary(add, { '<': (x, y) => b(x < y), '>': (x, y) => b(x > y), '<=': (x, y) => b(x <= y), '>=': (x, y) => b(x >= y) });
+  const rel = binary(add, {
+    '<': (x, y) => b(x < y),
+    '>': (x, y) => b(x > y),
+    '<=': (x, y) => b(x <= y),
+    '>=': (x, y) => b(x >= y),
+  });
   const eq = binary(rel, { '==': (x, y) => b(x === y), '!=': (x, y) => b(x !== y) });
   const and = binary(eq, { '&&': (x, y) => b(x !== 0 && y !== 0) });
   const or = binary(and, { '||': (x, y) => b(x !== 0 || y !== 0) });

@@ -66,7 +66,11 @@ function splitUnits(text: string): Unit[] {
   const close = () => {
     if (lines.length === 0) return;
     const body = lines.join('\n');
-    units.push({ lines, name: directives > 0 || /^\s*#\s*(if|ifdef|ifndef)\b/.test(lines[0]) ? null : declaredName(lines[0]), names: namesIn(body) });
+    units.push({
+      lines,
+      name: directives > 0 || /^\s*#\s*(if|ifdef|ifndef)\b/.test(lines[0]) ? null : declaredName(lines[0]),
+      names: namesIn(body),
+    });
     lines = [];
     directives = 0;
   };

@@ -15,8 +15,12 @@ export const AA_SAMPLES = [1, 4, 9] as const;
  * colour mode nothing is shaded (no shadows, AO, subsurface, glow or fog); the classic march has no cone.
  */
 export function normalizeFeatures(f: ShaderFeatures): ShaderFeatures {
-  const int = (v: number, lo: number, hi: number, dflt: number) => (Number.isFinite(v) ? Math.min(hi, Math.max(lo, Math.round(v))) : dflt);
-  const aa = AA_SAMPLES.reduce((best, s) => (Math.abs(s - f.aaSamples) < Math.abs(best - f.aaSamples) ? s : best), 1 as number);
+  const int = (v: number, lo: number, hi: number, dflt: number) =>
+    Number.isFinite(v) ? Math.min(hi, Math.max(lo, Math.round(v))) : dflt;
+  const aa = AA_SAMPLES.reduce(
+    (best, s) => (Math.abs(s - f.aaSamples) < Math.abs(best - f.aaSamples) ? s : best),
+    1 as number,
+  );
   const mode = RENDER_MODES.includes(f.mode) ? f.mode : 'color';
   const shades = mode === 'color';
   return {
@@ -77,7 +81,9 @@ export function variantMacros(f: ShaderFeatures, scene: VariantScene): MacroValu
 
 /** The template files after the scene, in splice order: the classic or the fast march and shading. */
 export function templateParts(f: ShaderFeatures): string[] {
-  return f.classic ? ['common', 'march', 'marchClassic', 'shadeClassic', 'shade', 'main'] : ['common', 'march', 'marchFast', 'shadeFast', 'shade', 'main'];
+  return f.classic
+    ? ['common', 'march', 'marchClassic', 'shadeClassic', 'shade', 'main']
+    : ['common', 'march', 'marchFast', 'shadeFast', 'shade', 'main'];
 }
 
 /** One line naming the variant, for the shader's header. */

@@ -68,7 +68,8 @@ describe('shader variants', () => {
   it('hold no template function that nothing calls', () => {
     for (const v of VARIANTS) {
       const code = templatePart(scene.assemble('webgl2', v).code);
-      for (const [, name] of code.matchAll(/^\w+ (sg_\w+)\(/gm)) expect(uses(code, name!), `${name} in ${JSON.stringify(v)}`).toBeGreaterThan(1);
+      for (const [, name] of code.matchAll(/^\w+ (sg_\w+)\(/gm))
+        expect(uses(code, name!), `${name} in ${JSON.stringify(v)}`).toBeGreaterThan(1);
     }
   });
 

@@ -4,9 +4,24 @@ import { opSmoothUnion } from '../kinds/combine/ops.js';
 import { length, sub } from '../math/glslMath.js';
 import { createEvaluator } from '../evaluator.js';
 
-const node = (id: string, kind: string, params: GraphNode['params'] = {}): GraphNode => ({ id, kind, params, position: { x: 0, y: 0 } });
-const edge = (from: string, to: string, port: string): GraphEdge => ({ from: { node: from, port: 'out' }, to: { node: to, port } });
-const doc = (nodes: GraphNode[], edges: GraphEdge[]): SceneDocument => ({ format: 'sdfgraph', version: 1, name: 'test', nodes, edges, output: 'out' });
+const node = (id: string, kind: string, params: GraphNode['params'] = {}): GraphNode => ({
+  id,
+  kind,
+  params,
+  position: { x: 0, y: 0 },
+});
+const edge = (from: string, to: string, port: string): GraphEdge => ({
+  from: { node: from, port: 'out' },
+  to: { node: to, port },
+});
+const doc = (nodes: GraphNode[], edges: GraphEdge[]): SceneDocument => ({
+  format: 'sdfgraph',
+  version: 1,
+  name: 'test',
+  nodes,
+  edges,
+  output: 'out',
+});
 
 /** A sphere, then `levels` smooth unions that each take the previous node on both inputs (2^levels paths). */
 function doubledChain(levels: number, k: number): SceneDocument {
@@ -52,10 +67,22 @@ describe('evaluateIr on shared subtrees', () => {
       node('twice', 'op.smoothUnion', { k }),
       node('out', 'scene.output'),
     ];
-    const edges = [edge('s', 'left', 'shape'), edge('s', 'right', 'shape'), edge('left', 'u', 'a'), edge('right', 'u', 'b'), edge('u', 'twice', 'a'), edge('u', 'twice', 'b'), edge('twice', 'out', 'shape')];
+    const edges = [
+      edge('s', 'left', 'shape'),
+      edge('s', 'right', 'shape'),
+      edge('left', 'u', 'a'),
+      edge('right', 'u', 'b'),
+      edge('u', 'twice', 'a'),
+      edge('u', 'twice', 'b'),
+      edge('twice', 'out', 'shape'),
+    ];
     const ev = createEvaluator(doc(nodes, edges));
     if (!ev.ok) throw new Error(JSON.stringify(ev.diagnostics));
-    for (const p of [[-1.2, 0.3, 0], [0.9, -0.2, 0.4], [0, 0, 0]] as Vec3[]) {
+    for (const p of [
+      [-1.2, 0.3, 0],
+      [0.9, -0.2, 0.4],
+      [0, 0, 0],
+    ] as Vec3[]) {
       const a = length(sub(p, [-1, 0, 0])) - 0.5;
       const b = length(sub(p, [1, 0, 0])) - 0.5;
       const once = opSmoothUnion(a, b, k);

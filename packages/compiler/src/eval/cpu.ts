@@ -23,7 +23,14 @@ const nothing = (): CpuSample => ({ d: 1e10, material: DEFAULT_MATERIAL, node: n
  * `bounds` holds the culling bounds (packBounds: 4 floats a sphere, 8 a rounded box) for the same environment; `counter`, when
  * given, counts the primitive evaluations the culling let through (each shape once per point it is evaluated at).
  */
-export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32Array, env: Env, p: Vec3, counter?: { primitives: number }): CpuSample {
+export function evaluateIr(
+  root: IrShape,
+  culling: CullingPlan,
+  bounds: Float32Array,
+  env: Env,
+  p: Vec3,
+  counter?: { primitives: number },
+): CpuSample {
   const argsMemo = new Map<IrShape, Record<string, number | Vec3>>();
   const argsOf = (s: IrShape & { args: Record<string, IrValue> }) => {
     let a = argsMemo.get(s);
@@ -86,15 +93,25 @@ export function evaluateIr(root: IrShape, culling: CullingPlan, bounds: Float32A
  * where it is nearer than the best so far, bound tests nearest first (the first of equal ones) while
  * the nearest is closer than the best, or in their order for the fixed style.
  */
-function runSteps(steps: readonly CullStep[], q: Vec3, bounds: Float32Array, best: { sample: CpuSample }, evaluate: (s: IrShape) => CpuSample): void {
+function runSteps(
+  steps: readonly CullStep[],
+  q: Vec3,
+  bounds: Float32Array,
+  best: { sample: CpuSample },
+  evaluate: (s: IrShape) => CpuSample,
+): void {
   for (const step of steps) {
     if (step.kind === 'take') {
       const r = evaluate(step.shape);
       if (r.d < best.sample.d) best.sample = r;
     } else if (step.order === 'fixed') {
-      for (const test of step.tests) if (boundDistance(q, bounds, test.slot) < best.sample.d) runSteps(test.steps, q, bounds, best, evaluate);
+      for (const test of step.tests)
+        if (boundDistance(q, bounds, test.slot) < best.sample.d) runSteps(test.steps, q, bounds, best, evaluate);
     } else {
-      const tested = step.tests.map((test): { test: CullTest; near: number } => ({ test, near: boundDistance(q, bounds, test.slot) }));
+      const tested = step.tests.map((test): { test: CullTest; near: number } => ({
+        test,
+        near: boundDistance(q, bounds, test.slot),
+      }));
       for (let k = 0; k < tested.length; k++) {
         let next = 0;
         for (let i = 1; i < tested.length; i++) if (tested[i].near < tested[next].near) next = i;

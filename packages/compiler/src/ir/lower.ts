@@ -111,7 +111,14 @@ export function lowerGraph(doc: SceneDocument, options: LowerOptions): { scene: 
           shape = { op: 'union', id, children: [lowerInput(node, 'a', def.title), lowerInput(node, 'b', def.title)] };
         } else {
           const args = argsOf(node, def);
-          shape = { op: 'combine', id, def, args, a: lowerInput(node, 'a', def.title), b: lowerInput(node, 'b', def.title) };
+          shape = {
+            op: 'combine',
+            id,
+            def,
+            args,
+            a: lowerInput(node, 'a', def.title),
+            b: lowerInput(node, 'b', def.title),
+          };
         }
         break;
       case 'union':
@@ -128,7 +135,13 @@ export function lowerGraph(doc: SceneDocument, options: LowerOptions): { scene: 
   const root = lowerInput(out, 'shape', 'Scene Output');
   if (root.op === 'empty') {
     diagnostics.pop();
-    diagnostics.push({ severity: 'error', code: 'no-scene', path: 'output', nodeId: out.id, message: 'Nothing is connected to the Scene Output node; connect a shape to see a scene.' });
+    diagnostics.push({
+      severity: 'error',
+      code: 'no-scene',
+      path: 'output',
+      nodeId: out.id,
+      message: 'Nothing is connected to the Scene Output node; connect a shape to see a scene.',
+    });
   }
   return { scene: { root, paramVec4Count: vecCount, slots, usesTime }, diagnostics };
 }

@@ -22,7 +22,8 @@ describe('node catalog', () => {
   });
 
   it('caps every iteration count', () => {
-    for (const k of KINDS) for (const p of k.params) if (p.type === 'int') expect(p.max, `${k.id}.${p.name}`).toBeLessThanOrEqual(64);
+    for (const k of KINDS)
+      for (const p of k.params) if (p.type === 'int') expect(p.max, `${k.id}.${p.name}`).toBeLessThanOrEqual(64);
   });
 
   for (const kind of KINDS) {

@@ -8,7 +8,14 @@ import { roleInputs, type KindDef } from './types.js';
 import { valueKinds } from './values/index.js';
 
 /** Every node kind, in palette order. */
-export const KINDS: readonly KindDef[] = [...primitiveKinds, ...fractalKinds, ...combineKinds, ...domainKinds, ...valueKinds, ...sceneKinds];
+export const KINDS: readonly KindDef[] = [
+  ...primitiveKinds,
+  ...fractalKinds,
+  ...combineKinds,
+  ...domainKinds,
+  ...valueKinds,
+  ...sceneKinds,
+];
 
 const byId = new Map<string, KindDef>();
 for (const k of KINDS) {
@@ -30,7 +37,14 @@ export function outputType(k: KindDef): KindSignature['output'] {
 
 /** The graph layer's view of a kind. */
 export function signatureOf(k: KindDef): KindSignature {
-  return { id: k.id, title: k.title, category: k.category, inputs: roleInputs(k.role), output: outputType(k), params: k.params };
+  return {
+    id: k.id,
+    title: k.title,
+    category: k.category,
+    inputs: roleInputs(k.role),
+    output: outputType(k),
+    params: k.params,
+  };
 }
 
 /** The catalog the format validator and graph operations use. */

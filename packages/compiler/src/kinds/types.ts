@@ -116,13 +116,7 @@ export interface OutputDef<P extends readonly ParamSpec[] = readonly ParamSpec[]
 }
 
 export type KindDef<P extends readonly ParamSpec[] = readonly ParamSpec[]> =
-  | PrimitiveDef<P>
-  | DomainDef<P>
-  | CombineDef<P>
-  | UnionDef<P>
-  | MaterialDef<P>
-  | ValueDef<P>
-  | OutputDef<P>;
+  PrimitiveDef<P> | DomainDef<P> | CombineDef<P> | UnionDef<P> | MaterialDef<P> | ValueDef<P> | OutputDef<P>;
 
 export type Role = KindDef['role'];
 
@@ -154,8 +148,23 @@ export function roleInputs(role: Role): InputSpec[] {
  * definition for `{ radius }` stands where one for any record of args is expected, which is the one
  * unchecked step: the compiler passes each kind the args lowered from that kind's own params.
  */
-export const primitive = <const P extends readonly ParamSpec[]>(d: Omit<PrimitiveDef<P>, 'role'>): PrimitiveDef<P> => ({ role: 'primitive', ...d });
-export const domain = <const P extends readonly ParamSpec[]>(d: Omit<DomainDef<P>, 'role'>): DomainDef<P> => ({ role: 'domain', ...d });
-export const combine = <const P extends readonly ParamSpec[]>(d: Omit<CombineDef<P>, 'role'>): CombineDef<P> => ({ role: 'combine', ...d });
-export const material = <const P extends readonly ParamSpec[]>(d: Omit<MaterialDef<P>, 'role'>): MaterialDef<P> => ({ role: 'material', ...d });
-export const value = <const P extends readonly ParamSpec[]>(d: Omit<ValueDef<P>, 'role'>): ValueDef<P> => ({ role: 'value', ...d });
+export const primitive = <const P extends readonly ParamSpec[]>(d: Omit<PrimitiveDef<P>, 'role'>): PrimitiveDef<P> => ({
+  role: 'primitive',
+  ...d,
+});
+export const domain = <const P extends readonly ParamSpec[]>(d: Omit<DomainDef<P>, 'role'>): DomainDef<P> => ({
+  role: 'domain',
+  ...d,
+});
+export const combine = <const P extends readonly ParamSpec[]>(d: Omit<CombineDef<P>, 'role'>): CombineDef<P> => ({
+  role: 'combine',
+  ...d,
+});
+export const material = <const P extends readonly ParamSpec[]>(d: Omit<MaterialDef<P>, 'role'>): MaterialDef<P> => ({
+  role: 'material',
+  ...d,
+});
+export const value = <const P extends readonly ParamSpec[]>(d: Omit<ValueDef<P>, 'role'>): ValueDef<P> => ({
+  role: 'value',
+  ...d,
+});

@@ -5,7 +5,11 @@ import { enclose, encloseAll, roundedBoxAround } from './bounds.js';
 import { add, boxDistance, length, normalize, scale, sub } from './glslMath.js';
 import type { Sphere } from '../kinds/types.js';
 
-const vec3 = fc.tuple(fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }));
+const vec3 = fc.tuple(
+  fc.double({ min: -5, max: 5, noNaN: true }),
+  fc.double({ min: -5, max: 5, noNaN: true }),
+  fc.double({ min: -5, max: 5, noNaN: true }),
+);
 const sphere = fc.record({ center: vec3, radius: fc.double({ min: 0, max: 2, noNaN: true }) });
 const direction = vec3.filter((v) => length(v) > 1e-3).map((v) => normalize(v));
 
@@ -17,7 +21,8 @@ describe('encloseAll', () => {
     fc.assert(
       fc.property(fc.array(sphere, { minLength: 1, maxLength: 12 }), (spheres) => {
         const b = encloseAll(spheres)!;
-        for (const s of spheres) expect(length(sub(s.center, b.center)) + s.radius).toBeLessThanOrEqual(b.radius * (1 + 1e-12) + 1e-12);
+        for (const s of spheres)
+          expect(length(sub(s.center, b.center)) + s.radius).toBeLessThanOrEqual(b.radius * (1 + 1e-12) + 1e-12);
       }),
     );
   });
@@ -43,7 +48,8 @@ describe('roundedBoxAround', () => {
     fc.assert(
       fc.property(fc.array(sphere, { minLength: 1, maxLength: 8 }), direction, (spheres, dir) => {
         const b = roundedBoxAround(spheres);
-        for (const s of spheres) expect(boxDistance(sub(surface(s, dir), b.center), b.half) - b.radius).toBeLessThanOrEqual(1e-9);
+        for (const s of spheres)
+          expect(boxDistance(sub(surface(s, dir), b.center), b.half) - b.radius).toBeLessThanOrEqual(1e-9);
       }),
     );
   });

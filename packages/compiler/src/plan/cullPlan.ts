@@ -83,10 +83,19 @@ export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): num
 }
 
 /** A child or a group of children on the way to a plan: a cheap child (`open`) has no bound of its own. */
-type Item = { kind: 'open'; shape: IrShape } | { kind: 'leaf'; shape: IrShape; slot: CullSlot } | { kind: 'group'; slot: CullSlot; items: Item[] };
+type Item =
+  | { kind: 'open'; shape: IrShape }
+  | { kind: 'leaf'; shape: IrShape; slot: CullSlot }
+  | { kind: 'group'; slot: CullSlot; items: Item[] };
 
 /** Builds the culling plan of one union, allocating slots from `slots`; `direct`: see UnionPlan.lazy. */
-function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: CullSlot[], style: CullStyle, direct: boolean): UnionPlan {
+function planUnion(
+  node: IrUnion,
+  isBounded: (s: IrShape) => boolean,
+  slots: CullSlot[],
+  style: CullStyle,
+  direct: boolean,
+): UnionPlan {
   const always: IrShape[] = [];
   const bounded: IrShape[] = [];
   for (const c of node.children) (style.enabled && isBounded(c) ? bounded : always).push(c);
@@ -95,7 +104,9 @@ function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: Cul
     slots.push(slot);
     return slot;
   };
-  let items: Item[] = bounded.map((shape) => (shapeCost(shape) >= style.leafCost ? { kind: 'leaf', shape, slot: alloc([shape], false) } : { kind: 'open', shape }));
+  let items: Item[] = bounded.map((shape) =>
+    shapeCost(shape) >= style.leafCost ? { kind: 'leaf', shape, slot: alloc([shape], false) } : { kind: 'open', shape },
+  );
   // Group consecutive children under shared bounds (leafGroup, then fanout at a time) until few enough remain.
   for (let group = style.leafGroup; items.length > style.fanout; group = style.fanout) {
     const next: Item[] = [];
@@ -106,7 +117,10 @@ function planUnion(node: IrUnion, isBounded: (s: IrShape) => boolean, slots: Cul
     }
     items = next;
   }
-  const steps: CullStep[] = [...always.map((shape): CullStep => ({ kind: 'take', shape })), ...stepsOf(items, style.order)];
+  const steps: CullStep[] = [
+    ...always.map((shape): CullStep => ({ kind: 'take', shape })),
+    ...stepsOf(items, style.order),
+  ];
   return { steps, lazy: style.lazy && direct };
 }
 
@@ -116,7 +130,11 @@ function stepsOf(items: Item[], order: CullStyle['order']): CullStep[] {
   const tests: CullTest[] = [];
   for (const item of items) {
     if (item.kind === 'open') steps.push({ kind: 'take', shape: item.shape });
-    else tests.push({ slot: item.slot, steps: item.kind === 'leaf' ? [{ kind: 'take', shape: item.shape }] : stepsOf(item.items, order) });
+    else
+      tests.push({
+        slot: item.slot,
+        steps: item.kind === 'leaf' ? [{ kind: 'take', shape: item.shape }] : stepsOf(item.items, order),
+      });
   }
   if (tests.length > 0) steps.push({ kind: 'tests', order, tests });
   return steps;
@@ -134,7 +152,11 @@ export interface CullingPlan {
 }
 
 /** Plans culling for every union reachable from `root`, in a fixed walk order. */
-export function planCulling(root: IrShape, isBounded: (s: IrShape) => boolean, style: CullStyle = DEFAULT_CULL_STYLE): CullingPlan {
+export function planCulling(
+  root: IrShape,
+  isBounded: (s: IrShape) => boolean,
+  style: CullStyle = DEFAULT_CULL_STYLE,
+): CullingPlan {
   const plans = new Map<IrUnion, UnionPlan>();
   const slots: CullSlot[] = [];
   const direct = directUnions(root);

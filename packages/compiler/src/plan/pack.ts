@@ -32,7 +32,19 @@ export function packBounds(culling: CullingPlan, env: Env): Float32Array {
     }
     if (slot.box) {
       const b = roundedBoxAround(members as Sphere[]);
-      out.set([b.center[0], b.center[1], b.center[2], pad(b.radius, Math.max(...b.half, b.radius)), b.half[0], b.half[1], b.half[2], Math.hypot(...b.half) + b.radius], o);
+      out.set(
+        [
+          b.center[0],
+          b.center[1],
+          b.center[2],
+          pad(b.radius, Math.max(...b.half, b.radius)),
+          b.half[0],
+          b.half[1],
+          b.half[2],
+          Math.hypot(...b.half) + b.radius,
+        ],
+        o,
+      );
     } else {
       const b = encloseAll(members)!;
       out.set([b.center[0], b.center[1], b.center[2], pad(b.radius)], o);
@@ -54,10 +66,18 @@ export function packUniforms(scene: IrScene, culling: CullingPlan, doc: SceneDoc
   // With a ground split (ground.ts) the sphere bounds the objects; the template meets the plane by ray intersection.
   const ground = findGround(scene.root);
   const root = shapeBound(ground ? ground.objects : scene.root, env);
-  const sceneBound: PackedUniforms['sceneBound'] = root ? [root.center[0], root.center[1], root.center[2], root.radius] : null;
+  const sceneBound: PackedUniforms['sceneBound'] = root
+    ? [root.center[0], root.center[1], root.center[2], root.radius]
+    : null;
   const lipschitzMemo = new Map<IrShape, number>();
   const lipschitz = Math.min(MAX_LIPSCHITZ, shapeLipschitz(scene.root, env, lipschitzMemo));
-  return { params, bounds: packBounds(culling, env), sceneBound, stepFactor: 1 / lipschitz, slowBound: slowBound(scene.root, env, lipschitzMemo) };
+  return {
+    params,
+    bounds: packBounds(culling, env),
+    sceneBound,
+    stepFactor: 1 / lipschitz,
+    slowBound: slowBound(scene.root, env, lipschitzMemo),
+  };
 }
 
 /** `slowBound` when no sphere can be given: it covers everything, so the scene-wide factor applies everywhere. */

@@ -69,7 +69,9 @@ export function shapeLipschitz(node: IrShape, env: Env, memo = new Map<IrShape, 
       l = shapeLipschitz(node.child, env, memo);
       break;
     case 'combine':
-      l = node.def.lipschitz(resolveArgs(node.args, env)) * Math.max(shapeLipschitz(node.a, env, memo), shapeLipschitz(node.b, env, memo));
+      l =
+        node.def.lipschitz(resolveArgs(node.args, env)) *
+        Math.max(shapeLipschitz(node.a, env, memo), shapeLipschitz(node.b, env, memo));
       break;
     case 'union':
       l = Math.max(1, ...node.children.map((c) => shapeLipschitz(c, env, memo)));

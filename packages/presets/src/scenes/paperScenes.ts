@@ -25,7 +25,15 @@ export function uShape() {
  */
 export function torusKnot() {
   const b = new SceneBuilder('Knot with displacement');
-  const knot = b.node('fractal.torusKnot', { p: 2, q: 3, majorRadius: 1, minorRadius: 0.4, tubeRadius: 0.18, amplitude: 0.04, frequency: 12 });
+  const knot = b.node('fractal.torusKnot', {
+    p: 2,
+    q: 3,
+    majorRadius: 1,
+    minorRadius: 0.4,
+    tubeRadius: 0.18,
+    amplitude: 0.04,
+    frequency: 12,
+  });
   const spin = b.node('domain.rotate', { axis: [0, 1, 0], angle: 0 }, 'Spin');
   b.connect(knot, spin, 'shape');
   const time = b.node('value.time', { speed: 1 });

@@ -1,7 +1,18 @@
 import { readCanvas, waitForCanvas } from './readCanvas.js';
 import { GpuTimer } from './gpuTimer.js';
 import { blockingFence } from './fence.js';
-import type { Backend, BackendProgram, CompileOutcome, DrawSize, GpuFence, PendingCompile, Pixels, Rect, UniformValue, UniformValues } from './types.js';
+import type {
+  Backend,
+  BackendProgram,
+  CompileOutcome,
+  DrawSize,
+  GpuFence,
+  PendingCompile,
+  Pixels,
+  Rect,
+  UniformValue,
+  UniformValues,
+} from './types.js';
 
 /** KHR_parallel_shader_compile's one enum. */
 const COMPLETION_STATUS_KHR = 0x91b1;
@@ -149,7 +160,12 @@ export class Gl1Backend implements Backend {
   finishCompile(pending: PendingCompile): CompileOutcome {
     const r = this.finishLink(pending as Gl1Pending);
     if (!r.program) return { ok: false, log: r.log, lineShift: 0 };
-    const program: Gl1Program = { id: this.nextId++, program: r.program, uniforms: this.uniformsOf(r.program), code: pending.code };
+    const program: Gl1Program = {
+      id: this.nextId++,
+      program: r.program,
+      uniforms: this.uniformsOf(r.program),
+      code: pending.code,
+    };
     return { ok: true, program };
   }
 
@@ -285,7 +301,11 @@ export class Gl1Backend implements Backend {
     gl.activeTexture(gl.TEXTURE0);
     gl.bindTexture(gl.TEXTURE_2D, from.texture);
     gl.uniform1i(gl.getUniformLocation(this.present_, 'sg_accum'), 0);
-    gl.uniform2f(gl.getUniformLocation(this.present_, 'sg_uvScale'), size.width / this.width, size.height / this.height);
+    gl.uniform2f(
+      gl.getUniformLocation(this.present_, 'sg_uvScale'),
+      size.width / this.width,
+      size.height / this.height,
+    );
     gl.uniform2f(gl.getUniformLocation(this.present_, 'sg_canvasSize'), this.width, this.height);
     this.drawQuad(this.present_);
   }

@@ -106,5 +106,13 @@ export interface Backend {
 
 /** The context attributes both backends use: no MSAA, depth or alpha (the quad covers every pixel). */
 export function contextAttributes(preserveDrawingBuffer: boolean): WebGLContextAttributes {
-  return { antialias: false, alpha: false, depth: false, stencil: false, premultipliedAlpha: false, preserveDrawingBuffer, powerPreference: 'high-performance' };
+  return {
+    antialias: false,
+    alpha: false,
+    depth: false,
+    stencil: false,
+    premultipliedAlpha: false,
+    preserveDrawingBuffer,
+    powerPreference: 'high-performance',
+  };
 }

@@ -73,8 +73,15 @@ function renderRequest(req: RenderRequest): RenderResponse {
   if (req.doc !== undefined) {
     result = compileGraph(req.doc, { target: r.api });
     if (!result.ok) {
-      const problems = result.diagnostics.filter((d) => d.severity === 'error').map((d) => ({ message: `${d.path}: ${d.message}`, line: null, sceneLine: null, nodeId: d.nodeId ?? null }));
-      return { ok: false, stage: 'document', error: problems.map((p) => p.message).join('\n') || 'invalid document', problems };
+      const problems = result.diagnostics
+        .filter((d) => d.severity === 'error')
+        .map((d) => ({ message: `${d.path}: ${d.message}`, line: null, sceneLine: null, nodeId: d.nodeId ?? null }));
+      return {
+        ok: false,
+        stage: 'document',
+        error: problems.map((p) => p.message).join('\n') || 'invalid document',
+        problems,
+      };
     }
     doc = req.doc as SceneDocument;
   } else if (req.scene) {
@@ -88,7 +95,13 @@ function renderRequest(req: RenderRequest): RenderResponse {
   r.setSize(size[0], size[1]);
   r.setTime(req.time ?? 0);
   const fromDoc = optionsFromSettings(doc?.render).options;
-  r.setOptions({ ...renderer.DEFAULT_RENDER_OPTIONS, controls: 'none', adaptiveResolution: false, ...fromDoc, ...req.options });
+  r.setOptions({
+    ...renderer.DEFAULT_RENDER_OPTIONS,
+    controls: 'none',
+    adaptiveResolution: false,
+    ...fromDoc,
+    ...req.options,
+  });
   r.setCamera(normalizeCamera(req.camera, cameraFromDocument(doc ?? undefined)));
 
   // Same scene code -> same program: only the uniforms change (what the editor does on a slider).
@@ -100,7 +113,12 @@ function renderRequest(req: RenderRequest): RenderResponse {
     if (!r.setScene(result, doc)) {
       state.sceneKey = null;
       const report = r.lastError;
-      return { ok: false, stage: 'shader', error: report?.log ?? 'shader compile failed', problems: report?.problems ?? [] };
+      return {
+        ok: false,
+        stage: 'shader',
+        error: report?.log ?? 'shader compile failed',
+        problems: report?.problems ?? [],
+      };
     }
     state.sceneKey = key;
     compiled = true;
@@ -119,7 +137,17 @@ function renderRequest(req: RenderRequest): RenderResponse {
     if (late) return { ok: false, stage: 'time', error: late, problems: [] };
   }
   const px = r.readPixels();
-  return { ok: true, width: px.width, height: px.height, pixels: base64(px.data), stats: r.stats, api: r.api, compiled, camera: r.getCamera(), options: r.getOptions() };
+  return {
+    ok: true,
+    width: px.width,
+    height: px.height,
+    pixels: base64(px.data),
+    stats: r.stats,
+    api: r.api,
+    compiled,
+    camera: r.getCamera(),
+    options: r.getOptions(),
+  };
 }
 
 function drawSamples(r: RaymarchRenderer, samples: number): void {
@@ -149,7 +177,12 @@ declare global {
   interface Window {
     sdfRender: typeof sdfRender;
     sdfTime: typeof sdfTime;
-    sdfgraph: { compiler: typeof compiler; renderer: typeof renderer; current: () => RaymarchRenderer | null; reset: () => void };
+    sdfgraph: {
+      compiler: typeof compiler;
+      renderer: typeof renderer;
+      current: () => RaymarchRenderer | null;
+      reset: () => void;
+    };
     sdfReady: boolean;
   }
 }

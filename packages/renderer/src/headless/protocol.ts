@@ -35,8 +35,23 @@ export interface RenderRequest {
 }
 
 export type RenderResponse =
-  | { ok: true; width: number; height: number; /** RGBA, top row first, base64. */ pixels: string; stats: FrameStats; api: 'webgl2' | 'webgl1'; compiled: boolean; camera: CameraState; options: RenderOptions }
-  | { ok: false; stage: 'document' | 'shader' | 'webgl' | 'time' | 'internal'; error: string; problems: ShaderProblem[] };
+  | {
+      ok: true;
+      width: number;
+      height: number;
+      /** RGBA, top row first, base64. */ pixels: string;
+      stats: FrameStats;
+      api: 'webgl2' | 'webgl1';
+      compiled: boolean;
+      camera: CameraState;
+      options: RenderOptions;
+    }
+  | {
+      ok: false;
+      stage: 'document' | 'shader' | 'webgl' | 'time' | 'internal';
+      error: string;
+      problems: ShaderProblem[];
+    };
 
 /** Timing of `frames` back-to-back frames, each made to finish by a one-pixel read. */
 export interface TimingResponse {

@@ -55,9 +55,17 @@ function waitForFrame(r: RaymarchRenderer): void {
  * area while a probe fits PROBE_SHARE of `limitMs`, and predicts a full-size frame. Leaves the
  * renderer at `width` x `height`, with the next frame drawn afresh (so the picture is unchanged).
  */
-function predictFullFrameMs(r: RaymarchRenderer, width: number, height: number, limitMs: number): { frameMs: number; probeScale: number } {
+function predictFullFrameMs(
+  r: RaymarchRenderer,
+  width: number,
+  height: number,
+  limitMs: number,
+): { frameMs: number; probeScale: number } {
   // The first draw may include the driver compiling the program: the quicker of two is the truer.
-  const first = Math.min(timeFrame(r, width, height, FIRST_PROBE_SCALE), timeFrame(r, width, height, FIRST_PROBE_SCALE));
+  const first = Math.min(
+    timeFrame(r, width, height, FIRST_PROBE_SCALE),
+    timeFrame(r, width, height, FIRST_PROBE_SCALE),
+  );
   const probes: Probe[] = [{ scale: FIRST_PROBE_SCALE, ms: first }];
   for (let scale = FIRST_PROBE_SCALE * 2; scale <= LAST_PROBE_SCALE; scale *= 2) {
     if (predictFrameMs(probes) * scale ** 2 > limitMs * PROBE_SHARE) break;
@@ -82,7 +90,12 @@ function duration(ms: number): string {
  * prediction, so with room for error), stopped between frames once the limit is used up. A single
  * frame past the limit cannot be interrupted from here: the caller's own timeout ends it.
  */
-export function drawWithinLimit(r: RaymarchRenderer, samples: number, limitMs: number, [width, height]: [number, number]): string | null {
+export function drawWithinLimit(
+  r: RaymarchRenderer,
+  samples: number,
+  limitMs: number,
+  [width, height]: [number, number],
+): string | null {
   const t0 = performance.now();
   const { frameMs, probeScale } = predictFullFrameMs(r, width, height, limitMs);
   const left = limitMs - (performance.now() - t0);
@@ -93,7 +106,8 @@ export function drawWithinLimit(r: RaymarchRenderer, samples: number, limitMs: n
     r.render();
     waitForFrame(r);
     const used = performance.now() - t0;
-    if (used > limitMs && i + 1 < samples) return `the time limit of ${duration(limitMs)} ran out after ${i + 1} of ${samples} frames`;
+    if (used > limitMs && i + 1 < samples)
+      return `the time limit of ${duration(limitMs)} ran out after ${i + 1} of ${samples} frames`;
   }
   return null;
 }

@@ -7,7 +7,13 @@
  */
 import { compileGraph } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { fieldFragmentShader, FIELD_VERTEX_SHADER, LANES, pointsFragmentShader, POINTS_PER_ROW } from './fieldShader.js';
+import {
+  fieldFragmentShader,
+  FIELD_VERTEX_SHADER,
+  LANES,
+  pointsFragmentShader,
+  POINTS_PER_ROW,
+} from './fieldShader.js';
 import { GpuSamplerError } from './samplerError.js';
 import { contextOn, createTarget, drawAndRead, makeCanvas, sceneProgram } from './webgl.js';
 
@@ -58,16 +64,28 @@ export interface GpuFieldSampler {
  * says otherwise. Throws GpuSamplerError('invalid') with the compiler's first message when the
  * document does not compile.
  */
-export function gpuFieldInput(doc: SceneDocument, options: { time?: number; objectsOnly?: boolean } = {}): GpuFieldInput {
+export function gpuFieldInput(
+  doc: SceneDocument,
+  options: { time?: number; objectsOnly?: boolean } = {},
+): GpuFieldInput {
   const result = compileGraph(doc, { target: 'snippet' });
   if (!result.ok) {
     const first = result.diagnostics.find((d) => d.severity === 'error');
-    throw new GpuSamplerError('invalid', `The scene does not compile: ${first ? `${first.path}: ${first.message}` : 'unknown problem'}`);
+    throw new GpuSamplerError(
+      'invalid',
+      `The scene does not compile: ${first ? `${first.path}: ${first.message}` : 'unknown problem'}`,
+    );
   }
   const time = options.time ?? 0;
   const packed = result.packUniforms(doc, time);
   const hasGround = result.sceneCode.includes('float sdObjects(vec3 p)');
-  return { sceneCode: result.sceneCode, params: packed.params, bounds: packed.bounds, time, objectsOnly: hasGround && (options.objectsOnly ?? true) };
+  return {
+    sceneCode: result.sceneCode,
+    params: packed.params,
+    bounds: packed.bounds,
+    time,
+    objectsOnly: hasGround && (options.objectsOnly ?? true),
+  };
 }
 
 /**
@@ -79,34 +97,62 @@ export function gpuFieldInput(doc: SceneDocument, options: { time?: number; obje
  * const out = new Float32Array(33 ** 3);
  * sampler.sample([-1, -1, -1], 2 / 32, [33, 33, 33], out);
  */
-export function createGpuSampler(scene: SceneDocument | GpuFieldInput, options: GpuSamplerOptions = {}, field: { time?: number; objectsOnly?: boolean } = {}): GpuFieldSampler {
+export function createGpuSampler(
+  scene: SceneDocument | GpuFieldInput,
+  options: GpuSamplerOptions = {},
+  field: { time?: number; objectsOnly?: boolean } = {},
+): GpuFieldSampler {
   const input = 'sceneCode' in scene ? scene : gpuFieldInput(scene, field);
   const owned = !options.gl;
   const gl = options.gl ?? contextOn(options.canvas ?? makeCanvas());
-  if (!gl.getExtension('EXT_color_buffer_float')) throw new GpuSamplerError('float-target', 'This browser cannot render to float targets (EXT_color_buffer_float), which the GPU mesh sampler needs.');
-  const grid = sceneProgram(gl, FIELD_VERTEX_SHADER, fieldFragmentShader(input.sceneCode, input.objectsOnly), input, LANES);
+  if (!gl.getExtension('EXT_color_buffer_float'))
+    throw new GpuSamplerError(
+      'float-target',
+      'This browser cannot render to float targets (EXT_color_buffer_float), which the GPU mesh sampler needs.',
+    );
+  const grid = sceneProgram(
+    gl,
+    FIELD_VERTEX_SHADER,
+    fieldFragmentShader(input.sceneCode, input.objectsOnly),
+    input,
+    LANES,
+  );
   const loc = { origin: grid.at('sg_gridOrigin'), step: grid.at('sg_gridStep'), grid: grid.at('sg_grid') };
   // Linked on the first call: a mesher may never ask for scattered points.
   let points: { program: WebGLProgram; texture: WebGLTexture } | null = null;
   const target = createTarget(gl);
-  const maxRows = Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, (gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array)[1]);
+  const maxRows = Math.min(
+    gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number,
+    (gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array)[1],
+  );
   const budget = options.samplesPerDraw ?? 1 << 20;
   let draws = 0;
   let scratch = new Float32Array(0);
   const alive = () => {
-    if (gl.isContextLost()) throw new GpuSamplerError('context-lost', 'The GPU context was lost while sampling the field.');
+    if (gl.isContextLost())
+      throw new GpuSamplerError('context-lost', 'The GPU context was lost while sampling the field.');
   };
 
   const sample = (origin: Vec3, step: number, n: Vec3, out: Float32Array) => {
     const [nx, ny, nz] = n;
     if (![nx, ny, nz].every((v) => Number.isInteger(v) && v > 0) || !(step > 0) || out.length < nx * ny * nz) {
-      throw new GpuSamplerError('invalid', `Bad sample grid: n = ${n.join('x')}, step ${step}, output of ${out.length} values.`);
+      throw new GpuSamplerError(
+        'invalid',
+        `Bad sample grid: n = ${n.join('x')}, step ${step}, output of ${out.length} values.`,
+      );
     }
     alive();
     // Each pixel holds LANES neighbouring x samples (RGBA), each row one y of one slice.
     const width = Math.ceil(nx / LANES);
-    if (ny > maxRows) throw new GpuSamplerError('invalid', `A slice of ${ny} rows exceeds this GPU's render target height (${maxRows}).`);
-    const slicesPerDraw = Math.max(1, Math.min(nz, Math.floor(maxRows / ny), Math.floor(budget / (width * LANES * ny))));
+    if (ny > maxRows)
+      throw new GpuSamplerError(
+        'invalid',
+        `A slice of ${ny} rows exceeds this GPU's render target height (${maxRows}).`,
+      );
+    const slicesPerDraw = Math.max(
+      1,
+      Math.min(nz, Math.floor(maxRows / ny), Math.floor(budget / (width * LANES * ny))),
+    );
     const direct = width * LANES === nx;
     gl.useProgram(grid.program);
     gl.uniform3f(loc.origin, origin[0], origin[1], origin[2]);
@@ -121,7 +167,8 @@ export function createGpuSampler(scene: SceneDocument | GpuFieldInput, options: 
       else {
         if (scratch.length < count) scratch = new Float32Array(count);
         drawAndRead(gl, target, width, rows, scratch.subarray(0, count));
-        for (let r = 0; r < rows; r++) out.set(scratch.subarray(r * width * LANES, r * width * LANES + nx), start + r * nx);
+        for (let r = 0; r < rows; r++)
+          out.set(scratch.subarray(r * width * LANES, r * width * LANES + nx), start + r * nx);
       }
       draws++;
     }
@@ -134,7 +181,13 @@ export function createGpuSampler(scene: SceneDocument | GpuFieldInput, options: 
     if (count === 0) return;
     alive();
     if (!points) {
-      const p = sceneProgram(gl, FIELD_VERTEX_SHADER, pointsFragmentShader(input.sceneCode, input.objectsOnly), input, LANES);
+      const p = sceneProgram(
+        gl,
+        FIELD_VERTEX_SHADER,
+        pointsFragmentShader(input.sceneCode, input.objectsOnly),
+        input,
+        LANES,
+      );
       gl.uniform1i(p.at('sg_points'), 0);
       points = { program: p.program, texture: gl.createTexture()! };
     }
@@ -149,7 +202,8 @@ export function createGpuSampler(scene: SceneDocument | GpuFieldInput, options: 
       const n = Math.min(count - first, rowsPerDraw * POINTS_PER_ROW);
       const rows = Math.ceil(n / POINTS_PER_ROW);
       const texels = new Float32Array(rows * POINTS_PER_ROW * 4);
-      for (let i = 0; i < n; i++) texels.set([xyz[3 * (first + i)], xyz[3 * (first + i) + 1], xyz[3 * (first + i) + 2]], 4 * i);
+      for (let i = 0; i < n; i++)
+        texels.set([xyz[3 * (first + i)], xyz[3 * (first + i) + 1], xyz[3 * (first + i) + 2]], 4 * i);
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, POINTS_PER_ROW, rows, 0, gl.RGBA, gl.FLOAT, texels);
       if (scratch.length < rows * POINTS_PER_ROW) scratch = new Float32Array(rows * POINTS_PER_ROW);
       drawAndRead(gl, target, width, rows, scratch.subarray(0, rows * POINTS_PER_ROW));

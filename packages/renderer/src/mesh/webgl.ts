@@ -10,8 +10,15 @@ export function makeCanvas(): HTMLCanvasElement | OffscreenCanvas {
 /** A WebGL2 context for computing, not showing: throws GpuSamplerError('webgl') without WebGL2. */
 export function contextOn(canvas: HTMLCanvasElement | OffscreenCanvas): WebGL2RenderingContext {
   // Nothing is shown: no antialiasing, depth or preserved drawing buffer to pay for.
-  const gl = canvas.getContext('webgl2', { antialias: false, depth: false, stencil: false, alpha: true, preserveDrawingBuffer: false }) as WebGL2RenderingContext | null;
-  if (!gl) throw new GpuSamplerError('webgl', 'WebGL2 is not available here, so the field cannot be sampled on the GPU.');
+  const gl = canvas.getContext('webgl2', {
+    antialias: false,
+    depth: false,
+    stencil: false,
+    alpha: true,
+    preserveDrawingBuffer: false,
+  }) as WebGL2RenderingContext | null;
+  if (!gl)
+    throw new GpuSamplerError('webgl', 'WebGL2 is not available here, so the field cannot be sampled on the GPU.');
   return gl;
 }
 
@@ -21,7 +28,8 @@ export function linkProgram(gl: WebGL2RenderingContext, vertex: string, fragment
     const s = gl.createShader(type)!;
     gl.shaderSource(s, source);
     gl.compileShader(s);
-    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new GpuSamplerError('shader', `The GPU rejected the field shader: ${gl.getShaderInfoLog(s) ?? 'no log'}`);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
+      throw new GpuSamplerError('shader', `The GPU rejected the field shader: ${gl.getShaderInfoLog(s) ?? 'no log'}`);
     return s;
   };
   const program = gl.createProgram()!;
@@ -32,7 +40,11 @@ export function linkProgram(gl: WebGL2RenderingContext, vertex: string, fragment
   gl.linkProgram(program);
   gl.deleteShader(vs);
   gl.deleteShader(fs);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new GpuSamplerError('shader', `The GPU could not link the field shader: ${gl.getProgramInfoLog(program) ?? 'no log'}`);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS))
+    throw new GpuSamplerError(
+      'shader',
+      `The GPU could not link the field shader: ${gl.getProgramInfoLog(program) ?? 'no log'}`,
+    );
   return program;
 }
 
@@ -51,7 +63,11 @@ export function createTarget(gl: WebGL2RenderingContext) {
       gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, buffer);
       const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-      if (status !== gl.FRAMEBUFFER_COMPLETE) throw new GpuSamplerError('float-target', `The float render target of ${size[0]}x${size[1]} is not usable here (framebuffer status 0x${status.toString(16)}).`);
+      if (status !== gl.FRAMEBUFFER_COMPLETE)
+        throw new GpuSamplerError(
+          'float-target',
+          `The float render target of ${size[0]}x${size[1]} is not usable here (framebuffer status 0x${status.toString(16)}).`,
+        );
     },
     dispose() {
       gl.deleteFramebuffer(framebuffer);
@@ -68,7 +84,13 @@ export interface SceneInputs {
 }
 
 /** Links a sampler program and sets the scene's inputs and the lane count, which never change after. */
-export function sceneProgram(gl: WebGL2RenderingContext, vertex: string, fragment: string, inputs: SceneInputs, lanes: number) {
+export function sceneProgram(
+  gl: WebGL2RenderingContext,
+  vertex: string,
+  fragment: string,
+  inputs: SceneInputs,
+  lanes: number,
+) {
   const program = linkProgram(gl, vertex, fragment);
   const at = (name: string) => gl.getUniformLocation(program, name);
   gl.useProgram(program);
@@ -83,7 +105,13 @@ export function sceneProgram(gl: WebGL2RenderingContext, vertex: string, fragmen
 }
 
 /** Draws the full-screen triangle into `target`'s first width x height pixels and reads them back as RGBA floats. */
-export function drawAndRead(gl: WebGL2RenderingContext, target: ReturnType<typeof createTarget>, width: number, height: number, into: Float32Array): void {
+export function drawAndRead(
+  gl: WebGL2RenderingContext,
+  target: ReturnType<typeof createTarget>,
+  width: number,
+  height: number,
+  into: Float32Array,
+): void {
   target.ensure(width, height);
   gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
   gl.viewport(0, 0, width, height);

@@ -33,10 +33,30 @@ export function ParamField({ spec, value, driver, label, onChange, onDisconnect 
     switch (spec.type) {
       case 'float':
       case 'int':
-        control = <NumberField name={name} value={value as number} min={spec.min} max={spec.max} step={spec.step} integer={spec.type === 'int'} log={spec.log} onChange={onChange} />;
+        control = (
+          <NumberField
+            name={name}
+            value={value as number}
+            min={spec.min}
+            max={spec.max}
+            step={spec.step}
+            integer={spec.type === 'int'}
+            log={spec.log}
+            onChange={onChange}
+          />
+        );
         break;
       case 'vec3':
-        control = <Vec3Field name={name} value={value as Vec3} min={spec.min} max={spec.max} step={spec.step} onChange={onChange} />;
+        control = (
+          <Vec3Field
+            name={name}
+            value={value as Vec3}
+            min={spec.min}
+            max={spec.max}
+            step={spec.step}
+            onChange={onChange}
+          />
+        );
         break;
       case 'color':
         control = <ColorField name={name} value={value as Vec3} onChange={onChange} />;
@@ -44,7 +64,12 @@ export function ParamField({ spec, value, driver, label, onChange, onDisconnect 
       case 'bool':
         control = (
           <label className="sg-toggle">
-            <input type="checkbox" aria-label={name} checked={value as boolean} onChange={(e) => onChange(e.target.checked)} />
+            <input
+              type="checkbox"
+              aria-label={name}
+              checked={value as boolean}
+              onChange={(e) => onChange(e.target.checked)}
+            />
             <span>{value ? 'on' : 'off'}</span>
           </label>
         );

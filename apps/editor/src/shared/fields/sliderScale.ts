@@ -4,7 +4,10 @@
  * is positive, or a soft one (symmetric log around 0) when it includes 0, so that small values get
  * most of the travel and the hard ends stay reachable.
  */
-export type SliderScale = { kind: 'linear'; min: number; max: number } | { kind: 'log'; min: number; max: number } | { kind: 'soft'; min: number; max: number; knee: number };
+export type SliderScale =
+  | { kind: 'linear'; min: number; max: number }
+  | { kind: 'log'; min: number; max: number }
+  | { kind: 'soft'; min: number; max: number; knee: number };
 
 /** Slider positions per scale: fine enough for 3 significant digits over 5 decades. */
 export const SLIDER_STEPS = 1000;
@@ -43,7 +46,8 @@ export function toPosition(s: SliderScale, value: number): number {
   const v = Math.min(s.max, Math.max(s.min, value));
   let t: number;
   if (s.kind === 'log') t = Math.log(v / s.min) / Math.log(s.max / s.min);
-  else if (s.kind === 'soft') t = (symlog(v, s.knee) - symlog(s.min, s.knee)) / (symlog(s.max, s.knee) - symlog(s.min, s.knee));
+  else if (s.kind === 'soft')
+    t = (symlog(v, s.knee) - symlog(s.min, s.knee)) / (symlog(s.max, s.knee) - symlog(s.min, s.knee));
   else t = s.max > s.min ? (v - s.min) / (s.max - s.min) : 0;
   return Number.isFinite(t) ? Math.min(1, Math.max(0, t)) : 0;
 }

@@ -23,7 +23,9 @@ export function foldConstants(scene: IrScene): IrScene {
       const cpuArgs: Record<string, number | Vec3> = {};
       for (const [k, a] of Object.entries(args)) cpuArgs[k] = (a as Extract<IrValue, { t: 'const' }>).value;
       const value = v.node.def.cpu(cpuArgs, { time: 0 });
-      out = Number.isFinite(typeof value === 'number' ? value : value[0] + value[1] + value[2]) ? { t: 'const', value } : { t: 'value', node: { ...v.node, args } };
+      out = Number.isFinite(typeof value === 'number' ? value : value[0] + value[1] + value[2])
+        ? { t: 'const', value }
+        : { t: 'value', node: { ...v.node, args } };
     } else out = { t: 'value', node: { ...v.node, args } };
     memo.set(v, out);
     return out;

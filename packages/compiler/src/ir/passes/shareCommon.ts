@@ -26,7 +26,10 @@ export function shareCommon(scene: IrScene): IrScene {
     valueIds.set(node, id);
     return id;
   };
-  const argsKey = (args: Record<string, IrValue>): string => Object.entries(args).map(([k, v]) => `${k}=${valueKey(v)}`).join(',');
+  const argsKey = (args: Record<string, IrValue>): string =>
+    Object.entries(args)
+      .map(([k, v]) => `${k}=${valueKey(v)}`)
+      .join(',');
   const root = mapShapes(scene.root, (node) => {
     let key: string;
     switch (node.op) {

@@ -8,7 +8,6 @@ import { glslangErrors } from '../../../testing/glslang.js';
 import type { Bound, CombineDef, KindDef } from '../types.js';
 import { combineKinds } from './index.js';
 
-
 const byId = new Map(combineKinds.map((k) => [k.id, k]));
 const get = (id: string) => {
   const k = byId.get(id);
@@ -28,7 +27,20 @@ const rndPoint = (r: number): Vec3 => [rnd(-r, r), rnd(-r, r), rnd(-r, r)];
 const sphereSdf = (c: Vec3, r: number) => (p: Vec3) => length(sub(p, c)) - r;
 const inside = (b: Bound, p: Vec3, eps = 1e-9) => b === null || length(sub(p, b.center)) <= b.radius + eps;
 
-const IDS = ['union', 'smoothUnion', 'chamferUnion', 'roundUnion', 'intersection', 'smoothIntersection', 'chamferIntersection', 'roundIntersection', 'subtraction', 'smoothSubtraction', 'chamferSubtraction', 'roundSubtraction'];
+const IDS = [
+  'union',
+  'smoothUnion',
+  'chamferUnion',
+  'roundUnion',
+  'intersection',
+  'smoothIntersection',
+  'chamferIntersection',
+  'roundIntersection',
+  'subtraction',
+  'smoothSubtraction',
+  'chamferSubtraction',
+  'roundSubtraction',
+];
 
 describe('combinator catalog', () => {
   it('has every variant of union, intersection and subtraction, plus the n-ary union', () => {
@@ -48,7 +60,10 @@ describe('combinator catalog', () => {
         body.push(`  s += ${k.glsl('da', 'db', ga)} + ${k.blend.glsl('da', 'db', ga)};`);
       });
       const lib = librarySource(collectLibrary(combinators.flatMap((k) => k.lib)));
-      const head = version === '100' ? '#version 100\nprecision highp float;\n' : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
+      const head =
+        version === '100'
+          ? '#version 100\nprecision highp float;\n'
+          : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
       const out = version === '100' ? 'gl_FragColor' : 'o';
       const src = `${head}uniform float da;\nuniform float db;\n${uniforms.join('\n')}\n${lib}\nvoid main() {\n  float s = 0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`;
       expect(glslangErrors(src)).toBeNull();
@@ -71,7 +86,9 @@ describe('combinator values', () => {
       for (const v of ['smooth', 'chamfer', 'round']) {
         const soft = get(`op.${v}${op}`);
         for (const [a, b] of pairs) {
-          const insideBoth = v !== 'smooth' && (op === 'Union' ? a < 0 && b < 0 : op === 'Intersection' ? a > 0 && b > 0 : a > 0 && b < 0);
+          const insideBoth =
+            v !== 'smooth' &&
+            (op === 'Union' ? a < 0 && b < 0 : op === 'Intersection' ? a > 0 && b > 0 : a > 0 && b < 0);
           if (insideBoth) continue;
           expect(soft.cpu(a, b, withBlend(soft, 0)), `${soft.id}(${a}, ${b})`).toBeCloseTo(hard.cpu(a, b, {}), 5);
         }
@@ -87,7 +104,8 @@ describe('combinator values', () => {
     expect(get('op.subtraction').cpu(0.5, -0.2, {})).toBe(0.5);
     expect(get('op.subtraction').cpu(-0.5, -0.2, {})).toBe(0.2);
     // far from the seam the soft variants are the hard ones
-    for (const v of ['smooth', 'chamfer', 'round']) expect(get(`op.${v}Union`).cpu(0.1, 5, withBlend(get(`op.${v}Union`), 0.3))).toBeCloseTo(0.1, 12);
+    for (const v of ['smooth', 'chamfer', 'round'])
+      expect(get(`op.${v}Union`).cpu(0.1, 5, withBlend(get(`op.${v}Union`), 0.3))).toBeCloseTo(0.1, 12);
   });
 
   it('subtracting a shape from itself leaves nothing (>= 0 everywhere)', () => {
@@ -134,7 +152,12 @@ describe('combinator bounds and Lipschitz factors', () => {
     const cb = rndPoint(1);
     const ra = rnd(0.2, 1);
     const rb = rnd(0.2, 1);
-    return { fa: sphereSdf(ca, ra), fb: sphereSdf(cb, rb), ba: { center: ca, radius: ra }, bb: { center: cb, radius: rb } };
+    return {
+      fa: sphereSdf(ca, ra),
+      fb: sphereSdf(cb, rb),
+      ba: { center: ca, radius: ra },
+      bb: { center: cb, radius: rb },
+    };
   });
 
   it('bounds enclose every point where the result is <= 0', () => {
@@ -178,7 +201,8 @@ describe('combinator bounds and Lipschitz factors', () => {
 
   it('chamfer and round blends really need their sqrt(2) factor where gradients align', () => {
     // a = x, b = x + 0.1: parallel surfaces, one just inside the other.
-    const g = (k: CombineDef) => (k.cpu(0.05 + 1e-6, 0.15 + 1e-6, withBlend(k, 0.5)) - k.cpu(0.05 - 1e-6, 0.15 - 1e-6, withBlend(k, 0.5))) / 2e-6;
+    const g = (k: CombineDef) =>
+      (k.cpu(0.05 + 1e-6, 0.15 + 1e-6, withBlend(k, 0.5)) - k.cpu(0.05 - 1e-6, 0.15 - 1e-6, withBlend(k, 0.5))) / 2e-6;
     expect(g(get('op.chamferUnion'))).toBeGreaterThan(1.3);
     expect(g(get('op.roundUnion'))).toBeGreaterThan(1.3);
   });

@@ -6,7 +6,8 @@ import { clamp, length2, mix } from '../../math/glslMath.js';
  */
 
 /** Quilez's quadratic polynomial smin; also the weight `h` of d1 that the blends reuse. */
-export const smoothUnionH = (d1: number, d2: number, k: number): number => clamp(0.5 + (0.5 * (d2 - d1)) / Math.max(k, 1e-6), 0, 1);
+export const smoothUnionH = (d1: number, d2: number, k: number): number =>
+  clamp(0.5 + (0.5 * (d2 - d1)) / Math.max(k, 1e-6), 0, 1);
 export function opSmoothUnion(d1: number, d2: number, k: number): number {
   const h = smoothUnionH(d1, d2, k);
   return mix(d2, d1, h) - k * h * (1 - h);
@@ -15,8 +16,10 @@ export const opSmoothIntersection = (d1: number, d2: number, k: number): number 
 /** d1 minus d2 (Quilez's own opSmoothSubtraction cuts d1 out of d2). */
 export const opSmoothSubtraction = (d1: number, d2: number, k: number): number => opSmoothIntersection(d1, -d2, k);
 
-export const fOpUnionChamfer = (a: number, b: number, r: number): number => Math.min(Math.min(a, b), (a - r + b) * Math.sqrt(0.5));
-export const fOpIntersectionChamfer = (a: number, b: number, r: number): number => Math.max(Math.max(a, b), (a + r + b) * Math.sqrt(0.5));
+export const fOpUnionChamfer = (a: number, b: number, r: number): number =>
+  Math.min(Math.min(a, b), (a - r + b) * Math.sqrt(0.5));
+export const fOpIntersectionChamfer = (a: number, b: number, r: number): number =>
+  Math.max(Math.max(a, b), (a + r + b) * Math.sqrt(0.5));
 export const fOpDifferenceChamfer = (a: number, b: number, r: number): number => fOpIntersectionChamfer(a, -b, r);
 
 export const fOpUnionRound = (a: number, b: number, r: number): number =>

@@ -1,7 +1,31 @@
 /** The blend-size params the soft combinators share. */
-export const K_PARAM = { name: 'k', type: 'float', default: 0.25, min: 0, max: 10, step: 0.01, doc: 'Blend radius' } as const;
-export const CHAMFER_PARAM = { name: 'k', type: 'float', default: 0.25, min: 0, max: 10, step: 0.01, doc: 'Chamfer size' } as const;
-export const ROUND_PARAM = { name: 'r', type: 'float', default: 0.25, min: 0, max: 10, step: 0.01, doc: 'Fillet radius' } as const;
+export const K_PARAM = {
+  name: 'k',
+  type: 'float',
+  default: 0.25,
+  min: 0,
+  max: 10,
+  step: 0.01,
+  doc: 'Blend radius',
+} as const;
+export const CHAMFER_PARAM = {
+  name: 'k',
+  type: 'float',
+  default: 0.25,
+  min: 0,
+  max: 10,
+  step: 0.01,
+  doc: 'Chamfer size',
+} as const;
+export const ROUND_PARAM = {
+  name: 'r',
+  type: 'float',
+  default: 0.25,
+  min: 0,
+  max: 10,
+  step: 0.01,
+  doc: 'Fillet radius',
+} as const;
 
 export const SMIN_SOURCE = 'Quilez, "Smooth minimum" (iquilezles.org/articles/smin)';
 export const HG_SDF_SOURCE = 'hg_sdf / Mercury, "hg_sdf" (mercury.sexy/hg_sdf)';

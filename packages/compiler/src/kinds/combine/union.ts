@@ -84,7 +84,8 @@ export const unionN: KindDef = {
   title: 'Union (many)',
   category: 'combine',
   doc: 'Any number of shapes together; children far from the point are skipped using their bounds.',
-  source: 'Hard union: Quilez, "Distance functions"; culling: bounding-volume hierarchy (spheres around costly children, rounded boxes around groups)',
+  source:
+    'Hard union: Quilez, "Distance functions"; culling: bounding-volume hierarchy (spheres around costly children, rounded boxes around groups)',
   params: [],
   lib: [],
 };

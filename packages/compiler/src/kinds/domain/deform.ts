@@ -40,7 +40,15 @@ export const bendLipschitz = (k: number, extent: number): number => 1 + Math.abs
 
 // The stretch of a twist or bend grows with the distance from its axis, and `lipschitz` sees only params,
 // so the node asks how far out its shape reaches; beyond that radius the march may overstep.
-const EXTENT = { name: 'extent', type: 'float', default: 1, min: 0, max: 1000, step: 0.01, doc: 'How far the shape reaches from the axis (sets the safe step)' } as const;
+const EXTENT = {
+  name: 'extent',
+  type: 'float',
+  default: 1,
+  min: 0,
+  max: 1000,
+  step: 0.01,
+  doc: 'How far the shape reaches from the axis (sets the safe step)',
+} as const;
 
 export const twist = domain({
   id: 'domain.twist',
@@ -48,7 +56,10 @@ export const twist = domain({
   category: 'domain',
   doc: 'Twists its shape around the y axis by k radians per unit of height.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions), opTwist',
-  params: [{ name: 'k', type: 'float', default: 1, min: -20, max: 20, step: 0.01, doc: 'Radians per unit height' }, EXTENT],
+  params: [
+    { name: 'k', type: 'float', default: 1, min: -20, max: 20, step: 0.01, doc: 'Radians per unit height' },
+    EXTENT,
+  ],
   lib: ['opTwist'],
   exact: false,
   lipschitz: (a) => twistLipschitz(a.k, a.extent),
@@ -62,7 +73,10 @@ export const bend = domain({
   category: 'domain',
   doc: 'Bends its shape in the xy plane by k radians per unit along x.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions), opCheapBend',
-  params: [{ name: 'k', type: 'float', default: 0.5, min: -20, max: 20, step: 0.01, doc: 'Radians per unit along x' }, EXTENT],
+  params: [
+    { name: 'k', type: 'float', default: 0.5, min: -20, max: 20, step: 0.01, doc: 'Radians per unit along x' },
+    EXTENT,
+  ],
   lib: ['opCheapBend'],
   exact: false,
   lipschitz: (a) => bendLipschitz(a.k, a.extent),
@@ -77,7 +91,17 @@ export const elongate = domain({
   category: 'domain',
   doc: 'Stretches its shape by h on each side of its centre planes, keeping its ends.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions), opElongate (general form)',
-  params: [{ name: 'h', type: 'vec3', default: [0.5, 0, 0], min: 0, max: 100, step: 0.01, doc: 'Stretch on each side, per axis' }],
+  params: [
+    {
+      name: 'h',
+      type: 'vec3',
+      default: [0.5, 0, 0],
+      min: 0,
+      max: 100,
+      step: 0.01,
+      doc: 'Stretch on each side, per axis',
+    },
+  ],
   lib: ['opElongate'],
   // Exact outside; inside the stretched core the distance is held at the child's value at its centre.
   exact: false,

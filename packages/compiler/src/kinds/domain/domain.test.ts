@@ -14,13 +14,22 @@ type Sdf = (p: Vec3) => number;
 type Args = Record<string, number | Vec3>;
 
 const kinds = domainKinds.filter((k): k is KindDef & DomainDef => k.role === 'domain');
-const get = (id: string) => kinds.find((k) => k.id === `domain.${id}`) ?? (() => { throw new Error(id); })();
-const args = (k: DomainDef, over: Args = {}): Args => ({ ...Object.fromEntries(k.params.map((p) => [p.name, encodeParam(p, p.default)])), ...over });
+const get = (id: string) =>
+  kinds.find((k) => k.id === `domain.${id}`) ??
+  (() => {
+    throw new Error(id);
+  })();
+const args = (k: DomainDef, over: Args = {}): Args => ({
+  ...Object.fromEntries(k.params.map((p) => [p.name, encodeParam(p, p.default)])),
+  ...over,
+});
 /** The node's distance over child `f`, as the compiler composes it. */
-const apply = (k: DomainDef, a: Args, f: Sdf): Sdf => (p) => {
-  const d = f(k.point ? k.point.cpu(p, a) : p);
-  return k.distance ? k.distance.cpu(d, p, a) : d;
-};
+const apply =
+  (k: DomainDef, a: Args, f: Sdf): Sdf =>
+  (p) => {
+    const d = f(k.point ? k.point.cpu(p, a) : p);
+    return k.distance ? k.distance.cpu(d, p, a) : d;
+  };
 
 let seed = 99;
 const rnd = (lo = -1, hi = 1) => {
@@ -28,26 +37,49 @@ const rnd = (lo = -1, hi = 1) => {
   return lo + (seed / 2 ** 32) * (hi - lo);
 };
 const rndPoint = (r: number, c: Vec3 = [0, 0, 0]): Vec3 => [c[0] + rnd(-r, r), c[1] + rnd(-r, r), c[2] + rnd(-r, r)];
-const sphere = (c: Vec3, r: number): Sdf => (p) => length(sub(p, c)) - r;
-const box = (b: Vec3): Sdf => (p) => {
-  const q = sub(vabs(p), b);
-  return length(vmax(q, 0)) + Math.min(maxComp(q), 0);
-};
+const sphere =
+  (c: Vec3, r: number): Sdf =>
+  (p) =>
+    length(sub(p, c)) - r;
+const box =
+  (b: Vec3): Sdf =>
+  (p) => {
+    const q = sub(vabs(p), b);
+    return length(vmax(q, 0)) + Math.min(maxComp(q), 0);
+  };
 const unit = sphere([0, 0, 0], 1);
 const gradNorm = (f: Sdf, p: Vec3, h = 1e-6) =>
-  Math.hypot(...[0, 1, 2].map((j) => {
-    const a = [...p] as Vec3;
-    const b = [...p] as Vec3;
-    a[j] += h;
-    b[j] -= h;
-    return (f(a) - f(b)) / (2 * h);
-  }));
+  Math.hypot(
+    ...[0, 1, 2].map((j) => {
+      const a = [...p] as Vec3;
+      const b = [...p] as Vec3;
+      a[j] += h;
+      b[j] -= h;
+      return (f(a) - f(b)) / (2 * h);
+    }),
+  );
 const inside = (b: Bound, p: Vec3) => b === null || length(sub(p, b.center)) <= b.radius + 1e-9;
 
 describe('domain catalog', () => {
   it('has every operator', () => {
     expect(kinds.map((k) => k.id.slice(7)).sort()).toEqual(
-      ['translate', 'rotate', 'rotateEuler', 'scale', 'mirror', 'repeat', 'repeatLimited', 'repeatPolar', 'twist', 'bend', 'elongate', 'round', 'onion', 'displaceSine', 'displaceNoise'].sort(),
+      [
+        'translate',
+        'rotate',
+        'rotateEuler',
+        'scale',
+        'mirror',
+        'repeat',
+        'repeatLimited',
+        'repeatPolar',
+        'twist',
+        'bend',
+        'elongate',
+        'round',
+        'onion',
+        'displaceSine',
+        'displaceNoise',
+      ].sort(),
     );
   });
 
@@ -74,7 +106,10 @@ describe('domain catalog', () => {
         body.push(`  vec3 q${i} = ${q};`, `  s += ${d};`);
       });
       const lib = librarySource(collectLibrary(kinds.flatMap((k) => k.lib)));
-      const head = version === '100' ? '#version 100\nprecision highp float;\n' : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
+      const head =
+        version === '100'
+          ? '#version 100\nprecision highp float;\n'
+          : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
       const out = version === '100' ? 'gl_FragColor' : 'o';
       const src = `${head}${uniforms.join('\n')}\n${lib}\nvoid main() {\n  vec3 p = vec3(0.1, 0.2, 0.3);\n  float s = 0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`;
       expect(glslangErrors(src)).toBeNull();
@@ -106,10 +141,23 @@ describe('domain operators: known values', () => {
   it('rotateEuler is R = Rx * Ry * Rz (three.js XYZ), inverted on the point', () => {
     const e = get('rotateEuler');
     const rad = (d: number) => (d * Math.PI) / 180;
-    const Rx = (t: number) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
-    const Ry = (t: number) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
-    const Rz = (t: number) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-    const mm = (A: number[][], B: number[][]) => A.map((r) => [0, 1, 2].map((j) => r[0] * B[0][j] + r[1] * B[1][j] + r[2] * B[2][j]));
+    const Rx = (t: number) => [
+      [1, 0, 0],
+      [0, Math.cos(t), -Math.sin(t)],
+      [0, Math.sin(t), Math.cos(t)],
+    ];
+    const Ry = (t: number) => [
+      [Math.cos(t), 0, Math.sin(t)],
+      [0, 1, 0],
+      [-Math.sin(t), 0, Math.cos(t)],
+    ];
+    const Rz = (t: number) => [
+      [Math.cos(t), -Math.sin(t), 0],
+      [Math.sin(t), Math.cos(t), 0],
+      [0, 0, 1],
+    ];
+    const mm = (A: number[][], B: number[][]) =>
+      A.map((r) => [0, 1, 2].map((j) => r[0] * B[0][j] + r[1] * B[1][j] + r[2] * B[2][j]));
     const mv = (A: number[][], v: Vec3) => A.map((r) => r[0] * v[0] + r[1] * v[1] + r[2] * v[2]);
     for (let i = 0; i < 50; i++) {
       const ang: Vec3 = [rnd(-180, 180), rnd(-180, 180), rnd(-180, 180)];
@@ -117,7 +165,9 @@ describe('domain operators: known values', () => {
       const Rt = [0, 1, 2].map((i2) => [0, 1, 2].map((j) => R[j][i2]));
       const p = rndPoint(3);
       e.point!.cpu(p, { angles: ang }).forEach((c, j) => expect(c).toBeCloseTo(mv(Rt, p)[j], 7));
-      e.bounds({ center: p, radius: 1 }, { angles: ang })!.center.forEach((c, j) => expect(c).toBeCloseTo(mv(R, p)[j], 7));
+      e.bounds({ center: p, radius: 1 }, { angles: ang })!.center.forEach((c, j) =>
+        expect(c).toBeCloseTo(mv(R, p)[j], 7),
+      );
     }
   });
 
@@ -141,7 +191,10 @@ describe('domain operators: known values', () => {
     }
     expect(f([0, 0, 5])).toBeCloseTo(4, 12);
     expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period })).toBeNull();
-    expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period: [0, 0, 0] })).toEqual({ center: [0, 0, 0], radius: 1 });
+    expect(get('repeat').bounds({ center: [0, 0, 0], radius: 1 }, { period: [0, 0, 0] })).toEqual({
+      center: [0, 0, 0],
+      radius: 1,
+    });
   });
 
   it('repeatLimited repeats 2 * count + 1 times and stops', () => {
@@ -166,10 +219,11 @@ describe('domain operators: known values', () => {
   });
 
   it('twist and bend with k = 0 are the identity', () => {
-    for (const id of ['twist', 'bend']) for (let i = 0; i < 20; i++) {
-      const p = rndPoint(3);
-      expect(get(id).point!.cpu(p, { k: 0, extent: 1 })).toEqual(p);
-    }
+    for (const id of ['twist', 'bend'])
+      for (let i = 0; i < 20; i++) {
+        const p = rndPoint(3);
+        expect(get(id).point!.cpu(p, { k: 0, extent: 1 })).toEqual(p);
+      }
   });
 
   it('elongating a sphere gives a capsule', () => {
@@ -205,9 +259,19 @@ describe('domain operators: bounds and Lipschitz factors', () => {
     { id: 'repeat', a: { period: [2.5, 2.5, 0] }, child: slab },
     { id: 'repeatLimited', a: { period: [2, 2.5, 3], count: [1, 2, 0] }, child: slab },
     { id: 'repeatPolar', a: { n: 6 }, child: polarBall },
-    { id: 'twist', a: { k: 3, extent: Math.hypot(0.3, 0.6) }, child: slab, region: (p) => Math.hypot(p[0], p[2]) <= Math.hypot(0.3, 0.6) },
+    {
+      id: 'twist',
+      a: { k: 3, extent: Math.hypot(0.3, 0.6) },
+      child: slab,
+      region: (p) => Math.hypot(p[0], p[2]) <= Math.hypot(0.3, 0.6),
+    },
     { id: 'twist', a: { k: -1, extent: 1.2 }, child: offBall, region: (p) => Math.hypot(p[0], p[2]) <= 1.2 },
-    { id: 'bend', a: { k: 1, extent: Math.hypot(1, 0.2) }, child: bar, region: (p) => Math.hypot(p[0], p[1]) <= Math.hypot(1, 0.2) },
+    {
+      id: 'bend',
+      a: { k: 1, extent: Math.hypot(1, 0.2) },
+      child: bar,
+      region: (p) => Math.hypot(p[0], p[1]) <= Math.hypot(1, 0.2),
+    },
     { id: 'bend', a: { k: -2, extent: 1.5 }, child: offBall, region: (p) => Math.hypot(p[0], p[1]) <= 1.5 },
     { id: 'elongate', a: { h: [0.5, 0.2, 0] }, child: offBall },
     { id: 'round', a: { r: 0.3 }, child: slab },
@@ -243,7 +307,7 @@ describe('domain operators: bounds and Lipschitz factors', () => {
       const L = k.lipschitz(a);
       const f = apply(k, a, c.child.f);
       let worst = 0;
-      for (let n = 0; n < 3000; ) {
+      for (let n = 0; n < 3000;) {
         const p = rndPoint(3);
         if (c.region && !c.region(p)) continue;
         n++;
@@ -296,7 +360,8 @@ describe('value noise', () => {
       return r + 289 * (1 - (r < -0.5 ? 0 : 1)) - 289 * (r < 288.5 ? 0 : 1);
     };
     for (let x = -30000; x < 30000; x += 1) for (const u of [-3, 3]) expect(mod289Sloppy(x, u)).toBe(noiseMod289(x));
-    for (let x = (34 * 577 + 10) * 577; x > 0; x -= 2311) for (const u of [-3, 3]) expect(mod289Sloppy(x, u)).toBe(noiseMod289(x));
+    for (let x = (34 * 577 + 10) * 577; x > 0; x -= 2311)
+      for (const u of [-3, 3]) expect(mod289Sloppy(x, u)).toBe(noiseMod289(x));
   });
 
   it('stays in [-1, 1], is continuous across cell faces and its gradient is within the bound', () => {
@@ -324,7 +389,8 @@ describe('value noise', () => {
       const fr = p.map((x, j) => f32(f32(x) - c[j]));
       const u = fr.map((t) => f32(f32(t * t) * f32(3 - f32(2 * t))));
       const i = c.map(noiseMod289);
-      const h = (x: number, y: number, z: number) => f32(f32(noisePermute(noisePermute(noisePermute(i[0] + x) + i[1] + y) + i[2] + z) * f32(2 / 288)) - 1);
+      const h = (x: number, y: number, z: number) =>
+        f32(f32(noisePermute(noisePermute(noisePermute(i[0] + x) + i[1] + y) + i[2] + z) * f32(2 / 288)) - 1);
       const y0 = mix32(mix32(h(0, 0, 0), h(1, 0, 0), u[0]), mix32(h(0, 1, 0), h(1, 1, 0), u[0]), u[1]);
       const y1 = mix32(mix32(h(0, 0, 1), h(1, 0, 1), u[0]), mix32(h(0, 1, 1), h(1, 1, 1), u[0]), u[1]);
       return mix32(y0, y1, u[2]);
@@ -345,8 +411,12 @@ describe('polySinCos (sin/cos both sides follow instead of the built-ins)', () =
       const r = f(x - f(q * f(1.5707963267948966)));
       const r2 = f(r * r);
       const horner = (cs: number[]) => cs.reduceRight((acc, c) => f(f(c) + f(r2 * acc)), 0);
-      const s = f(r * horner([1, -0.16666666666666666, 0.008333333333333333, -0.0001984126984126984, 2.7557319223985893e-6]));
-      const c = horner([1, -0.5, 0.041666666666666664, -0.001388888888888889, 2.48015873015873e-5, -2.755731922398589e-7]);
+      const s = f(
+        r * horner([1, -0.16666666666666666, 0.008333333333333333, -0.0001984126984126984, 2.7557319223985893e-6]),
+      );
+      const c = horner([
+        1, -0.5, 0.041666666666666664, -0.001388888888888889, 2.48015873015873e-5, -2.755731922398589e-7,
+      ]);
       const m = q - 4 * Math.floor(q * 0.25);
       return m < 0.5 ? [s, c] : m < 1.5 ? [c, -s] : m < 2.5 ? [-s, -c] : [-c, s];
     };

@@ -22,7 +22,9 @@ export const onion = domain({
   category: 'domain',
   doc: 'Turns its shape into a shell of the given thickness on each side of its surface.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions), opOnion',
-  params: [{ name: 'thickness', type: 'float', default: 0.05, min: 0, max: 10, step: 0.001, doc: 'Half the shell thickness' }],
+  params: [
+    { name: 'thickness', type: 'float', default: 0.05, min: 0, max: 10, step: 0.001, doc: 'Half the shell thickness' },
+  ],
   lib: [],
   exact: true,
   lipschitz: () => 1,

@@ -16,7 +16,8 @@ export function noiseMod289(x: number): number {
 export const noisePermute = (x: number): number => noiseMod289((34 * x + 10) * x);
 
 /** CPU twin of noiseHash3: a value in [-1, 1] for a lattice point with components in [0, 289]. */
-export const noiseHash3 = (i: Vec3): number => noisePermute(noisePermute(noisePermute(i[0]) + i[1]) + i[2]) * (2 / 288) - 1;
+export const noiseHash3 = (i: Vec3): number =>
+  noisePermute(noisePermute(noisePermute(i[0]) + i[1]) + i[2]) * (2 / 288) - 1;
 
 /** Upper bound of |grad valueNoise3|: fade slope 3/2 times a value step of at most 2, on three axes. */
 export const VALUE_NOISE_MAX_GRADIENT = 3 * Math.sqrt(3);

@@ -10,7 +10,8 @@ import { polySinCos } from '../../math/trig.js';
  * a translation or rotation, so the Lipschitz factor stays 1.
  */
 
-const cellIndex = (p: Vec3, s: Vec3): Vec3 => vfloor([p[0] / Math.max(s[0], 1e-6) + 0.5, p[1] / Math.max(s[1], 1e-6) + 0.5, p[2] / Math.max(s[2], 1e-6) + 0.5]);
+const cellIndex = (p: Vec3, s: Vec3): Vec3 =>
+  vfloor([p[0] / Math.max(s[0], 1e-6) + 0.5, p[1] / Math.max(s[1], 1e-6) + 0.5, p[2] / Math.max(s[2], 1e-6) + 0.5]);
 
 /** CPU twin of shaders/lib/domain/opRep. */
 export function opRep(p: Vec3, c: Vec3): Vec3 {
@@ -65,12 +66,24 @@ export const repeatLimited = domain({
   category: 'domain',
   doc: 'Repeats its shape on a grid of 2 * count + 1 cells per axis, centred on the origin.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions), opLimitedRepetition',
-  params: [PERIOD, { name: 'count', type: 'vec3', default: [1, 1, 1], min: 0, max: 100, step: 1, doc: 'Copies on each side of the centre, per axis' }],
+  params: [
+    PERIOD,
+    {
+      name: 'count',
+      type: 'vec3',
+      default: [1, 1, 1],
+      min: 0,
+      max: 100,
+      step: 1,
+      doc: 'Copies on each side of the centre, per axis',
+    },
+  ],
   lib: ['opRepLim'],
   exact: false,
   lipschitz: () => 1,
   // Copies sit at offsets s * n with |n_i| <= count_i.
-  bounds: (child, a) => (child ? { center: child.center, radius: child.radius + length(mul(vmax(a.period, 0), vmax(a.count, 0))) } : null),
+  bounds: (child, a) =>
+    child ? { center: child.center, radius: child.radius + length(mul(vmax(a.period, 0), vmax(a.count, 0))) } : null,
   point: { glsl: (p, a) => `opRepLim(${p}, ${a.period}, ${a.count})`, cpu: (p, a) => opRepLim(p, a.period, a.count) },
 });
 

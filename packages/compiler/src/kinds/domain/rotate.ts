@@ -44,13 +44,32 @@ export const rotate = domain({
   doc: 'Turns its shape by an angle (degrees) about an axis through the origin.',
   source: "Rodrigues' rotation formula (en.wikipedia.org/wiki/Rodrigues'_rotation_formula)",
   params: [
-    { name: 'axis', type: 'vec3', default: [0, 1, 0], min: -1, max: 1, step: 0.01, doc: 'Rotation axis (normalized; zero means y)' },
-    { name: 'angle', type: 'float', default: 0, min: -360, max: 360, step: 1, doc: 'Degrees, right-handed (counter-clockwise seen from the axis tip)' },
+    {
+      name: 'axis',
+      type: 'vec3',
+      default: [0, 1, 0],
+      min: -1,
+      max: 1,
+      step: 0.01,
+      doc: 'Rotation axis (normalized; zero means y)',
+    },
+    {
+      name: 'angle',
+      type: 'float',
+      default: 0,
+      min: -360,
+      max: 360,
+      step: 1,
+      doc: 'Degrees, right-handed (counter-clockwise seen from the axis tip)',
+    },
   ],
   lib: ['opRotateAxis'],
   exact: true,
   lipschitz: () => 1,
-  point: { glsl: (p, a) => `opRotateAxis(${p}, ${a.axis}, ${a.angle})`, cpu: (p, a) => opRotateAxis(p, a.axis, a.angle) },
+  point: {
+    glsl: (p, a) => `opRotateAxis(${p}, ${a.axis}, ${a.angle})`,
+    cpu: (p, a) => opRotateAxis(p, a.axis, a.angle),
+  },
   bounds: (child, a) => (child ? { center: opRotateAxis(child.center, a.axis, -a.angle), radius: child.radius } : null),
 });
 
@@ -60,7 +79,9 @@ export const rotateEuler = domain({
   category: 'domain',
   doc: 'Turns its shape by Euler angles in degrees, order XYZ as in three.js (R = Rx * Ry * Rz).',
   source: 'three.js Euler order XYZ (threejs.org/docs/#api/en/math/Euler)',
-  params: [{ name: 'angles', type: 'vec3', default: [0, 0, 0], min: -360, max: 360, step: 1, doc: 'Degrees about x, y, z' }],
+  params: [
+    { name: 'angles', type: 'vec3', default: [0, 0, 0], min: -360, max: 360, step: 1, doc: 'Degrees about x, y, z' },
+  ],
   lib: ['opRotateEuler'],
   exact: true,
   lipschitz: () => 1,

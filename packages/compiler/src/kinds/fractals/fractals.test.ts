@@ -17,12 +17,19 @@ type Prim = Omit<PrimitiveDef, 'cpu' | 'bounds' | 'lipschitz'> & {
 
 const kind = (id: string): Prim => fractalKinds.find((k: KindDef) => k.id === id) as unknown as Prim;
 const args = (k: Prim, over: Args = {}): Args => ({
-  ...Object.fromEntries(k.params.map((s) => [s.name, s.type === 'enum' ? s.options.indexOf(s.default) : s.type === 'bool' ? +s.default : s.default])),
+  ...Object.fromEntries(
+    k.params.map((s) => [
+      s.name,
+      s.type === 'enum' ? s.options.indexOf(s.default) : s.type === 'bool' ? +s.default : s.default,
+    ]),
+  ),
   ...over,
 });
 const rng = (seed: number) => () => (seed = (seed * 16807) % 2147483647) / 2147483647;
-const randomIn = (rand: () => number, c: Vec3, r: number): Vec3 => [0, 1, 2].map((j) => c[j] + (rand() * 2 - 1) * r) as Vec3;
-const glslOf = (fn: string) => readFileSync(new URL(`../../../../../shaders/lib/fractals/${fn}.glsl`, import.meta.url), 'utf8');
+const randomIn = (rand: () => number, c: Vec3, r: number): Vec3 =>
+  [0, 1, 2].map((j) => c[j] + (rand() * 2 - 1) * r) as Vec3;
+const glslOf = (fn: string) =>
+  readFileSync(new URL(`../../../../../shaders/lib/fractals/${fn}.glsl`, import.meta.url), 'utf8');
 
 /**
  * Surface points the way a renderer finds them: rays from a sphere of radius 2r around c towards random points
@@ -56,8 +63,19 @@ const CASES: Record<string, Args[]> = {
   'fractal.menger': [{}, { iterations: 0 }, { iterations: 8, size: 2.5 }],
   'fractal.sierpinski': [{}, { iterations: 16, scale: 1.5 }, { scale: 2.5, iterations: 4, size: 0.4 }],
   'fractal.mandelbulb': [{}, { power: 2 }, { power: 16, iterations: 16, bailout: 12 }, { iterations: 0 }],
-  'fractal.mandelbox': [{}, { scale: -1.5, iterations: 16 }, { scale: -2.5, iterations: 15 }, { scale: 3 }, { scale: 1.5, minRadius: 0.2, fixedRadius: 1.5 }],
-  'fractal.julia': [{}, { c: [-0.291, -0.399, 0.339], cw: 0.437, iterations: 16 }, { c: [-1.2, 0.1, 0.1], cw: 0 }, { iterations: 0 }],
+  'fractal.mandelbox': [
+    {},
+    { scale: -1.5, iterations: 16 },
+    { scale: -2.5, iterations: 15 },
+    { scale: 3 },
+    { scale: 1.5, minRadius: 0.2, fixedRadius: 1.5 },
+  ],
+  'fractal.julia': [
+    {},
+    { c: [-0.291, -0.399, 0.339], cw: 0.437, iterations: 16 },
+    { c: [-1.2, 0.1, 0.1], cw: 0 },
+    { iterations: 0 },
+  ],
   'fractal.kifs': [
     {},
     { fold: 0, scale: 2, offset: [2, 2, 2], iterations: 6 },
@@ -66,7 +84,12 @@ const CASES: Record<string, Args[]> = {
     { fold: 2, scale: 2.2, offset: [1, 0.3, 0.2], rotation: [0, 30, 0] },
     { fold: 3, rotation: [10, 20, 0], offset: [1.2, 0.8, 1.5] },
   ],
-  'fractal.torusKnot': [{}, { p: 3, q: 7, amplitude: 0.05, frequency: 30 }, { p: 1, q: 1, amplitude: 0 }, { p: 8, q: 7, tubeRadius: 0.05 }],
+  'fractal.torusKnot': [
+    {},
+    { p: 3, q: 7, amplitude: 0.05, frequency: 30 },
+    { p: 1, q: 1, amplitude: 0 },
+    { p: 8, q: 7, tubeRadius: 0.05 },
+  ],
   'fractal.uShape': [{}, { width: 2, height: 0.2, radius: 0.5 }, { width: 0.5, height: 3, radius: 0.1 }],
 };
 
@@ -86,7 +109,9 @@ describe('fractal kinds: definitions', () => {
       expect(code.split('\n')[0]).toMatch(/^\/\/ .*(Source|sdfgraph)/);
       expect(code).toMatch(new RegExp(`^(float|vec2) ${fn}\\(`, 'm'));
       const names = k.params.map((s) => `A_${s.name}`);
-      expect(k.glsl('P', Object.fromEntries(k.params.map((s) => [s.name, `A_${s.name}`])))).toBe(`${fn}(P, ${names.join(', ')})`);
+      expect(k.glsl('P', Object.fromEntries(k.params.map((s) => [s.name, `A_${s.name}`])))).toBe(
+        `${fn}(P, ${names.join(', ')})`,
+      );
     });
   }
 
@@ -94,9 +119,12 @@ describe('fractal kinds: definitions', () => {
     for (const k of fractalKinds as unknown as Prim[]) {
       const code = glslOf(k.lib[0]).replace(/\/\/.*$/gm, '');
       expect(code).not.toMatch(/\b(round|trunc|uint|switch|inverse)\b|<<|>>|[^|]\|[^|]|[^&]&[^&]/);
-      const caps = [...code.matchAll(/for \(int (\w) = 0; \1 < (\d+); \1\+\+\) \{\n\s*if \(float\(\1\) >= (\w+)/g)].map((m) => [m[3], +m[2]]);
+      const caps = [...code.matchAll(/for \(int (\w) = 0; \1 < (\d+); \1\+\+\) \{\n\s*if \(float\(\1\) >= (\w+)/g)].map(
+        (m) => [m[3], +m[2]],
+      );
       const ints = k.params.filter((s) => s.type === 'int');
-      for (const s of ints) expect(caps).toContainEqual([s.name === 'p' || s.name === 'q' ? s.name : 'iterations', s.max]);
+      for (const s of ints)
+        expect(caps).toContainEqual([s.name === 'p' || s.name === 'q' ? s.name : 'iterations', s.max]);
     }
   });
 
@@ -118,7 +146,8 @@ describe('fractal kinds: known values', () => {
   it('menger with 0 iterations is the box; the centre is a hole; far away it is the box distance', () => {
     const m = kind('fractal.menger');
     const b = box as unknown as Prim;
-    for (const p of pts) expect(m.cpu(p, args(m, { iterations: 0, size: 0.7 }))).toBeCloseTo(b.cpu(p, { size: [0.7, 0.7, 0.7] }), 12);
+    for (const p of pts)
+      expect(m.cpu(p, args(m, { iterations: 0, size: 0.7 }))).toBeCloseTo(b.cpu(p, { size: [0.7, 0.7, 0.7] }), 12);
     expect(m.cpu([0, 0, 0], args(m))).toBeGreaterThan(0);
     expect(m.cpu([1, 1, 1], args(m))).toBeCloseTo(0, 12);
     expect(m.cpu([10, 0, 0], args(m))).toBeCloseTo(9, 9);
@@ -127,14 +156,19 @@ describe('fractal kinds: known values', () => {
   it('sierpinski with 0 iterations is the tetrahedron; its vertices stay on the surface', () => {
     const s = kind('fractal.sierpinski');
     for (const p of pts) expect(s.cpu(p, args(s, { iterations: 0 }))).toBeCloseTo(tetraPlanes(p), 12);
-    for (const n of [1, 5, 16]) expect(s.cpu([1.5, -1.5, -1.5], args(s, { iterations: n, size: 1.5 }))).toBeCloseTo(0, 9);
+    for (const n of [1, 5, 16])
+      expect(s.cpu([1.5, -1.5, -1.5], args(s, { iterations: n, size: 1.5 }))).toBeCloseTo(0, 9);
     expect(s.cpu([0, 0, 0], args(s))).toBeGreaterThan(0);
   });
 
   it('kifs: the tetrahedral fold without rotation is the sierpinski; the box fold touches the origin', () => {
     const k = kind('fractal.kifs');
     const s = kind('fractal.sierpinski');
-    for (const p of pts) expect(k.cpu(p, args(k, { fold: 1, scale: 2, iterations: 6 }))).toBeCloseTo(s.cpu(p, args(s, { iterations: 6 })), 12);
+    for (const p of pts)
+      expect(k.cpu(p, args(k, { fold: 1, scale: 2, iterations: 6 }))).toBeCloseTo(
+        s.cpu(p, args(s, { iterations: 6 })),
+        12,
+      );
     expect(k.cpu([0, 0, 0], args(k, { fold: 0, scale: 2, iterations: 1 }))).toBeCloseTo(0, 12);
   });
 
@@ -195,13 +229,20 @@ describe('fractal kinds: known values', () => {
       };
       const inside = Array.from({ length: 3000 }, () => randomIn(rand, [0, 0, 0], R)).filter(inSet);
       expect(inside.length).toBeGreaterThan(100);
-      for (const iterations of [1, 3, 6, 10, 16]) for (const p of inside) expect(j.cpu(p, { ...a, iterations }), `${p}`).toBeLessThanOrEqual(0);
+      for (const iterations of [1, 3, 6, 10, 16])
+        for (const p of inside) expect(j.cpu(p, { ...a, iterations }), `${p}`).toBeLessThanOrEqual(0);
     }
   });
 
   it('torus knot: the curve is the tube axis and its offset by the tube radius is the surface', () => {
     const k = kind('fractal.torusKnot');
-    for (const [p, q] of [[2, 3], [3, 2], [3, 5], [1, 4], [5, 1]]) {
+    for (const [p, q] of [
+      [2, 3],
+      [3, 2],
+      [3, 5],
+      [1, 4],
+      [5, 1],
+    ]) {
       const a = args(k, { p, q, amplitude: 0 });
       const [R, m, r] = [a.majorRadius, a.minorRadius, a.tubeRadius] as number[];
       for (let i = 0; i < 40; i++) {
@@ -214,7 +255,10 @@ describe('fractal kinds: known values', () => {
         expect(Math.abs(k.cpu(on.map((v, j) => v + n[j] * r) as Vec3, a))).toBeLessThan(0.06 * r);
       }
     }
-    expect(k.lipschitz(args(k, { amplitude: 0.1, frequency: 20 }))).toBeCloseTo(k.lipschitz(args(k, { amplitude: 0 })) + 2, 12);
+    expect(k.lipschitz(args(k, { amplitude: 0.1, frequency: 20 }))).toBeCloseTo(
+      k.lipschitz(args(k, { amplitude: 0 })) + 2,
+      12,
+    );
   });
 
   it('u-shape is exact at the bend, between the legs and above a leg', () => {
@@ -244,7 +288,10 @@ describe('fractal kinds: bounds', () => {
         const f = (p: Vec3) => k.cpu(p, a);
         const surf = surfacePoints(f, k.lipschitz(a), b.center, b.radius, 60);
         expect(surf.length, JSON.stringify(over)).toBeGreaterThan(1);
-        for (const p of surf) expect(Math.hypot(p[0] - b.center[0], p[1] - b.center[1], p[2] - b.center[2])).toBeLessThanOrEqual(b.radius * (1 + 1e-5));
+        for (const p of surf)
+          expect(Math.hypot(p[0] - b.center[0], p[1] - b.center[1], p[2] - b.center[2])).toBeLessThanOrEqual(
+            b.radius * (1 + 1e-5),
+          );
         const rand = rng(11);
         for (let i = 0; i < 300; i++) {
           const d = randomIn(rand, [0, 0, 0], 1);

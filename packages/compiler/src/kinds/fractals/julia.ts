@@ -28,11 +28,20 @@ export const julia = primitive({
   title: 'Quaternion Julia',
   category: 'fractals',
   doc: 'The quaternion Julia set of z^2 + (c, cw) on the slice w = 0, as the surface |z| = R after N iterations (R its escape radius): a sphere at 0 iterations, tightening onto the set as N grows. Connected when c.x + |(c.y, c.z, cw)| i is in the Mandelbrot set. DE 0.5 |z| log(|z| / R^(2^(n-N))) / |dz|; negative inside. An estimate; the Lipschitz factor 1.1 is an empirical bound.',
-  source: 'Quilez, "3D Julia sets" (iquilezles.org/articles/juliasets3d); Crane, "Ray Tracing Quaternion Julia Sets on the GPU" (2004)',
+  source:
+    'Quilez, "3D Julia sets" (iquilezles.org/articles/juliasets3d); Crane, "Ray Tracing Quaternion Julia Sets on the GPU" (2004)',
   params: [
     // -0.12 + |(-0.6, -0.45, -0.1)| i = -0.12 + 0.76i is deep in the Mandelbrot set's period-3 bulb (cycle multiplier
     // 0.13): a connected set, and a surface that settles within a few iterations
-    { name: 'c', type: 'vec3', default: [-0.12, -0.6, -0.45], min: -2, max: 2, step: 0.001, doc: 'Real, i and j parts of the constant' },
+    {
+      name: 'c',
+      type: 'vec3',
+      default: [-0.12, -0.6, -0.45],
+      min: -2,
+      max: 2,
+      step: 0.001,
+      doc: 'Real, i and j parts of the constant',
+    },
     { name: 'cw', type: 'float', default: -0.1, min: -2, max: 2, step: 0.001, doc: 'k part of the constant' },
     { name: 'iterations', type: 'int', default: 10, min: 0, max: 16, step: 1, doc: 'Hard cap 16' },
   ],
@@ -56,7 +65,8 @@ export const julia = primitive({
     }
     mz2 = Math.max(mz2, 1e-20);
     // the level |z_N| = R after n of N iterations is |z_n| = R^(2^(n-N)) (see the GLSL)
-    const d = 0.25 * Math.sqrt(mz2 / md2) * (Math.log(mz2) - Math.pow(2, n - Math.min(a.iterations, 16)) * 2 * Math.log(R));
+    const d =
+      0.25 * Math.sqrt(mz2 / md2) * (Math.log(mz2) - Math.pow(2, n - Math.min(a.iterations, 16)) * 2 * Math.log(R));
     // near preimages of the critical point |dz| -> 0 blows the estimate up, which -R (inside) and |p| + R cap
     return clamp(d, -R, length(p) + R);
   },

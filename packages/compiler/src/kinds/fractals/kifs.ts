@@ -17,15 +17,43 @@ function foldKifs(z: Vec3, fold: number): void {
   } else if (fold < 1.5) {
     foldTetra(z);
   } else if (fold < 2.5) {
-    if (z[0] + z[1] < 0) { t = z[0]; z[0] = -z[1]; z[1] = -t; }
-    if (z[0] + z[2] < 0) { t = z[0]; z[0] = -z[2]; z[2] = -t; }
-    if (z[0] - z[1] < 0) { t = z[0]; z[0] = z[1]; z[1] = t; }
-    if (z[0] - z[2] < 0) { t = z[0]; z[0] = z[2]; z[2] = t; }
+    if (z[0] + z[1] < 0) {
+      t = z[0];
+      z[0] = -z[1];
+      z[1] = -t;
+    }
+    if (z[0] + z[2] < 0) {
+      t = z[0];
+      z[0] = -z[2];
+      z[2] = -t;
+    }
+    if (z[0] - z[1] < 0) {
+      t = z[0];
+      z[0] = z[1];
+      z[1] = t;
+    }
+    if (z[0] - z[2] < 0) {
+      t = z[0];
+      z[0] = z[2];
+      z[2] = t;
+    }
   } else {
     for (let j = 0; j < 3; j++) z[j] = Math.abs(z[j]);
-    if (z[0] < z[1]) { t = z[0]; z[0] = z[1]; z[1] = t; }
-    if (z[0] < z[2]) { t = z[0]; z[0] = z[2]; z[2] = t; }
-    if (z[1] < z[2]) { t = z[1]; z[1] = z[2]; z[2] = t; }
+    if (z[0] < z[1]) {
+      t = z[0];
+      z[0] = z[1];
+      z[1] = t;
+    }
+    if (z[0] < z[2]) {
+      t = z[0];
+      z[0] = z[2];
+      z[2] = t;
+    }
+    if (z[1] < z[2]) {
+      t = z[1];
+      z[1] = z[2];
+      z[2] = t;
+    }
   }
 }
 
@@ -36,13 +64,30 @@ export const kifs = primitive({
   id: 'fractal.kifs',
   title: 'KIFS',
   category: 'fractals',
-  doc: 'A kaleidoscopic IFS: fold, rotate, scale about the offset, each iteration; the base shape is the fold\'s polyhedron (box, tetrahedron, octahedron). A bound, Lipschitz 1.',
-  source: 'Knighty, "Kaleidoscopic (escape time) IFS" (fractalforums.com, 2010); Hvidtfeldt Christensen (Syntopia), "Distance Estimated 3D Fractals (III): Folding Space" (2011)',
+  doc: "A kaleidoscopic IFS: fold, rotate, scale about the offset, each iteration; the base shape is the fold's polyhedron (box, tetrahedron, octahedron). A bound, Lipschitz 1.",
+  source:
+    'Knighty, "Kaleidoscopic (escape time) IFS" (fractalforums.com, 2010); Hvidtfeldt Christensen (Syntopia), "Distance Estimated 3D Fractals (III): Folding Space" (2011)',
   params: [
     { name: 'fold', type: 'enum', options: KIFS_FOLDS, default: 'menger', doc: 'Symmetry folded in every iteration' },
     { name: 'scale', type: 'float', default: 3, min: 1, max: 4, step: 0.01 },
-    { name: 'offset', type: 'vec3', default: [1, 1, 1], min: -4, max: 4, step: 0.01, doc: 'Fixed point of the scaling' },
-    { name: 'rotation', type: 'vec3', default: [0, 0, 0], min: -180, max: 180, step: 0.1, doc: 'Euler degrees (x, then y, then z) applied each iteration' },
+    {
+      name: 'offset',
+      type: 'vec3',
+      default: [1, 1, 1],
+      min: -4,
+      max: 4,
+      step: 0.01,
+      doc: 'Fixed point of the scaling',
+    },
+    {
+      name: 'rotation',
+      type: 'vec3',
+      default: [0, 0, 0],
+      min: -180,
+      max: 180,
+      step: 0.1,
+      doc: 'Euler degrees (x, then y, then z) applied each iteration',
+    },
     { name: 'iterations', type: 'int', default: 5, min: 0, max: 16, step: 1, doc: 'Hard cap 16' },
   ],
   lib: ['sdKifs'],
@@ -63,7 +108,11 @@ export const kifs = primitive({
       z = [z[0], cs[0] * z[1] - sn[0] * z[2], sn[0] * z[1] + cs[0] * z[2]];
       z = [cs[1] * z[0] + sn[1] * z[2], z[1], cs[1] * z[2] - sn[1] * z[0]];
       z = [cs[2] * z[0] - sn[2] * z[1], sn[2] * z[0] + cs[2] * z[1], z[2]];
-      z = [z[0] * a.scale - a.offset[0] * (a.scale - 1), z[1] * a.scale - a.offset[1] * (a.scale - 1), z[2] * a.scale - a.offset[2] * (a.scale - 1)];
+      z = [
+        z[0] * a.scale - a.offset[0] * (a.scale - 1),
+        z[1] * a.scale - a.offset[1] * (a.scale - 1),
+        z[2] * a.scale - a.offset[2] * (a.scale - 1),
+      ];
       if (a.fold > 2.5) z[2] = Math.abs(z[2] + h) - h;
       m *= a.scale;
     }

@@ -14,7 +14,12 @@ interface Prim {
 
 const kind = (id: string): Prim => fractalKinds.find((k) => k.id === id) as unknown as Prim;
 const args = (k: Prim, over: Args = {}): Args => ({
-  ...Object.fromEntries(k.params.map((s) => [s.name, s.type === 'enum' ? s.options.indexOf(s.default) : s.type === 'bool' ? +s.default : s.default])),
+  ...Object.fromEntries(
+    k.params.map((s) => [
+      s.name,
+      s.type === 'enum' ? s.options.indexOf(s.default) : s.type === 'bool' ? +s.default : s.default,
+    ]),
+  ),
   ...over,
 });
 const rng = (seed: number) => () => (seed = (seed * 16807) % 2147483647) / 2147483647;
@@ -84,7 +89,8 @@ describe('fractal kinds: finite everywhere', () => {
         const a = args(k, over);
         const R = k.bounds(a).radius;
         const pts: Vec3[] = [[0, 0, 0]];
-        for (const r of [1e-7, 0.3, 1, 3, 1e3].map((x) => x * R)) pts.push([r, 0, 0], [0, r, 0], [0, 0, r], [-r, -r, r]);
+        for (const r of [1e-7, 0.3, 1, 3, 1e3].map((x) => x * R))
+          pts.push([r, 0, 0], [0, r, 0], [0, 0, r], [-r, -r, r]);
         for (const p of pts) expect(Number.isFinite(k.cpu(p, a)), `${k.id} ${JSON.stringify(over)} at ${p}`).toBe(true);
       }
     }

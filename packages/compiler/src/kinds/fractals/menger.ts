@@ -6,7 +6,7 @@ export const menger = primitive({
   id: 'fractal.menger',
   title: 'Menger Sponge',
   category: 'fractals',
-  doc: 'The Menger sponge in a cube of half size `size` (the paper\'s first scene); iterations 0 is the plain cube. A bound, Lipschitz 1.',
+  doc: "The Menger sponge in a cube of half size `size` (the paper's first scene); iterations 0 is the plain cube. A bound, Lipschitz 1.",
   source: 'Quilez, "Menger fractal" (iquilezles.org/articles/menger)',
   params: [
     { name: 'iterations', type: 'int', default: 4, min: 0, max: 8, step: 1, doc: 'Levels of holes (hard cap 8)' },

@@ -7,10 +7,19 @@ export const sierpinski = primitive({
   title: 'Sierpinski Tetrahedron',
   category: 'fractals',
   doc: 'The Sierpinski tetrahedron by folding (vertices at ±size); iterations 0 is the tetrahedron. A bound, Lipschitz 1.',
-  source: 'Hvidtfeldt Christensen (Syntopia), "Distance Estimated 3D Fractals (III): Folding Space" (blog.hvidtfeldts.net, 2011), after Knighty',
+  source:
+    'Hvidtfeldt Christensen (Syntopia), "Distance Estimated 3D Fractals (III): Folding Space" (blog.hvidtfeldts.net, 2011), after Knighty',
   params: [
     { name: 'iterations', type: 'int', default: 8, min: 0, max: 16, step: 1, doc: 'Fold levels (hard cap 16)' },
-    { name: 'scale', type: 'float', default: 2, min: 1, max: 4, step: 0.01, doc: '2 is the classic gasket; below 2 the copies overlap' },
+    {
+      name: 'scale',
+      type: 'float',
+      default: 2,
+      min: 1,
+      max: 4,
+      step: 0.01,
+      doc: '2 is the classic gasket; below 2 the copies overlap',
+    },
     { name: 'size', type: 'float', default: 1, min: 0.001, max: 100, step: 0.01, doc: 'Vertex coordinate magnitude' },
   ],
   lib: ['sdSierpinski'],

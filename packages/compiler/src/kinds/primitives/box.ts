@@ -7,7 +7,9 @@ export const box = primitive({
   category: 'primitives',
   doc: 'An axis-aligned box with the given half extents.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
-  params: [{ name: 'size', type: 'vec3', default: [0.5, 0.5, 0.5], min: 0.001, max: 100, step: 0.01, doc: 'Half extents' }],
+  params: [
+    { name: 'size', type: 'vec3', default: [0.5, 0.5, 0.5], min: 0.001, max: 100, step: 0.01, doc: 'Half extents' },
+  ],
   lib: ['sdBox'],
   exact: true,
   lipschitz: () => 1,

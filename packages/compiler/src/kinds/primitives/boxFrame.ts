@@ -12,8 +12,24 @@ export const boxFrame = primitive({
   doc: 'The twelve edges of an axis-aligned box, as square bars.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
-    { name: 'size', type: 'vec3', default: [0.5, 0.5, 0.5], min: 0.001, max: 100, step: 0.01, doc: 'Outer half extents' },
-    { name: 'thickness', type: 'float', default: 0.025, min: 0.001, max: 100, step: 0.005, doc: 'Half the width of each bar, at most half the smallest half extent (where bars meet, the inside distance is only a bound)' },
+    {
+      name: 'size',
+      type: 'vec3',
+      default: [0.5, 0.5, 0.5],
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Outer half extents',
+    },
+    {
+      name: 'thickness',
+      type: 'float',
+      default: 0.025,
+      min: 0.001,
+      max: 100,
+      step: 0.005,
+      doc: 'Half the width of each bar, at most half the smallest half extent (where bars meet, the inside distance is only a bound)',
+    },
   ],
   lib: ['sdBoxFrame'],
   // Exact outside; inside too while the bars do not meet (see thickness).

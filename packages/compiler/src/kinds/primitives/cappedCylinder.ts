@@ -8,7 +8,15 @@ export const cappedCylinder = primitive({
   doc: 'A solid cylinder along the y axis with flat ends.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
-    { name: 'halfHeight', type: 'float', default: 0.5, min: 0.001, max: 100, step: 0.01, doc: 'Half the height along y' },
+    {
+      name: 'halfHeight',
+      type: 'float',
+      default: 0.5,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Half the height along y',
+    },
     { name: 'radius', type: 'float', default: 0.5, min: 0.001, max: 100, step: 0.01 },
   ],
   lib: ['sdCappedCylinder'],

@@ -9,7 +9,15 @@ export const cone = primitive({
   doc: 'A solid cone with its tip at the origin, opening downwards to a flat base.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
-    { name: 'angle', type: 'float', default: 30, min: 1, max: 89, step: 1, doc: 'Half angle at the tip, in degrees from the y axis' },
+    {
+      name: 'angle',
+      type: 'float',
+      default: 30,
+      min: 1,
+      max: 89,
+      step: 1,
+      doc: 'Half angle at the tip, in degrees from the y axis',
+    },
     { name: 'height', type: 'float', default: 1, min: 0.001, max: 100, step: 0.01, doc: 'Tip to base, along -y' },
   ],
   lib: ['sdCone', 'polySinCos'],

@@ -7,7 +7,17 @@ export const ellipsoid = primitive({
   category: 'primitives',
   doc: 'An axis-aligned ellipsoid with the given semi-axes (a bound, not exact).',
   source: 'Quilez, "Ellipsoid SDF" (iquilezles.org/articles/ellipsoids)',
-  params: [{ name: 'radii', type: 'vec3', default: [0.6, 0.4, 0.3], min: 0.001, max: 100, step: 0.01, doc: 'Semi-axes along x, y and z' }],
+  params: [
+    {
+      name: 'radii',
+      type: 'vec3',
+      default: [0.6, 0.4, 0.3],
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Semi-axes along x, y and z',
+    },
+  ],
   lib: ['sdEllipsoid'],
   exact: false,
   /*

@@ -8,7 +8,17 @@ export const octahedron = primitive({
   category: 'primitives',
   doc: 'A regular octahedron with its six corners on the axes.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
-  params: [{ name: 'size', type: 'float', default: 0.5, min: 0.001, max: 100, step: 0.01, doc: 'Distance from the centre to each corner' }],
+  params: [
+    {
+      name: 'size',
+      type: 'float',
+      default: 0.5,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Distance from the centre to each corner',
+    },
+  ],
   lib: ['sdOctahedron'],
   exact: true,
   lipschitz: () => 1,

@@ -23,7 +23,8 @@ function exactInside(id: string, a: Args): boolean {
   const [R, r] = [a.majorRadius as number, a.minorRadius as number];
   if (id === 'sdf.torus' || id === 'sdf.link') return r <= R;
   // The capped torus's round ends also overlap once the gap between them (2 R sin angle, past 90 degrees) is under 2 r.
-  if (id === 'sdf.cappedTorus') return r <= R && ((a.angle as number) <= 90 || r <= R * Math.sin(((a.angle as number) * Math.PI) / 180));
+  if (id === 'sdf.cappedTorus')
+    return r <= R && ((a.angle as number) <= 90 || r <= R * Math.sin(((a.angle as number) * Math.PI) / 180));
   return true;
 }
 
@@ -37,7 +38,8 @@ function rng(seed: number): () => number {
   };
 }
 
-const defaults = (k: PrimitiveDef): Args => Object.fromEntries(k.params.map((p) => [p.name, p.default as number | Vec3]));
+const defaults = (k: PrimitiveDef): Args =>
+  Object.fromEntries(k.params.map((p) => [p.name, p.default as number | Vec3]));
 
 /** A random value for a param: angles over their whole range, lengths between tiny and twice the default. */
 function randomValue(p: ParamSpec, r: () => number): number | Vec3 {
@@ -55,7 +57,10 @@ function randomValue(p: ParamSpec, r: () => number): number | Vec3 {
 /** Default args first, then random ones. */
 function argSets(k: PrimitiveDef, n: number, seed: number): Args[] {
   const r = rng(seed);
-  return [defaults(k), ...Array.from({ length: n }, () => Object.fromEntries(k.params.map((p) => [p.name, randomValue(p, r)])))];
+  return [
+    defaults(k),
+    ...Array.from({ length: n }, () => Object.fromEntries(k.params.map((p) => [p.name, randomValue(p, r)]))),
+  ];
 }
 
 const randomDir = (r: () => number): Vec3 => {
@@ -106,7 +111,8 @@ function surfacePoints(f: (p: Vec3) => number, center: Vec3, reach: number, r: (
 }
 
 /** Region where the interesting behaviour is: the bound grown, or a box around the origin when unbounded. */
-const region = (b: Sphere | null): Sphere => (b ? { center: b.center, radius: 2 * b.radius + 0.1 } : { center: [0, 0, 0], radius: 3 });
+const region = (b: Sphere | null): Sphere =>
+  b ? { center: b.center, radius: 2 * b.radius + 0.1 } : { center: [0, 0, 0], radius: 3 };
 const randomPoint = (s: Sphere, r: () => number): Vec3 => add(s.center, scale(randomDir(r), s.radius * Math.cbrt(r())));
 
 describe('primitive definitions', () => {
@@ -115,9 +121,27 @@ describe('primitive definitions', () => {
     expect(new Set(ids).size).toBe(ids.length);
     expect(ids.sort()).toEqual(
       [
-        'box', 'boxFrame', 'cappedCone', 'cappedCylinder', 'cappedTorus', 'capsule', 'cone', 'cylinder', 'ellipsoid',
-        'hexPrism', 'link', 'octahedron', 'plane', 'pyramid', 'roundBox', 'roundCone', 'roundedCylinder',
-        'solidAngle', 'sphere', 'torus', 'triPrism',
+        'box',
+        'boxFrame',
+        'cappedCone',
+        'cappedCylinder',
+        'cappedTorus',
+        'capsule',
+        'cone',
+        'cylinder',
+        'ellipsoid',
+        'hexPrism',
+        'link',
+        'octahedron',
+        'plane',
+        'pyramid',
+        'roundBox',
+        'roundCone',
+        'roundedCylinder',
+        'solidAngle',
+        'sphere',
+        'torus',
+        'triPrism',
       ].map((n) => `sdf.${n}`),
     );
     for (const k of KINDS) {
@@ -140,7 +164,9 @@ describe('primitive definitions', () => {
         expect(libGroup(fn), fn).toBeDefined();
         const text = libSource(fn);
         if (libGroup(fn) === 'primitives') {
-          expect(text.split('\n')[0], fn).toMatch(/^\/\/ (Exact|Bound) .*Source: Quilez, ".+" \(iquilezles\.org\/articles\/[a-z]+\)/);
+          expect(text.split('\n')[0], fn).toMatch(
+            /^\/\/ (Exact|Bound) .*Source: Quilez, ".+" \(iquilezles\.org\/articles\/[a-z]+\)/,
+          );
         }
         expect(text, fn).toMatch(new RegExp(`^(float|vec2) ${fn}\\(`, 'm'));
         expect(call, k.id).toContain(`${fn}(`);
@@ -154,8 +180,18 @@ describe('primitive definitions', () => {
       const lib = k.lib.map(libSource).join('\n');
       const call = k.glsl('p', Object.fromEntries(k.params.map((p) => [p.name, `u_${p.name}`])));
       const body = `${uniforms}\n${lib}\nfloat sg_eval(vec3 p) { return ${call}; }\n`;
-      expect(glslangErrors(`#version 100\nprecision highp float;\n${body}void main() { gl_FragColor = vec4(sg_eval(vec3(0.1))); }\n`), k.id).toBeNull();
-      expect(glslangErrors(`#version 300 es\nprecision highp float;\nout vec4 o;\n${body}void main() { o = vec4(sg_eval(vec3(0.1))); }\n`), k.id).toBeNull();
+      expect(
+        glslangErrors(
+          `#version 100\nprecision highp float;\n${body}void main() { gl_FragColor = vec4(sg_eval(vec3(0.1))); }\n`,
+        ),
+        k.id,
+      ).toBeNull();
+      expect(
+        glslangErrors(
+          `#version 300 es\nprecision highp float;\nout vec4 o;\n${body}void main() { o = vec4(sg_eval(vec3(0.1))); }\n`,
+        ),
+        k.id,
+      ).toBeNull();
     }
   });
 });
@@ -200,7 +236,12 @@ const KNOWN: [string, Args, Vec3, number][] = [
   ['sdf.cone', {}, [0, 1, 0], 1],
   ['sdf.cone', {}, [0, -2, 0], 1],
   ['sdf.cone', {}, [Math.tan(Math.PI / 6) / 2, -0.5, 0], 0],
-  ['sdf.cone', {}, [Math.tan(Math.PI / 6) / 2 + 0.1 * Math.cos(Math.PI / 6), -0.5 + 0.1 * Math.sin(Math.PI / 6), 0], 0.1],
+  [
+    'sdf.cone',
+    {},
+    [Math.tan(Math.PI / 6) / 2 + 0.1 * Math.cos(Math.PI / 6), -0.5 + 0.1 * Math.sin(Math.PI / 6), 0],
+    0.1,
+  ],
   ['sdf.cone', {}, [0, -0.5, 0], -0.25],
   ['sdf.cappedCone', {}, [0, 1, 0], 0.5],
   ['sdf.cappedCone', {}, [0, -1, 0], 0.5],
@@ -254,7 +295,11 @@ describe('known distances', () => {
   });
 
   it('covers every kind', () => {
-    for (const k of KINDS) expect(KNOWN.some(([id]) => id === k.id), k.id).toBe(true);
+    for (const k of KINDS)
+      expect(
+        KNOWN.some(([id]) => id === k.id),
+        k.id,
+      ).toBe(true);
   });
 });
 
@@ -274,7 +319,9 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
       expect(pts.length, `${k.id} ${JSON.stringify(a)}`).toBeGreaterThan(10);
       for (const s of pts) {
         expect(Math.abs(k.cpu(s, a)), 'continuous across the surface').toBeLessThan(1e-6);
-        expect(length(sub(s, b!.center)), `${k.id} ${JSON.stringify(a)} ${s}`).toBeLessThanOrEqual(b!.radius * (1 + 1e-9) + 1e-9);
+        expect(length(sub(s, b!.center)), `${k.id} ${JSON.stringify(a)} ${s}`).toBeLessThanOrEqual(
+          b!.radius * (1 + 1e-9) + 1e-9,
+        );
       }
     }
   });
@@ -323,7 +370,9 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
           const d = k.cpu(p, a);
           if (d < 0 && !exactInside(k.id, a)) continue;
           const onSurface = sub(p, scale(g, d / dot(g, g)));
-          expect(Math.abs(k.cpu(onSurface, a)), `${k.id} ${JSON.stringify(a)} from ${p}`).toBeLessThan(1e-6 * (1 + Math.abs(d)));
+          expect(Math.abs(k.cpu(onSurface, a)), `${k.id} ${JSON.stringify(a)} from ${p}`).toBeLessThan(
+            1e-6 * (1 + Math.abs(d)),
+          );
         }
         expect(unit / N, `${k.id} ${JSON.stringify(a)}`).toBeGreaterThan(0.97);
       }
@@ -334,7 +383,12 @@ describe.each(KINDS.map((k) => [k.id, k] as const))('%s', (_id, k) => {
 describe('ellipsoid Lipschitz bound', () => {
   const k = kind('sdf.ellipsoid');
   it('holds, and is nearly reached, far out just off the long axis', () => {
-    for (const radii of [[1, 0.5, 0.5], [1, 0.1, 0.1], [0.2, 1, 0.5], [0.05, 0.05, 1]] as Vec3[]) {
+    for (const radii of [
+      [1, 0.5, 0.5],
+      [1, 0.1, 0.1],
+      [0.2, 1, 0.5],
+      [0.05, 0.05, 1],
+    ] as Vec3[]) {
       const L = k.lipschitz({ radii });
       const long = radii.indexOf(Math.max(...radii));
       const short = radii.indexOf(Math.min(...radii));

@@ -32,7 +32,15 @@ export const pyramid = primitive({
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
     { name: 'height', type: 'float', default: 1, min: 0.001, max: 100, step: 0.01, doc: 'Base to apex, along +y' },
-    { name: 'base', type: 'float', default: 1, min: 0.001, max: 100, step: 0.01, doc: 'Side length of the square base' },
+    {
+      name: 'base',
+      type: 'float',
+      default: 1,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Side length of the square base',
+    },
   ],
   lib: ['sdPyramid'],
   exact: true,

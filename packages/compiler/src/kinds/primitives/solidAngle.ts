@@ -9,7 +9,15 @@ export const solidAngle = primitive({
   doc: 'The part of a ball within a cone around +y: a spherical sector.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
-    { name: 'angle', type: 'float', default: 30, min: 0, max: 180, step: 1, doc: 'Half angle of the cone, in degrees from +y' },
+    {
+      name: 'angle',
+      type: 'float',
+      default: 30,
+      min: 0,
+      max: 180,
+      step: 1,
+      doc: 'Half angle of the cone, in degrees from +y',
+    },
     { name: 'radius', type: 'float', default: 1, min: 0.001, max: 100, step: 0.01, doc: 'Radius of the ball' },
   ],
   lib: ['sdSolidAngle', 'polySinCos'],

@@ -8,8 +8,24 @@ export const torus = primitive({
   doc: 'A ring around the y axis, lying in the xz plane.',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
-    { name: 'majorRadius', type: 'float', default: 0.5, min: 0.001, max: 100, step: 0.01, doc: 'Radius of the ring (axis to tube centre)' },
-    { name: 'minorRadius', type: 'float', default: 0.2, min: 0.001, max: 100, step: 0.01, doc: 'Radius of the tube; above the major radius the torus overlaps itself and its inside distance is only a bound' },
+    {
+      name: 'majorRadius',
+      type: 'float',
+      default: 0.5,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Radius of the ring (axis to tube centre)',
+    },
+    {
+      name: 'minorRadius',
+      type: 'float',
+      default: 0.2,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Radius of the tube; above the major radius the torus overlaps itself and its inside distance is only a bound',
+    },
   ],
   lib: ['sdTorus'],
   // Exact outside for every size; inside too unless the tube overlaps itself (see minorRadius).

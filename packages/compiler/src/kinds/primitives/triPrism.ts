@@ -8,8 +8,24 @@ export const triPrism = primitive({
   doc: 'A prism along the z axis with an equilateral triangle section, apex towards +y (a bound, not exact).',
   source: 'Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
-    { name: 'radius', type: 'float', default: 0.5, min: 0.001, max: 100, step: 0.01, doc: 'Distance from the axis to each corner' },
-    { name: 'halfLength', type: 'float', default: 0.5, min: 0.001, max: 100, step: 0.01, doc: 'Half the length along z' },
+    {
+      name: 'radius',
+      type: 'float',
+      default: 0.5,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Distance from the axis to each corner',
+    },
+    {
+      name: 'halfLength',
+      type: 'float',
+      default: 0.5,
+      min: 0.001,
+      max: 100,
+      step: 0.01,
+      doc: 'Half the length along z',
+    },
   ],
   lib: ['sdTriPrism'],
   // A max of plane distances: exact inside and off the faces, an underestimate off the edges and corners.

@@ -5,7 +5,7 @@ export const materialKind = material({
   title: 'Material',
   category: 'material',
   doc: 'Gives its shape a colour and a mirror reflectivity.',
-  source: 'sdfgraph; reflectivity drives the paper\'s mirror reflection (section 3.5.2)',
+  source: "sdfgraph; reflectivity drives the paper's mirror reflection (section 3.5.2)",
   params: [
     { name: 'color', type: 'color', default: [0.8, 0.3, 0.2] },
     { name: 'reflectivity', type: 'float', default: 0, min: 0, max: 1, step: 0.01 },

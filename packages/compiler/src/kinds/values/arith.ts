@@ -87,6 +87,8 @@ export const remap = value({
   params: [num('x', 0), num('inMin', 0), num('inMax', 1), num('outMin', 0), num('outMax', 1)],
   lib: [],
   output: 'float',
-  glsl: (a) => `(${a.inMax} == ${a.inMin} ? ${a.outMin} : ${a.outMin} + (${a.x} - ${a.inMin}) * (${a.outMax} - ${a.outMin}) / (${a.inMax} - ${a.inMin}))`,
-  cpu: (a) => (a.inMax === a.inMin ? a.outMin : a.outMin + ((a.x - a.inMin) * (a.outMax - a.outMin)) / (a.inMax - a.inMin)),
+  glsl: (a) =>
+    `(${a.inMax} == ${a.inMin} ? ${a.outMin} : ${a.outMin} + (${a.x} - ${a.inMin}) * (${a.outMax} - ${a.outMin}) / (${a.inMax} - ${a.inMin}))`,
+  cpu: (a) =>
+    a.inMax === a.inMin ? a.outMin : a.outMin + ((a.x - a.inMin) * (a.outMax - a.outMin)) / (a.inMax - a.inMin),
 });

@@ -7,14 +7,35 @@ import type { KindDef, ValueDef } from '../types.js';
 import { valueKinds } from './index.js';
 
 const values = valueKinds.filter((k): k is KindDef & ValueDef => k.role === 'value');
-const get = (id: string) => values.find((k) => k.id === `value.${id}`) ?? (() => { throw new Error(id); })();
+const get = (id: string) =>
+  values.find((k) => k.id === `value.${id}`) ??
+  (() => {
+    throw new Error(id);
+  })();
 const ctx = { time: 2.5 };
 const ev = (id: string, a: Record<string, number | Vec3>) => get(id).cpu(a, ctx);
 
 describe('value kinds', () => {
   it('has the float and vector kinds, number and time', () => {
     expect(values.map((k) => k.id.slice(6)).sort()).toEqual(
-      ['number', 'time', 'add', 'subtract', 'multiply', 'sin', 'mix', 'remap', 'vec3', 'color', 'addVec3', 'subtractVec3', 'multiplyVec3', 'scaleVec3', 'mixVec3', 'mixColor'].sort(),
+      [
+        'number',
+        'time',
+        'add',
+        'subtract',
+        'multiply',
+        'sin',
+        'mix',
+        'remap',
+        'vec3',
+        'color',
+        'addVec3',
+        'subtractVec3',
+        'multiplyVec3',
+        'scaleVec3',
+        'mixVec3',
+        'mixColor',
+      ].sort(),
     );
     expect(get('time').glsl({ speed: 's' })).toBe('(sg_time * s)');
     expect(ev('time', { speed: 2 })).toBe(5);
@@ -61,12 +82,22 @@ describe('value kinds', () => {
           ga[p.name] = name;
         }
         // declaring with the output type makes glslang check the expression's type
-        body.push(`  ${k.output === 'float' ? 'float' : 'vec3'} v${i} = ${k.glsl(ga)};`, `  s += ${k.output === 'float' ? `v${i}` : `v${i}.x + v${i}.y + v${i}.z`};`);
+        body.push(
+          `  ${k.output === 'float' ? 'float' : 'vec3'} v${i} = ${k.glsl(ga)};`,
+          `  s += ${k.output === 'float' ? `v${i}` : `v${i}.x + v${i}.y + v${i}.z`};`,
+        );
       });
       const lib = librarySource(collectLibrary(values.flatMap((k) => k.lib)));
-      const head = version === '100' ? '#version 100\nprecision highp float;\n' : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
+      const head =
+        version === '100'
+          ? '#version 100\nprecision highp float;\n'
+          : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
       const out = version === '100' ? 'gl_FragColor' : 'o';
-      expect(glslangErrors(`${head}${uniforms.join('\n')}\n${lib}\nvoid main() {\n  float s = 0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`)).toBeNull();
+      expect(
+        glslangErrors(
+          `${head}${uniforms.join('\n')}\n${lib}\nvoid main() {\n  float s = 0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`,
+        ),
+      ).toBeNull();
     });
   }
 });

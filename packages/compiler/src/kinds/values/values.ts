@@ -18,7 +18,7 @@ export const time = value({
   title: 'Time',
   category: 'values',
   doc: 'Seconds since the animation started, times a speed.',
-  source: 'sdfgraph (the paper\'s animation, section 4)',
+  source: "sdfgraph (the paper's animation, section 4)",
   params: [{ name: 'speed', type: 'float', default: 1, min: -100, max: 100, step: 0.01 }],
   lib: [],
   output: 'float',

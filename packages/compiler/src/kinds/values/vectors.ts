@@ -5,8 +5,16 @@ import { value } from '../types.js';
 /** Builders and component-wise arithmetic for vec3 and colour values. */
 
 const SOURCE = 'sdfgraph';
-const num = <N extends string>(name: N, def: number) => ({ name, type: 'float', default: def, min: -1000, max: 1000, step: 0.01 }) as const;
-const vec = <N extends string>(name: N, def: number) => ({ name, type: 'vec3' as const, default: [def, def, def] as Vec3, min: -1000, max: 1000, step: 0.01 });
+const num = <N extends string>(name: N, def: number) =>
+  ({ name, type: 'float', default: def, min: -1000, max: 1000, step: 0.01 }) as const;
+const vec = <N extends string>(name: N, def: number) => ({
+  name,
+  type: 'vec3' as const,
+  default: [def, def, def] as Vec3,
+  min: -1000,
+  max: 1000,
+  step: 0.01,
+});
 
 export const vec3 = value({
   id: 'value.vec3',
