@@ -88,7 +88,9 @@ async function traced(
     t0,
   );
   const list = (tasks: Task[]) => tasks.map((t) => `${t.cpuMs}/${t.wallMs} ${t.what}`).join('; ');
-  const text = `by CPU: ${list(report.longest)} | by wall: ${list(report.longestWall)} | longtask observer: ${observed.join(', ') || 'none'} | longest program status query: ${statusWaitMs} ms`;
+  const text =
+    `by CPU: ${list(report.longest)} | by wall: ${list(report.longestWall)} | longtask observer: ` +
+    `${observed.join(', ') || 'none'} | longest program status query: ${statusWaitMs} ms`;
   test.info().annotations.push({ type: `${name}: longest tasks (cpu/wall ms, what ran)`, description: text });
   console.log(`[${name}] ${text}`);
   return { ...report, statusWaitMs };

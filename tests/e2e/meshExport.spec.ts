@@ -91,7 +91,12 @@ test('exports STL and GLB from the dialog in a worker while the page answers', a
     const longest = (key: keyof Task) => Math.max(...(tasks ?? []).map((t) => t[key])).toFixed(1);
     test.info().annotations.push({
       type: `${format} export`,
-      description: `${Math.round(after.t - before.t)} ms, ${after.frames - before.frames} frames${tasks ? `, ${tasks.length} main-thread tasks, longest ${longest('cpuMs')} ms CPU / ${longest('wallMs')} ms wall` : ''}`,
+      description:
+        `${Math.round(after.t - before.t)} ms, ${after.frames - before.frames} frames` +
+        (tasks
+          ? `, ${tasks.length} main-thread tasks, ` +
+            `longest ${longest('cpuMs')} ms CPU / ${longest('wallMs')} ms wall`
+          : ''),
     });
     if (tasks) {
       expect(tasks.length).toBeGreaterThan(10);

@@ -118,7 +118,8 @@ test('a view too far out is not stored as the scene camera, and says why', async
   });
   await page.getByRole('button', { name: 'Use view as scene camera' }).click();
   await expect(page.getByRole('alert').filter({ hasText: 'scene camera' })).toContainText(
-    'This view was not stored as the scene camera, since a scene file could not hold it: camera.eye[1] must be between -1000000 and 1000000. Zoom in and try again.',
+    'This view was not stored as the scene camera, since a scene file could not hold it: camera.eye[1] must be ' +
+      'between -1000000 and 1000000. Zoom in and try again.',
   );
   expect(((await currentDoc(page)) as Doc).camera).toEqual(before);
 });

@@ -102,7 +102,8 @@ test('a tab killed in the middle of a slider drag reopens with the graph of at m
   await openEditor(next);
   const age = await expectRecent(next, now, entries);
   console.log(
-    `slider drag: ${entries.length} states, the last ${stretch.length} at most ${Math.max(...gaps)} ms apart over ${now - stretch[0][0]} ms; the reopened one was replaced ${age} ms before the kill`,
+    `slider drag: ${entries.length} states, the last ${stretch.length} at most ${Math.max(...gaps)} ms apart ` +
+      `over ${now - stretch[0][0]} ms; the reopened one was replaced ${age} ms before the kill`,
   );
 });
 

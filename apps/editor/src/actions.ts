@@ -65,7 +65,8 @@ export function pasteText(e: Editor, text: string | null): void {
     e.ui
       .getState()
       .toast(
-        `The paste was refused: the clipboard holds ${(textBytes(source) / 1024 / 1024).toFixed(1)} MB, and a scene holds at most ${LIMITS.fileBytes / 1024 / 1024} MB.`,
+        `The paste was refused: the clipboard holds ${(textBytes(source) / 1024 / 1024).toFixed(1)} MB, and a ` +
+          `scene holds at most ${LIMITS.fileBytes / 1024 / 1024} MB.`,
         'error',
       );
     return;

@@ -100,7 +100,12 @@ describe('render stops cleanly', () => {
     const r = spawnSync(process.execPath, [BIN, ...HEAVY, '--timeout', '100'], { encoding: 'utf8', timeout: 120000 });
     expect(r.status).toBe(1);
     expect(r.stderr).toMatch(
-      /^sdfgraph: cannot render .*mandelbox\.sdfgraph\.json: over the time limit: this render would take about \d+ (min|h) \(256 frames of about .+, timed on frames at 1\/\d+ of the width and height\), and \d+ s of its time limit are left\n {2}lower --size or --samples, .* or raise --timeout\n$/,
+      new RegExp(
+        /^sdfgraph: cannot render .*mandelbox\.sdfgraph\.json: over the time limit: /.source +
+          /this render would take about \d+ (min|h) \(256 frames of about .+, /.source +
+          /timed on frames at 1\/\d+ of the width and height\), and \d+ s of its time limit are left\n/.source +
+          / {2}lower --size or --samples, .* or raise --timeout\n$/.source,
+      ),
     );
     // The limit was 100 s; the refusal comes once the shader is compiled and a few probes are drawn.
     expect(performance.now() - t0).toBeLessThan(80000);

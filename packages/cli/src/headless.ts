@@ -33,7 +33,9 @@ export const CHROMIUM_ARGS = [
 
 /** The page the harness runs in: one canvas, no margins, device scale 1. */
 export const HARNESS_HTML =
-  '<!doctype html><html><head><meta charset="utf-8"><style>html,body{margin:0;background:#000}canvas{display:block}</style></head><body><canvas id="sg-canvas" width="500" height="400"></canvas></body></html>';
+  '<!doctype html><html><head><meta ' +
+  'charset="utf-8"><style>html,body{margin:0;background:#000}canvas{display:block}</style></head><body><canvas ' +
+  'id="sg-canvas" width="500" height="400"></canvas></body></html>';
 
 const STAGE_TEXT = {
   document: 'invalid scene',

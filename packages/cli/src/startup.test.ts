@@ -42,8 +42,16 @@ function loaded(name: string, args: string[]): { status: number | null; urls: st
   return { status: r.status, urls: readFileSync(log, 'utf8').split('\n').filter(Boolean) };
 }
 
-const HEAVY =
-  /\/node_modules\/(three|playwright-core|pngjs)\/|\/packages\/renderer\/(src|dist)\/(index|RaymarchRenderer|controls|viewController)\.|\/packages\/presets\/|\/packages\/cli\/(src|dist)\/(headless|bench\/|commands\/benchRun)/;
+const HEAVY = new RegExp(
+  [
+    /\/node_modules\/(three|playwright-core|pngjs)\//,
+    /\/packages\/renderer\/(src|dist)\/(index|RaymarchRenderer|controls|viewController)\./,
+    /\/packages\/presets\//,
+    /\/packages\/cli\/(src|dist)\/(headless|bench\/|commands\/benchRun)/,
+  ]
+    .map((part) => part.source)
+    .join('|'),
+);
 
 describe('CLI start-up', () => {
   const commands: [string, string[]][] = [

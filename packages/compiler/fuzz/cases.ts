@@ -384,7 +384,9 @@ export const FAULTS: readonly Fault[] = [
   {
     id: 'js-values',
     weight: 3,
-    doc: 'values only code can build: undefined, sparse arrays, null-prototype and frozen objects, Date, Map, functions, symbols, bigint, shared and cyclic references, throwing getters and proxies',
+    doc:
+      'values only code can build: undefined, sparse arrays, null-prototype and frozen objects, Date, Map, ' +
+      'functions, symbols, bigint, shared and cyclic references, throwing getters and proxies',
     make: (ctx) => {
       const { doc, from } = base(ctx);
       const made = jsOnlyValue(ctx.rng, doc);

@@ -122,7 +122,9 @@ export function printSummary(reports: readonly CaseReport[]): void {
   console.log('class                  cases accepted glslang failed  slowest');
   for (const [fault, r] of [...rows].sort()) {
     console.log(
-      `${fault.padEnd(22)} ${String(r.n).padStart(5)} ${String(r.accepted).padStart(8)} ${String(r.glslang).padStart(7)} ${String(r.failed).padStart(6)} ${String(Math.round(r.maxMs)).padStart(6)} ms`,
+      `${fault.padEnd(22)} ${String(r.n).padStart(5)} ${String(r.accepted).padStart(8)} ` +
+        `${String(r.glslang).padStart(7)} ${String(r.failed).padStart(6)} ` +
+        `${String(Math.round(r.maxMs)).padStart(6)} ms`,
     );
   }
 }

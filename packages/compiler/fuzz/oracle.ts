@@ -150,8 +150,14 @@ function rawValue(input: FuzzInput): unknown {
 }
 
 /** Phrases that mean a message was not written for a user (zod or JS leaking through). */
-const JARGON =
-  /Invalid input|Invalid key|Invalid option|Invalid element|Too big|Too small|received|\[object |undefined|(?<!found )\bNaN\b(?! or Infinity)|function |Error:|\bat [\w.]+ \(| a (object|array|int|record)\b/;
+const JARGON = new RegExp(
+  [
+    /Invalid input|Invalid key|Invalid option|Invalid element|Too big|Too small|received|\[object |undefined/,
+    /(?<!found )\bNaN\b(?! or Infinity)|function |Error:|\bat [\w.]+ \(| a (object|array|int|record)\b/,
+  ]
+    .map((part) => part.source)
+    .join('|'),
+);
 
 /** What is wrong with one diagnostic (empty when nothing is). `raw` is the document, undefined when its paths cannot be checked. */
 export function diagnosticProblems(d: Diagnostic, raw: unknown, inputType: FuzzInput['type']): string[] {

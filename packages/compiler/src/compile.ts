@@ -180,7 +180,10 @@ function tooLarge(doc: SceneDocument, e: SceneTooLarge): Diagnostic {
     code: 'too-large',
     path: `nodes[${doc.nodes.findIndex((n) => n.id === e.nodeId)}]`,
     nodeId: e.nodeId,
-    message: `The scene is too large to compile: its shader would pass ${MAX_SCENE_LINES} lines, because node "${e.nodeId}" is reached along many paths that move or repeat space differently (it was already emitted ${e.copies} times).`,
+    message:
+      `The scene is too large to compile: its shader would pass ${MAX_SCENE_LINES} lines, because node "${e.nodeId}` +
+      `" is reached along many paths that move or repeat space differently (it was already emitted ${e.copies} ` +
+      `times).`,
   };
 }
 

@@ -63,7 +63,8 @@ export function findHiddenResults(doc: SceneDocument, options: HiddenResultOptio
       kind: 'empty',
       node: root.from.node,
       message:
-        'Nothing is drawn: the shape connected to the output is empty everywhere (for example an intersection of shapes that do not meet, or a subtraction that removes everything).',
+        'Nothing is drawn: the shape connected to the output is empty everywhere (for example an intersection of ' +
+        'shapes that do not meet, or a subtraction that removes everything).',
     });
   }
   for (const id of reachable(doc, doc.output)) {

@@ -29,5 +29,9 @@ export function wrapScene(sceneCode: string, version: '100' | '300'): string {
 
 /** Wraps a shadertoy image shader the way shadertoy.com does (its uniforms, a main calling mainImage), so glslang can check it. */
 export function wrapShadertoy(code: string): string {
-  return `#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float iTime;\nuniform int iFrame;\nout vec4 sg_toyOut;\n${code}\nvoid main() { mainImage(sg_toyOut, gl_FragCoord.xy); }\n`;
+  return (
+    `#version 300 es\nprecision highp float;\nprecision highp int;\nuniform vec3 iResolution;\nuniform float ` +
+    `iTime;\nuniform int iFrame;\nout vec4 sg_toyOut;\n${code}\nvoid main() { mainImage(sg_toyOut, ` +
+    `gl_FragCoord.xy); }\n`
+  );
 }

@@ -40,7 +40,9 @@ export function migrateDocument(
         severity: 'error',
         code: 'newer-version',
         path: 'version',
-        message: `This file was written by a newer sdfgraph (format version ${version}); this build reads versions up to ${target}. Update sdfgraph to open it.`,
+        message:
+          `This file was written by a newer sdfgraph (format version ${version}); this build reads versions up to ` +
+          `${target}. Update sdfgraph to open it.`,
       },
     };
   }

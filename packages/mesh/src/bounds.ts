@@ -32,7 +32,9 @@ export function boundsOf(f: SceneField): Box {
   if (!b) {
     throw new MeshError(
       'unbounded',
-      'The scene has no finite bound (an infinite repetition or a plane without other objects?), so there is nothing closed to mesh. Give the box to mesh: --bounds X0,Y0,Z0:X1,Y1,Z1 on the command line, or the bounds fields in the editor.',
+      'The scene has no finite bound (an infinite repetition or a plane without other objects?), so there is ' +
+        'nothing closed to mesh. Give the box to mesh: --bounds X0,Y0,Z0:X1,Y1,Z1 on the command line, or the ' +
+        'bounds fields in the editor.',
     );
   }
   const r = b.radius * (1 + 1e-6) + 1e-6;
@@ -73,7 +75,8 @@ export function checkBounds(box: Box): Box {
   if (!ok)
     throw new MeshError(
       'bounds',
-      `The bounds ${box.min.join(',')}:${box.max.join(',')} are not a box: each of x, y, z needs a finite low corner below its high corner, e.g. -1,-1,-1:1,1,1.`,
+      `The bounds ${box.min.join(',')}:${box.max.join(',')} are not a box: each of x, y, z needs a finite low ` +
+        `corner below its high corner, e.g. -1,-1,-1:1,1,1.`,
     );
   return box;
 }

@@ -51,7 +51,8 @@ export async function meshDocument(
     const cell = grid.step.toPrecision(3);
     throw new MeshError(
       'resolution',
-      `No surface was found at resolution ${resolution} (cells of ${cell}): the shape's parts are thinner than a cell, or the bounds hold none of it. Raise the resolution or give smaller bounds.`,
+      `No surface was found at resolution ${resolution} (cells of ${cell}): the shape's parts are thinner than a ` +
+        `cell, or the bounds hold none of it. Raise the resolution or give smaller bounds.`,
     );
   }
   progress(0.9);

@@ -181,7 +181,10 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
     uniform: 'sg_overRelax',
     label: 'Over-relaxation',
     group: 'march',
-    doc: 'Largest over-relaxation: each step takes up to this many times the distance (2 / (1 + slope) from the last two steps), falling back when spheres stop overlapping; 1 = off (Keinert et al. 2014; Balint and Valasek 2018).',
+    doc:
+      'Largest over-relaxation: each step takes up to this many times the distance (2 / (1 + slope) from the last ' +
+      'two steps), falling back when spheres stop overlapping; 1 = off (Keinert et al. 2014; Balint and Valasek ' +
+      '2018).',
   },
   coneEpsilon: {
     type: 'bool',
@@ -491,7 +494,9 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
     default: true,
     label: 'Adaptive resolution',
     group: 'renderer',
-    doc: 'Lower the render scale when frames exceed the budget (while moving) or four times it (while still); a new shader or new options are first timed at 1/16 scale, so no frame freezes the page.',
+    doc:
+      'Lower the render scale when frames exceed the budget (while moving) or four times it (while still); a new ' +
+      'shader or new options are first timed at 1/16 scale, so no frame freezes the page.',
   },
   minScale: {
     type: 'float',
@@ -501,7 +506,9 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
     default: 0.35,
     label: 'Minimum scale',
     group: 'renderer',
-    doc: 'Lowest render scale adaptive resolution trades for speed; only a scene whose frames would still take over four times the budget goes lower (to 1/16).',
+    doc:
+      'Lowest render scale adaptive resolution trades for speed; only a scene whose frames would still take over ' +
+      'four times the budget goes lower (to 1/16).',
   },
   frameBudgetMs: {
     type: 'float',
@@ -528,7 +535,9 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
     default: 'turntable',
     label: 'Camera controls',
     group: 'renderer',
-    doc: "Turntable: up stays up and the camera stays above the ground plane; trackball: the paper's free rotation (3.2), which can roll and go under the ground; three's OrbitControls; or none.",
+    doc:
+      "Turntable: up stays up and the camera stays above the ground plane; trackball: the paper's free rotation " +
+      "(3.2), which can roll and go under the ground; three's OrbitControls; or none.",
   },
 };
 

@@ -49,7 +49,8 @@ describe('fragments (clipboard and groups)', () => {
     // A bound for a blow-up, not a benchmark: the old code took tens of seconds here.
     expect(performance.now() - start).toBeLessThan(1000);
     expect(r).toBe(
-      `The paste was refused: it holds 20,000 nodes, and with the scene's ${doc.nodes.length} that makes ${(20_000 + doc.nodes.length).toLocaleString('en')}; a scene holds at most 5,000.`,
+      `The paste was refused: it holds 20,000 nodes, and with the scene's ${doc.nodes.length} that makes ` +
+        `${(20_000 + doc.nodes.length).toLocaleString('en')}; a scene holds at most 5,000.`,
     );
   });
 

@@ -85,11 +85,17 @@ export function insertFragment(
   if (fragment.nodes.length === 0) return 'There is nothing to paste.';
   const nodeCount = doc.nodes.length + fragment.nodes.length;
   if (nodeCount > LIMITS.nodes) {
-    return `The paste was refused: it holds ${count(fragment.nodes.length)} nodes, and with the scene's ${count(doc.nodes.length)} that makes ${count(nodeCount)}; a scene holds at most ${count(LIMITS.nodes)}.`;
+    return (
+      `The paste was refused: it holds ${count(fragment.nodes.length)} nodes, and with the scene's ` +
+      `${count(doc.nodes.length)} that makes ${count(nodeCount)}; a scene holds at most ${count(LIMITS.nodes)}.`
+    );
   }
   const edgeCount = doc.edges.length + fragment.edges.length;
   if (edgeCount > LIMITS.edges) {
-    return `The paste was refused: it holds ${count(fragment.edges.length)} connections, and with the scene's ${count(doc.edges.length)} that makes ${count(edgeCount)}; a scene holds at most ${count(LIMITS.edges)}.`;
+    return (
+      `The paste was refused: it holds ${count(fragment.edges.length)} connections, and with the scene's ` +
+      `${count(doc.edges.length)} that makes ${count(edgeCount)}; a scene holds at most ${count(LIMITS.edges)}.`
+    );
   }
   const ids = new Map<string, string>();
   const allocate = idAllocator(doc);

@@ -83,7 +83,8 @@ export function decodeShareHash(hash: string, catalog: Catalog): Result<SceneDoc
   const payload = hash.slice(SHARE_PREFIX.length);
   if (payload.length > MAX_HASH_CHARS) {
     return fail(
-      `The share link is too long (${payload.length.toLocaleString('en')} characters; a scene link has at most ${MAX_HASH_CHARS.toLocaleString('en')}); it was not opened.`,
+      `The share link is too long (${payload.length.toLocaleString('en')} characters; a scene link has at most ` +
+        `${MAX_HASH_CHARS.toLocaleString('en')}); it was not opened.`,
     );
   }
   const bytes = fromBase64Url(payload);

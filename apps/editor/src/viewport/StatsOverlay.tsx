@@ -58,7 +58,10 @@ export function StatsOverlay() {
       </Stat>
       <Stat
         label={`Frame time: ${ms}`}
-        tip={`Time to draw the last frame, measured on the ${shown.timer === 'gpu' ? 'GPU (a timer query)' : 'CPU (no GPU timer here, so it includes waiting)'}.`}
+        tip={
+          `Time to draw the last frame, measured on the ` +
+          `${shown.timer === 'gpu' ? 'GPU (a timer query)' : 'CPU (no GPU timer here, so it includes waiting)'}.`
+        }
       >
         {ms}
       </Stat>

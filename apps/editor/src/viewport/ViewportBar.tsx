@@ -60,7 +60,10 @@ export function ViewportBar() {
       <label className="sg-inline">
         <select
           aria-label="Camera controls"
-          title="Turntable: up stays up and the camera stays above the ground plane. Trackball: the paper's free rotation, which can roll and go below the ground. Kept in this browser."
+          title={
+            'Turntable: up stays up and the camera stays above the ground plane. ' +
+            "Trackball: the paper's free rotation, which can roll and go below the ground. Kept in this browser."
+          }
           value={controls}
           onChange={(e) => ui.getState().setViewerOption('controls', e.target.value)}
         >

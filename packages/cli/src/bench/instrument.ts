@@ -5,7 +5,8 @@ import type { SceneCodeInput } from '@sdfgraph/renderer';
 
 /**
  * The scene code of `result` with a counter after every primitive (and fractal) evaluation in
- * `sdScene` (and, with a ground plane, in `sdObjects` and `sdGroundPlane`, which the march samples), for the scaling benchmark: culling bounds change how many primitives one evaluation of
+ * `sdScene` (and, with a ground plane, in `sdObjects` and `sdGroundPlane`, which the march samples), for the scaling
+ * benchmark: culling bounds change how many primitives one evaluation of
  * the scene runs, not how many evaluations a pixel needs. The template outputs this count instead
  * of sg_map's when the scene defines SG_COUNT_PRIMITIVES (shaders/raymarch/main.glsl).
  * Every emitted line is one statement, and the line map tags each primitive's line with its node.

@@ -57,7 +57,8 @@ export async function runMeshBench(
       };
       rows.push(row);
       log(
-        `mesh ${id} ${method} at ${resolution}: ${seconds.toFixed(2)} s (${row.cpuSeconds.toFixed(2)} s CPU), ${row.triangles} triangles, closed ${row.closed ? 'yes' : 'no'}`,
+        `mesh ${id} ${method} at ${resolution}: ${seconds.toFixed(2)} s (${row.cpuSeconds.toFixed(2)} s CPU), ` +
+          `${row.triangles} triangles, closed ${row.closed ? 'yes' : 'no'}`,
       );
     }
   }
@@ -79,16 +80,22 @@ export function meshMarkdown(r: MeshBenchResults): string {
     BEGIN,
     '## Mesh export, CPU path (bench/mesh.json)',
     '',
-    `\`sdfgraph bench --only mesh\` (also part of a full run), ${r.date.slice(0, 10)}: \`meshDocument\` at resolution ${r.rows[0]?.resolution ?? MESH_BENCH_RESOLUTION} with the default CPU sampler (the scene's closures from \`createSceneField\`, one thread), ${r.machine.cpu}, ${r.machine.cores} cores, load average ${r.machine.load.toFixed(1)} at the start, Node ${r.machine.node}. Wall time and the process's CPU time over the same span; writing the file is not included.`,
+    `\`sdfgraph bench --only mesh\` (also part of a full run), ${r.date.slice(0, 10)}: \`meshDocument\` at ` +
+      `resolution ${r.rows[0]?.resolution ?? MESH_BENCH_RESOLUTION} with the default CPU sampler (the scene's ` +
+      `closures from \`createSceneField\`, one thread), ${r.machine.cpu}, ${r.machine.cores} cores, load average ` +
+      `${r.machine.load.toFixed(1)} at the start, Node ${r.machine.node}. Wall time and the process's CPU time ` +
+      `over the same span; writing the file is not included.`,
     '',
     '| preset | method | wall s | CPU s | triangles | vertices | closed | grid points sampled |',
     '|---|---|---:|---:|---:|---:|---|---:|',
     ...r.rows.map(
       (x) =>
-        `| ${x.preset} | ${name(x.method)} | ${x.seconds.toFixed(2)} | ${x.cpuSeconds.toFixed(2)} | ${x.triangles} | ${x.vertices} | ${x.closed ? 'yes' : 'no'} | ${x.distances} |`,
+        `| ${x.preset} | ${name(x.method)} | ${x.seconds.toFixed(2)} | ${x.cpuSeconds.toFixed(2)} | ` +
+        `${x.triangles} | ${x.vertices} | ${x.closed ? 'yes' : 'no'} | ${x.distances} |`,
     ),
     '',
-    `Under the issue's 5 s aim (dual contouring): ${dcVerdict(r.rows)}. Where wall time far exceeds CPU time the machine was busy with other work; CPU time is what one free core would take.`,
+    `Under the issue's 5 s aim (dual contouring): ${dcVerdict(r.rows)}. Where wall time far exceeds CPU time the ` +
+      `machine was busy with other work; CPU time is what one free core would take.`,
     END,
   ];
   return lines.join('\n');
@@ -99,7 +106,8 @@ function dcVerdict(rows: readonly MeshBenchRow[]): string {
     .filter((x) => x.method === 'dual-contouring')
     .map(
       (x) =>
-        `${x.preset} ${x.cpuSeconds < 5 ? 'yes' : 'no'} by CPU time (${x.cpuSeconds.toFixed(1)} s), ${x.seconds < 5 ? 'yes' : 'no'} by wall time (${x.seconds.toFixed(1)} s)`,
+        `${x.preset} ${x.cpuSeconds < 5 ? 'yes' : 'no'} by CPU time (${x.cpuSeconds.toFixed(1)} s), ` +
+        `${x.seconds < 5 ? 'yes' : 'no'} by wall time (${x.seconds.toFixed(1)} s)`,
     )
     .join('; ');
 }

@@ -35,7 +35,8 @@ export function shadertoyWebgl2(source: string, nonce = 0): string {
 
 /** The vertex shader: one triangle that covers the viewport, from gl_VertexID (no buffers). */
 const VERTEX =
-  '#version 300 es\nvoid main() {\n  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);\n  gl_Position = vec4(p, 0.0, 1.0);\n}\n';
+  '#version 300 es\nvoid main() {\n  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) ' +
+  '<< 1) - 1.0);\n  gl_Position = vec4(p, 0.0, 1.0);\n}\n';
 
 /** A new program's first frame (compile, link, the driver's pipeline, draw, finish) and the same frame again, ms. */
 export interface FirstFrame {

@@ -30,17 +30,30 @@ export function referenceMarkdown(r: ReferenceResults): string {
   const at = (preset: string, kind: ReferenceKind) => r.rows.find((x) => x.preset === preset && x.kind === kind)!;
   const out: string[] = [REFERENCE_BEGIN, '## Against hand-written shaders (bench/reference)', ''];
   out.push(
-    `Each preset's editor shader (the renderer's default: fast march, colour), its shadertoy export (\`sdfgraph compile --target shadertoy\`) and a shader written by hand for the same picture (bench/reference/, plain sphere tracing with constants, see its README), drawn by ${r.renderer} in ${r.browser} on ${r.machine}, ${r.date}${r.code ? ` (${r.code})` : ''}. ${r.settings.size}; the three interleaved in the same browser, ${r.settings.rounds} rounds. Frame: the best round's median of ${r.settings.frames} frames, each drawn and finished by a one-pixel readPixels. Compile + first frame: the median round's difference of a new shader's first frame minus the same frame again (the driver does its work at the first draw; for the two Shadertoy-style shaders, minus the timed frames' median where that is lower); every round's shader text is new, so that no cache answers. Targets (issue 13): editor / reference at most ${FRAME_TARGET.toFixed(1)} for the frame (aim 0.7), at most ${COMPILE_TARGET.toFixed(1)} for compile + first frame.`,
+    `Each preset's editor shader (the renderer's default: fast march, colour), its shadertoy export (\`sdfgraph ` +
+      `compile --target shadertoy\`) and a shader written by hand for the same picture (bench/reference/, plain ` +
+      `sphere tracing with constants, see its README), drawn by ${r.renderer} in ${r.browser} on ${r.machine}, ` +
+      `${r.date}${r.code ? ` (${r.code})` : ''}. ${r.settings.size}; the three interleaved in the same browser, ` +
+      `${r.settings.rounds} rounds. Frame: the best round's median of ${r.settings.frames} frames, each drawn and ` +
+      `finished by a one-pixel readPixels. Compile + first frame: the median round's difference of a new shader's ` +
+      `first frame minus the same frame again (the driver does its work at the first draw; for the two ` +
+      `Shadertoy-style shaders, minus the timed frames' median where that is lower); every round's shader text is ` +
+      `new, so that no cache answers. Targets (issue 13): editor / reference at most ${FRAME_TARGET.toFixed(1)} ` +
+      `for the frame (aim 0.7), at most ${COMPILE_TARGET.toFixed(1)} for compile + first frame.`,
     '',
   );
   out.push(
-    '| preset | editor ms | shadertoy ms | reference ms | editor / reference | shadertoy / reference | editor compile + first ms | shadertoy | reference | editor / reference | shadertoy / reference |',
+    '| preset | editor ms | shadertoy ms | reference ms | editor / reference | shadertoy / reference | editor ' +
+      'compile + first ms | shadertoy | reference | editor / reference | shadertoy / reference |',
   );
   out.push('|---|---|---|---|---|---|---|---|---|---|---|');
   for (const p of presets) {
     const [e, s, ref] = (['editor', 'shadertoy', 'reference'] as const).map((k) => at(p, k));
     out.push(
-      `| ${p} | ${f1(e.msPerFrame)} | ${f1(s.msPerFrame)} | ${f1(ref.msPerFrame)} | ${f2(e.msPerFrame / ref.msPerFrame)} | ${f2(s.msPerFrame / ref.msPerFrame)} | ${f1(e.compileMs)} | ${f1(s.compileMs)} | ${f1(ref.compileMs)} | ${f2(e.compileMs / ref.compileMs)} | ${f2(s.compileMs / ref.compileMs)} |`,
+      `| ${p} | ${f1(e.msPerFrame)} | ${f1(s.msPerFrame)} | ${f1(ref.msPerFrame)} | ` +
+        `${f2(e.msPerFrame / ref.msPerFrame)} | ${f2(s.msPerFrame / ref.msPerFrame)} | ${f1(e.compileMs)} | ` +
+        `${f1(s.compileMs)} | ${f1(ref.compileMs)} | ${f2(e.compileMs / ref.compileMs)} | ` +
+        `${f2(s.compileMs / ref.compileMs)} |`,
     );
   }
   out.push(

@@ -120,7 +120,10 @@ export async function runReference(
       rows.find((x) => x.preset === p.id && x.kind === k)!,
     );
     log(
-      `${p.id}: frame editor / reference ${(e.msPerFrame / r.msPerFrame).toFixed(2)}, shadertoy / reference ${(s.msPerFrame / r.msPerFrame).toFixed(2)}; compile + first frame ${(e.compileMs / r.compileMs).toFixed(2)}, ${(s.compileMs / r.compileMs).toFixed(2)}; picture difference ${e.meanAbsError.toFixed(2)}, ${s.meanAbsError.toFixed(2)} / 255`,
+      `${p.id}: frame editor / reference ${(e.msPerFrame / r.msPerFrame).toFixed(2)}, shadertoy / reference ` +
+        `${(s.msPerFrame / r.msPerFrame).toFixed(2)}; compile + first frame ` +
+        `${(e.compileMs / r.compileMs).toFixed(2)}, ${(s.compileMs / r.compileMs).toFixed(2)}; picture difference ` +
+        `${e.meanAbsError.toFixed(2)}, ${s.meanAbsError.toFixed(2)} / 255`,
     );
   }
   return {

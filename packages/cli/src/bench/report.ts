@@ -148,31 +148,53 @@ export function resultsMarkdown(
   out.push('');
   out.push('## Paper vs fast', '');
   out.push(
-    "`paper` is the 2012 method (classic mode: step factor 0.7, fixed epsilon 0.001, one bounding sphere, central-difference normals, shadow steps of 0.7 f within [0.005, 0.5]); `fast` is sdfgraph's default march. Both draw the same effects with the same settings. Evaluations are exact counts of `sdScene` calls per pixel (primary march, normals, shadow, AO, SSS, reflections; `sceneMaterial` calls are not counted). Holes and error are against a reference render (plain sphere tracing at half the safe step, epsilon 1e-5, 4096 steps, the whole field marched). Each line compares both modes with the same bounds setting: `on` is the paper's full method (its bounding volume, section 3.3.3: around the objects, the ground plane met by ray intersection) against sdfgraph's default (`auto` is on wherever a bound exists).",
+    '`paper` is the 2012 method (classic mode: step factor 0.7, fixed epsilon 0.001, one bounding sphere, ' +
+      "central-difference normals, shadow steps of 0.7 f within [0.005, 0.5]); `fast` is sdfgraph's default march. " +
+      'Both draw the same effects with the same settings. Evaluations are exact counts of `sdScene` calls per ' +
+      'pixel (primary march, normals, shadow, AO, SSS, reflections; `sceneMaterial` calls are not counted). Holes ' +
+      'and error are against a reference render (plain sphere tracing at half the safe step, epsilon 1e-5, 4096 ' +
+      'steps, the whole field marched). Each line compares both modes with the same bounds setting: `on` is the ' +
+      "paper's full method (its bounding volume, section 3.3.3: around the objects, the ground plane met by ray " +
+      "intersection) against sdfgraph's default (`auto` is on wherever a bound exists).",
     '',
   );
   out.push(
-    '| size | bounds | presets | paper evals/px | fast evals/px | fast / paper (goal <= 0.4) | worst preset | paper ms | fast ms | holes paper / fast | error paper / fast | fast worse than paper in |',
+    '| size | bounds | presets | paper evals/px | fast evals/px | fast / paper (goal <= 0.4) | worst preset | ' +
+      'paper ms | fast ms | holes paper / fast | error paper / fast | fast worse than paper in |',
   );
   out.push('|---|---|---|---|---|---|---|---|---|---|---|---|');
   for (const z of s.sizes) {
     const q = z.paperHoles === null ? '–' : `${z.paperHoles} / ${z.fastHoles}`;
     const e = z.paperMeanAbsError === null ? '–' : `${f3(z.paperMeanAbsError)} / ${f3(z.fastMeanAbsError)}`;
     out.push(
-      `| ${z.size} | ${z.bounds ? 'on' : 'off'} | ${z.presets} | ${f1(z.paperEvalsMean)} | ${f1(z.fastEvalsMean)} | ${f3(z.evalsRatio)} (${yes(z.evalsRatio <= 0.4)}) | ${f3(z.worstPresetRatio)} | ${f1(z.paperMsMean)} | ${f1(z.fastMsMean)} | ${q} | ${e} | ${z.paperHoles === null ? '–' : z.qualityRegressions.join(', ') || 'none'} |`,
+      `| ${z.size} | ${z.bounds ? 'on' : 'off'} | ${z.presets} | ${f1(z.paperEvalsMean)} | ${f1(z.fastEvalsMean)}` +
+        ` | ${f3(z.evalsRatio)} (${yes(z.evalsRatio <= 0.4)}) | ${f3(z.worstPresetRatio)} | ${f1(z.paperMsMean)} | ` +
+        `${f1(z.fastMsMean)} | ${q} | ${e} | ` +
+        `${z.paperHoles === null ? '–' : z.qualityRegressions.join(', ') || 'none'} |`,
     );
   }
   out.push('');
   const sc = s.scalingPrimitiveEvalsRatio;
   out.push(
-    `Scaling (fast, largest over smallest scene): ${f2(sc)}x the primitive evaluations per pixel, the work of the distance function (goal <= 3: ${sc === null ? '–' : yes(sc <= 3)}; paper's plain union: ${f2(s.scalingPaperPrimitiveEvalsRatio)}x), ${f2(s.scalingEvalsRatio)}x the evaluations per pixel, ${f2(s.scalingMsRatio)}x the frame time in this renderer (see the scaling section; the GPU table below has GPU times).`,
+    `Scaling (fast, largest over smallest scene): ${f2(sc)}x the primitive evaluations per pixel, the work of ` +
+      `the distance function (goal <= 3: ${sc === null ? '–' : yes(sc <= 3)}; paper's plain union: ` +
+      `${f2(s.scalingPaperPrimitiveEvalsRatio)}x), ${f2(s.scalingEvalsRatio)}x the evaluations per pixel, ` +
+      `${f2(s.scalingMsRatio)}x the frame time in this renderer (see the scaling section; the GPU table below has ` +
+      `GPU times).`,
   );
   out.push(
-    `A ${r.compile500.nodes}-node graph compiles (compileGraph, TypeScript) in ${f2(r.compile500.medianMs)} ms (median wall time of ${r.compile500.runs} runs; goal < 10 ms: ${yes(r.compile500.medianMs < 10)}); the process's CPU time is ${f2(r.compile500.cpuMedianMs)} ms per run (mean, garbage-collector threads included)${r.compile500.remeasured ? `; measured ${r.compile500.remeasured}` : ''}.`,
+    `A ${r.compile500.nodes}-node graph compiles (compileGraph, TypeScript) in ${f2(r.compile500.medianMs)} ms ` +
+      `(median wall time of ${r.compile500.runs} runs; goal < 10 ms: ${yes(r.compile500.medianMs < 10)}); the ` +
+      `process's CPU time is ${f2(r.compile500.cpuMedianMs)} ms per run (mean, garbage-collector threads included)` +
+      `${r.compile500.remeasured ? `; measured ${r.compile500.remeasured}` : ''}.`,
     '',
   );
   out.push(
-    'Frame times here come from a software rasterizer on shared CPU cores and are noisy; the evaluation counts are exact and the same on any GPU. The native GPU benchmark below has real GPU times. Shader compile ms is the first render of a new shader minus the same render again: the drivers do their work at the first draw (ANGLE builds the pipeline there), not in compileShader and linkProgram. Paper and fast share one shader (the mode is a uniform).',
+    'Frame times here come from a software rasterizer on shared CPU cores and are noisy; the evaluation counts ' +
+      'are exact and the same on any GPU. The native GPU benchmark below has real GPU times. Shader compile ms is ' +
+      'the first render of a new shader minus the same render again: the drivers do their work at the first draw ' +
+      '(ANGLE builds the pipeline there), not in compileShader and linkProgram. Paper and fast share one shader ' +
+      '(the mode is a uniform).',
     '',
   );
   for (const size of r.settings.sizes) {
@@ -184,21 +206,29 @@ export function resultsMarkdown(
     for (const row of r.rows.filter((x) => x.size === size)) {
       const b = row.bounds ? (row.boundsApplies ? 'on' : 'on (unbounded: = off)') : 'off';
       out.push(
-        `| ${row.preset} | ${row.mode} | ${b} | ${f1(row.evalsPerPixelMean)} | ${row.evalsPerPixelP95} | ${row.evalsPerPixelMax} | ${f1(row.msPerFrame)} | ${f1(row.compileMs)} | ${f2(row.tsCompileMs)} (${f2(row.tsCompileCpuMs)}) | ${row.holes ?? '–'} | ${f3(row.meanAbsError)} |`,
+        `| ${row.preset} | ${row.mode} | ${b} | ${f1(row.evalsPerPixelMean)} | ${row.evalsPerPixelP95} | ` +
+          `${row.evalsPerPixelMax} | ${f1(row.msPerFrame)} | ${f1(row.compileMs)} | ${f2(row.tsCompileMs)} (` +
+          `${f2(row.tsCompileCpuMs)}) | ${row.holes ?? '–'} | ${f3(row.meanAbsError)} |`,
       );
     }
     out.push('');
   }
   out.push('## Scaling', '');
   out.push(
-    "Unions of 16, 64 and 256 shapes over the same area, in Morton order (packages/cli/src/bench/scenes.ts), bounds on, compiled baked (hundreds of shapes have more params than a fragment shader may have uniforms). Paper mode evaluates every child (one bounding sphere only); fast uses the compiler's culling (rounded boxes around groups of four, nearest first, lazy in the march and shadows), so its primitive evaluations per scene evaluation stay small.",
+    'Unions of 16, 64 and 256 shapes over the same area, in Morton order (packages/cli/src/bench/scenes.ts), ' +
+      'bounds on, compiled baked (hundreds of shapes have more params than a fragment shader may have uniforms). ' +
+      "Paper mode evaluates every child (one bounding sphere only); fast uses the compiler's culling (rounded " +
+      'boxes around groups of four, nearest first, lazy in the march and shadows), so its primitive evaluations ' +
+      'per scene evaluation stay small.',
     '',
   );
   out.push('| primitives | mode | size | evals/px mean | p95 | primitive evals/px | ms/frame | TS compile ms (CPU) |');
   out.push('|---|---|---|---|---|---|---|---|');
   for (const row of r.scaling)
     out.push(
-      `| ${row.primitives} | ${row.mode} | ${row.size} | ${f1(row.evalsPerPixelMean)} | ${row.evalsPerPixelP95} | ${f1(row.primitiveEvalsPerPixelMean)} | ${f1(row.msPerFrame)} | ${f2(row.tsCompileMs)} (${f2(row.tsCompileCpuMs)}) |`,
+      `| ${row.primitives} | ${row.mode} | ${row.size} | ${f1(row.evalsPerPixelMean)} | ${row.evalsPerPixelP95} ` +
+        `| ${f1(row.primitiveEvalsPerPixelMean)} | ${f1(row.msPerFrame)} | ${f2(row.tsCompileMs)} (` +
+        `${f2(row.tsCompileCpuMs)}) |`,
     );
   out.push('');
   const largest = Math.max(...r.scaling.map((x) => x.primitives));
@@ -207,23 +237,33 @@ export function resultsMarkdown(
   );
   if (paper && fast && paper.msPerFrame < fast.msPerFrame) {
     out.push(
-      `In this renderer paper's plain union draws the ${largest}-shape scene faster than fast's culling (${f1(paper.msPerFrame)} against ${f1(fast.msPerFrame)} ms) although it evaluates ${f1(paper.primitiveEvalsPerPixelMean / fast.primitiveEvalsPerPixelMean)}x the primitives: a software rasterizer runs a group of pixels in lock-step SIMD lanes and executes both sides of every branch with the lanes masked, so a skipped subtree costs as much as an evaluated one and the culling tests come on top. A GPU jumps over a branch that none of a warp's threads takes; the GPU table below has its times.`,
+      `In this renderer paper's plain union draws the ${largest}-shape scene faster than fast's culling (` +
+        `${f1(paper.msPerFrame)} against ${f1(fast.msPerFrame)} ms) although it evaluates ` +
+        `${f1(paper.primitiveEvalsPerPixelMean / fast.primitiveEvalsPerPixelMean)}x the primitives: a software ` +
+        `rasterizer runs a group of pixels in lock-step SIMD lanes and executes both sides of every branch with ` +
+        `the lanes masked, so a skipped subtree costs as much as an evaluated one and the culling tests come on ` +
+        `top. A GPU jumps over a branch that none of a warp's threads takes; the GPU table below has its times.`,
       '',
     );
   }
   out.push('## How the fast march saves work', '');
   out.push(
-    'Details in shaders/raymarch/README.md. Per shaded point the paper spends 6 evaluations on the normal, 5 on AO and a shadow march of small steps; fast mode:',
+    'Details in shaders/raymarch/README.md. Per shaded point the paper spends 6 evaluations on the normal, 5 on ' +
+      'AO and a shadow march of small steps; fast mode:',
     '',
   );
   out.push(
-    "- takes full safe steps away from the parts whose distance is only a bound (a sphere around them, `PackedUniforms.slowBound`), instead of the scene-wide 1 / Lipschitz factor or the paper's 0.7;",
+    '- takes full safe steps away from the parts whose distance is only a bound (a sphere around them, ' +
+      "`PackedUniforms.slowBound`), instead of the scene-wide 1 / Lipschitz factor or the paper's 0.7;",
   );
   out.push(
-    '- over-relaxes each step by 2 / (1 + slope) of the last two samples (Keinert et al. 2014 with Bálint and Valasek 2018), capped at 1.5, with the overlap fallback;',
+    '- over-relaxes each step by 2 / (1 + slope) of the last two samples (Keinert et al. 2014 with Bálint and ' +
+      'Valasek 2018), capped at 1.5, with the overlap fallback;',
   );
   out.push(
-    "- meets a ground plane (a plane child of the root union) by ray intersection and marches only the objects (`sdObjects`), so rays to open ground take no steps closing in on it; with a bound, rays that miss the objects' sphere take none at all;",
+    '- meets a ground plane (a plane child of the root union) by ray intersection and marches only the objects ' +
+      '(`sdObjects`), so rays to open ground take no steps closing in on it; with a bound, rays that miss the ' +
+      "objects' sphere take none at all;",
   );
   out.push("- takes the ground plane's own normal where a ray meets the split-off plane (no evaluations);");
   out.push(
@@ -233,14 +273,19 @@ export function resultsMarkdown(
     '- skips the shadow march where the surface faces away from the light (the shadow multiplies nothing there);',
   );
   out.push(
-    "- evaluates one point along the normal (AO's outermost sample) whose empty ball lets AO stop early when the Lipschitz bound shows the remaining samples cannot change it, starts the soft shadow where the ball can no longer prove k f / t >= 1, and starts reflected rays where they leave it;",
+    "- evaluates one point along the normal (AO's outermost sample) whose empty ball lets AO stop early when the " +
+      'Lipschitz bound shows the remaining samples cannot change it, starts the soft shadow where the ball can no ' +
+      'longer prove k f / t >= 1, and starts reflected rays where they leave it;',
   );
   out.push(
-    "- marches shadows with full safe steps and Aaltonen's closest-approach estimate, over-relaxed only where the two spheres prove the step cannot lower the penumbra.",
+    "- marches shadows with full safe steps and Aaltonen's closest-approach estimate, over-relaxed only where " +
+      'the two spheres prove the step cannot lower the penumbra.',
   );
   out.push('');
   out.push(
-    'The pixel-cone epsilon (Keinert et al. 2014) is implemented but off by default: it saves another ~25% of the evaluations but grows every silhouette by half a pixel, which raises the error against the reference ten-fold.',
+    'The pixel-cone epsilon (Keinert et al. 2014) is implemented but off by default: it saves another ~25% of ' +
+      'the evaluations but grows every silhouette by half a pixel, which raises the error against the reference ' +
+      'ten-fold.',
     '',
   );
   out.push('## Notes', '');
@@ -249,28 +294,39 @@ export function resultsMarkdown(
     smoothing.set(row.referenceSmoothing!, [...(smoothing.get(row.referenceSmoothing!) ?? []), row.preset]);
   if (smoothing.size > 1)
     out.push(
-      `- The reference stepped ${[...smoothing.entries()].map(([k, v]) => `${k} of the safe distance for ${v.join(', ')}`).join('; ')} (the run was resumed with a cheaper reference to finish in time).`,
+      `- The reference stepped ` +
+        `${[...smoothing.entries()].map(([k, v]) => `${k} of the safe distance for ${v.join(', ')}`).join('; ')} ` +
+        `(the run was resumed with a cheaper reference to finish in time).`,
     );
   out.push(
-    '- Every preset has a ground plane; its bounding sphere holds the objects, the plane being met by ray intersection. Paper mode marches the whole field with bounds off, as the paper does without its bounding volume. A preset whose objects are unbounded (infinite repetition) has `bounds on` rows that repeat the bounds-off measurement (marked).',
+    '- Every preset has a ground plane; its bounding sphere holds the objects, the plane being met by ray ' +
+      'intersection. Paper mode marches the whole field with bounds off, as the paper does without its bounding ' +
+      'volume. A preset whose objects are unbounded (infinite repetition) has `bounds on` rows that repeat the ' +
+      'bounds-off measurement (marked).',
   );
   if (r.settings.sizes.some((z) => z !== '500x400'))
     out.push(
-      '- Frame times above 500x400 in the browser are from one or two frames (a software frame takes seconds); the native GPU table below has real 1080p times.',
+      '- Frame times above 500x400 in the browser are from one or two frames (a software frame takes seconds); ' +
+        'the native GPU table below has real 1080p times.',
     );
   else
     out.push(
-      '- This browser run measured 500x400 only (a software 1920x1080 frame of the fractal presets takes minutes); the native GPU table below has 1920x1080 evaluations and times for every preset.',
+      '- This browser run measured 500x400 only (a software 1920x1080 frame of the fractal presets takes ' +
+        'minutes); the native GPU table below has 1920x1080 evaluations and times for every preset.',
     );
   const native = r.scaling.find((x) => (x as { source?: string }).source);
   if (native)
     out.push(
-      `- The scaling rows come from the ${(native as { source?: string }).source}: the browser's software renderer loses its WebGL context on the 256-shape shader (inlined at a dozen call sites). Same shaders and exact counts; p95 not measured there.`,
+      `- The scaling rows come from the ${(native as { source?: string }).source}: the browser's software ` +
+        `renderer loses its WebGL context on the 256-shape shader (inlined at a dozen call sites). Same shaders ` +
+        `and exact counts; p95 not measured there.`,
     );
 
   if (!native && r.scaling.length < 6)
     out.push(
-      '- Scaling rows missing above lost the WebGL context in the software renderer (the 256-shape shader is too large for it); the native GPU table has all three sizes, with primitive evaluations in the `-primitives` rows.',
+      '- Scaling rows missing above lost the WebGL context in the software renderer (the 256-shape shader is too ' +
+        'large for it); the native GPU table has all three sizes, with primitive evaluations in the `-primitives` ' +
+        'rows.',
     );
   out.push('');
   out.push('## Native GPU benchmark (bench/gpu)', '');
@@ -281,7 +337,15 @@ export function resultsMarkdown(
   if (cull.counts || cull.times) {
     out.push('## Culling styles (bench/gpu/cull)', '');
     out.push(
-      "The scaling scenes in fast mode with each culling style of `CULL_STYLES` (packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ships (groups of four children under rounded boxes, visited nearest first in a loop, and lazy: in the march and shadows a group far enough away counts as its box's distance); `nearest-exact` is the same without the lazy part, `nearest-spheres` bounds groups by spheres (and is not lazy); `nearest-leaves8` puts eight children in each lowest group; `fixed` tests each child in order with plain branches; `none` is the plain union. The exact styles draw the plain union's pixels, the lazy ones within one level of 255 in under 1% of them (tests/visual/marching.spec.ts). Evaluation counts are exact and renderer-independent; frame times mean something only on a GPU.",
+      'The scaling scenes in fast mode with each culling style of `CULL_STYLES` ' +
+        '(packages/cli/src/bench/gpuExport.ts; `sdfgraph bench --cull-styles`): `nearest` is what the compiler ' +
+        'ships (groups of four children under rounded boxes, visited nearest first in a loop, and lazy: in the ' +
+        "march and shadows a group far enough away counts as its box's distance); `nearest-exact` is the same " +
+        'without the lazy part, `nearest-spheres` bounds groups by spheres (and is not lazy); `nearest-leaves8` ' +
+        'puts eight children in each lowest group; `fixed` tests each child in order with plain branches; `none` ' +
+        "is the plain union. The exact styles draw the plain union's pixels, the lazy ones within one level of 255 " +
+        'in under 1% of them (tests/visual/marching.spec.ts). Evaluation counts are exact and ' +
+        'renderer-independent; frame times mean something only on a GPU.',
       '',
     );
     if (cull.counts) out.push(cullCountsTable(cull.counts), '');
@@ -330,13 +394,13 @@ export function cullCountsTable(md: string): string {
       f2(work(large) / work(small)),
     ];
   });
-  const intro = `Exact counts from ${md
+  const gpuName = md
     .split('\n')[0]
     .replace(/^GPU: /, '')
-    .replace(
-      /\. .*$/,
-      '',
-    )}, at ${/(\d+x\d+)/.exec(md)?.[1] ?? '?'}: scene evaluations, primitive evaluations and culling-bound distances (sphere or rounded box) per pixel, over every scene evaluation of the pixel.`;
+    .replace(/\. .*$/, '');
+  const intro =
+    `Exact counts from ${gpuName}, at ${/(\d+x\d+)/.exec(md)?.[1] ?? '?'}: scene evaluations, primitive evaluations ` +
+    'and culling-bound distances (sphere or rounded box) per pixel, over every scene evaluation of the pixel.';
   return [
     intro,
     '',

@@ -216,7 +216,9 @@ export async function benchPresets(h: Harness, scenes: readonly BenchScene[], s:
     const paper = rows.filter((r) => r.preset === scene.id && r.mode === 'paper' && !r.bounds);
     s.progress?.(rows);
     s.log(
-      `${scene.id}: evals/pixel paper ${paper.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')}, fast ${fast.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')} (${((Date.now() - t0) / 1000).toFixed(0)} s)`,
+      `${scene.id}: evals/pixel paper ${paper.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')}, fast ` +
+        `${fast.map((r) => r.evalsPerPixelMean.toFixed(1)).join(' / ')} (${((Date.now() - t0) / 1000).toFixed(0)} ` +
+        `s)`,
     );
   }
   return rows;
@@ -283,7 +285,8 @@ export async function benchScaling(
         tsCompileCpuMs: ts.cpuMs,
       });
       s.log(
-        `scaling ${primitives} ${mode}: ${evals.mean.toFixed(1)} evaluations, ${prims.mean.toFixed(1)} primitive evaluations per pixel, ${timing.medianMs.toFixed(1)} ms`,
+        `scaling ${primitives} ${mode}: ${evals.mean.toFixed(1)} evaluations, ${prims.mean.toFixed(1)} primitive ` +
+          `evaluations per pixel, ${timing.medianMs.toFixed(1)} ms`,
       );
     }
   }

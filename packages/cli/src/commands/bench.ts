@@ -43,7 +43,8 @@ export function registerBench(program: Command, setCode: (code: number) => void)
     .option('--counts', 'with --cull-styles: also the builds that count evaluations, primitives and culling spheres')
     .option(
       '--only <section>',
-      'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and hand-written shaders), mesh (mesh export at resolution 256, CPU path)',
+      'run one section alone and replace only its part of RESULTS.md: reference (editor, shadertoy export and ' +
+        'hand-written shaders), mesh (mesh export at resolution 256, CPU path)',
     )
     .option(
       '--rounds <n>',

@@ -190,7 +190,12 @@ export async function benchCommand(opts: BenchCommandOptions): Promise<number> {
     writeFileSync(join(out, 'RESULTS.md'), markdown);
     for (const z of results.summary.sizes)
       log(
-        `${z.size}, bounds ${z.bounds ? 'on' : 'off'}: fast/paper evaluations ${z.evalsRatio.toFixed(3)} (paper ${z.paperEvalsMean.toFixed(1)}, fast ${z.fastEvalsMean.toFixed(1)})${z.paperHoles === null ? '' : `, holes ${z.paperHoles}/${z.fastHoles}, error ${z.paperMeanAbsError?.toFixed(3)}/${z.fastMeanAbsError?.toFixed(3)}`}`,
+        `${z.size}, bounds ${z.bounds ? 'on' : 'off'}: fast/paper evaluations ${z.evalsRatio.toFixed(3)} (paper ` +
+          `${z.paperEvalsMean.toFixed(1)}, fast ${z.fastEvalsMean.toFixed(1)})` +
+          (z.paperHoles === null
+            ? ''
+            : `, holes ${z.paperHoles}/${z.fastHoles}, ` +
+              `error ${z.paperMeanAbsError?.toFixed(3)}/${z.fastMeanAbsError?.toFixed(3)}`),
       );
     log(`wrote ${join(out, 'results.json')} and ${join(out, 'RESULTS.md')}`);
     return 0;

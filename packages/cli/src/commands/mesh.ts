@@ -126,7 +126,8 @@ export async function meshCommand(file: string, opts: MeshCommandOptions): Promi
           `vertices: ${stats.vertices}`,
           `closed: ${stats.closed ? 'yes' : 'no'}`,
           `time: ${stats.seconds.toFixed(2)} s`,
-          `resolution: ${req.options.resolution ?? DEFAULT_RESOLUTION} cells along the longest side of ${stats.bounds.min.map(fmt).join(',')}:${stats.bounds.max.map(fmt).join(',')}`,
+          `resolution: ${req.options.resolution ?? DEFAULT_RESOLUTION} cells along the longest side of ` +
+            `${stats.bounds.min.map(fmt).join(',')}:${stats.bounds.max.map(fmt).join(',')}`,
         ].join('\n') + '\n',
       );
       return 0;

@@ -212,9 +212,11 @@ describe('assembleShader', () => {
       if (i < 1 || i > 3) expect(toy[i], `line ${i + 1}`).toBe(line);
     });
     const params = r.packUniforms(doc, 0).params;
-    expect(toy[1]).toBe(
-      `const vec4 sg_P[${r.paramVec4Count}] = vec4[${r.paramVec4Count}](${Array.from({ length: r.paramVec4Count }, (_, i) => `vec4(${Array.from(params.subarray(4 * i, 4 * i + 4), glslFloat).join(', ')})`).join(', ')});`,
+    const vec4s = Array.from(
+      { length: r.paramVec4Count },
+      (_, i) => `vec4(${Array.from(params.subarray(4 * i, 4 * i + 4), glslFloat).join(', ')})`,
     );
+    expect(toy[1]).toBe(`const vec4 sg_P[${r.paramVec4Count}] = vec4[${r.paramVec4Count}](${vec4s.join(', ')});`);
     expect(toy[2]).toMatch(
       new RegExp(`^const vec4 sg_B\\[${r.boundVec4Count}\\] = vec4\\[${r.boundVec4Count}\\]\\(vec4\\(`),
     );

@@ -100,7 +100,11 @@ export function drawWithinLimit(
   const { frameMs, probeScale } = predictFullFrameMs(r, width, height, limitMs);
   const left = limitMs - (performance.now() - t0);
   if (frameMs * samples > 2 * left) {
-    return `this render would take about ${duration(frameMs * samples)} (${samples} frame${samples === 1 ? '' : 's'} of about ${duration(frameMs)}, timed on frames at 1/${Math.round(1 / probeScale)} of the width and height), and ${duration(left)} of its time limit are left`;
+    return (
+      `this render would take about ${duration(frameMs * samples)} (${samples} frame${samples === 1 ? '' : 's'} of ` +
+      `about ${duration(frameMs)}, timed on frames at 1/${Math.round(1 / probeScale)} of the width and height), ` +
+      `and ${duration(left)} of its time limit are left`
+    );
   }
   for (let i = 0; i < samples; i++) {
     r.render();

@@ -65,7 +65,9 @@ describe('combinator catalog', () => {
           ? '#version 100\nprecision highp float;\n'
           : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
       const out = version === '100' ? 'gl_FragColor' : 'o';
-      const src = `${head}uniform float da;\nuniform float db;\n${uniforms.join('\n')}\n${lib}\nvoid main() {\n  float s = 0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`;
+      const src =
+        `${head}uniform float da;\nuniform float db;\n${uniforms.join('\n')}\n${lib}\nvoid main() {\n  float s = ` +
+        `0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`;
       expect(glslangErrors(src)).toBeNull();
     });
   }

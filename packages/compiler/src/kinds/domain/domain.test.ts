@@ -111,7 +111,9 @@ describe('domain catalog', () => {
           ? '#version 100\nprecision highp float;\n'
           : '#version 300 es\nprecision highp float;\nout vec4 o;\n';
       const out = version === '100' ? 'gl_FragColor' : 'o';
-      const src = `${head}${uniforms.join('\n')}\n${lib}\nvoid main() {\n  vec3 p = vec3(0.1, 0.2, 0.3);\n  float s = 0.0;\n${body.join('\n')}\n  ${out} = vec4(s);\n}\n`;
+      const src =
+        `${head}${uniforms.join('\n')}\n${lib}\nvoid main() {\n  vec3 p = vec3(0.1, 0.2, 0.3);\n  float s = 0.0;\n` +
+        `${body.join('\n')}\n  ${out} = vec4(s);\n}\n`;
       expect(glslangErrors(src)).toBeNull();
     });
   }

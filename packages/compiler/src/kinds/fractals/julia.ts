@@ -27,7 +27,11 @@ export const julia = primitive({
   id: 'fractal.julia',
   title: 'Quaternion Julia',
   category: 'fractals',
-  doc: 'The quaternion Julia set of z^2 + (c, cw) on the slice w = 0, as the surface |z| = R after N iterations (R its escape radius): a sphere at 0 iterations, tightening onto the set as N grows. Connected when c.x + |(c.y, c.z, cw)| i is in the Mandelbrot set. DE 0.5 |z| log(|z| / R^(2^(n-N))) / |dz|; negative inside. An estimate; the Lipschitz factor 1.1 is an empirical bound.',
+  doc:
+    'The quaternion Julia set of z^2 + (c, cw) on the slice w = 0, as the surface |z| = R after N iterations (R ' +
+    'its escape radius): a sphere at 0 iterations, tightening onto the set as N grows. Connected when c.x + |(c.y, ' +
+    'c.z, cw)| i is in the Mandelbrot set. DE 0.5 |z| log(|z| / R^(2^(n-N))) / |dz|; negative inside. An estimate; ' +
+    'the Lipschitz factor 1.1 is an empirical bound.',
   source:
     'Quilez, "3D Julia sets" (iquilezles.org/articles/juliasets3d); Crane, "Ray Tracing Quaternion Julia Sets on the GPU" (2004)',
   params: [

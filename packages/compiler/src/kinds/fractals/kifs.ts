@@ -64,9 +64,12 @@ export const kifs = primitive({
   id: 'fractal.kifs',
   title: 'KIFS',
   category: 'fractals',
-  doc: "A kaleidoscopic IFS: fold, rotate, scale about the offset, each iteration; the base shape is the fold's polyhedron (box, tetrahedron, octahedron). A bound, Lipschitz 1.",
+  doc:
+    "A kaleidoscopic IFS: fold, rotate, scale about the offset, each iteration; the base shape is the fold's " +
+    'polyhedron (box, tetrahedron, octahedron). A bound, Lipschitz 1.',
   source:
-    'Knighty, "Kaleidoscopic (escape time) IFS" (fractalforums.com, 2010); Hvidtfeldt Christensen (Syntopia), "Distance Estimated 3D Fractals (III): Folding Space" (2011)',
+    'Knighty, "Kaleidoscopic (escape time) IFS" (fractalforums.com, 2010); Hvidtfeldt Christensen (Syntopia), ' +
+    '"Distance Estimated 3D Fractals (III): Folding Space" (2011)',
   params: [
     { name: 'fold', type: 'enum', options: KIFS_FOLDS, default: 'menger', doc: 'Symmetry folded in every iteration' },
     { name: 'scale', type: 'float', default: 3, min: 1, max: 4, step: 0.01 },

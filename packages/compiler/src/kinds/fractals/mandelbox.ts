@@ -19,7 +19,9 @@ export const mandelbox = primitive({
   id: 'fractal.mandelbox',
   title: 'Mandelbox',
   category: 'fractals',
-  doc: "Lowe's Mandelbox (box fold, sphere fold, scale), clipped to its cube; |scale| <= 1 is no fractal (orbits mostly stay bounded, so the clip cube shows). An estimate; the Lipschitz factor 1.25 is an empirical bound.",
+  doc:
+    "Lowe's Mandelbox (box fold, sphere fold, scale), clipped to its cube; |scale| <= 1 is no fractal (orbits " +
+    'mostly stay bounded, so the clip cube shows). An estimate; the Lipschitz factor 1.25 is an empirical bound.',
   source: 'Lowe, "Mandelbox" (fractalforums.com, 2010); DE offset after Rrrola (fractalforums.com, 2010)',
   params: [
     {

@@ -13,7 +13,9 @@ export const mandelbulb = primitive({
   id: 'fractal.mandelbulb',
   title: 'Mandelbulb',
   category: 'fractals',
-  doc: 'The Mandelbulb z -> z^power + p in spherical coordinates, DE 0.5 log(r) r / dr; negative inside. An estimate; the Lipschitz factor 1.25 is an empirical bound.',
+  doc:
+    'The Mandelbulb z -> z^power + p in spherical coordinates, DE 0.5 log(r) r / dr; negative inside. An estimate; ' +
+    'the Lipschitz factor 1.25 is an empirical bound.',
   source: 'Quilez, "Mandelbulb" (iquilezles.org/articles/mandelbulb), after White and Nylander (2009)',
   params: [
     { name: 'power', type: 'float', default: 8, min: 2, max: 16, step: 0.1 },

@@ -37,7 +37,9 @@ export const torusKnot = primitive({
   id: 'fractal.torusKnot',
   title: 'Torus Knot',
   category: 'fractals',
-  doc: "A tube around the (p,q) torus knot (the paper's fourth scene) with an optional sine displacement. A bound; Lipschitz about 1.15 plus amplitude * frequency.",
+  doc:
+    "A tube around the (p,q) torus knot (the paper's fourth scene) with an optional sine displacement. A bound; " +
+    'Lipschitz about 1.15 plus amplitude * frequency.',
   source:
     'sdfgraph (crossing construction, see torusKnot.ts); displacement after Quilez, "Distance functions" (iquilezles.org/articles/distfunctions)',
   params: [
