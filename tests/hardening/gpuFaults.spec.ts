@@ -29,7 +29,9 @@ test('context lost mid-edit: the view says it is paused, edits made meanwhile ar
   await expect(paused).toContainText('3D view paused');
   await expect(paused).toContainText('nothing is lost');
 
-  // Edits while the context is gone: a param (uniform upload) and a structural change (recompile).
+  // Edits while the context is gone: a param (uniform upload) and a structural change (recompile). The first view
+  // frames the output and the nodes near it, so the whole graph is brought into view before clicking nodes.
+  await page.getByRole('button', { name: 'Frame all' }).click();
   await page.getByTestId('node-sphere2').click();
   const radius = page.getByRole('textbox', { name: 'radius value' });
   await radius.fill('0.4');

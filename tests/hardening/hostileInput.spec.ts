@@ -111,6 +111,7 @@ test('hostile names and labels from an opened file, a dropped file and a share l
     target.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
   }, text);
   await expect.poll(async () => ((await currentDoc(page)) as Doc).name).toBe(NAME);
+  await page.getByRole('button', { name: 'Frame all' }).click();
   await expectInert(page, doc, dialogs);
 
   // 3. A share link, opened in a new tab.
@@ -118,6 +119,7 @@ test('hostile names and labels from an opened file, a dropped file and a share l
   const dialogs2 = await watch(page2);
   await openEditor(page2, `/${encodeShareHash(doc as never)}`);
   expect(((await currentDoc(page2)) as Doc).name).toBe(NAME);
+  await page2.getByRole('button', { name: 'Frame all' }).click();
   await expectInert(page2, doc, dialogs2);
   await page2.close();
 });
