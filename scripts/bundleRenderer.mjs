@@ -6,13 +6,10 @@ import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 
-/** Builds the harness bundle; returns the output path. */
-export async function bundleHarness({
-  outfile = join(root, 'packages/renderer/dist/harness.js'),
-  minify = false,
-} = {}) {
+/** Bundles one browser entry point into a self-contained IIFE (what a page loaded by file or by Playwright needs). */
+async function bundlePage(entry, outfile, minify) {
   await build({
-    entryPoints: [join(root, 'packages/renderer/src/headless/harness.ts')],
+    entryPoints: [join(root, entry)],
     outfile,
     bundle: true,
     format: 'iife',
@@ -27,22 +24,14 @@ export async function bundleHarness({
   return outfile;
 }
 
+/** Builds the harness bundle; returns the output path. */
+export function bundleHarness({ outfile = join(root, 'packages/renderer/dist/harness.js'), minify = false } = {}) {
+  return bundlePage('packages/renderer/src/headless/harness.ts', outfile, minify);
+}
+
 /** Builds the GPU mesh page (packages/cli/src/gpuMesh/page.ts) into packages/cli/dist/meshPage.js; returns the path. */
-export async function bundleMeshPage({ outfile = join(root, 'packages/cli/dist/meshPage.js'), minify = false } = {}) {
-  await build({
-    entryPoints: [join(root, 'packages/cli/src/gpuMesh/page.ts')],
-    outfile,
-    bundle: true,
-    format: 'iife',
-    platform: 'browser',
-    target: 'es2022',
-    conditions: ['source'],
-    sourcemap: false,
-    minify,
-    legalComments: 'none',
-    logLevel: 'warning',
-  });
-  return outfile;
+export function bundleMeshPage({ outfile = join(root, 'packages/cli/dist/meshPage.js'), minify = false } = {}) {
+  return bundlePage('packages/cli/src/gpuMesh/page.ts', outfile, minify);
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
