@@ -10,3 +10,4 @@ export { topoSort } from './topoSort.js';
 export * from './ops.js';
 export { formatPath } from './path.js';
 export { checkEdit } from './editCheck.js';
+export * from './definitions/index.js';

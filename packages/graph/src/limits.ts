@@ -14,6 +14,14 @@ export const LIMITS = {
   diagnostics: 200,
   /** Largest magnitude accepted for any number in a document. */
   maxAbsNumber: 1e6,
+  /** Most user definitions in one document; their graphs' nodes and edges count toward `nodes` and `edges`. */
+  definitions: 200,
+  /** Longest definition id: the instance kind `def.<id>` must fit `kindLength`. */
+  definitionIdLength: 60,
+  /** Most characters of GLSL code in one definition. */
+  glslCodeLength: 20000,
+  /** Largest declared Lipschitz bound of GLSL code (the ray marcher divides its step by it). */
+  maxLipschitz: 1000,
 } as const;
 
 /**

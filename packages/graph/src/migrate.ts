@@ -1,16 +1,14 @@
+import { migrateV1 } from './migrations/v1.js';
 import type { Diagnostic } from './types.js';
 
-/** The format version this build writes. */
-export const CURRENT_VERSION = 1;
+/** The format version this build writes (2 added definitions, lights, materials and animation). */
+export const CURRENT_VERSION = 2;
 
 /** A pure function that turns a document of version N into one of version N+1. */
 export type Migration = (doc: Record<string, unknown>) => Record<string, unknown>;
 
-/**
- * Migrations indexed by the version they upgrade *from*: `MIGRATIONS[1]` turns v1 into v2.
- * Version 1 is the first released format, so the list is empty; the mechanism is tested with synthetic steps.
- */
-export const MIGRATIONS: Readonly<Record<number, Migration>> = {};
+/** Migrations indexed by the version they upgrade *from*: `MIGRATIONS[1]` turns v1 into v2. */
+export const MIGRATIONS: Readonly<Record<number, Migration>> = { 1: migrateV1 };
 
 /**
  * Brings a parsed document up to `target`, one version at a time.

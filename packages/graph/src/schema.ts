@@ -1,6 +1,7 @@
 import { z } from 'zod';
 import { LIMITS } from './limits.js';
 import { renderSettingsSchema } from './renderSettings.js';
+import { animationSchema } from './animation.js';
 
 /**
  * The structural schema of a scene document (zod). It checks shapes, types, finiteness and sizes;
@@ -80,10 +81,88 @@ export const cameraSchema = z.strictObject({
   fov: finite.refine((n) => n >= 10 && n <= 120, { message: 'must be between 10 and 120 degrees' }).optional(),
 });
 
+// ---- Definitions (version 2) --------------------------------------------------------------------
+// Cross-field rules (ranges hold their default, names unique, exactly one body is checked here; the
+// graph's contents, instance params and cycles) are checked by validateGraph, with messages per field.
+
+/** Definition ids become kinds `def.<id>` and, in the compiler, parts of GLSL names: no "-" here. */
+const DEFINITION_ID = /^[A-Za-z][A-Za-z0-9_]*$/;
+const definitionId = z
+  .string({ error: (iss) => (iss.input === undefined ? 'is missing' : 'must be a string') })
+  .max(LIMITS.definitionIdLength, `must be at most ${LIMITS.definitionIdLength} characters`)
+  .regex(DEFINITION_ID, 'must start with a letter and hold only letters, digits and "_"');
+
+const definitionParamSchema = z.discriminatedUnion(
+  'type',
+  [
+    z.strictObject({
+      name,
+      type: z.literal('float'),
+      default: finite,
+      min: finite.optional(),
+      max: finite.optional(),
+      doc: z.string().max(LIMITS.labelLength).optional(),
+    }),
+    z.strictObject({
+      name,
+      type: z.literal('vec3'),
+      default: vec3,
+      min: finite.optional(),
+      max: finite.optional(),
+      doc: z.string().max(LIMITS.labelLength).optional(),
+    }),
+    z.strictObject({
+      name,
+      type: z.literal('color'),
+      default: vec3,
+      doc: z.string().max(LIMITS.labelLength).optional(),
+    }),
+  ],
+  { error: 'must have a "type" of "float", "vec3" or "color"' },
+);
+
+export const glslBodySchema = z.strictObject({
+  code: z.string().max(LIMITS.glslCodeLength, `must be at most ${LIMITS.glslCodeLength} characters`),
+  lipschitz: finite
+    .refine((n) => n > 0 && n <= LIMITS.maxLipschitz, {
+      message: `must be greater than 0 and at most ${LIMITS.maxLipschitz}`,
+    })
+    .optional(),
+  bound: z
+    .strictObject({ center: vec3, radius: finite.refine((n) => n > 0, { message: 'must be greater than 0' }) })
+    .optional(),
+});
+
 const nodeList = <T extends z.ZodType>(item: T) =>
   z.array(item).max(LIMITS.nodes, `may hold at most ${LIMITS.nodes} nodes`);
 const edgeList = <T extends z.ZodType>(item: T) =>
   z.array(item).max(LIMITS.edges, `may hold at most ${LIMITS.edges} edges`);
+
+/** A definition whose graph holds `node` and `edge` elements (the full schema, or unchecked ones for the shell). */
+const definitionSchemaOf = <N extends z.ZodType, E extends z.ZodType>(node: N, edge: E) =>
+  z
+    .strictObject({
+      id: definitionId,
+      name: z
+        .string()
+        .min(1, 'must not be empty')
+        .max(LIMITS.nameLength, `must be at most ${LIMITS.nameLength} characters`),
+      doc: z.string().max(LIMITS.labelLength, `must be at most ${LIMITS.labelLength} characters`).optional(),
+      params: z
+        .array(definitionParamSchema)
+        .max(LIMITS.paramsPerNode, `may hold at most ${LIMITS.paramsPerNode} params`),
+      shapes: z.array(name).max(LIMITS.paramsPerNode, `may hold at most ${LIMITS.paramsPerNode} shapes`),
+      graph: z.strictObject({ nodes: nodeList(node), edges: edgeList(edge), output: identifier }).optional(),
+      glsl: glslBodySchema.optional(),
+    })
+    .refine((d) => (d.graph === undefined) !== (d.glsl === undefined), {
+      message: 'must have exactly one of "graph" or "glsl"',
+    });
+
+const definitionList = <T extends z.ZodType>(item: T) =>
+  z.array(item).max(LIMITS.definitions, `may hold at most ${LIMITS.definitions} definitions`);
+
+export const definitionSchema = definitionSchemaOf(nodeSchema, edgeSchema);
 
 export const documentSchema = z.strictObject({
   format: z.literal('sdfgraph', { error: 'must be "sdfgraph"' }),
@@ -94,6 +173,8 @@ export const documentSchema = z.strictObject({
   output: identifier,
   camera: cameraSchema.optional(),
   render: renderSettingsSchema.optional(),
+  definitions: definitionList(definitionSchema).optional(),
+  animation: animationSchema.optional(),
 });
 
 /**
@@ -103,6 +184,7 @@ export const documentSchema = z.strictObject({
 export const documentShellSchema = documentSchema.extend({
   nodes: nodeList(z.unknown()),
   edges: edgeList(z.unknown()),
+  definitions: definitionList(definitionSchema).optional(),
 });
 
 /** The JSON Schema (draft 2020-12) of the document, generated from the zod schema. */

@@ -41,6 +41,12 @@ export interface KindSignature {
   /** The single output port `out`; `null` for the scene output node. */
   output: PortType | null;
   params: readonly ParamSpec[];
+  /**
+   * For kinds whose output type depends on a node's enum param (a definition's `def.param` node outputs the
+   * type of the param it names): the param, and the output type for each of its options. Read it through
+   * `nodeOutputType`.
+   */
+  outputFrom?: { param: string; types: Readonly<Record<string, PortType>> };
 }
 
 /** Looks kinds up by id. */
@@ -69,6 +75,15 @@ export function defaultParams(sig: KindSignature): Record<string, ParamValue> {
   const params: Record<string, ParamValue> = {};
   for (const p of sig.params) params[p.name] = Array.isArray(p.default) ? ([...p.default] as Vec3) : p.default;
   return params;
+}
+
+/** The type of a node's `out` port: the kind's output, or for `outputFrom` kinds the type its param picks. */
+export function nodeOutputType(sig: KindSignature, params: Readonly<Record<string, ParamValue>>): PortType | null {
+  if (!sig.outputFrom) return sig.output;
+  const choice = params[sig.outputFrom.param];
+  return typeof choice === 'string' && Object.hasOwn(sig.outputFrom.types, choice)
+    ? sig.outputFrom.types[choice]
+    : sig.output;
 }
 
 /** The output port name every kind uses. */

@@ -1,3 +1,6 @@
+import type { Animation } from './animation.js';
+import type { Definition } from './definitions/types.js';
+
 /**
  * The sdfgraph scene document: a flat list of nodes and edges plus an output node.
  * These types are the contract between the format, the compiler and the editor.
@@ -55,6 +58,10 @@ export interface SceneDocument {
   output: string;
   camera?: CameraSettings;
   render?: RenderSettings;
+  /** User definitions (version 2): subgraphs and GLSL functions used by `def.<id>` instance nodes. */
+  definitions?: Definition[];
+  /** Keyframed tracks on params and the camera (version 2); `applyAnimation` samples them. */
+  animation?: Animation;
 }
 
 /** One problem found in a document, with where it is and a sentence a user understands. */

@@ -130,9 +130,9 @@ describe('validateGraph', () => {
 });
 
 describe('parseDocument', () => {
-  it('round-trips through serializeDocument', () => {
+  it('round-trips through serializeDocument, which writes the current version (2)', () => {
     const r = parseDocument(serializeDocument(base()), catalog);
-    expect(r.ok && r.value).toEqual(base());
+    expect(r.ok && r.value).toEqual({ ...base(), version: 2 });
   });
 
   it('explains broken files', () => {

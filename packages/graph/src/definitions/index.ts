@@ -1,0 +1,8 @@
+export * from './types.js';
+export {
+  CUSTOM_CATEGORY,
+  definitionCatalog,
+  definitionParamSpec,
+  definitionSignature,
+  documentCatalog,
+} from './catalog.js';
