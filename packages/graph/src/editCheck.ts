@@ -15,7 +15,9 @@ import { validateGraph } from './validate.js';
  * // [{ path: 'render.maxDistance', message: 'render.maxDistance must be between -1000000 and 1000000.', ... }]
  */
 export function checkEdit(doc: SceneDocument, catalog: Catalog, touched: readonly string[] = []): Diagnostic[] {
-  const wanted = new Set([doc.output, ...touched]);
+  // Nodes that tracks animate stay in, so the animation's checks see its targets.
+  const animated = (doc.animation?.tracks ?? []).flatMap((t) => ('node' in t.target ? [t.target.node] : []));
+  const wanted = new Set([doc.output, ...touched, ...animated]);
   const index: number[] = [];
   const nodes = doc.nodes.filter((n, i) => wanted.has(n.id) && index.push(i) > 0);
   const r = validateGraph({ ...doc, nodes, edges: [] }, catalog);

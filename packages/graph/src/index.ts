@@ -10,4 +10,7 @@ export { topoSort } from './topoSort.js';
 export * from './ops.js';
 export { formatPath } from './path.js';
 export { checkEdit } from './editCheck.js';
+export * from './animation.js';
+export { MAX_LIGHTS, lightSchema, lightsSchema, newLight, type Light } from './lights.js';
+export { checkAnimation, isAnimatable } from './animationCheck.js';
 export * from './definitions/index.js';

@@ -1,3 +1,4 @@
+import { checkAnimation } from './animationCheck.js';
 import { LIMITS } from './limits.js';
 import { documentShellSchema, edgeSchema, nodeSchema, plainEdge, plainNode } from './schema.js';
 import { formatPath } from './path.js';
@@ -54,7 +55,7 @@ export function validateGraph(input: unknown, catalog: Catalog): Result<SceneDoc
   } catch (e) {
     return unreadable(e);
   }
-  const errors = checkSemantics(doc, catalog);
+  const errors = [...checkSemantics(doc, catalog), ...checkAnimation(doc, catalog)];
   return errors.length > 0 ? { ok: false, errors } : { ok: true, value: doc, warnings: [] };
 }
 
