@@ -140,7 +140,7 @@ function targetRule(
       error(
         'not-animatable',
         `${path}.target.param`,
-        `Track animates ${what}, a ${spec.type} param; only float, vec3 and colour params can be animated.`,
+        `Track animates ${what}, ${/^[aeiou]/.test(spec.type) ? 'an' : 'a'} ${spec.type} param; only float, vec3 and colour params can be animated.`,
         node.id,
       ),
     );
