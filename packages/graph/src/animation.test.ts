@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
+  animationFrame,
   animationTime,
   applyAnimation,
   sampleTrack,
@@ -179,5 +180,19 @@ describe('applyAnimation', () => {
     const at = applyAnimation(d, 1);
     expect(at.nodes.map((n) => n.id)).toEqual(['ball', 'box', 'out']);
     expect(at.nodes[1].params).toEqual({ size: [1, 1, 1] });
+  });
+});
+
+describe('animationFrame', () => {
+  const base: SceneDocument = {
+    format: 'sdfgraph',
+    version: 2,
+    nodes: [{ id: 'out', kind: 'scene.output', params: {}, position: { x: 0, y: 0 } }],
+    edges: [],
+    output: 'out',
+  };
+  it('gives Time nodes the looped time with an animation, the time itself without', () => {
+    expect(animationFrame(base, 7.5).time).toBe(7.5);
+    expect(animationFrame({ ...base, animation: { duration: 2, tracks: [] } }, 7.5).time).toBeCloseTo(1.5, 12);
   });
 });

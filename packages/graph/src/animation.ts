@@ -209,3 +209,15 @@ export function sameTarget(a: AnimationTarget, b: AnimationTarget): boolean {
   if ('camera' in a) return 'camera' in b && a.camera === b.camera;
   return 'node' in b && a.node === b.node && a.param === b.param;
 }
+
+/**
+ * What to render at timeline time `t`: the animated document and the time its Time nodes read (the
+ * animation's time, loop applied, so Time nodes repeat with the loop; `t` itself without an animation).
+ * The CLI's `--time`, the editor and video export all render through it.
+ *
+ * @example
+ * const frame = animationFrame(doc, 2.5); // compile frame.doc; pack its uniforms at frame.time
+ */
+export function animationFrame(doc: SceneDocument, t: number): { doc: SceneDocument; time: number } {
+  return { doc: applyAnimation(doc, t), time: doc.animation ? animationTime(doc.animation, t) : t };
+}

@@ -13,4 +13,5 @@ export { checkEdit } from './editCheck.js';
 export * from './animation.js';
 export { MAX_LIGHTS, lightSchema, lightsSchema, newLight, type Light } from './lights.js';
 export { checkAnimation, isAnimatable } from './animationCheck.js';
+export * from './animationOps.js';
 export * from './definitions/index.js';

@@ -119,3 +119,28 @@ describe('graph operations', () => {
     expect(doc).toEqual(empty());
   });
 });
+
+describe('removeNodes and animation', () => {
+  it('drops the tracks of removed nodes and keeps the others', () => {
+    const doc: SceneDocument = {
+      format: 'sdfgraph',
+      version: 2,
+      nodes: [
+        { id: 's', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } },
+        { id: 'out', kind: 'scene.output', params: {}, position: { x: 0, y: 0 } },
+      ],
+      edges: [{ from: { node: 's', port: 'out' }, to: { node: 'out', port: 'shape' } }],
+      output: 'out',
+      camera: { eye: [0, 0, 5], target: [0, 0, 0] },
+      animation: {
+        duration: 2,
+        tracks: [
+          { target: { node: 's', param: 'radius' }, keys: [{ t: 0, value: 1 }] },
+          { target: { camera: 'fov' }, keys: [{ t: 0, value: 40 }] },
+        ],
+      },
+    };
+    const r = removeNodes(doc, ['s']);
+    expect(r.ok && r.doc.animation?.tracks.map((t) => t.target)).toEqual([{ camera: 'fov' }]);
+  });
+});

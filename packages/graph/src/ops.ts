@@ -1,3 +1,4 @@
+import { dropNodeTracks } from './animationOps.js';
 import { LIMITS } from './limits.js';
 import { defaultParams, inputPorts, OUTPUT_PORT, type Catalog } from './signature.js';
 import { topoSort } from './topoSort.js';
@@ -40,7 +41,7 @@ export function addNode(
   return { ok: true, doc: { ...doc, nodes: [...doc.nodes, node] } };
 }
 
-/** Removes nodes and every edge touching them. The output node cannot be removed. */
+/** Removes nodes, every edge touching them and their animation tracks. The output node cannot be removed. */
 export function removeNodes(doc: SceneDocument, ids: readonly string[]): OpResult {
   const gone = new Set(ids.filter((id) => id !== doc.output));
   return {
@@ -49,6 +50,7 @@ export function removeNodes(doc: SceneDocument, ids: readonly string[]): OpResul
       ...doc,
       nodes: doc.nodes.filter((n) => !gone.has(n.id)),
       edges: doc.edges.filter((e) => !gone.has(e.from.node) && !gone.has(e.to.node)),
+      ...(doc.animation ? { animation: dropNodeTracks(doc.animation, gone) } : {}),
     },
   };
 }
