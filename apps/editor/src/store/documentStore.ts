@@ -24,6 +24,7 @@ import {
 import { edgeKey } from './edgeKey';
 import { insertFragment, type Fragment } from './fragment';
 import { sizeProblem } from './savedText';
+import { prunePath, scopeCatalog, viewOf, writeBack } from './scope';
 
 /** What undo/redo tracks: the document only (selection changes are never history entries). */
 export interface TrackedState {
@@ -36,6 +37,17 @@ export interface DocumentState extends TrackedState {
   selection: string[];
   /** Selected edges, by `edgeKey`. */
   selectedEdges: string[];
+  /** The definitions open on the canvas, outermost first ([] = the scene's own graph). Not undo history. */
+  path: string[];
+  /**
+   * The graph the canvas shows and the graph edits below change: `doc` itself at the top, else the open
+   * definition's graph as a document (see scope.ts). Selection ids are ids in this graph.
+   */
+  graph: SceneDocument;
+  /** Opens definition `id` (an instance's kind) inside the current graph; clears the selection. */
+  openDefinition(id: string): void;
+  /** Goes back up to `depth` open definitions (0 = the scene). */
+  closeDefinition(depth: number): void;
 
   /** Adds a node of `kind` and selects it; returns its id, or the refusal reason. */
   addNode(kind: string, position: { x: number; y: number }): { id: string } | { reason: string };
@@ -102,6 +114,24 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
     store.setState({ doc });
     return null;
   };
+  /** As `accept`, for `graph`: an edited copy of the open graph (the scene's, or a definition's). */
+  const acceptGraph = (graph: SceneDocument, touched: readonly string[]): string | null => {
+    const { root, inside } = put(graph);
+    // Definitions are checked whole (validateGraph checks them for any document that has them).
+    return accept(root, inside ? [] : touched);
+  };
+  /** The catalog of the graph being edited (instance kinds, and a definition's inner kinds). */
+  const kinds = () => scopeCatalog(catalog, store.getState().doc, store.getState().path);
+  /** The scene with `graph` (an edited copy of the open graph) in its place. */
+  const put = (graph: SceneDocument) => {
+    const { doc, path } = store.getState();
+    return { root: writeBack(doc, path, graph), inside: path.length > 0 };
+  };
+  /** The state after an edit of the open graph: the scene written back, and the open graph's new view. */
+  const edited = (graph: SceneDocument) => {
+    const doc = put(graph).root;
+    return { doc, graph: viewOf(doc, store.getState().path) };
+  };
 
   const store = createStore<DocumentState>()(
     temporal(
@@ -109,64 +139,67 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         doc: initial,
         selection: [],
         selectedEdges: [],
+        path: [],
+        graph: initial,
 
         addNode(kind, position) {
-          const r = addNode(get().doc, catalog, kind, position);
+          const r = addNode(get().graph, kinds(), kind, position);
           if (!r.ok) return { reason: r.reason };
           if (r.doc.nodes.length > LIMITS.nodes)
             return { reason: `A scene holds at most ${LIMITS.nodes.toLocaleString('en')} nodes.` };
           const id = r.doc.nodes[r.doc.nodes.length - 1].id;
-          const problem = checkEdit(r.doc, catalog, [id])[0]?.message ?? sizeProblem(r.doc);
+          const { root, inside } = put(r.doc);
+          const problem = checkEdit(root, catalog, inside ? [] : [id])[0]?.message ?? sizeProblem(root);
           if (problem) return { reason: problem };
-          set({ doc: r.doc, selection: [id], selectedEdges: [] });
+          set({ ...edited(r.doc), selection: [id], selectedEdges: [] });
           return { id };
         },
         removeNodes(ids) {
-          const { doc, selection } = get();
+          const { graph: doc, selection } = get();
           const r = removeNodes(doc, ids);
           if (!r.ok || r.doc.nodes.length === doc.nodes.length) return;
           const left = new Set(r.doc.nodes.map((n) => n.id));
-          set({ doc: r.doc, selection: selection.filter((id) => left.has(id)), selectedEdges: [] });
+          set({ ...edited(r.doc), selection: selection.filter((id) => left.has(id)), selectedEdges: [] });
         },
         deleteSelection() {
-          const { doc, selection, selectedEdges } = get();
+          const { graph: doc, selection, selectedEdges } = get();
           const gone = new Set(selectedEdges);
           const next = removeNodes(doc, selection);
           if (!next.ok) return;
           const edges = next.doc.edges.filter((e) => !gone.has(edgeKey(e)));
           if (next.doc.nodes.length === doc.nodes.length && edges.length === doc.edges.length) return;
           const kept = selection.filter((id) => id === doc.output);
-          set({ doc: { ...next.doc, edges }, selection: kept, selectedEdges: [] });
+          set({ ...edited({ ...next.doc, edges }), selection: kept, selectedEdges: [] });
         },
         connect(from, to) {
-          const r = connect(get().doc, catalog, from, to);
+          const r = connect(get().graph, kinds(), from, to);
           if (!r.ok) return r.reason;
-          set({ doc: r.doc });
+          set(edited(r.doc));
           return null;
         },
         disconnect(edge) {
-          const r = disconnect(get().doc, edge);
-          if (r.ok && r.doc.edges.length !== get().doc.edges.length) set({ doc: r.doc, selectedEdges: [] });
+          const r = disconnect(get().graph, edge);
+          if (r.ok && r.doc.edges.length !== get().graph.edges.length) set({ ...edited(r.doc), selectedEdges: [] });
         },
         setParam(nodeId, name, value) {
-          const r = setParam(get().doc, catalog, nodeId, name, value);
+          const r = setParam(get().graph, kinds(), nodeId, name, value);
           if (!r.ok) return r.reason;
-          return accept(r.doc, [nodeId]);
+          return acceptGraph(r.doc, [nodeId]);
         },
         moveNodes(positions) {
           if (positions.size === 0) return;
-          const doc = get().doc;
+          const doc = get().graph;
           const kept = new Map<string, { x: number; y: number }>();
           for (const n of doc.nodes) {
             const p = positions.get(n.id);
             if (p) kept.set(n.id, { x: clampCoordinate(p.x, n.position.x), y: clampCoordinate(p.y, n.position.y) });
           }
-          set({ doc: moveNodes(doc, kept) });
+          set(edited(moveNodes(doc, kept)));
         },
         setLabel(nodeId, label) {
-          const r = setLabel(get().doc, nodeId, label);
+          const r = setLabel(get().graph, nodeId, label);
           if (!r.ok) return r.reason;
-          return accept(r.doc, [nodeId]);
+          return acceptGraph(r.doc, [nodeId]);
         },
         setName(name) {
           return accept(setName(get().doc, name));
@@ -182,27 +215,39 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
           if (doc.render) set({ doc: clearRenderOptions(doc) });
         },
         insertFragment(fragment, offset) {
-          const r = insertFragment(get().doc, catalog, fragment, offset);
+          const r = insertFragment(get().graph, kinds(), fragment, offset);
           if (typeof r === 'string') return r;
-          const tooLarge = sizeProblem(r.doc);
+          const tooLarge = sizeProblem(put(r.doc).root);
           if (tooLarge) return `The paste was refused. ${tooLarge}`;
-          set({ doc: r.doc, selection: [...r.ids.values()], selectedEdges: [] });
+          set({ ...edited(r.doc), selection: [...r.ids.values()], selectedEdges: [] });
           return r.ids;
         },
         replaceDocument(doc, options = {}) {
           if (options.undoable === false) {
             store.temporal.getState().pause();
-            set({ doc, selection: [], selectedEdges: [] });
+            set({ doc, graph: doc, path: [], selection: [], selectedEdges: [] });
             store.temporal.getState().resume();
             store.temporal.getState().clear();
-          } else set({ doc, selection: [], selectedEdges: [] });
+          } else set({ doc, graph: doc, path: [], selection: [], selectedEdges: [] });
+        },
+        openDefinition(id) {
+          const { doc, path } = get();
+          const next = prunePath(doc, [...path, id]);
+          if (next.length === path.length + 1)
+            set({ path: next, graph: viewOf(doc, next), selection: [], selectedEdges: [] });
+        },
+        closeDefinition(depth) {
+          const { doc, path } = get();
+          if (depth >= path.length) return;
+          const next = path.slice(0, Math.max(0, depth));
+          set({ path: next, graph: viewOf(doc, next), selection: [], selectedEdges: [] });
         },
 
         select(ids, edges = []) {
           set({ selection: [...ids], selectedEdges: [...edges] });
         },
         selectAll() {
-          const doc = get().doc;
+          const doc = get().graph;
           set({ selection: doc.nodes.map((n) => n.id), selectedEdges: doc.edges.map(edgeKey) });
         },
 
@@ -244,8 +289,16 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
     ),
   ) as DocumentStore;
 
+  // Undo, redo and edits by other actions change `doc` alone: the open graph follows it here, and a
+  // definition that went away (undo of its making) closes.
+  store.subscribe((s) => {
+    const path = prunePath(s.doc, s.path);
+    const graph = viewOf(s.doc, path);
+    if (graph !== s.graph || path.length !== s.path.length) store.setState({ graph, path });
+  });
+
   function pruneSelection() {
-    const { doc, selection, selectedEdges } = store.getState();
+    const { graph: doc, selection, selectedEdges } = store.getState();
     const nodes = new Set(doc.nodes.map((n) => n.id));
     const edges = new Set(doc.edges.map(edgeKey));
     const sel = selection.filter((id) => nodes.has(id));

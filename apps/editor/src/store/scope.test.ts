@@ -1,0 +1,93 @@
+import { describe, expect, it } from 'vitest';
+import { CATALOG } from '@sdfgraph/compiler';
+import type { GraphDefinition, SceneDocument } from '@sdfgraph/graph';
+import { createDocumentStore } from './documentStore';
+import { emptyScene } from '../defaultScene';
+import { prunePath, scopeTitles, viewOf, writeBack } from './scope';
+
+/** A scene with one definition "blob" (a sphere whose radius is the exposed param `size`) used twice. */
+export function blobScene(): SceneDocument {
+  const doc = emptyScene();
+  const blob: GraphDefinition = {
+    id: 'blob',
+    name: 'Blob',
+    params: [{ name: 'size', type: 'float', default: 0.5, min: 0, max: 2 }],
+    shapes: [],
+    graph: {
+      nodes: [
+        { id: 'size', kind: 'def.param', params: { name: 'size' }, position: { x: 0, y: 0 } },
+        { id: 'sphere1', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 200, y: 0 } },
+        { id: 'defOut', kind: 'def.output', params: {}, position: { x: 400, y: 0 } },
+      ],
+      edges: [
+        { from: { node: 'size', port: 'out' }, to: { node: 'sphere1', port: 'radius' } },
+        { from: { node: 'sphere1', port: 'out' }, to: { node: 'defOut', port: 'shape' } },
+      ],
+      output: 'defOut',
+    },
+  };
+  doc.definitions = [blob];
+  doc.nodes.push(
+    { id: 'blob1', kind: 'def.blob', params: { size: 0.5 }, position: { x: -200, y: 0 } },
+    { id: 'blob2', kind: 'def.blob', params: { size: 0.8 }, position: { x: -200, y: 100 } },
+    { id: 'union1', kind: 'op.union', params: {}, position: { x: 0, y: 0 } },
+  );
+  doc.edges.push(
+    { from: { node: 'blob1', port: 'out' }, to: { node: 'union1', port: 'a' } },
+    { from: { node: 'blob2', port: 'out' }, to: { node: 'union1', port: 'b' } },
+    { from: { node: 'union1', port: 'out' }, to: { node: doc.output, port: 'shape' } },
+  );
+  return doc;
+}
+
+describe('scope', () => {
+  it('shows a definition graph as a document and writes an edited one back', () => {
+    const doc = blobScene();
+    expect(viewOf(doc, [])).toBe(doc);
+    const view = viewOf(doc, ['blob']);
+    expect(view.nodes.map((n) => n.id)).toEqual(['size', 'sphere1', 'defOut']);
+    expect(view.output).toBe('defOut');
+    const edited = { ...view, nodes: view.nodes.filter((n) => n.id !== 'sphere1') };
+    const back = writeBack(doc, ['blob'], edited);
+    expect((back.definitions![0] as GraphDefinition).graph.nodes.map((n) => n.id)).toEqual(['size', 'defOut']);
+    expect(back.nodes).toBe(doc.nodes);
+    expect(prunePath(doc, ['blob', 'gone'])).toEqual(['blob']);
+    expect(scopeTitles(doc, ['blob'])).toEqual(['Scene', 'Blob']);
+  });
+
+  it('edits inside an open definition with the ordinary actions, undo and all', () => {
+    const s = createDocumentStore(blobScene(), CATALOG);
+    s.getState().select(['blob1']);
+    s.getState().openDefinition('blob');
+    expect(s.getState().path).toEqual(['blob']);
+    expect(s.getState().selection).toEqual([]);
+    expect(s.getState().graph.nodes.map((n) => n.id)).toEqual(['size', 'sphere1', 'defOut']);
+
+    const r = s.getState().addNode('sdf.box', { x: 0, y: 200 });
+    expect(r).toEqual({ id: 'box1' });
+    const def = () => s.getState().doc.definitions![0] as GraphDefinition;
+    expect(def().graph.nodes.map((n) => n.id)).toContain('box1');
+    // The scene's own nodes are untouched.
+    expect(s.getState().doc.nodes.map((n) => n.id)).toEqual(['output', 'blob1', 'blob2', 'union1']);
+    expect(s.getState().setParam('box1', 'size', [0.2, 0.2, 0.2])).toBeNull();
+    expect(def().graph.nodes.find((n) => n.id === 'box1')!.params.size).toEqual([0.2, 0.2, 0.2]);
+    // A refused edit inside names the problem and changes nothing.
+    expect(s.getState().setParam('box1', 'size', [-3, 0, 0])).toMatch(/size/);
+
+    s.getState().undo();
+    expect(def().graph.nodes.find((n) => n.id === 'box1')!.params.size).toEqual([0.5, 0.5, 0.5]);
+    s.getState().undo();
+    expect(s.getState().graph.nodes.map((n) => n.id)).toEqual(['size', 'sphere1', 'defOut']);
+    s.getState().closeDefinition(0);
+    expect(s.getState().graph).toBe(s.getState().doc);
+  });
+
+  it('closes a definition that undo takes away', () => {
+    const s = createDocumentStore(emptyScene(), CATALOG);
+    s.getState().replaceDocument(blobScene());
+    s.getState().openDefinition('blob');
+    s.getState().undo();
+    expect(s.getState().path).toEqual([]);
+    expect(s.getState().graph).toBe(s.getState().doc);
+  });
+});
