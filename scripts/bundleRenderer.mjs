@@ -34,8 +34,14 @@ export function bundleMeshPage({ outfile = join(root, 'packages/cli/dist/meshPag
   return bundlePage('packages/cli/src/gpuMesh/page.ts', outfile, minify);
 }
 
+/** Builds the video page (packages/cli/src/video/page.ts) into packages/cli/dist/videoPage.js; returns the path. */
+export function bundleVideoPage({ outfile = join(root, 'packages/cli/dist/videoPage.js'), minify = false } = {}) {
+  return bundlePage('packages/cli/src/video/page.ts', outfile, minify);
+}
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const out = await bundleHarness();
   console.log(`bundled ${out}`);
   console.log(`bundled ${await bundleMeshPage()}`);
+  console.log(`bundled ${await bundleVideoPage()}`);
 }

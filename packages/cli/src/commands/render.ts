@@ -23,6 +23,9 @@ export interface RenderCommandOptions {
   set?: string[];
   webgl1?: boolean;
   timeout?: string;
+  /** `START:END`: render an animation's frames (see renderFrames.ts). */
+  frames?: string;
+  fps?: string;
 }
 
 /** How long a render may take unless --timeout says otherwise. */
@@ -117,12 +120,21 @@ export async function renderCommand(file: string, opts: RenderCommandOptions): P
   const timeoutS =
     opts.timeout === undefined ? DEFAULT_TIMEOUT_S : parseNumber('timeout', opts.timeout, 1, MAX_TIMEOUT_S);
   const req = renderRequest(file, opts);
+  if (opts.frames !== undefined || opts.fps !== undefined) {
+    if (opts.frames === undefined) throw new UserError('--fps needs --frames START:END');
+    if (opts.time !== undefined && opts.time !== '0')
+      throw new UserError('--time renders one still; --frames renders each frame at its own time: use one of them');
+    const { renderFramesCommand } = await import('./renderFrames.js');
+    return renderFramesCommand(req, { frames: opts.frames, fps: opts.fps, output: opts.output! }, timeoutS);
+  }
+  if (/\.(webm|mp4)$/i.test(opts.output!))
+    throw new UserError(`-o ${opts.output} is a video: add --frames START:END (and --fps N) to render an animation`);
   return guarded('render', () => renderToFile(file, opts.output!, req, performance.now() + timeoutS * 1000), timeoutS);
 }
 
 /** Checks every flag and reads the scene before a browser starts. */
 function renderRequest(file: string, opts: RenderCommandOptions): RenderRequest {
-  if (!opts.output) throw new UserError('render needs -o OUT.png');
+  if (!opts.output) throw new UserError('render needs -o OUT.png (or, with --frames, OUT.webm, OUT.mp4 or DIR/)');
   const doc = readScene(file);
   const options: Partial<RenderOptions> = parseSet(opts.set ?? []);
   if (opts.mode !== undefined) {
@@ -194,6 +206,11 @@ export function registerRender(program: Command, setCode: (code: number) => void
     .option('--samples <n>', `progressive frames to accumulate (anti-aliasing, depth of field), 1..${MAX_SAMPLES}`, '1')
     .option('--set <key=value...>', 'any renderer option, e.g. --set fogDensity=0.1 aaSamples=4')
     .option('--webgl1', 'render with the WebGL1 path')
+    .option(
+      '--frames <start:end>',
+      'render frames START up to END (excluded) of the animation, to -o OUT.webm, OUT.mp4 or DIR/',
+    )
+    .option('--fps <n>', 'frames per second with --frames (frame f shows time f / fps)')
     .option('--timeout <seconds>', `stop with exit 1 after this long (1..${MAX_TIMEOUT_S})`, String(DEFAULT_TIMEOUT_S))
     .description('render a scene to a PNG in headless Chromium')
     .action(async (file: string, opts: RenderCommandOptions) => {
