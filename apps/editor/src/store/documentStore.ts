@@ -14,6 +14,7 @@ import {
   setParam,
   setRenderOption,
   LIMITS,
+  type Animation,
   type CameraSettings,
   type Catalog,
   type GraphEdge,
@@ -69,6 +70,8 @@ export interface DocumentState extends TrackedState {
   setRenderOption(key: string, value: number | boolean | string | [number, number, number]): string | null;
   /** Drops the scene's saved render options (back to the renderer's defaults). */
   clearRenderOptions(): void;
+  /** Replaces the `animation` block (the timeline's edits, built with the graph's animation ops; undefined drops it). */
+  setAnimation(animation: Animation | undefined): string | null;
   /** Inserts copied nodes with fresh ids, offset by `offset`, and selects them; returns the id map. */
   insertFragment(fragment: Fragment, offset: { x: number; y: number }): Map<string, string> | string;
   /** Replaces the whole document (open, preset, share link); undoable unless `undoable` is false. */
@@ -213,6 +216,10 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         clearRenderOptions() {
           const doc = get().doc;
           if (doc.render) set({ doc: clearRenderOptions(doc) });
+        },
+        setAnimation(animation) {
+          const { animation: _old, ...rest } = get().doc;
+          return accept(animation ? { ...rest, animation } : rest);
         },
         insertFragment(fragment, offset) {
           const r = insertFragment(get().graph, kinds(), fragment, offset);
