@@ -104,7 +104,10 @@ function loadValue(raw: unknown, catalog: Catalog, tree: boolean): Result<SceneD
   let migrated: ReturnType<typeof migrateDocument>;
   try {
     // Over-long lists fail validation at once; walking all of their keys first would take seconds.
-    const refused = tooLong(raw, 'nodes', LIMITS.nodes) || tooLong(raw, 'edges', LIMITS.edges);
+    const refused =
+      tooLong(raw, 'nodes', LIMITS.nodes) ||
+      tooLong(raw, 'edges', LIMITS.edges) ||
+      tooLong(raw, 'definitions', LIMITS.definitions);
     const forbidden = refused ? null : findForbiddenKey(raw, tree);
     if (forbidden) return fail('forbidden-key', forbidden, `The key at ${forbidden} is not allowed in a scene file.`);
     const obj = raw as Record<string, unknown>;

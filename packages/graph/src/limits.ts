@@ -18,6 +18,12 @@ export const LIMITS = {
   definitions: 200,
   /** Longest definition id: the instance kind `def.<id>` must fit `kindLength`. */
   definitionIdLength: 60,
+  /**
+   * Most nodes the scene stands for once every instance is replaced by its definition's nodes: nesting
+   * multiplies (10 instances of a definition holding 10 instances of ...), and consumers that expand
+   * (the CPU evaluator's differential tests, `expandInstances`) must not be handed a blow-up.
+   */
+  expandedNodes: 100000,
   /** Most characters of GLSL code in one definition. */
   glslCodeLength: 20000,
   /** Largest declared Lipschitz bound of GLSL code (the ray marcher divides its step by it). */
@@ -26,9 +32,16 @@ export const LIMITS = {
 
 /**
  * The most lists and objects a valid document can hold: each node is an object with a params object,
- * a position object and at most one list per param; each edge is an object with two port objects; the
- * document, its node and edge lists, the camera and the render block take the rest (64 is ample).
- * `parseDocument` refuses text with more before JSON.parse builds them (issue 17, item 11): a file of
- * 1.4 million empty objects fits in 4 MB and would cost seconds to parse and check.
+ * a position object and at most one list per param; each edge is an object with two port objects (nodes
+ * and edges of definition graphs count toward the same limits); each definition is an object with lists of
+ * params, shapes, nodes and edges, a graph or glsl object, a bound with its centre list (10 in all, rounded
+ * up) and, per param, an object and a default list; the document, its node, edge and definition lists, the
+ * camera and the render block take the rest (64 is ample). `parseDocument` refuses text with more before
+ * JSON.parse builds them (issue 17, item 11): a file of 1.4 million empty objects fits in 4 MB and would cost
+ * seconds to parse and check.
  */
-export const MAX_CONTAINERS = LIMITS.nodes * (3 + LIMITS.paramsPerNode) + LIMITS.edges * 3 + 64;
+export const MAX_CONTAINERS =
+  LIMITS.nodes * (3 + LIMITS.paramsPerNode) +
+  LIMITS.edges * 3 +
+  LIMITS.definitions * (10 + 2 * LIMITS.paramsPerNode) +
+  64;

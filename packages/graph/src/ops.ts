@@ -1,6 +1,6 @@
 import { dropNodeTracks } from './animationOps.js';
 import { LIMITS } from './limits.js';
-import { defaultParams, inputPorts, OUTPUT_PORT, type Catalog } from './signature.js';
+import { defaultParams, inputPorts, nodeOutputType, OUTPUT_PORT, type Catalog } from './signature.js';
 import { topoSort } from './topoSort.js';
 import type {
   CameraSettings,
@@ -64,11 +64,13 @@ export function canConnect(doc: SceneDocument, catalog: Catalog, from: PortRef, 
   const sa = catalog.get(a.kind);
   const sb = catalog.get(b.kind);
   if (!sa || !sb) return 'Unknown node kind.';
-  if (from.port !== OUTPUT_PORT || sa.output === null) return `${sa.title} has no output "${from.port}".`;
+  // A definition's Param node outputs the type of the param it names.
+  const output = nodeOutputType(sa, a.params);
+  if (from.port !== OUTPUT_PORT || output === null) return `${sa.title} has no output "${from.port}".`;
   const port = inputPorts(sb).find((p) => p.name === to.port);
   if (!port) return `${sb.title} has no input "${to.port}".`;
-  if (port.type !== sa.output)
-    return `${sa.title} outputs ${sa.output}, but input "${port.name}" of ${sb.title} takes ${port.type}.`;
+  if (port.type !== output)
+    return `${sa.title} outputs ${output}, but input "${port.name}" of ${sb.title} takes ${port.type}.`;
   if (reaches(doc, b.id, a.id)) return 'That connection would make a cycle.';
   if (
     !port.variadic &&

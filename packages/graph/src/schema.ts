@@ -184,7 +184,7 @@ export const documentSchema = z.strictObject({
 export const documentShellSchema = documentSchema.extend({
   nodes: nodeList(z.unknown()),
   edges: edgeList(z.unknown()),
-  definitions: definitionList(definitionSchema).optional(),
+  definitions: definitionList(definitionSchemaOf(z.unknown(), z.unknown())).optional(),
 });
 
 /** The JSON Schema (draft 2020-12) of the document, generated from the zod schema. */

@@ -73,6 +73,8 @@ export interface Diagnostic {
   path: string;
   /** The node the problem belongs to, when there is one. */
   nodeId?: string;
+  /** The definition whose graph holds the problem (then `nodeId` is a node of that graph), when there is one. */
+  definition?: string;
   message: string;
 }
 

@@ -77,7 +77,12 @@ export function documentCatalog(base: Catalog, doc: Pick<SceneDocument, 'definit
  * `nodeOutputType`).
  */
 export function definitionCatalog(base: Catalog, doc: Pick<SceneDocument, 'definitions'>, def: Definition): Catalog {
-  const out = new Map(documentCatalog(base, doc));
+  return innerCatalog(documentCatalog(base, doc), def);
+}
+
+/** `definitionCatalog` from an already built document catalog (validation checks 200 graphs with one). */
+export function innerCatalog(docCatalog: Catalog, def: Definition): Catalog {
+  const out = new Map(docCatalog);
   out.delete(OUTPUT_KIND);
   if (def.params.length > 0) {
     const names = def.params.map((p) => p.name);

@@ -5,4 +5,6 @@ export {
   definitionParamSpec,
   definitionSignature,
   documentCatalog,
+  innerCatalog,
 } from './catalog.js';
+export { definitionOrder, definitionUses, type DefinitionOrder } from './order.js';
