@@ -27,14 +27,14 @@ vec3 sg_view(vec3 ro, vec3 rd, float cone) {
 
 #if SG_MODE == 0
 // Colour: shade, then follow mirror reflections (paper 3.5.2). acc gathers colour, thr is the
-// fraction of the pixel still to be filled by later segments (fog and reflectivity both take a share).
+// fraction of the pixel still to be filled by later segments (fog and reflectance both take a share;
+// per channel, as a metal tints what it reflects).
 // The camera ray is the loop's first segment, so that the shader holds one march and one normal:
 // every call of sg_map is a copy of the whole scene in the compiled program, and loops from SG_ZERO
 // stay loops (a driver unrolling them copies their calls again).
 vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
-  vec3 lightDir = normalize(sg_lightDir);
   vec3 acc = vec3(0.0);
-  float thr = 1.0;
+  vec3 thr = vec3(1.0);
   float path = 0.0;
   float reflStart = 0.0;
   for (int b = SG_ZERO; b < SG_REFLECTION_BOUNCES + 1; b++) {
@@ -44,7 +44,7 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
     SgHit h = sg_march(ro, rd, reflStart, sg_maxDist, cone, path);
 #endif
     if (!h.hit) {
-      vec3 bg = sg_background;
+      vec3 bg = sg_missColour(rd);
 #if SG_GLOW
       // Glow from near misses of the primary ray: brighter the closer the ray passed the surface.
       if (b == 0) bg += sg_glowColor * sg_glowStrength * exp(-h.closest / max(sg_glowRadius, 1e-4));
@@ -63,10 +63,7 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
     float lift = max(4.0 * hitEps, 0.002);
 #if SG_CLASSIC
     float d0 = h.d;
-    vec4 mat = sceneMaterial(p);
-#if SG_SHADOWS
-    float shadow = sg_softShadow(p + n * lift, lightDir, lift);
-#endif
+    SgMaterial mat = sceneMaterial(p);
 #if SG_AO
     float ao = sg_ambientOcclusion(p, n);
 #endif
@@ -78,7 +75,7 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
     if (h.d < 0.0) onto = -onto;
     p -= n * onto;
     float d0 = h.d - onto;
-    vec4 mat = sceneMaterial(p);
+    SgMaterial mat = sceneMaterial(p);
     // One evaluation along the normal (AO's outermost sample) finds an empty ball that AO, the soft
     // shadow and the reflected ray use to stop early or start late (sg_normalBall).
 #if SG_AO || SG_SHADOWS
@@ -87,34 +84,47 @@ vec3 sg_colour(vec3 ro, vec3 rd, float cone) {
     float outer = b < SG_REFLECTION_BOUNCES ? sg_normalBall(p, n) : 0.0;
 #endif
     vec2 ball = vec2(5.0 * sg_aoStep, outer);
-#if SG_SHADOWS
-    // Facing away from the light, the shadow multiplies nothing (sg_light: diffuse and specular are 0
-    // there), so it is not marched.
-    float shadow = dot(n, lightDir) <= 0.0 ? 1.0 : sg_softShadow(p + n * lift, lightDir, lift, n, ball);
-#endif
 #if SG_AO
     float ao = sg_ambientOcclusion(p, n, outer);
 #endif
 #endif
-#if !SG_SHADOWS
-    float shadow = 1.0;
-#endif
 #if !SG_AO
     float ao = 1.0;
 #endif
-    vec3 c = sg_light(mat.rgb, n, rd, shadow, ao);
+    // Each light's share, in its own soft shadow (a light with softness 0 casts none). One loop
+    // around one shadow march, so that the program holds one copy of its scene evaluation.
+    vec3 diffSum = vec3(0.0);
+    vec3 specSum = vec3(0.0);
+    for (int i = SG_ZERO; i < SG_LIGHTS; i++) {
+      vec4 light = sg_lights[2 * i];
+      vec4 colour = sg_lights[2 * i + 1];
+      vec4 toward = sg_lightToward(light, p);
+      float shadow = 1.0;
+#if SG_SHADOWS
+      float k = colour.w;
+#if SG_CLASSIC
+      if (k > 0.0) shadow = sg_softShadow(p + n * lift, toward.xyz, lift, toward.w, k);
+#else
+      // Facing away from the light, the shadow multiplies nothing (no diffuse or specular there).
+      if (k > 0.0 && dot(n, toward.xyz) > 0.0)
+        shadow = sg_softShadow(p + n * lift, toward.xyz, lift, toward.w, k, n, ball);
+#endif
+#endif
+      sg_addLight(diffSum, specSum, mat, n, rd, toward.xyz, sg_radiance(light, colour, toward, shadow));
+    }
+    vec3 c = sg_surfaceColour(mat, n, rd, diffSum, specSum, ao);
 #if SG_SSS
-    c += sg_sssColor * sg_lightColor * sg_subsurface(p, rd, n, d0);
+    c += sg_sssColor * sg_lights[1].rgb * sg_subsurface(p, rd, n, d0);
 #endif
 #if SG_FOG
     float keep = sg_fogKeep(h.t);
     acc += thr * (1.0 - keep) * sg_fogColor;
     thr *= keep;
 #endif
-    float refl = b < SG_REFLECTION_BOUNCES ? clamp(mat.a, 0.0, 1.0) : 0.0;
+    vec3 refl = b < SG_REFLECTION_BOUNCES ? sg_reflectance(mat) : vec3(0.0);
     acc += thr * (1.0 - refl) * c;
     thr *= refl;
-    if (thr < 0.002) break;
+    if (max(thr.r, max(thr.g, thr.b)) < 0.002) break;
 #if SG_REFLECTION_BOUNCES > 0
     ro = p + n * lift;
     rd = reflect(rd, n);

@@ -29,11 +29,10 @@ float sg_ambientOcclusion(vec3 p, vec3 n) {
 
 // Soft shadow (paper 3.5.6; Quilez, "Soft shadows in raymarched SDFs", iquilezles.org/articles/rmshadows):
 // 0 when the ray to the light hits something, else min over the march of k*f/t, with steps of 0.7 f
-// clamped to [0.005, 0.5] that sample the penumbra finely.
-float sg_softShadow(vec3 ro, vec3 rd, float tmin) {
+// clamped to [0.005, 0.5] that sample the penumbra finely. The light's k, and tmax where it is.
+float sg_softShadow(vec3 ro, vec3 rd, float tmin, float tmax, float k) {
   // Seen from inside a solid (sg_fieldSign) the walls are lit as if they let the light in.
   if (sg_fieldSign < 0.0) return 1.0;
-  float tmax = sg_shadowMaxDist;
   // Once out of the bounding sphere (grown to reach ro) where k s / t >= res, nothing further can
   // lower res (see the fast sg_softShadow). With a ground plane the sphere holds the objects only.
   vec4 bound = sg_sceneBound;
@@ -51,12 +50,12 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin) {
     vec3 p = ro + rd * t;
     // Lazy culling (common.glsl) only where the value is past twice t / k: k f / t >= 2 cannot shade.
     sg_lazy = SG_LAZY_MARCH;
-    sg_lazyFloor = 2.0 * t / sg_shadowK;
+    sg_lazyFloor = 2.0 * t / k;
     float d = sg_map(p);
     sg_lazy = 1e20;
-    res = min(res, sg_shadowK * d / t);
+    res = min(res, k * d / t);
     if (res < 0.001 || t > tmax) break;
-    if (bounded && sg_shadowK * (length(p - bound.xyz) - bound.w) >= res * t) break;
+    if (bounded && k * (length(p - bound.xyz) - bound.w) >= res * t) break;
     t += clamp(d * SG_CLASSIC_STEP, 0.005, 0.5);
   }
   return clamp(res, 0.0, 1.0);

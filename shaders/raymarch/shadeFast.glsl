@@ -76,12 +76,12 @@ float sg_ballExit(vec3 ro, vec3 rd, float lift, vec3 n, vec2 ball) {
 // not lower its result below 1, so the march starts where they become equal: k (rho - s(t)) = t,
 // s(t)^2 = t^2 - 2 t A cos + A^2 (A = R - tmin), a quadratic in t whose larger root this is (the
 // difference is concave in t and >= 0 at t = 0).
-float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
+float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, float k, vec3 n, vec2 ball) {
   float a = ball.x - tmin;
   float rho = sg_safeRadius(ro + n * a, max(ball.y, 0.0));
   float cosPhi = dot(rd, n);
-  if (a <= 0.0 || rho < a || cosPhi * sg_shadowK <= 1.0) return tmin;
-  float ik = 1.0 / sg_shadowK;
+  if (a <= 0.0 || rho < a || cosPhi * k <= 1.0) return tmin;
+  float ik = 1.0 / k;
   float qa = 1.0 - ik * ik;
   float qb = a * cosPhi - rho * ik;
   float disc = qb * qb - qa * (a * a - rho * rho);
@@ -95,11 +95,11 @@ float sg_shadowSkip(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
 // Where the ray is far from everything (k f / t well above 1) the step is over-relaxed as in sg_march,
 // and kept only if the two spheres overlap (no occluder skipped) and prove k * distance / t >= 1 all
 // along the step (the penumbra cannot have been missed); otherwise the march goes back to the plain step.
-float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
+// The light's k, and tmax where it is (sg_lightToward).
+float sg_softShadow(vec3 ro, vec3 rd, float tmin, float tmax, float k, vec3 n, vec2 ball) {
   // Seen from inside a solid (sg_fieldSign, sg_march) the walls are lit as if they let the light in:
   // inside a closed solid every shadow ray is blocked, and the view would be ambient only.
   if (sg_fieldSign < 0.0) return 1.0;
-  float tmax = sg_shadowMaxDist;
   // In a bounded scene every surface lies in the bounding sphere; grown to reach ro (lifted off the
   // surface, so it may sit just outside), it still does. Outside that sphere k f / t is at least k s / t,
   // s the distance to the sphere, and s / t only grows along a ray that starts inside it (s is convex in
@@ -113,12 +113,12 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
 #ifdef SG_GROUND
   vec4 ground = sceneGround();
   float rise = dot(rd, ground.xyz);
-  groundFloor = sg_shadowK * ((dot(ro, ground.xyz) - ground.w) / tmax + rise);
+  groundFloor = k * ((dot(ro, ground.xyz) - ground.w) / tmax + rise);
   bounded = bounded && rise > 0.0;
 #endif
   bool relax = sg_overRelax > 1.0;
   float res = 1.0;
-  float t = max(tmin, sg_shadowSkip(ro, rd, tmin, n, ball));
+  float t = max(tmin, sg_shadowSkip(ro, rd, tmin, k, n, ball));
   if (t >= tmax) return 1.0;
   float prev = 0.0;
   float prevRadius = 0.0;
@@ -129,14 +129,14 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
     vec3 p = ro + rd * t;
     // Lazy culling (common.glsl) only where the value is past twice t / k: k f / t >= 2 cannot shade.
     sg_lazy = SG_LAZY_MARCH;
-    sg_lazyFloor = 2.0 * t / sg_shadowK;
+    sg_lazyFloor = 2.0 * t / k;
     float d = sg_map(p);
     sg_lazy = 1e20;
     float radius = sg_safeRadius(p, max(d, 0.0));
     // A relaxed step is kept only if the lowest the distance can be between the two samples (where
     // their spheres cross) still gives k * distance / t >= 1; else back to the plain step's end.
-    if (relaxed && sg_shadowK * 0.5 * (radius + prevRadius - step) < t) {
-      res = min(res, sg_shadowK * d / t);
+    if (relaxed && k * 0.5 * (radius + prevRadius - step) < t) {
+      res = min(res, k * d / t);
       if (res < 0.001) break;
       t += prevRadius - step;
       step = prevRadius;
@@ -145,12 +145,12 @@ float sg_softShadow(vec3 ro, vec3 rd, float tmin, vec3 n, vec2 ball) {
     }
     // y: how far back along the ray from p the two spheres cross; the ray passed `side` from the surface there.
     float y = step > 0.0 ? (d * d - prev * prev + step * step) / (2.0 * step) : -1.0;
-    if (y > 0.0 && y < min(d, step)) res = min(res, sg_shadowK * sqrt(d * d - y * y) / (t - y));
-    else res = min(res, sg_shadowK * d / t);
+    if (y > 0.0 && y < min(d, step)) res = min(res, k * sqrt(d * d - y * y) / (t - y));
+    else res = min(res, k * d / t);
     // Early exit: fully shadowed, past the light range, or out of the bound where nothing can shade.
     if (res < 0.001 || t > tmax) break;
-    if (bounded && sg_shadowK * (length(p - bound.xyz) - bound.w) >= res * t && groundFloor >= res) break;
-    relaxed = relax && sg_shadowK * radius > 2.0 * t;
+    if (bounded && k * (length(p - bound.xyz) - bound.w) >= res * t && groundFloor >= res) break;
+    relaxed = relax && k * radius > 2.0 * t;
     step = max(radius * (relaxed ? sg_relax(radius, prevRadius, step) : 1.0), 0.005);
     prevRadius = radius;
     prev = d;

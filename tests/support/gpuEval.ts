@@ -41,7 +41,7 @@ export async function evaluateOnGpu(page: Page, cases: GpuCase[]): Promise<GpuRe
         const fs =
           `#version 300 es\nprecision highp float;\nprecision highp sampler2D;\nuniform sampler2D sg_points;\nout ` +
           `vec4 sg_out;\n${c.sceneCode}\nvoid main() {\n  vec3 p = texelFetch(sg_points, ` +
-          `ivec2(int(gl_FragCoord.x), 0), 0).xyz;\n  sg_out = vec4(sdScene(p), sceneMaterial(p).rgb);\n}\n`;
+          `ivec2(int(gl_FragCoord.x), 0), 0).xyz;\n  sg_out = vec4(sdScene(p), sceneMaterial(p).color);\n}\n`;
         const prog = gl.createProgram()!;
         gl.attachShader(prog, compile(gl.VERTEX_SHADER, vs));
         gl.attachShader(prog, compile(gl.FRAGMENT_SHADER, fs));

@@ -136,7 +136,8 @@ test('hand-written scene code that fails to compile is reported with its line an
     'float sdScene(vec3 p) {',
     '  return length(p) - 1.0 +;',
     '}',
-    'vec4 sceneMaterial(vec3 p) { return vec4(0.8, 0.8, 0.8, 0.0); }',
+    'struct SgMaterial { vec3 color; float reflectivity; float roughness; float metalness; vec3 emission; };',
+    'SgMaterial sceneMaterial(vec3 p) { return SgMaterial(vec3(0.8), 0.0, 0.5, 0.0, vec3(0.0)); }',
   ].join('\n');
   const res = await harness.request({
     scene: { sceneCode, paramVec4Count: 1, boundVec4Count: 1, bounded: false },

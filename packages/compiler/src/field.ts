@@ -2,14 +2,14 @@ import type { Diagnostic, SceneDocument, Vec3 } from '@sdfgraph/graph';
 import { compileProgram } from './compile.js';
 import { findGround } from './plan/ground.js';
 import type { IrShape } from './ir/types.js';
-import type { Sphere } from './kinds/types.js';
+import type { MaterialValue, Sphere } from './kinds/types.js';
 import { DEFAULT_MATERIAL } from './eval/cpu.js';
 import { envFrom, resolveArgs, type Env } from './plan/env.js';
 import { mix } from './math/glslMath.js';
 import { shapeBound, shapeLipschitz } from './plan/shapeInfo.js';
 
-/** rgb + reflectivity, as sceneMaterial returns it. */
-export type Material = [number, number, number, number];
+/** The material as sceneMaterial returns it (MaterialValue: colour, reflectivity, roughness, metalness, emission). */
+export type Material = MaterialValue;
 
 /**
  * A scene's distance field as plain functions of (x, y, z), for code that samples it millions of
@@ -18,7 +18,7 @@ export type Material = [number, number, number, number];
 export interface SceneField {
   /** The signed distance at (x, y, z); the same value as SceneEvaluator.distance. */
   distance(x: number, y: number, z: number): number;
-  /** The material (rgb, reflectivity) at (x, y, z); the same blend as SceneEvaluator.sample. */
+  /** The material (colour, reflectivity, roughness, metalness, emission) at (x, y, z); the same blend as SceneEvaluator.sample. */
   material(x: number, y: number, z: number): Material;
   /** Bounding sphere of what `distance` describes; null when it is unbounded. */
   bound: Sphere | null;

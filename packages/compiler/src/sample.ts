@@ -56,8 +56,22 @@ export function sampleDocument(kindId: string, variant: SampleVariant = 0): Scen
   const nodes: GraphNode[] = [];
   const edges: GraphEdge[] = [];
   const out = node('out', 'scene.output', {}, 4);
-  const red = node('matA', 'mat.material', { color: [0.9, 0.2, 0.1], reflectivity: 0 }, 2, 0);
-  const blue = node('matB', 'mat.material', { color: [0.1, 0.3, 0.9], reflectivity: 0.5 }, 2, 1);
+  const matte = { roughness: 0.5, metalness: 0, emission: [0, 0, 0] as Vec3, emissionStrength: 0 };
+  const red = node('matA', 'mat.material', { color: [0.9, 0.2, 0.1], reflectivity: 0, ...matte }, 2, 0);
+  const blue = node(
+    'matB',
+    'mat.material',
+    {
+      color: [0.1, 0.3, 0.9],
+      reflectivity: 0.5,
+      roughness: 0.2,
+      metalness: 0.7,
+      emission: [0.2, 0.1, 0],
+      emissionStrength: 1.5,
+    },
+    2,
+    1,
+  );
   const sphere = node('sphere', 'sdf.sphere', { radius: 0.8 }, 0, 0);
   const box = node('box', 'sdf.box', { size: [0.4, 0.6, 0.5] }, 0, 1);
   const move = node('move', 'domain.translate', { offset: [0.7, 0.2, -0.1] }, 1, 1);

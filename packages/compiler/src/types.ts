@@ -44,6 +44,12 @@ export interface ShaderFeatures {
   countEvals: boolean;
   /** Hard cap on march steps; the loop bound is this compile-time constant. */
   maxStepsCap: number;
+  /** The lighting model: the paper's Phong (equation 1) or physically based (GGX / Cook-Torrance). */
+  lighting: 'classic' | 'pbr';
+  /** A gradient sky as background, lighting the scene's ambient term. */
+  sky: boolean;
+  /** How many lights the shader loops over, 1..4 (their values are uniforms). */
+  lights: number;
 }
 
 /** The renderer's default options as features (shaders/raymarch/uniforms.glsl: AO 3, fog 0.05, no SSS, glow or lens). */
@@ -62,6 +68,9 @@ export const DEFAULT_FEATURES: ShaderFeatures = {
   aaSamples: 1,
   countEvals: false,
   maxStepsCap: 1024,
+  lighting: 'classic',
+  sky: false,
+  lights: 1,
 };
 
 /** How unions are culled (plan/cullPlan.ts; the default is what sdfgraph ships; the others are for the benchmark). */
@@ -158,7 +167,7 @@ export interface CompileResult {
   /**
    * The scene part, valid in GLSL ES 1.00 and 3.00: `uniform vec4 sg_P[]`, `uniform vec4 sg_B[]`,
    * `uniform float sg_time`, the library functions used, `float sdScene(vec3 p)` and
-   * `vec4 sceneMaterial(vec3 p)` (rgb colour, reflectivity). With bake, values are literals.
+   * `SgMaterial sceneMaterial(vec3 p)` (colour, reflectivity, roughness, metalness, emission). With bake, values are literals.
    */
   sceneCode: string;
   /** Node id (or null) for each line of `sceneCode` (index 0 = line 1). */

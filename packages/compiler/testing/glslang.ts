@@ -21,7 +21,9 @@ export function glslangErrors(code: string): string | null {
 
 /** Wraps scene code in a minimal GLSL ES shader of the given version that calls both scene functions. */
 export function wrapScene(sceneCode: string, version: '100' | '300'): string {
-  const call = 'float d = sdScene(vec3(0.1, 0.2, 0.3)); vec4 m = sceneMaterial(vec3(0.1, 0.2, 0.3));';
+  const call =
+    'float d = sdScene(vec3(0.1, 0.2, 0.3)); SgMaterial s = sceneMaterial(vec3(0.1, 0.2, 0.3)); ' +
+    'vec4 m = vec4(s.color + s.emission, s.reflectivity + s.roughness + s.metalness);';
   return version === '100'
     ? `#version 100\nprecision highp float;\n${sceneCode}\nvoid main() { ${call} gl_FragColor = vec4(d) + m; }\n`
     : `#version 300 es\nprecision highp float;\nout vec4 sg_out;\n${sceneCode}\nvoid main() { ${call} sg_out = vec4(d) + m; }\n`;

@@ -2,6 +2,7 @@ import { z } from 'zod';
 import { LIMITS } from './limits.js';
 import { renderSettingsSchema } from './renderSettings.js';
 import { animationSchema } from './animation.js';
+import { lightsSchema } from './lights.js';
 
 /**
  * The structural schema of a scene document (zod). It checks shapes, types, finiteness and sizes;
@@ -175,6 +176,7 @@ export const documentSchema = z.strictObject({
   render: renderSettingsSchema.optional(),
   definitions: definitionList(definitionSchema).optional(),
   animation: animationSchema.optional(),
+  lights: lightsSchema.optional(),
 });
 
 /**

@@ -1,5 +1,6 @@
 import type { Animation } from './animation.js';
 import type { Definition } from './definitions/types.js';
+import type { Light } from './lights.js';
 
 /**
  * The sdfgraph scene document: a flat list of nodes and edges plus an output node.
@@ -62,6 +63,8 @@ export interface SceneDocument {
   definitions?: Definition[];
   /** Keyframed tracks on params and the camera (version 2); `applyAnimation` samples them. */
   animation?: Animation;
+  /** Up to four lights (version 2); absent = the render block's single light. */
+  lights?: Light[];
 }
 
 /** One problem found in a document, with where it is and a sentence a user understands. */

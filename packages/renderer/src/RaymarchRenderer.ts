@@ -233,7 +233,7 @@ export class RaymarchRenderer {
       });
       return false;
     }
-    const shader = result.assemble(this.backend.target, featuresOf(this.options));
+    const shader = result.assemble(this.backend.target, featuresOf(this.options, doc?.lights));
     if (this.lost || this.backend.isContextLost()) {
       // Nothing compiles on a lost context: keep the newest scene so that restore() compiles it.
       this.programs.forget();
@@ -248,8 +248,16 @@ export class RaymarchRenderer {
     return this.want(shader, result, doc as SceneDocument, null);
   }
 
-  /** New param values for the current scene's structure: re-packs uniforms only, never compiles. */
+  /**
+   * New param values for the current scene's structure: re-packs uniforms only, never compiles, unless
+   * the document's lights now need other code (a light added or removed, shadows on or off: lightFeatures).
+   */
   updateParams(doc: SceneDocument): void {
+    const scene = this.incoming ?? (this.result ? { result: this.result, doc: this.doc } : null);
+    if (scene && featuresDiffer(this.options, this.options, scene.doc?.lights, doc.lights)) {
+      this.setScene(scene.result, doc);
+      return;
+    }
     if (this.incoming) {
       // The document belongs to the scene compiling; the old scene keeps its values till then.
       this.incoming.doc = doc;
@@ -295,8 +303,8 @@ export class RaymarchRenderer {
     if (next.controls !== prev.controls) this.view.setControls(next.controls);
     if (next.pixelRatio !== prev.pixelRatio) this.applySize();
     const scene = this.incoming ?? (this.result ? { result: this.result, doc: this.doc as SceneDocument } : null);
-    if (!featuresDiffer(prev, next) || !scene) return false;
-    const shader = scene.result.assemble(this.backend.target, featuresOf(next));
+    if (!scene || !featuresDiffer(prev, next, scene.doc?.lights)) return false;
+    const shader = scene.result.assemble(this.backend.target, featuresOf(next, scene.doc?.lights));
     if (this.lost || this.backend.isContextLost()) {
       // Compiled by restore(), like a scene set while the context is lost.
       this.shader = shader;
@@ -542,6 +550,7 @@ export class RaymarchRenderer {
       height: size.height,
       frame,
       time: this.time,
+      lights: this.doc?.lights,
     });
   }
 

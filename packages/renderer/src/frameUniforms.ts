@@ -1,5 +1,6 @@
 import type { CompileResult, PackedUniforms, ShaderFeatures } from '@sdfgraph/compiler';
-import type { SceneDocument } from '@sdfgraph/graph';
+import type { Light, SceneDocument } from '@sdfgraph/graph';
+import { lightUniforms } from './lights.js';
 import type { UniformValues } from './backend/types.js';
 import { cameraFromDocument, cameraUniforms, type CameraState } from './camera.js';
 import { featuresOf, normalizeOptions, optionsFromSettings, optionUniforms, type RenderOptions } from './options.js';
@@ -14,6 +15,8 @@ export interface FrameState {
   height: number;
   frame: number;
   time: number;
+  /** The scene's lights (SceneDocument.lights); absent: the options' single light. */
+  lights?: readonly Light[];
 }
 
 /**
@@ -36,6 +39,7 @@ export function frameUniforms(s: FrameState): UniformValues {
     ...cameraUniforms(s.camera),
     sg_resolution: [s.width, s.height],
     sg_frame: s.frame,
+    sg_lights: lightUniforms(s.options, s.lights),
     sg_time: s.time,
     sg_P: s.packed.params,
     sg_B: s.options.classic ? withoutCulling(s.packed.bounds) : s.packed.bounds,
@@ -61,11 +65,13 @@ function withoutCulling(bounds: Float32Array): Float32Array {
  * `compileGraph(doc, { target: 'shadertoy', features: documentFeatures(doc), templateUniforms: documentUniforms(doc) })`.
  */
 export function documentUniforms(
-  doc: Pick<SceneDocument, 'render' | 'camera'>,
+  doc: Pick<SceneDocument, 'render' | 'camera' | 'lights'>,
 ): Record<string, number | boolean | number[]> {
+  const options = normalizeOptions(optionsFromSettings(doc.render).options);
   return {
-    ...optionUniforms(normalizeOptions(optionsFromSettings(doc.render).options)),
+    ...optionUniforms(options),
     ...cameraUniforms(cameraFromDocument(doc)),
+    sg_lights: Array.from(lightUniforms(options, doc.lights)),
   };
 }
 
@@ -73,6 +79,6 @@ export function documentUniforms(
  * The shader variant a document's own `render` options choose, to go with documentUniforms in an
  * export: `compileGraph(doc, { target: 'shadertoy', features: documentFeatures(doc), templateUniforms: documentUniforms(doc) })`.
  */
-export function documentFeatures(doc: Pick<SceneDocument, 'render'>): ShaderFeatures {
-  return featuresOf(normalizeOptions(optionsFromSettings(doc.render).options));
+export function documentFeatures(doc: Pick<SceneDocument, 'render' | 'lights'>): ShaderFeatures {
+  return featuresOf(normalizeOptions(optionsFromSettings(doc.render).options), doc.lights);
 }

@@ -6,7 +6,8 @@ import {
   type RenderMode,
   type ShaderFeatures,
 } from '@sdfgraph/compiler';
-import type { RenderSettings, Vec3 } from '@sdfgraph/graph';
+import type { Light, RenderSettings, Vec3 } from '@sdfgraph/graph';
+import { lightFeatures } from './lights.js';
 
 /**
  * Renderer options: one typed table with defaults, ranges and a line of help each, from which the
@@ -31,6 +32,7 @@ export interface RenderOptions {
   bounds: 'auto' | 'on' | 'off';
   depthRange: number;
   stepsRange: number;
+  lighting: 'classic' | 'pbr';
   lightDirection: Vec3;
   lightColor: Vec3;
   ambient: number;
@@ -38,6 +40,9 @@ export interface RenderOptions {
   specular: number;
   shininess: number;
   background: Vec3;
+  sky: boolean;
+  skyHorizon: Vec3;
+  skyZenith: Vec3;
   fogDensity: number;
   fogColor: Vec3;
   aoStrength: number;
@@ -220,6 +225,16 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
     group: 'view',
     doc: 'Step count at the top (red) of the steps heat map.',
   },
+  lighting: {
+    type: 'enum',
+    options: ['classic', 'pbr'],
+    feature: 'lighting',
+    label: 'Lighting model',
+    group: 'lighting',
+    doc:
+      "Classic: the paper's Phong model, equation (1) (3.5.1); pbr: physically based, GGX / Cook-Torrance specular " +
+      "with Schlick Fresnel and energy-conserving diffuse, driven by the materials' roughness and metalness.",
+  },
   lightDirection: {
     type: 'vec3',
     uniform: 'sg_lightDir',
@@ -279,7 +294,28 @@ const SPECS: { [K in keyof RenderOptions]: SpecFor<RenderOptions[K]> } = {
     uniform: 'sg_background',
     label: 'Background',
     group: 'lighting',
-    doc: 'Colour of rays that hit nothing.',
+    doc: 'Colour of rays that hit nothing (without a sky).',
+  },
+  sky: {
+    type: 'bool',
+    feature: 'sky',
+    label: 'Sky',
+    group: 'lighting',
+    doc: 'A gradient sky from horizon to zenith as background, which also colours the ambient light.',
+  },
+  skyHorizon: {
+    type: 'color',
+    uniform: 'sg_skyHorizon',
+    label: 'Sky horizon',
+    group: 'lighting',
+    doc: 'Colour of the sky at the horizon.',
+  },
+  skyZenith: {
+    type: 'color',
+    uniform: 'sg_skyZenith',
+    label: 'Sky zenith',
+    group: 'lighting',
+    doc: 'Colour of the sky overhead.',
   },
   fogDensity: {
     type: 'float',
@@ -633,11 +669,12 @@ export function normalizeOptions(
  * the same picture give the same variant). An effect is on when its strength is above 0, so a
  * strength slider recompiles only when it leaves or reaches 0.
  */
-export function featuresOf(o: RenderOptions): ShaderFeatures {
+export function featuresOf(o: RenderOptions, lights?: readonly Light[]): ShaderFeatures {
+  const lit = lightFeatures(o, lights);
   return normalizeFeatures({
     mode: o.mode,
     classic: o.classic,
-    shadows: o.shadows,
+    shadows: lit.shadows,
     ao: o.aoStrength > 0,
     sss: o.sssStrength > 0,
     glow: o.glowStrength > 0,
@@ -649,13 +686,21 @@ export function featuresOf(o: RenderOptions): ShaderFeatures {
     aaSamples: o.aaSamples,
     countEvals: o.countEvals,
     maxStepsCap: o.maxStepsCap,
+    lighting: o.lighting,
+    sky: o.sky,
+    lights: lit.lights,
   });
 }
 
-/** True when two option sets need different shader code (different variants). */
-export function featuresDiffer(a: RenderOptions, b: RenderOptions): boolean {
-  const fa = featuresOf(a);
-  const fb = featuresOf(b);
+/** True when two option sets (with their scenes' lights) need different shader code (different variants). */
+export function featuresDiffer(
+  a: RenderOptions,
+  b: RenderOptions,
+  lightsA?: readonly Light[],
+  lightsB: readonly Light[] | undefined = lightsA,
+): boolean {
+  const fa = featuresOf(a, lightsA);
+  const fb = featuresOf(b, lightsB);
   return (Object.keys(fa) as (keyof ShaderFeatures)[]).some((k) => fa[k] !== fb[k]);
 }
 
@@ -675,6 +720,8 @@ export const CODE_OPTIONS = [
   'aaSamples',
   'countEvals',
   'maxStepsCap',
+  'lighting',
+  'sky',
 ] as const satisfies readonly (keyof RenderOptions)[];
 
 /** `next` with the code-choosing options of `prev` (for a variant that failed to compile). */

@@ -13,12 +13,13 @@ uniform vec4 sg_P[2];
 uniform vec4 sg_B[1];
 uniform float sg_time;
 float sdSphere(vec3 p, float r) { return length(p) - r; }
+struct SgMaterial { vec3 color; float reflectivity; float roughness; float metalness; vec3 emission; };
 float sdScene(vec3 p) {
   vec3 q = abs(p - sg_P[1].xyz) - vec3(sg_P[1].w);
   float b = length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
   return min(min(sdSphere(p - sg_P[0].xyz, sg_P[0].w), b), p.y);
 }
-vec4 sceneMaterial(vec3 p) { return vec4(0.8, 0.8, 0.8, 0.3); }
+SgMaterial sceneMaterial(vec3 p) { return SgMaterial(vec3(0.8), 0.3, 0.5, 0.0, vec3(0.0)); }
 `;
 const INFO = { paramVec4Count: 2, boundVec4Count: 1, bounded: false };
 const TOY_VALUES = { sceneBound: null, stepFactor: 1 };
@@ -81,12 +82,32 @@ describe('assembleShader', () => {
       { classic: true, sss: true, glow: true, dof: true },
       { bounds: 'on' },
       { bounds: 'off', classic: true },
+      { lighting: 'pbr' },
+      { lighting: 'pbr', sky: true, lights: 4 },
+      { lighting: 'pbr', classic: true, sky: true, lights: 3, reflectionBounces: 0 },
+      { sky: true, lights: 2, shadows: false },
+      { lighting: 'pbr', lights: 4, sss: true, shadows: false, ao: false },
     ];
     for (const v of variants) {
       const f = { ...DEFAULT_FEATURES, ...v };
       check('webgl1', f);
       check('webgl2', f);
     }
+  });
+
+  it('specializes the lighting model, sky and light count (uniform values never change the code)', () => {
+    const classic = check('webgl2', DEFAULT_FEATURES);
+    const pbr = check('webgl2', { ...DEFAULT_FEATURES, lighting: 'pbr', sky: true, lights: 3 });
+    // Phong's exponent only in the classic model; GGX and the sky only in their variant.
+    expect(classic).toContain('uniform float sg_shininess;');
+    expect(classic).not.toContain('sg_envBrdf');
+    expect(classic).not.toContain('sg_skyZenith');
+    expect(classic).toContain('#define SG_LIGHTS 1');
+    expect(pbr).not.toContain('sg_shininess');
+    expect(pbr).toContain('float ggx = a2 / (3.14159265 * dd * dd);');
+    expect(pbr).toContain('uniform vec3 sg_skyZenith;');
+    expect(pbr).toContain('#define SG_LIGHTS 3');
+    expect(pbr).toContain('uniform vec4 sg_lights[8];');
   });
 
   it('holds only the code of its variant', () => {
@@ -153,13 +174,17 @@ describe('assembleShader', () => {
   it('bakes every uniform as a constant for shadertoy', () => {
     const code = assembleShader(TOY_SCENE, INFO, 'shadertoy', DEFAULT_FEATURES, {
       ...TOY_VALUES,
-      uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowK: 8 },
+      uniforms: { sg_eye: [1, 2, 3], sg_fogDensity: 0.25, sg_shadowMaxDist: 8 },
     });
     expect(code.code).not.toMatch(/^\s*uniform /m);
     expect(code.code).toContain('const vec4 sg_P[2] = vec4[2](vec4(0.0, 1.0, 0.0, 1.0), vec4(2.0, 0.5, 0.0, 0.5));');
     expect(code.code).toContain('const vec3 sg_eye = vec3(1.0, 2.0, 3.0);');
     expect(code.code).toContain('const float sg_fogDensity = 0.25;');
-    expect(code.code).toContain('const float sg_shadowK = 8.0;');
+    expect(code.code).toContain('const float sg_shadowMaxDist = 8.0;');
+    // The lights, an array: light 0 is the renderer's default light, the others are unused.
+    expect(code.code).toContain(
+      'const vec4 sg_lights[8] = vec4[8](vec4(0.5, 0.8, 0.33, 0.0), vec4(1.0, 1.0, 1.0, 16.0), vec4(0.0',
+    );
     expect(code.code).toContain('#define sg_time iTime');
     expect(code.code).toContain('#define sg_resolution iResolution.xy');
     expect(glslangErrors(shadertoyHarness(code.code))).toBeNull();

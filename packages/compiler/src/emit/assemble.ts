@@ -18,8 +18,10 @@ export type TemplateUniformType = 'float' | 'int' | 'bool' | 'vec2' | 'vec3' | '
 export interface TemplateUniform {
   name: string;
   type: TemplateUniformType;
-  /** Default value (components); bools are 0 or 1. Empty when `shadertoy` is set. */
+  /** Default value (components, of every element of an array); bools are 0 or 1. Empty when `shadertoy` is set. */
   value: number[];
+  /** Elements of a uniform array (`uniform vec4 sg_lights[8];`); absent for a single value. */
+  count?: number;
   /** A shadertoy expression used instead of a constant (e.g. `iResolution.xy`). */
   shadertoy?: string;
   /** The description after `|` in the declaration. */
@@ -37,7 +39,7 @@ export interface ShadertoyValues {
 }
 
 const COMPONENTS: Record<TemplateUniformType, number> = { float: 1, int: 1, bool: 1, vec2: 2, vec3: 3, vec4: 4 };
-const DECLARATION = /^uniform (float|int|bool|vec2|vec3|vec4) (sg_\w+); \/\/ (.*?) \| (.*)$/;
+const DECLARATION = /^uniform (float|int|bool|vec2|vec3|vec4) (sg_\w+)(?:\[(\d+)\])?; \/\/ (.*?) \| (.*)$/;
 
 /** Parses the template's uniform declarations (one a line, `uniform T NAME; // DEFAULT | doc`). */
 export function parseTemplateUniforms(source: string): TemplateUniform[] {
@@ -46,16 +48,24 @@ export function parseTemplateUniforms(source: string): TemplateUniform[] {
     if (!line.startsWith('uniform ')) continue;
     const m = DECLARATION.exec(line);
     if (!m) throw new Error(`shaders/raymarch/uniforms.glsl: cannot read "${line}"`);
-    const [, type, name, def, doc] = m as unknown as [string, TemplateUniformType, string, string, string];
+    const [, type, name, size, def, doc] = m as unknown as [
+      string,
+      TemplateUniformType,
+      string,
+      string,
+      string,
+      string,
+    ];
+    const count = size === undefined ? undefined : Number(size);
     if (def.startsWith('@')) {
       out.push({ name, type, value: [], shadertoy: def.slice(1), doc });
       continue;
     }
     const value = def.split(',').map((s) => (s.trim() === 'true' ? 1 : s.trim() === 'false' ? 0 : Number(s)));
-    if (value.length !== COMPONENTS[type] || value.some((v) => !Number.isFinite(v))) {
+    if (value.length !== COMPONENTS[type] * (count ?? 1) || value.some((v) => !Number.isFinite(v))) {
       throw new Error(`shaders/raymarch/uniforms.glsl: bad default for ${name}: "${def}"`);
     }
-    out.push({ name, type, value, doc });
+    out.push(count === undefined ? { name, type, value, doc } : { name, type, value, count, doc });
   }
   return out;
 }
@@ -120,7 +130,7 @@ export function assembleShader(
 function uniformDeclarations(uniforms: readonly TemplateUniform[]): string {
   return [
     '// Renderer options (shaders/raymarch/uniforms.glsl says what each does).',
-    ...uniforms.map((u) => `uniform ${u.type} ${u.name};`),
+    ...uniforms.map((u) => `uniform ${u.type} ${u.name}${u.count === undefined ? '' : `[${u.count}]`};`),
   ].join('\n');
 }
 
@@ -141,6 +151,7 @@ function header(target: 'webgl1' | 'webgl2' | 'shadertoy', f: ShaderFeatures, va
     `#define SG_MAX_STEPS_CAP ${f.maxStepsCap}`,
     `#define SG_REFLECTION_BOUNCES ${f.reflectionBounces}`,
     `#define SG_AA_GRID ${Math.round(Math.sqrt(f.aaSamples))}`,
+    `#define SG_LIGHTS ${f.lights}`,
     ...(f.countEvals ? ['#define SG_COUNT_EVALS'] : []),
   ];
   const note = `// sdfgraph ray-march shader (${target}): ${describeVariant(f, variant)}.`;
@@ -201,7 +212,14 @@ function shadertoyConstants(uniforms: readonly TemplateUniform[], values: Shader
     }
     const g = given[u.name];
     const v = g === undefined ? u.value : typeof g === 'boolean' ? [g ? 1 : 0] : typeof g === 'number' ? [g] : g;
-    lines.push(`const ${u.type} ${u.name} = ${literal(u.type, v)};`);
+    if (u.count === undefined) lines.push(`const ${u.type} ${u.name} = ${literal(u.type, v)};`);
+    else {
+      const size = COMPONENTS[u.type];
+      const items = Array.from({ length: u.count }, (_, i) =>
+        literal(u.type, Array.from(v).slice(i * size, i * size + size)),
+      );
+      lines.push(`const ${u.type} ${u.name}[${u.count}] = ${u.type}[${u.count}](${items.join(', ')});`);
+    }
   }
   return lines.join('\n');
 }

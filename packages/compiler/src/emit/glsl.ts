@@ -52,7 +52,7 @@ const SWIZZLE = ['x', 'y', 'z', 'w'];
 type Mode = 'distance' | 'material' | 'objects' | 'plane' | 'ground';
 const HEADERS: Record<Exclude<Mode, 'ground'>, string> = {
   distance: 'float sdScene(vec3 p) {',
-  material: 'vec4 sceneMaterial(vec3 p) {',
+  material: 'SgMaterial sceneMaterial(vec3 p) {',
   objects: 'float sdObjects(vec3 p) {',
   plane: 'float sdGroundPlane(vec3 p) {',
 };
@@ -224,7 +224,7 @@ function shapeUncached(f: FunctionContext, s: IrShape, p: string): Result {
       if (f.mode !== 'material') return { d, m: 'sg_defaultMaterial' };
       if (a.m === b.m) return { d, m: a.m };
       const m = f.w.fresh('m');
-      f.w.line(`vec4 ${m} = mix(${a.m}, ${b.m}, ${s.def.blend.glsl(a.d, b.d, args)});`, s.id);
+      f.w.line(`SgMaterial ${m} = sg_mixMaterial(${a.m}, ${b.m}, ${s.def.blend.glsl(a.d, b.d, args)});`, s.id);
       return { d, m };
     }
     case 'union':
@@ -232,12 +232,12 @@ function shapeUncached(f: FunctionContext, s: IrShape, p: string): Result {
   }
 }
 
-/** A Material node's vec4, declared once per function at its top (it does not depend on the point). */
+/** A Material node's SgMaterial, declared once per function at its top (it does not depend on the point). */
 function materialVar(f: FunctionContext, s: IrMaterial): string {
   const known = f.materials.get(s);
   if (known) return known;
   const name = f.w.fresh('m');
-  f.w.declare(`vec4 ${name} = ${s.def.glsl(argExprs(f, s.args))};`, s.id);
+  f.w.declare(`SgMaterial ${name} = ${s.def.glsl(argExprs(f, s.args))};`, s.id);
   f.materials.set(s, name);
   return name;
 }

@@ -44,7 +44,7 @@ export function writeUnion(t: UnionTarget, u: IrUnion, p: string): { d: string; 
   const d = t.w.fresh('d');
   const m = t.material ? t.w.fresh('m') : 'sg_defaultMaterial';
   t.w.line(`float ${d} = 1e10;`, u.id);
-  if (t.material) t.w.line(`vec4 ${m} = sg_defaultMaterial;`, u.id);
+  if (t.material) t.w.line(`SgMaterial ${m} = sg_defaultMaterial;`, u.id);
   // Lazy (the outer unions' distance functions): a picked group farther than sg_lazyFloor and than
   // sg_lazy times its size is not entered; its bound distance stands for it, which is no more than
   // the distance to anything in it, and ends the loop (see common.glsl; off unless a template

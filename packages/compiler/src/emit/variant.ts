@@ -38,6 +38,9 @@ export function normalizeFeatures(f: ShaderFeatures): ShaderFeatures {
     aaSamples: Number.isFinite(f.aaSamples) ? aa : 1,
     countEvals: !!f.countEvals,
     maxStepsCap: int(f.maxStepsCap, 1, 4096, 1024),
+    lighting: f.lighting === 'pbr' ? 'pbr' : 'classic',
+    sky: shades && !!f.sky,
+    lights: shades ? int(f.lights, 1, 4, 1) : 1,
   };
 }
 
@@ -73,6 +76,9 @@ export function variantMacros(f: ShaderFeatures, scene: VariantScene): MacroValu
     ['SG_AA_GRID', Math.round(Math.sqrt(f.aaSamples))],
     ['SG_MAX_STEPS_CAP', f.maxStepsCap],
     ['SG_COUNT_EVALS', f.countEvals ? 1 : null],
+    ['SG_PBR', flag(f.lighting === 'pbr')],
+    ['SG_SKY', flag(f.sky)],
+    ['SG_LIGHTS', f.lights],
     ['SG_SHADERTOY', scene.target === 'shadertoy' ? 1 : null],
   ]);
   if (scene.ground !== undefined) macros.set('SG_GROUND', scene.ground ? 1 : null);
@@ -98,5 +104,6 @@ export function describeVariant(f: ShaderFeatures, scene: VariantScene): string 
     `aaSamples ${f.aaSamples}`,
     `countEvals ${f.countEvals}`,
     `maxStepsCap ${f.maxStepsCap}`,
+    `lighting ${f.lighting}${f.sky ? ' sky' : ''}, lights ${f.lights}`,
   ].join(', ');
 }

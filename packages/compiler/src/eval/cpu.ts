@@ -2,15 +2,16 @@ import type { Vec3 } from '@sdfgraph/graph';
 import { boxDistance, length, mix, sub } from '../math/glslMath.js';
 import type { CullingPlan, CullSlot, CullStep, CullTest } from '../plan/cullPlan.js';
 import type { IrShape, IrValue } from '../ir/types.js';
+import type { MaterialValue } from '../kinds/types.js';
 import { resolveArgs, type Env } from '../plan/env.js';
 
-/** The default material (rgb, reflectivity) of shapes without a Material node; matches the GLSL. */
-export const DEFAULT_MATERIAL: [number, number, number, number] = [0.8, 0.8, 0.8, 0];
+/** The default material of shapes without a Material node (MaterialValue's order); matches sg_defaultMaterial. */
+export const DEFAULT_MATERIAL: MaterialValue = [0.8, 0.8, 0.8, 0, 0.5, 0, 0, 0, 0];
 
 /** What one CPU evaluation returns. */
 export interface CpuSample {
   d: number;
-  material: [number, number, number, number];
+  material: MaterialValue;
   /** The primitive that produced the nearest surface (for picking). */
   node: string | null;
 }

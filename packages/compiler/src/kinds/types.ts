@@ -92,12 +92,19 @@ export interface UnionDef<P extends readonly ParamSpec[] = readonly ParamSpec[]>
   role: 'union';
 }
 
-/** Sets the material (colour and reflectivity) of its child shape. */
+/**
+ * A surface's material as the CPU evaluator carries it, in the order of the GLSL struct `SgMaterial`
+ * (packages/compiler/src/compile.ts): rgb colour, reflectivity, roughness, metalness, rgb emission
+ * (colour times strength). Combines blend every component by the same weight.
+ */
+export type MaterialValue = [number, number, number, number, number, number, number, number, number];
+
+/** Sets the material (colour, reflectivity, roughness, metalness, emission) of its child shape. */
 export interface MaterialDef<P extends readonly ParamSpec[] = readonly ParamSpec[]> extends BaseDef<P> {
   role: 'material';
-  /** A vec4 expression: rgb colour and reflectivity. */
+  /** An `SgMaterial` expression. */
   glsl(a: GlslArgs<P>): string;
-  cpu(a: CpuArgs<P>): [number, number, number, number];
+  cpu(a: CpuArgs<P>): MaterialValue;
 }
 
 /** A value (float, vec3 or colour) computed from params, driving edges and time; no point dependence. */
