@@ -76,6 +76,9 @@ export type Stmt =
       to: number;
       step: number;
       body: Stmt;
+      /** Where the loop starts in the code, for the message when the body's loops multiply past the step limit. */
+      line: number;
+      column: number;
     }
   | { kind: 'block'; body: Stmt[] }
   | { kind: 'return'; value: Expr }

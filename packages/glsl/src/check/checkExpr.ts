@@ -19,6 +19,8 @@ export function checkExpr(node: AstNode, ctx: ExprContext): Expr {
       return { kind: 'number', type: 'float', value, text: node.token };
     }
     case 'int_constant':
+      if (/[uU]$/.test(node.token))
+        throw new CheckError(node, `Unsigned integers (${node.token}) are not supported: use int or float`);
       return intLiteral(node, node.token);
     case 'uint_constant':
       throw new CheckError(node, `Unsigned integers (${node.token}) are not supported: use int or float`);
@@ -124,11 +126,18 @@ export const callArgs = (node: AstNode & { type: 'function_call' }): AstNode[] =
 
 function call(node: AstNode & { type: 'function_call' }, ctx: ExprContext): Expr {
   const callee = node.identifier;
-  const args = callArgs(node).map((a) => checkExpr(a, ctx));
-  if (callee.type === 'type_specifier') return checkConstruct(node, callee, args);
-  if (callee.type !== 'identifier') throw new CheckError(node, 'Only named functions can be called');
-  const name = callee.identifier;
+  const checkArgs = () => callArgs(node).map((a) => checkExpr(a, ctx));
+  // The parser reads some calls of unknown names as constructors of a user type; those are calls by name.
+  const spec = callee.type === 'type_specifier' ? (callee.specifier as AstNode) : null;
+  if (callee.type === 'type_specifier' && (spec!.type === 'keyword' || callee.quantifier))
+    return checkConstruct(node, callee, checkArgs());
+  const named = spec ?? callee;
+  if (named.type !== 'identifier' && named.type !== 'type_name')
+    throw new CheckError(node, 'Only named functions can be called');
+  const name = named.identifier;
   const shape = ctx.shapes.indexOf(name);
+  if (shape < 0 && !isBuiltin(name)) throw new CheckError(node, unknownFunction(name, ctx));
+  const args = checkArgs();
   if (shape >= 0) {
     if (args.length !== 1 || args[0]!.type !== 'vec3')
       throw new CheckError(node, `The shape input ${name} takes one vec3 point: ${name}(p)`);
@@ -141,11 +150,13 @@ function call(node: AstNode & { type: 'function_call' }, ctx: ExprContext): Expr
       throw new CheckError(node, `${name}(${args.map((a) => a.type).join(', ')}) does not exist: use ${b.usage}`);
     return { kind: 'call', type, name, args };
   }
-  if (name === 'f') throw new CheckError(node, 'f cannot call itself: GLSL has no recursion');
-  if (isTextureFunction(name)) throw new CheckError(node, `Texture lookups (${name}) are not available in a node body`);
-  if (isOtherBuiltin(name)) throw new CheckError(node, `The built-in ${name} is not supported in a node body`);
-  throw new CheckError(
-    node,
-    `Unknown function "${name}"${ctx.shapes.length ? ` (shape inputs: ${ctx.shapes.join(', ')})` : ''}`,
-  );
+  throw new CheckError(node, unknownFunction(name, ctx));
+}
+
+function unknownFunction(name: string, ctx: ExprContext): string {
+  if (name === 'f') return 'f cannot call itself: GLSL has no recursion';
+  if (isTextureFunction(name)) return `Texture lookups (${name}) are not available in a node body`;
+  if (isOtherBuiltin(name)) return `The built-in ${name} is not supported in a node body`;
+  if (ctx.scope.lookup(name)) return `${name} is a variable, not a function`;
+  return `Unknown function "${name}"${ctx.shapes.length ? ` (shape inputs: ${ctx.shapes.join(', ')})` : ''}`;
 }

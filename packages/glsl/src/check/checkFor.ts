@@ -51,7 +51,7 @@ export function checkFor(node: ForNode, ctx: StmtContext, checkBody: (body: AstN
   const scope = ctx.scope.child();
   const counter = scope.declare(name, 'int', 'counter', positionOf(decl).line);
   const body = checkBody(node.body, { ...ctx, scope, loops: ctx.loops + 1 });
-  return { kind: 'for', counter: { name, slot: counter.slot }, from, compare, to, step, body };
+  return { kind: 'for', counter: { name, slot: counter.slot }, from, compare, to, step, body, ...positionOf(node) };
 }
 
 function intConstant(node: AstNode | null, ctx: StmtContext, what: string): number {

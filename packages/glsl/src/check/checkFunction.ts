@@ -5,10 +5,12 @@ import type { CheckResult, CustomError, CustomSignature, Stmt } from '../types.j
 import { countIterations } from './checkFor.js';
 import { checkBlock, type StmtContext } from './checkStmt.js';
 import { positionOf, Scope } from './scope.js';
-import { syntaxErrors } from './syntax.js';
+import { syntaxErrors, withoutComments } from './syntax.js';
 
 /** The most statements one call of f may execute; the CPU interpreter stops there too. */
 export const MAX_STEPS = 100_000;
+
+const WRITE_F = 'Write the function float f(vec3 p) { ... return distance; }';
 
 /**
  * Checks a custom node's code: exactly one function `float f(vec3 p)` in the subset of GLSL ES 3.00 that is
@@ -32,6 +34,7 @@ export function checkCustomFunction(code: string, signature: CustomSignature): C
 function checkUnguarded(code: string, signature: CustomSignature): CheckResult {
   const early = [...signatureErrors(signature), ...syntaxErrors(code)];
   if (early.length) return { ok: false, errors: early };
+  if (!withoutComments(code).trim()) return { ok: false, errors: [{ line: 1, column: 1, message: WRITE_F }] };
   let program: Program;
   try {
     program = parse(code, { includeLocation: true, quiet: true });
@@ -56,8 +59,7 @@ function checkUnguarded(code: string, signature: CustomSignature): CheckResult {
       at(node, 'Preprocessor directives (#define, #if, ...) are not allowed in a node body');
     else at(node, topLevelMessage(node));
   }
-  if (functions.length === 0 && errors.length === 0)
-    at(null, 'Write the function float f(vec3 p) { ... return distance; }');
+  if (functions.length === 0 && errors.length === 0) at(null, WRITE_F);
   if (functions.length > 1) at(functions[1]!, 'f is defined twice');
   if (errors.length || functions.length !== 1) return { ok: false, errors: sorted(errors) };
 
@@ -74,11 +76,15 @@ function checkUnguarded(code: string, signature: CustomSignature): CheckResult {
   if (!errors.length && !returns(body))
     at(fn.body.rb as AstNode, 'f must end by returning the distance: return <float>;');
   const maxSteps = stepsOf(body);
-  if (!errors.length && maxSteps > MAX_STEPS)
-    at(
-      fn,
-      `f can run ${maxSteps.toLocaleString('en')} statements per point (loops multiply); at most ${MAX_STEPS.toLocaleString('en')} are allowed, since it runs for every pixel at every march step`,
-    );
+  if (!errors.length && maxSteps > MAX_STEPS) {
+    const loop = costliestLoop(body);
+    errors.push({
+      ...(loop ? { line: loop.line, column: loop.column } : positionOf(fn)),
+      message:
+        `f can run ${maxSteps.toLocaleString('en')} statements per point (loops multiply); at most ` +
+        `${MAX_STEPS.toLocaleString('en')} are allowed, since it runs for every pixel at every march step`,
+    });
+  }
   if (errors.length) return { ok: false, errors: sorted(errors) };
   return {
     ok: true,
@@ -149,15 +155,11 @@ function checkPrototype(fn: FunctionNode, at: (n: AstNode | null, m: string) => 
 
 /** True when every path through the statements ends in a return (a loop's body may not run, so it never counts). */
 function returns(body: readonly Stmt[]): boolean {
-  return body.some((s) =>
-    s.kind === 'return'
-      ? true
-      : s.kind === 'block'
-        ? returns(s.body)
-        : s.kind === 'if'
-          ? !!s.else && returns([s.then]) && returns([s.else])
-          : false,
-  );
+  return body.some((s) => {
+    if (s.kind === 'return') return true;
+    if (s.kind === 'block') return returns(s.body);
+    return s.kind === 'if' && !!s.else && returns([s.then]) && returns([s.else]);
+  });
 }
 
 /**
@@ -173,6 +175,19 @@ export function stepsOf(body: readonly Stmt[]): number {
     else n += 1;
   }
   return n;
+}
+
+/** The outermost loop that costs the most, where a body over the step limit is best fixed. */
+function costliestLoop(body: readonly Stmt[]): (Stmt & { kind: 'for' }) | null {
+  let best: (Stmt & { kind: 'for' }) | null = null;
+  const visit = (s: Stmt): void => {
+    if (s.kind === 'for') {
+      if (!best || stepsOf([s]) > stepsOf([best])) best = s;
+    } else if (s.kind === 'block') s.body.forEach(visit);
+    else if (s.kind === 'if') [s.then, s.else].forEach((b) => b && visit(b));
+  };
+  body.forEach(visit);
+  return best;
 }
 
 const sorted = (errors: CustomError[]) => [...errors].sort((a, b) => a.line - b.line || a.column - b.column);

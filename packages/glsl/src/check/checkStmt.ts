@@ -8,6 +8,8 @@ import { checkFor } from './checkFor.js';
 import { CheckError, positionOf, type ExprContext, type Scope } from './scope.js';
 import { checkIndex, checkSwizzle } from './selection.js';
 
+const aType = (t: string) => (t === 'int' ? 'an int' : `a ${t}`);
+
 /** State of checking one body: the shape inputs, the errors so far and how deep in loops we are. */
 export interface StmtContext extends ExprContext {
   errors: CustomError[];
@@ -104,6 +106,7 @@ function declaration(node: AstNode, ctx: StmtContext): Stmt {
       : typeNode.type === 'identifier' || typeNode.type === 'type_name'
         ? typeNode.identifier
         : 'struct';
+  if (typeNode.type === 'struct') throw new CheckError(node, 'Structs are not supported in a node body');
   if (node.declarations.length === 0) throw new CheckError(node, `"${typeName}" on its own is not a statement`);
   if (spec.quantifier) throw new CheckError(node, 'Arrays are not supported in a node body');
   if (!isTypeName(typeName)) throw new CheckError(node, `Locals can be ${LOCAL_TYPES.join(', ')}; not ${typeName}`);
@@ -111,12 +114,20 @@ function declaration(node: AstNode, ctx: StmtContext): Stmt {
   const locals: LocalDecl[] = node.declarations.map((d) => {
     const name = d.identifier.identifier;
     if (d.quantifier) throw new CheckError(d, 'Arrays are not supported in a node body');
-    checkNewName(d, name, ctx);
-    if (!d.initializer) throw new CheckError(d, `Give ${name} a starting value: ${typeName} ${name} = ...;`);
-    const init = checkExpr(d.initializer, ctx);
-    if (init.type !== typeName) throw new CheckError(d, `${name} is a ${typeName} but its value is a ${init.type}`);
-    const b = ctx.scope.declare(name, typeName, constant ? 'const' : 'local', positionOf(d).line);
-    return { name, slot: b.slot, type: typeName, init };
+    const kind = constant ? 'const' : 'local';
+    try {
+      checkNewName(d, name, ctx);
+      if (!d.initializer) throw new CheckError(d, `Give ${name} a starting value: ${typeName} ${name} = ...;`);
+      const init = checkExpr(d.initializer, ctx);
+      if (init.type !== typeName)
+        throw new CheckError(d, `${name} is a ${typeName} but its value is ${aType(init.type)}`);
+      const b = ctx.scope.declare(name, typeName, kind, positionOf(d).line);
+      return { name, slot: b.slot, type: typeName, init };
+    } catch (e) {
+      // Declared all the same, so the name's later uses do not each report "Unknown name".
+      if (!ctx.scope.lookup(name)) ctx.scope.declare(name, typeName, kind, positionOf(d).line);
+      throw e;
+    }
   });
   return { kind: 'declare', constant, locals };
 }
@@ -146,7 +157,10 @@ function expressionStatement(node: AstNode, ctx: StmtContext): Stmt {
     const value = checkExpr(node.right, ctx);
     const result = op === '=' ? value.type : binaryType(op.slice(0, -1) as BinaryOp, target.type, value.type);
     if (result !== target.type)
-      throw new CheckError(node, `Cannot ${op === '=' ? 'assign' : 'apply ' + op} a ${value.type} to a ${target.type}`);
+      throw new CheckError(
+        node,
+        `Cannot ${op === '=' ? 'assign' : 'apply ' + op} ${aType(value.type)} to ${aType(target.type)}`,
+      );
     return { kind: 'assign', op: op as AssignOp, target, value };
   }
   const step = incrementOf(node);

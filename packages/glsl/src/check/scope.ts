@@ -55,6 +55,18 @@ export interface ExprContext {
 
 /** The 1-based line and column of an AST node (the parser gives locations when asked with includeLocation). */
 export function positionOf(node: AstNode | null): { line: number; column: number } {
-  const start = node?.location?.start;
+  const start = node && firstLocated(node)?.location?.start;
   return start ? { line: start.line, column: start.column } : { line: 1, column: 1 };
+}
+
+// Some nodes (binary expressions) carry no location of their own; their leftmost located part stands for them.
+function firstLocated(node: object): AstNode | null {
+  if ('location' in node && node.location) return node as AstNode;
+  for (const v of Object.values(node)) {
+    if (v && typeof v === 'object') {
+      const found = firstLocated(v as object);
+      if (found) return found;
+    }
+  }
+  return null;
 }
