@@ -18,6 +18,8 @@ import { createThumbnailCache, type ThumbnailCache } from './viewport/thumbnailC
 import { createCrashGuard, type CrashGuard, type DrawingMarker, type MarkerStorage } from './viewport/crashGuard';
 import { createShaderFaults, type ShaderFaults } from './debug/shaderFaults';
 import type { Rect } from './canvas/placement';
+import { createPlayback, type Playback } from './timeline/playback';
+import { createAnimator, type Animator } from './timeline/animator';
 
 /**
  * Everything the editor's components share, created once per page: the document store (with undo),
@@ -55,6 +57,10 @@ export interface Editor {
    * link or draft): replacing one of them loses nothing, so no draft is kept (see keepWork.ts).
    */
   reproducible: WeakSet<SceneDocument>;
+  /** The timeline's playhead (time, playing, selected key). */
+  playback: Playback;
+  /** Samples the keyframes at the playhead into the renderer (the live view shows `animator.frameOf(doc)`). */
+  animator: Animator;
 }
 
 export interface ViewHandles {
@@ -82,15 +88,17 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStor
   const view = createStore<ViewHandles>()(() => ({ renderer: null, error: null }));
   const crashGuard = createCrashGuard(kv);
   const faults = createShaderFaults();
+  const playback = createPlayback();
+  const animator = createAnimator(docs, playback, view);
   // The live view compiles with or without a renderer, so problems show even where WebGL is missing.
   const live = createLiveView(
     docs,
     {
       setScene: (result, doc) => {
         const r = view.getState().renderer;
-        if (r) showScene(r, crashGuard, result, doc);
+        if (r) showScene(r, crashGuard, result, doc, animator.frameOf(doc));
       },
-      updateParams: (doc) => view.getState().renderer?.updateParams(doc),
+      updateParams: (doc) => view.getState().renderer?.updateParams(animator.frameOf(doc)),
     },
     (doc, o) => faults.apply(compileGraph(doc, o)),
   );
@@ -113,19 +121,25 @@ export function createEditor(options: { storage?: AsyncStorage; kv?: BrowserStor
     crashGuard,
     faults,
     reproducible: new WeakSet([first]),
+    playback,
+    animator,
   };
 }
 
-/** Hands a compiled scene to the renderer, armed against a crash while it is first drawn. */
+/**
+ * Hands a compiled scene to the renderer, armed against a crash while it is first drawn; `shown` is
+ * the document at the timeline's playhead (its uniforms), `doc` the one the crash guard keeps.
+ */
 export function showScene(
   renderer: ViewportRenderer,
   guard: CrashGuard,
   result: CompileResult,
   doc: SceneDocument,
+  shown: SceneDocument = doc,
 ): void {
   guard.arm(doc);
   // A shader the driver rejects draws nothing new: the proven one stays.
-  if (!renderer.setScene(result, doc)) guard.disarm();
+  if (!renderer.setScene(result, shown)) guard.disarm();
 }
 
 function safeLocalStorage(): BrowserStorage | null {

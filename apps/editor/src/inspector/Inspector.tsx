@@ -1,7 +1,7 @@
 import { CATALOG, getKind } from '@sdfgraph/compiler';
 import { LIMITS, type GraphNode } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { ParamField } from '../shared/fields/ParamField';
+import { AnimatedParamField } from '../timeline/AnimatedParamField';
 import { InputsSection } from './InputsSection';
 import { GroupInspector } from './GroupInspector';
 import { useProblems } from '../shared/useProblems';
@@ -102,8 +102,9 @@ function NodeInspector({ node }: { node: GraphNode }) {
           {sig.params.map((spec) => {
             const d = driverOf(spec.name);
             return (
-              <ParamField
+              <AnimatedParamField
                 key={spec.name}
+                nodeId={node.id}
                 spec={spec}
                 value={node.params[spec.name]}
                 driver={d?.label}

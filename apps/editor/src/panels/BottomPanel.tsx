@@ -1,9 +1,10 @@
 import { useEditor, useSlice } from '../useEditor';
 import { CodePanel } from './CodePanel';
 import { ProblemsPanel } from './ProblemsPanel';
+import { Timeline } from '../timeline/Timeline';
 import { useProblems } from '../shared/useProblems';
 
-/** Code and Problems, as tabs under the canvas. */
+/** Code, Problems and the Timeline, as tabs under the canvas. */
 export function BottomPanel() {
   const { ui } = useEditor();
   const tab = useSlice(ui, (s) => s.bottomTab);
@@ -27,6 +28,14 @@ export function BottomPanel() {
         >
           Problems {count > 0 && <span className="sg-badge">{count}</span>}
         </button>
+        <button
+          type="button"
+          role="tab"
+          aria-selected={tab === 'timeline'}
+          onClick={() => ui.getState().setBottomTab('timeline')}
+        >
+          Timeline
+        </button>
       </div>
       <div className="sg-tab-body" hidden={tab !== 'code'}>
         <CodePanel />
@@ -34,6 +43,11 @@ export function BottomPanel() {
       <div className="sg-tab-body" hidden={tab !== 'problems'}>
         <ProblemsPanel />
       </div>
+      {tab === 'timeline' && (
+        <div className="sg-tab-body">
+          <Timeline />
+        </div>
+      )}
     </section>
   );
 }

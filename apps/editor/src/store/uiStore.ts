@@ -9,7 +9,7 @@ export interface Layout {
   bottomHeight: number;
 }
 
-export type BottomTab = 'code' | 'problems';
+export type BottomTab = 'code' | 'problems' | 'timeline';
 export type RightTab = 'inspector' | 'render';
 export type Dialog = null | 'presets' | 'group' | 'export' | 'mesh' | 'share' | 'import-errors' | 'help' | 'drafts';
 
@@ -87,7 +87,8 @@ function readSaved(storage: KeyValueStorage | null): Partial<UiState> {
     if (!raw) return {};
     const saved = JSON.parse(raw) as Record<string, unknown>;
     const out: Partial<UiState> = { layout: clampLayout((saved.layout ?? {}) as Partial<Layout>) };
-    if (saved.bottomTab === 'code' || saved.bottomTab === 'problems') out.bottomTab = saved.bottomTab;
+    if (saved.bottomTab === 'code' || saved.bottomTab === 'problems' || saved.bottomTab === 'timeline')
+      out.bottomTab = saved.bottomTab;
     if (saved.rightTab === 'inspector' || saved.rightTab === 'render') out.rightTab = saved.rightTab;
     if (['snippet', 'webgl2', 'webgl1', 'shadertoy'].includes(saved.codeTarget as string))
       out.codeTarget = saved.codeTarget as Target;

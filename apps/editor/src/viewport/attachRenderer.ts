@@ -24,7 +24,7 @@ export function attachRenderer(editor: Editor, renderer: ViewportRenderer): () =
   applyOptions();
   renderer.setCamera(cameraFromDocument(doc));
   const result = live.state.getState().result;
-  if (result) showScene(renderer, crashGuard, result, doc);
+  if (result) showScene(renderer, crashGuard, result, doc, editor.animator.frameOf(doc));
   editor.view.setState({ renderer, error: null });
 
   const offDoc = docs.subscribe((s, prev) => {
