@@ -31,9 +31,17 @@ const OTHER_BUILTINS = new Set(
     'textureProjLod textureProjLodOffset textureGrad textureGradOffset textureProjGrad textureProjGradOffset ' +
     'textureSize dFdx dFdy fwidth isnan isinf floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat ' +
     'packSnorm2x16 unpackSnorm2x16 packUnorm2x16 unpackUnorm2x16 packHalf2x16 unpackHalf2x16 outerProduct ' +
-    'lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not modf'
+    'lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not modf packed'
   ).split(' '),
 );
+
+/** GLSL ES 3.00 built-ins that ES 1.00 lacks (ES 3.00 §8 against ES 1.00 §8); the scene also compiles for WebGL 1. */
+const ES3_ONLY = new Set(
+  'sinh cosh tanh asinh acosh atanh trunc round roundEven determinant transpose inverse'.split(' '),
+);
+
+/** True for built-ins that only GLSL ES 3.00 has. */
+export const isEs3Only = (name: string): boolean => ES3_ONLY.has(name);
 
 /** True for the texture functions (§8.8), which a distance function must not call. */
 export const isTextureFunction = (name: string): boolean => /^(texture|texel)/.test(name);
@@ -49,6 +57,7 @@ export function nameProblem(name: string): string | null {
   if (name.startsWith('gl_')) return `Names starting with gl_ are reserved by GLSL: rename "${name}"`;
   if (name.includes('__')) return `Names containing __ are reserved by GLSL: rename "${name}"`;
   if (RESERVED.has(name)) return `"${name}" is a GLSL keyword: choose another name`;
-  if (isBuiltin(name) || OTHER_BUILTINS.has(name)) return `"${name}" is a GLSL built-in function: choose another name`;
+  if (isBuiltin(name) || OTHER_BUILTINS.has(name) || ES3_ONLY.has(name))
+    return `"${name}" is a GLSL built-in function: choose another name`;
   return null;
 }

@@ -23,7 +23,8 @@ export function binaryType(op: BinaryOp, l: GlslType, r: GlslType): GlslType | s
     case '!=':
       return l === r ? 'bool' : `${op} needs two values of one type, not ${l} and ${r}`;
     case '%':
-      return l === 'int' && r === 'int' ? 'int' : `% needs two ints, not ${l} and ${r} (use mod() for floats)`;
+      // ES 1.00 reserves % (§5.1), and scenes also compile for WebGL 1.
+      return '% is not available in GLSL ES 1.00 (WebGL 1): use mod(x, y) on floats';
     default:
       return arithmeticType(op, l, r) ?? `${pair} is not defined${mixHint(l, r)}`;
   }

@@ -1,6 +1,6 @@
 import type { AstNode } from '@shaderfrog/glsl-parser/ast/index.js';
 import { BUILTINS, isBuiltin } from '../builtins.js';
-import { isOtherBuiltin, isTextureFunction } from '../names.js';
+import { isEs3Only, isOtherBuiltin, isTextureFunction } from '../names.js';
 import type { BinaryOp, Expr, GlslType } from '../types.js';
 import { binaryType } from '../typing.js';
 import { checkConstruct } from './construct.js';
@@ -16,7 +16,8 @@ export function checkExpr(node: AstNode, ctx: ExprContext): Expr {
     case 'float_constant': {
       const value = Number(node.token.replace(/[fF]$/, ''));
       if (!Number.isFinite(value)) throw new CheckError(node, `${node.token} is too large for a float`);
-      return { kind: 'number', type: 'float', value, text: node.token };
+      // ES 1.00 has no f suffix (§4.1.4 of ES 3.00 added it), so the printed text drops it.
+      return { kind: 'number', type: 'float', value, text: node.token.replace(/[fF]$/, '') };
     }
     case 'int_constant':
       if (/[uU]$/.test(node.token))
@@ -156,6 +157,8 @@ function call(node: AstNode & { type: 'function_call' }, ctx: ExprContext): Expr
 function unknownFunction(name: string, ctx: ExprContext): string {
   if (name === 'f') return 'f cannot call itself: GLSL has no recursion';
   if (isTextureFunction(name)) return `Texture lookups (${name}) are not available in a node body`;
+  if (isEs3Only(name))
+    return `${name} is GLSL ES 3.00 only; scenes also compile for WebGL 1 (GLSL ES 1.00), which lacks it`;
   if (isOtherBuiltin(name)) return `The built-in ${name} is not supported in a node body`;
   if (ctx.scope.lookup(name)) return `${name} is a variable, not a function`;
   return `Unknown function "${name}"${ctx.shapes.length ? ` (shape inputs: ${ctx.shapes.join(', ')})` : ''}`;

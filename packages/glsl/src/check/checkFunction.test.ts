@@ -56,7 +56,7 @@ describe('checkCustomFunction accepts', () => {
       'const, int, bool and the ternary',
       body(
         'const float k = 2.0;',
-        'int n = 3 * 2 % 4;',
+        'int n = 3 * 2 / 4 - -1;',
         'bool far = length(p) > k && !(n == 1) || false ^^ true;',
         'return far ? float(n) : -k;',
       ),
@@ -75,7 +75,7 @@ describe('checkCustomFunction accepts', () => {
           'n0()',
           'vec3(0.0, 1.0, 0.0)',
         ),
-        'return distance(n, p) + dot(n, p) + determinant(inverse(transpose(mat2(2.0))));',
+        'return distance(n, p) + dot(n, p) + matrixCompMult(mat2(2.0), mat2(1.0))[1].y;',
       ),
     ],
   ];
@@ -246,7 +246,7 @@ describe('checkCustomFunction refuses, with the message at its line', () => {
       body('return clamp(p, 0.0);'),
       2,
       10,
-      'clamp(vec3, float) does not exist: use clamp(genType x, genType lo, genType hi) or clamp(genType x, float lo, float hi) or clamp(int x, int lo, int hi)',
+      'clamp(vec3, float) does not exist: use clamp(genType x, genType lo, genType hi) or clamp(genType x, float lo, float hi)',
     ],
     [
       body('mat4 m = mat4(1.0);', 'return 1.0;'),
@@ -293,6 +293,24 @@ describe('checkCustomFunction refuses, with the message at its line', () => {
       2,
       15,
       '< compares two floats or two ints, not vec3 and vec3 (for vectors compare components)',
+    ],
+    [
+      body('int i = 7 % 2;', 'return 1.0;'),
+      2,
+      13,
+      '% is not available in GLSL ES 1.00 (WebGL 1): use mod(x, y) on floats',
+    ],
+    [
+      body('return tanh(p.x);'),
+      2,
+      10,
+      'tanh is GLSL ES 3.00 only; scenes also compile for WebGL 1 (GLSL ES 1.00), which lacks it',
+    ],
+    [
+      body('const float r = length(p);', 'return r;'),
+      2,
+      3,
+      'A const needs a constant value (literals, other consts and built-ins of them); drop const from r',
     ],
   ];
   it.each(refused)('%s', (code, line, column, message) => {

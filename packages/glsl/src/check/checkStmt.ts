@@ -121,6 +121,11 @@ function declaration(node: AstNode, ctx: StmtContext): Stmt {
       const init = checkExpr(d.initializer, ctx);
       if (init.type !== typeName)
         throw new CheckError(d, `${name} is a ${typeName} but its value is ${aType(init.type)}`);
+      if (constant && !isConstant(init, ctx.scope))
+        throw new CheckError(
+          d,
+          `A const needs a constant value (literals, other consts and built-ins of them); drop const from ${name}`,
+        );
       const b = ctx.scope.declare(name, typeName, kind, positionOf(d).line);
       return { name, slot: b.slot, type: typeName, init };
     } catch (e) {
@@ -130,6 +135,31 @@ function declaration(node: AstNode, ctx: StmtContext): Stmt {
     }
   });
   return { kind: 'declare', constant, locals };
+}
+
+/** A constant expression (GLSL ES 1.00 §4.3.2, ES 3.00 §4.3.3): literals, consts, and operators, constructors and built-ins of them. */
+function isConstant(e: Expr, scope: Scope): boolean {
+  switch (e.kind) {
+    case 'number':
+    case 'bool':
+      return true;
+    case 'variable':
+      return scope.lookup(e.name)?.kind === 'const';
+    case 'shape':
+      return false;
+    case 'call':
+    case 'construct':
+      return e.args.every((a) => isConstant(a, scope));
+    case 'unary':
+      return isConstant(e.operand, scope);
+    case 'binary':
+      return isConstant(e.left, scope) && isConstant(e.right, scope);
+    case 'ternary':
+      return isConstant(e.condition, scope) && isConstant(e.then, scope) && isConstant(e.else, scope);
+    case 'swizzle':
+    case 'index':
+      return isConstant(e.base, scope);
+  }
 }
 
 /** Refuses reserved names and names already visible (GLSL allows shadowing; a body reads clearer without it). */
@@ -156,6 +186,7 @@ function expressionStatement(node: AstNode, ctx: StmtContext): Stmt {
     const target = checkPlace(node.left, ctx);
     const value = checkExpr(node.right, ctx);
     const result = op === '=' ? value.type : binaryType(op.slice(0, -1) as BinaryOp, target.type, value.type);
+    if (result.includes(' ')) throw new CheckError(node, result);
     if (result !== target.type)
       throw new CheckError(
         node,
