@@ -1,9 +1,11 @@
 import { findCrossings, findSurfaceCells, loopsAround, type Crossings } from './cells.js';
 import { BLOCK, type BlockMap, type Grid } from './grid.js';
 import { gradientsWithLength, hermiteData, type Hermite, type PointField } from './hermite.js';
+import { pullOntoFaces } from './surfacePoints.js';
 import { splitMultiEdges } from './multiEdges.js';
 import { QefSet } from './qef.js';
-import { untangle } from './untangle.js';
+import { refine } from './refine.js';
+import { untangle, type Triangles } from './untangle.js';
 
 /** A mesh before normals and colours: float64 positions, triangle corners. */
 export interface RawMesh {
@@ -56,8 +58,12 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
     triangulate = () => triangulatePolygons(polygons, quads, positions, placed.length / 3, x);
   }
   const loops = { count: qefs.size, qefs, cellLow, quads, hermite: h, between };
-  const { indices } = await untangle(g, positions, loops, field, triangulate);
-  return { positions, indices };
+  const tangled = await untangle(g, positions, loops, field, triangulate);
+  if (tangled.crossing === 0) return { positions, indices: tangled.indices };
+  const plain = triangulateQuads(quads, positions, x).indices;
+  const polys = { quads, polygons, loopCount: placed.length / 3, crossingAt: h.positions, faceAt: extra, plain };
+  const refined = await refine(g, cells, x, { positions, ...tangled }, polys, field);
+  return { positions: refined.positions, indices: refined.indices };
 }
 
 /** Each loop's QEF minimiser, or its mass point where the minimiser leaves the loop's cell (an ill-conditioned QEF). */
@@ -105,6 +111,9 @@ function forEachLoop(
   }
 }
 
+/** How far inside its cell (cells) a Newton step may take a vertex. */
+const INSET = 0.01;
+
 /** Newton rounds of pullOntoSurface; what is still off afterwards moves to its nearest crossing. */
 const PULL_ROUNDS = 4;
 
@@ -137,11 +146,15 @@ async function pullOntoSurface(
     far = off;
     if (round === PULL_ROUNDS || far.length === 0) break;
     const { normals, lengths } = await gradientsWithLength(gather(far), g.step * 1e-3, field);
+    // Kept a hair inside the cell: two cells' vertices pressed onto the face between them would lay
+    // their triangles flat on one another.
+    const inset = INSET * g.step;
     far.forEach((v, i) => {
       const step = lengths[i] > 1e-6 ? dOff[i] / lengths[i] : 0;
       for (let c = 0; c < 3; c++) {
-        const lo = cellLow[3 * v + c];
-        positions[3 * v + c] = Math.min(lo + g.step, Math.max(lo, positions[3 * v + c] - step * normals[3 * i + c]));
+        const lo = cellLow[3 * v + c] + inset;
+        const hi = cellLow[3 * v + c] + g.step - inset;
+        positions[3 * v + c] = Math.min(hi, Math.max(lo, positions[3 * v + c] - step * normals[3 * i + c]));
       }
     });
   }
@@ -169,41 +182,16 @@ async function pullOntoSurface(
   for (const [v, { n }] of stuck) if (n >= 0) positions.set(crossings.subarray(3 * n, 3 * n + 3), 3 * v);
 }
 
-/** Newton steps for the vertices splitMultiEdges adds, each kept on its cell face. */
-async function pullOntoFaces(g: Grid, extra: number[], faces: number[], field: PointField): Promise<void> {
-  const p = Float64Array.from(extra);
-  for (let round = 0; round < PULL_ROUNDS; round++) {
-    const d = await field(p);
-    const { normals, lengths } = await gradientsWithLength(p, g.step * 1e-3, field);
-    for (let v = 0; v < d.length; v++) {
-      const axis = faces[4 * v];
-      // The gradient within the face: its component along the face's axis is dropped.
-      const n = [normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]];
-      n[axis] = 0;
-      const inPlane = Math.hypot(n[0], n[1], n[2]) * lengths[v];
-      if (!(Math.abs(d[v]) > 0.02 * g.step) || !(inPlane > 1e-6)) continue;
-      for (let c = 0; c < 3; c++) {
-        if (c === axis) continue;
-        const lo = faces[4 * v + 1 + c];
-        p[3 * v + c] = Math.min(
-          lo + g.step,
-          Math.max(lo, p[3 * v + c] - (d[v] * n[c] * lengths[v]) / (inPlane * inPlane)),
-        );
-      }
-    }
-  }
-  for (let i = 0; i < p.length; i++) extra[i] = p[i];
-}
-
 /**
  * Splits each quad along one diagonal: the one whose two triangles both face the way the surface
  * crosses the quad's grid edge (outwards along the edge's axis), and of two such the shorter (the
  * flatter pair on a curved surface). A diagonal whose triangle faces backwards folds the quad over,
  * which makes the surface cross itself.
  */
-function triangulateQuads(quads: Int32Array, p: Float64Array, x: Crossings): Uint32Array {
+function triangulateQuads(quads: Int32Array, p: Float64Array, x: Crossings): Triangles {
   const n = quads.length / 4;
   const out = new Uint32Array(6 * n);
+  const source = new Int32Array(2 * n);
   const dist2 = (a: number, b: number) =>
     (p[3 * a] - p[3 * b]) ** 2 + (p[3 * a + 1] - p[3 * b + 1]) ** 2 + (p[3 * a + 2] - p[3 * b + 2]) ** 2;
   /** The component along `axis` of triangle (a, b, c)'s normal, signed towards the outside. */
@@ -223,8 +211,9 @@ function triangulateQuads(quads: Int32Array, p: Float64Array, x: Crossings): Uin
     const useFirst = first > 0 && second > 0 ? dist2(a, c) <= dist2(b, d) : first >= second;
     if (useFirst) out.set([a, b, c, a, c, d], 6 * i);
     else out.set([a, b, d, b, c, d], 6 * i);
+    source[2 * i] = source[2 * i + 1] = i;
   }
-  return out;
+  return { indices: out, source };
 }
 
 /** Quads as triangulateQuads does; a longer polygon (a quad through new vertices) fanned from its first new vertex. */
@@ -234,17 +223,22 @@ function triangulatePolygons(
   p: Float64Array,
   firstNew: number,
   x: Crossings,
-): Uint32Array {
-  const plain = triangulateQuads(quads, p, x);
+): Triangles {
+  const plain = triangulateQuads(quads, p, x).indices;
   const out: number[] = [];
+  const source: number[] = [];
   polygons.forEach((poly, i) => {
     if (poly.length === 4) {
       for (let k = 0; k < 6; k++) out.push(plain[6 * i + k]);
+      source.push(i, i);
       return;
     }
     const s = poly.findIndex((v) => v >= firstNew);
     const ring = [...poly.slice(s), ...poly.slice(0, s)];
-    for (let k = 1; k + 1 < ring.length; k++) out.push(ring[0], ring[k], ring[k + 1]);
+    for (let k = 1; k + 1 < ring.length; k++) {
+      out.push(ring[0], ring[k], ring[k + 1]);
+      source.push(i);
+    }
   });
-  return Uint32Array.from(out);
+  return { indices: Uint32Array.from(out), source: Int32Array.from(source) };
 }

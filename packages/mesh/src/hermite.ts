@@ -57,10 +57,14 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
   const t = new Float64Array(n);
   /** Which end the last round moved (-1 lo, 1 hi, 0 none), for the Illinois halving. */
   const side = new Int8Array(n);
+  // The place of least |distance| measured so far inside the edge (the Illinois step halves the stored end values).
+  const bestT = new Float64Array(n);
+  const bestF = new Float64Array(n);
   let open: number[] = [];
   for (let i = 0; i < n; i++) {
     flo[i] = x.ends[2 * i];
     fhi[i] = x.ends[2 * i + 1];
+    bestF[i] = Infinity;
     t[i] = flo[i] / (flo[i] - fhi[i]);
     placeOnEdge(g, x, i, t[i], positions);
     open.push(i);
@@ -75,6 +79,10 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
     open.forEach((i, k) => {
       const dm = d[k];
       residuals[i] = Math.abs(dm);
+      if (Math.abs(dm) < bestF[i]) {
+        bestF[i] = Math.abs(dm);
+        bestT[i] = t[i];
+      }
       if (!(Math.abs(dm) > tolerance)) {
         residuals[i] = 0;
         return;
@@ -97,12 +105,10 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
     });
     open = next;
   }
-  // Those still open moved after their last distance: measure them where they are.
-  if (open.length > 0) {
-    const pts = new Float64Array(3 * open.length);
-    open.forEach((i, k) => pts.set(positions.subarray(3 * i, 3 * i + 3), 3 * k));
-    const d = await field(pts);
-    open.forEach((i, k) => (residuals[i] = Math.abs(d[k])));
+  // Those still open (a field that runs along the edge close to zero converges slowly) take the best place measured.
+  for (const i of open) {
+    placeOnEdge(g, x, i, bestT[i], positions);
+    residuals[i] = bestF[i];
   }
   return {
     positions,

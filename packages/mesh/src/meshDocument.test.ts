@@ -106,8 +106,6 @@ describe('meshDocument: presets', () => {
     'julia',
     'sierpinski',
   ];
-  /** Measured after untangle at 40: the pairs that remain (docs/mesh.md, known limits). */
-  const STILL_CROSSING: Record<string, number> = { 'paper-menger': 20, mandelbulb: 16 };
   for (const name of names) {
     it(`${name}: a closed 2-manifold whose vertices lie within 0.1 cell of the surface`, async () => {
       const doc = name === 'sierpinski' ? withParam(preset(name), 'fractal.sierpinski', 'iterations', 3) : preset(name);
@@ -123,9 +121,9 @@ describe('meshDocument: presets', () => {
       expect(worstDistance(doc, mesh, cellOf(stats, resolution))).toBeLessThan(0.1);
       expect(mesh.colors!.length).toBe(mesh.positions.length);
       // Triangle pairs passing through each other, before untangle: csg-showcase 0, Menger 256,
-      // Mandelbulb 40, Sierpinski 38, the rest 0. Where sub-cell detail leaves no place for a vertex
-      // that is both on the surface and clear of its neighbours, untangle keeps it on the surface.
-      expect(crossingPairs(mesh, cellOf(stats, resolution))).toBeLessThanOrEqual(STILL_CROSSING[name] ?? 0);
+      // Mandelbulb 40, Sierpinski 38, the rest 0; after untangle Menger 20, Mandelbulb 16, which
+      // refine (cell-local triangles) takes to none.
+      expect(crossingPairs(mesh, cellOf(stats, resolution))).toBe(0);
     });
   }
 
@@ -145,6 +143,18 @@ describe('meshDocument: presets', () => {
     ] as const) {
       const { mesh, stats } = await meshDocument(preset('csg-showcase'), { resolution, method, colors: false });
       expect([resolution, method, crossingPairs(mesh, cellOf(stats, resolution))]).toEqual([resolution, method, 0]);
+      expect([resolution, method, stats.closed]).toEqual([resolution, method, true]);
+    }
+  });
+
+  // Fanned from a crossing, a loop holding both segments of one face drew a diagonal between that
+  // face's crossings, which the neighbour across the face drew too: 4 edges in four triangles at 40.
+  it('marching cubes on csg-showcase at 40, 47 and 64: closed, accepted by manifold-3d, within 0.1 cell', async () => {
+    const doc = preset('csg-showcase');
+    for (const resolution of [40, 47, 64]) {
+      const { mesh, stats } = await meshDocument(doc, { resolution, method: 'marching-cubes', colors: false });
+      expect([resolution, stats.closed, (await manifoldCheck(mesh)).status]).toEqual([resolution, true, 'NoError']);
+      expect(worstDistance(doc, mesh, cellOf(stats, resolution))).toBeLessThan(0.1);
     }
   });
 

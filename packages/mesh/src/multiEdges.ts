@@ -88,7 +88,7 @@ export function splitMultiEdges(
  * q and q + 1 (in loopsAround's order): the neighbour of `n`'s edge in cell q's loop that lies on
  * that face, as its edgeKey, and that face.
  */
-function segmentPartner(
+export function segmentPartner(
   g: Grid,
   cells: SurfaceCells,
   x: Crossings,
@@ -140,7 +140,7 @@ function segmentPartner(
 }
 
 /** A number for the grid edge from point (i, j, k) along `axis`. */
-function edgeKey(g: Grid, i: number, j: number, k: number, axis: number): number {
+export function edgeKey(g: Grid, i: number, j: number, k: number, axis: number): number {
   const px = g.blocks[0] * BLOCK + 1;
   const py = g.blocks[1] * BLOCK + 1;
   return axis + 3 * (i + px * (j + py * k));

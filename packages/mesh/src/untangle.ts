@@ -17,6 +17,12 @@ export interface LoopVertices {
   between: number[];
 }
 
+/** Triangles, and the crossing whose polygon each came from. */
+export interface Triangles {
+  indices: Uint32Array;
+  source: Int32Array;
+}
+
 /** Repair rounds at most; each moves only the vertices of triangles still crossing others. */
 const ROUNDS = 10;
 
@@ -29,16 +35,16 @@ const ROUNDS = 10;
  * surface nets: Gibson 1998, "Constrained elastic surface nets"), then, where that is off the
  * surface or still crossing, to the loop's crossing nearest its mass point (a marching-cubes vertex). Sharp corners of clean cells never move.
  * `triangulate` recomputes the triangles (the quad diagonals depend on the positions). Returns the
- * final triangles and the number of triangles still crossing.
+ * final triangles, those still crossing and their number.
  */
 export async function untangle(
   g: Grid,
   positions: Float64Array,
   loops: LoopVertices,
   field: PointField,
-  triangulate: () => Uint32Array,
-): Promise<{ indices: Uint32Array; crossing: number }> {
-  let indices = triangulate();
+  triangulate: () => Triangles,
+): Promise<Triangles & { flagged: Uint8Array; crossing: number }> {
+  let { indices, source } = triangulate();
   // Checked as written out: float32 rounding alone can push two nearly touching triangles through each other.
   let flagged = crossingTriangles(Float32Array.from(positions), indices, g.step);
   const level = new Uint8Array(positions.length / 3);
@@ -79,7 +85,7 @@ export async function untangle(
     moveToCrossings(toCrossing, positions, loops);
     await moveTowardsMass(g, toMass, level, positions, loops, field);
     await moveFaceVertices(g, faceVertices, level, positions, loops, field);
-    indices = triangulate();
+    ({ indices, source } = triangulate());
     const near = new Uint8Array(indices.length / 3);
     for (let t = 0; t < near.length; t++)
       near[t] = moved[indices[3 * t]] | moved[indices[3 * t + 1]] | moved[indices[3 * t + 2]];
@@ -90,7 +96,7 @@ export async function untangle(
   }
   let crossing = 0;
   for (let t = 0; t < flagged.length; t++) crossing += flagged[t];
-  return { indices, crossing };
+  return { indices, source, flagged, crossing };
 }
 
 /** How far off the surface (in cells) a net point may be; further, the vertex takes a crossing instead. */
