@@ -7,11 +7,11 @@ import { binaryFn, constructFn } from './operators.js';
 /** A point or a vec3 value on the CPU. */
 export type Vec3 = readonly [number, number, number] | [number, number, number];
 
-/** A custom node's distance on the CPU: params by name (float or vec3), shape inputs by name. */
+/** A custom node's distance on the CPU: params by name (float or vec3), shape inputs in the signature's order. */
 export type CustomCpuFunction = (
   p: Vec3,
   params: Readonly<Record<string, number | Vec3>>,
-  shapes: Readonly<Record<string, (q: Vec3) => number>>,
+  shapes: readonly ((q: Vec3) => number)[],
 ) => number;
 
 export interface CpuOptions {
@@ -43,12 +43,13 @@ class OutOfSteps {}
  * does, but shape inputs that are themselves custom nodes add their own work).
  * @example
  * const f = compileCustomCpu(fn);
- * f([1, 0, 0], { radius: 0.5 }, {}); // 0.5 for length(p) - radius
+ * f([1, 0, 0], { radius: 0.5 }, []); // 0.5 for length(p) - radius
  */
 export function compileCustomCpu(fn: CheckedFunction, options: CpuOptions = {}): CustomCpuFunction {
   const budget = options.budget ?? MAX_STEPS;
   const body = block(fn.body);
   const { params, shapes } = fn;
+  const missing = () => NaN;
   return (p, paramValues, shapeFns) => {
     const slots = new Array<Value>(fn.slots);
     slots[0] = [p[0], p[1], p[2]];
@@ -60,7 +61,7 @@ export function compileCustomCpu(fn: CheckedFunction, options: CpuOptions = {}):
       slots,
       steps: 0,
       budget,
-      shapes: shapes.map((s) => shapeFns[s] ?? (() => NaN)),
+      shapes: shapes.map((_, i) => shapeFns[i] ?? missing),
       result: NaN,
     };
     try {
