@@ -1,5 +1,5 @@
 import { createEvaluator } from '@sdfgraph/compiler';
-import { formatDiagnostics, type Vec3 } from '@sdfgraph/graph';
+import { animationFrame, formatDiagnostics, type Vec3 } from '@sdfgraph/graph';
 import { readScene, UserError } from '../io.js';
 
 /** Parses "x,y,z" into a point, or throws a UserError naming the bad argument. */
@@ -18,7 +18,9 @@ export function evalCommand(file: string, points: string[], opts: { time?: strin
   const pts = points.map(parsePoint);
   const time = opts.time === undefined ? 0 : Number(opts.time);
   if (!Number.isFinite(time)) throw new UserError(`--time must be a finite number (got "${opts.time}")`);
-  const ev = createEvaluator(doc, time);
+  // The scene as its keyframes have it at --time; Time nodes read the animation's (looped) time.
+  const frame = animationFrame(doc, time);
+  const ev = createEvaluator(frame.doc, frame.time);
   if (!ev.ok) throw new UserError(`cannot evaluate ${file}:\n${formatDiagnostics(ev.diagnostics)}`);
   for (const p of pts) process.stdout.write(`${ev.value.distance(p)}\n`);
   return 0;

@@ -1,7 +1,7 @@
 import { closeSync, openSync, renameSync, rmSync, writeSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
 import type { Command } from 'commander';
-import type { SceneDocument } from '@sdfgraph/graph';
+import { animationFrame, type SceneDocument } from '@sdfgraph/graph';
 import {
   checkBounds,
   checkResolution,
@@ -48,7 +48,7 @@ export function registerMesh(program: Command, done: (code: number) => void): vo
       '--bounds <box>',
       'the box to mesh, X0,Y0,Z0:X1,Y1,Z1 (default: the bound of the objects, without the ground plane)',
     )
-    .option('--time <seconds>', 'animation time of the value.time nodes (default 0)')
+    .option('--time <seconds>', 'animation time: keyframed values and value.time nodes at this time (default 0)')
     .option('--no-colors', 'leave out vertex colours')
     .option('--method <dc|mc>', 'dual contouring (sharp edges, default) or marching cubes')
     .option(
@@ -101,7 +101,10 @@ function meshRequest(
     if (!options.method)
       throw new UserError(`--method must be dc (dual contouring) or mc (marching cubes) (got "${opts.method}")`);
   }
-  return { doc: readScene(file), output: opts.output, format, options };
+  // The scene as its keyframes have it at --time; Time nodes read the animation's (looped) time.
+  const frame = animationFrame(readScene(file), options.time ?? 0);
+  if (frame.doc.animation) options.time = frame.time;
+  return { doc: frame.doc, output: opts.output, format, options };
 }
 
 /**

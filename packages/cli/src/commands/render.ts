@@ -1,5 +1,6 @@
 import { writeFileSync } from 'node:fs';
 import type { Command } from 'commander';
+import { animationFrame, type SceneDocument } from '@sdfgraph/graph';
 import {
   MAX_SAMPLES,
   RENDER_MODES,
@@ -129,11 +130,17 @@ export async function renderCommand(file: string, opts: RenderCommandOptions): P
   }
   if (/\.(webm|mp4)$/i.test(opts.output!))
     throw new UserError(`-o ${opts.output} is a video: add --frames START:END (and --fps N) to render an animation`);
-  return guarded('render', () => renderToFile(file, opts.output!, req, performance.now() + timeoutS * 1000), timeoutS);
+  // The still shows the scene as its keyframes have it at --time (Time nodes at the animation's looped time).
+  const still = { ...req, ...animationFrame(req.doc, req.time) };
+  return guarded(
+    'render',
+    () => renderToFile(file, opts.output!, still, performance.now() + timeoutS * 1000),
+    timeoutS,
+  );
 }
 
 /** Checks every flag and reads the scene before a browser starts. */
-function renderRequest(file: string, opts: RenderCommandOptions): RenderRequest {
+function renderRequest(file: string, opts: RenderCommandOptions): RenderRequest & { doc: SceneDocument; time: number } {
   if (!opts.output) throw new UserError('render needs -o OUT.png (or, with --frames, OUT.webm, OUT.mp4 or DIR/)');
   const doc = readScene(file);
   const options: Partial<RenderOptions> = parseSet(opts.set ?? []);
@@ -142,7 +149,7 @@ function renderRequest(file: string, opts: RenderCommandOptions): RenderRequest 
       throw new UserError(`--mode must be one of ${RENDER_MODES.join(', ')} (got "${opts.mode}")`);
     options.mode = opts.mode as RenderMode;
   }
-  const req: RenderRequest = {
+  const req: RenderRequest & { doc: SceneDocument; time: number } = {
     doc,
     options,
     size: parseSize(opts.size ?? '500x400'),
