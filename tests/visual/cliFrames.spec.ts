@@ -3,11 +3,12 @@ import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { decodePng, expect, test } from '../support/renderHarness';
-import { objectCentreX, videoFacts } from '../support/video';
+import { objectCentre, videoFacts } from '../support/video';
 
 /**
- * `sdfgraph render --frames`: the real CLI renders an animation (a sphere keyframed from x = -1.2 at
- * 0 s to x = 1.2 at 2 s) to PNG frames and to a WebM, through the same export loop as the editor.
+ * `sdfgraph render --frames`: the real CLI renders an animation to PNG frames and to a WebM, through
+ * the same export loop as the editor. The scene's sphere is keyframed from x = -1.2 at 0 s to x = 1.2
+ * at 2 s, and a Time node (speed 0.5) lifts it from y = 0 to y = 1.
  */
 
 const CLI = 'packages/cli/bin/sdfgraph.js';
@@ -40,19 +41,21 @@ test('--frames 0:6 --fps 3 to a folder writes six PNGs, each the harness image o
   );
   expect(readdirSync(out).sort()).toEqual([0, 1, 2, 3, 4, 5].map((f) => `frame-000${f}.png`));
   const frames = [0, 3, 5].map((f) => decodePng(readFileSync(join(out, `frame-000${f}.png`))));
-  // Frame 3 shows t = 1 s, halfway: the sphere at x = 0, as a still render of that document shows it.
+  // Frame 3 shows t = 1 s, halfway: keyframed x = 0 and Time 1, as a still render of that document shows it.
   const doc = JSON.parse(readFileSync(SCENE, 'utf8'));
   doc.nodes.find((n: { id: string }) => n.id === 'slide').params.offset = [0, 0, 0];
-  const still = await harness.render({ doc, size: [48, 32] });
+  const still = await harness.render({ doc, size: [48, 32], time: 1 });
   let worst = 0;
   for (let i = 0; i < still.data.length; i++) worst = Math.max(worst, Math.abs(still.data[i] - frames[1].data[i]));
   expect(worst, 'largest byte difference of frame 3 from the still at offset 0').toBeLessThanOrEqual(1);
-  // The keyframes move the sphere left to right: about 0.28, 0.5 and 0.69 of the width.
-  const xs = frames.map((f) => objectCentreX(f));
-  expect(xs[0]).toBeLessThan(0.38);
-  expect(xs[1]).toBeGreaterThan(0.45);
-  expect(xs[1]).toBeLessThan(0.55);
-  expect(xs[2]).toBeGreaterThan(0.6);
+  // The keyframes move the sphere left to right, the Time node up (y counts from the top).
+  const [early, middle, late] = frames.map((f) => objectCentre(f));
+  expect(early.x).toBeLessThan(0.38);
+  expect(middle.x).toBeGreaterThan(0.45);
+  expect(middle.x).toBeLessThan(0.55);
+  expect(late.x).toBeGreaterThan(0.6);
+  expect(early.y).toBeGreaterThan(middle.y + 0.05);
+  expect(middle.y).toBeGreaterThan(late.y + 0.03);
 });
 
 test('--frames 0:12 --fps 6 to out.webm writes a 2 s VP9/VP8 video of 12 frames at i / 6 s', async () => {

@@ -7,6 +7,7 @@ import { PresetsDialog } from '../viewport/PresetsDialog';
 import { DraftsDialog } from './DraftsDialog';
 import { ExportDialog } from '../viewport/ExportDialog';
 import { MeshDialog } from '../mesh/MeshDialog';
+import { VideoExportDialog } from '../viewport/VideoExportDialog';
 
 /** The one open dialog, if any. */
 export function Dialogs() {
@@ -25,6 +26,8 @@ export function Dialogs() {
       return <PresetsDialog />;
     case 'export':
       return <ExportDialog />;
+    case 'video':
+      return <VideoExportDialog />;
     case 'mesh':
       return <MeshDialog />;
     case 'drafts':

@@ -70,6 +70,13 @@ export function Toolbar() {
         </button>
         <button
           type="button"
+          onClick={() => ui.getState().openDialog('video')}
+          title="Export the animation (keyframes and Time nodes) as a WebM or MP4 video, or as PNG frames"
+        >
+          Export video
+        </button>
+        <button
+          type="button"
           onClick={() => ui.getState().openDialog('mesh')}
           title="Export the scene as a mesh (STL, OBJ, PLY or glTF) for printing or other 3D tools"
         >

@@ -11,7 +11,8 @@ export interface Layout {
 
 export type BottomTab = 'code' | 'problems' | 'timeline';
 export type RightTab = 'inspector' | 'render';
-export type Dialog = null | 'presets' | 'group' | 'export' | 'mesh' | 'share' | 'import-errors' | 'help' | 'drafts';
+export type Dialog =
+  null | 'presets' | 'group' | 'export' | 'video' | 'mesh' | 'share' | 'import-errors' | 'help' | 'drafts';
 
 /** A short message shown in the corner (a refused connection, a copied link, a failed paste). */
 export interface Toast {

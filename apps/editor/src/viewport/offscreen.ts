@@ -74,6 +74,11 @@ export async function exportImage(
   return exporter.canvas;
 }
 
+/** Points an exporter at a job (size, options, camera, scene) without drawing: Export video then draws each frame. */
+export function prepareExporter(exporter: Exporter, job: OffscreenJob): void {
+  prepare(exporter.renderer, exporter.canvas, job);
+}
+
 /** Sizes the canvas, sets options and camera, and compiles the job's scene (throws when it does not compile). */
 function prepare(renderer: RaymarchRenderer, canvas: HTMLCanvasElement, job: OffscreenJob): void {
   canvas.width = job.width;

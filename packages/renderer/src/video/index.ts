@@ -13,3 +13,4 @@ export {
   type FrameSink,
   type VideoFormat,
 } from './videoSink.js';
+export type { VideoCodec } from 'mediabunny';
