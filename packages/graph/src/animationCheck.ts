@@ -2,7 +2,7 @@ import { loopRange, sameTarget, type AnimationTarget, type AnimationTrack, type 
 import { LIMITS } from './limits.js';
 import type { Catalog, ParamSpec } from './signature.js';
 import type { Diagnostic, SceneDocument } from './types.js';
-import { checkParam } from './validate.js';
+import { checkParam } from './checkParam.js';
 
 /** What a track's values must be: a number or three numbers, and the range they must lie in. */
 type ValueRule = {
