@@ -1,4 +1,4 @@
-import { animationTime, applyAnimation, type SceneDocument } from '@sdfgraph/graph';
+import { animationFrame, type SceneDocument } from '@sdfgraph/graph';
 import { normalizeCamera, type CameraState } from '../camera.js';
 
 /**
@@ -49,16 +49,15 @@ export interface FrameScene {
 }
 
 /**
- * The scene at timeline time `t` (keyframes, sdfgraph format 2): applyAnimation writes every track's
- * value, the camera's animated channels go over `camera` (the view being exported) and the rest of
- * the view stays as it is.
+ * The scene at timeline time `t` (keyframes, sdfgraph format 2): animationFrame writes every track's
+ * value and gives the Time nodes' time (as `sdfgraph render --time` does); the camera's animated
+ * channels go over `camera` (the view being exported) and the rest of the view stays as it is.
  */
 export function sceneAt(doc: SceneDocument, t: number, camera: CameraState): FrameScene {
   const animation = doc.animation;
   if (!animation || animation.tracks.length === 0) return { doc, time: t, camera };
   // The view as the document's camera, so that camera tracks land on it (applyAnimation sets only
   // the channels it has tracks for).
-  const frame = applyAnimation({ ...doc, camera: { ...camera } }, t);
-  const time = animationTime(animation, t);
-  return { doc: frame, time, camera: normalizeCamera(frame.camera, camera) };
+  const frame = animationFrame({ ...doc, camera: { ...camera } }, t);
+  return { doc: frame.doc, time: frame.time, camera: normalizeCamera(frame.doc.camera, camera) };
 }
