@@ -18,7 +18,7 @@ const FLOORS: Record<string, number> = {
   top: 5,
 };
 /** Packages the library may import (graph <- compiler; nothing above it, no three or React). */
-const ALLOWED_PACKAGES = ['@sdfgraph/graph'];
+const ALLOWED_PACKAGES = ['@sdfgraph/graph', '@sdfgraph/glsl'];
 
 const SRC = dirname(fileURLToPath(import.meta.url));
 

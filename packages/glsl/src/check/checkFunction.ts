@@ -69,6 +69,11 @@ function checkUnguarded(code: string, signature: CustomSignature): CheckResult {
   const ctx: StmtContext = { scope, shapes: signature.shapes, errors, loops: 0 };
   const pointName = checkPrototype(fn, at);
   if (pointName === null) return { ok: false, errors: sorted(errors) };
+  const clash = [...signature.params.map((p) => p.name), ...signature.shapes].find((n) => n === pointName);
+  if (clash) {
+    at(fn, `The point is called ${clash}, as a param or shape input is: rename one of them`);
+    return { ok: false, errors: sorted(errors) };
+  }
   scope.declare(pointName, 'vec3', 'point', 0);
   for (const p of signature.params) scope.declare(p.name, p.type, 'param', 0);
   // A function's parameters and its body share one scope (GLSL ES 3.00 §6.1), so the body's locals live in it.

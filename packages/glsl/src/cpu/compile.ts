@@ -5,7 +5,7 @@ import type { CheckedFunction, Expr, Place, Stmt } from '../types.js';
 import { binaryFn, constructFn } from './operators.js';
 
 /** A point or a vec3 value on the CPU. */
-export type Vec3 = readonly [number, number, number] | [number, number, number];
+export type Vec3 = [number, number, number];
 
 /** A custom node's distance on the CPU: params by name (float or vec3), shape inputs in the signature's order. */
 export type CustomCpuFunction = (
