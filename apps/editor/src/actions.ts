@@ -23,7 +23,7 @@ import { effectiveOptions } from './viewport/renderOptions';
 let localClipboard = '';
 
 export function copySelection(e: Editor): string | null {
-  const { doc, selection } = e.docs.getState();
+  const { graph: doc, selection } = e.docs.getState();
   const frag = extractFragment(doc, selection);
   if (frag.nodes.length === 0) return null;
   localClipboard = JSON.stringify(frag);
@@ -42,7 +42,7 @@ export function cutSelection(e: Editor): string | null {
  * Delete never does nothing silently (issue 19, item 4).
  */
 export function deleteSelection(e: Editor): void {
-  const { doc, selection, selectedEdges } = e.docs.getState();
+  const { graph: doc, selection, selectedEdges } = e.docs.getState();
   const output = doc.nodes.find((n) => n.id === doc.output);
   const others = selection.filter((id) => id !== doc.output).length + selectedEdges.length;
   e.docs.getState().deleteSelection();
@@ -81,7 +81,7 @@ export function pasteText(e: Editor, text: string | null): void {
 }
 
 export function duplicateSelection(e: Editor): void {
-  const { doc, selection } = e.docs.getState();
+  const { graph: doc, selection } = e.docs.getState();
   const frag = extractFragment(doc, selection);
   if (frag.nodes.length === 0) return;
   const r = e.docs.getState().insertFragment(frag, { x: 40, y: 40 });
@@ -94,7 +94,7 @@ export function duplicateSelection(e: Editor): void {
  * canvas is full, the view zooms out to show it with the rest.
  */
 export function addNodeAtCenter(e: Editor, kind: string): void {
-  const { doc, selection } = e.docs.getState();
+  const { graph: doc, selection } = e.docs.getState();
   const size = estimatedNodeSize(kind);
   // Nodes not measured yet (the one clicked in just before) count at their estimated size.
   const measured = e.canvasActions.sizes();
@@ -106,7 +106,7 @@ export function addNodeAtCenter(e: Editor, kind: string): void {
 }
 
 export function layoutGraph(e: Editor): void {
-  const pos = autoLayout(e.docs.getState().doc, e.canvasActions.sizes());
+  const pos = autoLayout(e.docs.getState().graph, e.canvasActions.sizes());
   e.docs.getState().moveNodes(pos);
   requestAnimationFrame(() => e.canvasActions.frameAll());
 }

@@ -74,7 +74,10 @@ export function useShortcuts(editor: Editor, openFile: () => void): void {
       } else if (key === '?') {
         ui.getState().openDialog('help');
       } else if (key === 'escape') {
-        docs.getState().select([]);
+        // Inside an open definition, Escape goes up one level (the breadcrumbs' parent).
+        const depth = docs.getState().path.length;
+        if (depth > 0) docs.getState().closeDefinition(depth - 1);
+        else docs.getState().select([]);
       }
     };
     const onCopy = (e: ClipboardEvent) => {

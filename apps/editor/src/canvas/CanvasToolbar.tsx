@@ -5,7 +5,7 @@ import { deleteSelection, duplicateSelection, layoutGraph } from '../actions';
 export function CanvasToolbar() {
   const editor = useEditor();
   const count = useSlice(editor.docs, (s) => s.selection.length + s.selectedEdges.length);
-  const nodeCount = useSlice(editor.docs, (s) => s.selection.filter((id) => id !== s.doc.output).length);
+  const nodeCount = useSlice(editor.docs, (s) => s.selection.filter((id) => id !== s.graph.output).length);
   return (
     <div className="sg-canvas-bar" role="toolbar" aria-label="Graph">
       <button type="button" onClick={() => editor.canvasActions.frameAll()} title="Frame all nodes (F)">
@@ -35,9 +35,9 @@ export function CanvasToolbar() {
         type="button"
         disabled={nodeCount === 0}
         onClick={() => editor.ui.getState().openDialog('group')}
-        title="Save the selected nodes as a reusable group (Ctrl+G)"
+        title="Make a reusable node from the selected nodes: they become one node you can edit in one place (Ctrl+G)"
       >
-        Make group
+        Make definition
       </button>
       <span className="sg-canvas-hint">Drag: box-select · Right/middle drag or Space: pan · Wheel: zoom</span>
     </div>

@@ -14,7 +14,7 @@ import {
   type NodeChange,
   type NodeTypes,
 } from '@xyflow/react';
-import { CATALOG } from '@sdfgraph/compiler';
+import { definitionIdOf, definitionKind } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { connectionProblem } from '../shared/connection';
 import { toFlowEdges, toFlowNodes, type SdfFlowNode } from './flowModel';
@@ -25,9 +25,14 @@ import { EmptySceneHint } from '../shared/EmptySceneHint';
 import { useProblems } from '../shared/useProblems';
 import { insertGroup } from '../actions';
 import type { Rect } from './placement';
-import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from '../shared/dragTypes';
+import { DEFINITION_DRAG_TYPE, GROUP_DRAG_TYPE, KIND_DRAG_TYPE, SAVED_DEFINITION_DRAG_TYPE } from '../shared/dragTypes';
+import { addBundleInstance } from '../definitionActions';
+import { currentCatalog, useScope } from '../shared/useScope';
+import { Breadcrumbs } from './Breadcrumbs';
 
 const nodeTypes: NodeTypes = { sdf: SdfNode };
+/** What the palette drags onto the canvas: a kind, a definition of the scene or of the library, an older group. */
+const DROPPABLE = [KIND_DRAG_TYPE, DEFINITION_DRAG_TYPE, SAVED_DEFINITION_DRAG_TYPE, GROUP_DRAG_TYPE];
 
 type Size = { width: number; height: number };
 
@@ -35,7 +40,8 @@ type Size = { width: number; height: number };
 export function GraphCanvas() {
   const editor = useEditor();
   const { docs, ui } = editor;
-  const doc = useSlice(docs, (s) => s.doc);
+  // The open graph: the scene's own, or the graph inside an open definition.
+  const { graph: doc, catalog, path } = useScope();
   const selection = useSlice(docs, (s) => s.selection);
   const selectedEdges = useSlice(docs, (s) => s.selectedEdges);
   const problems = useProblems();
@@ -46,12 +52,12 @@ export function GraphCanvas() {
   // The last nodes and edges built: unchanged ones are handed over as the same objects (see toFlowNodes).
   const built = useRef<{ nodes: SdfFlowNode[]; edges: Edge[] }>({ nodes: [], edges: [] });
   const nodes = useMemo(
-    () => (built.current.nodes = toFlowNodes(doc, CATALOG, selection, problems, measured, built.current.nodes)),
-    [doc, selection, problems, measured],
+    () => (built.current.nodes = toFlowNodes(doc, catalog, selection, problems, measured, built.current.nodes)),
+    [doc, catalog, selection, problems, measured],
   );
   const edges = useMemo(
-    () => (built.current.edges = toFlowEdges(doc, CATALOG, selectedEdges, built.current.edges)),
-    [doc, selectedEdges],
+    () => (built.current.edges = toFlowEdges(doc, catalog, selectedEdges, built.current.edges)),
+    [doc, catalog, selectedEdges],
   );
 
   useEffect(() => {
@@ -77,6 +83,16 @@ export function GraphCanvas() {
     };
     editor.canvasActions.sizes = () => new Map(measured);
   }, [editor, flow, measured]);
+
+  // Opening or leaving a definition shows a different graph: frame it once its nodes are drawn.
+  const scopeKey = path.join('/');
+  const shownScope = useRef(scopeKey);
+  useEffect(() => {
+    if (shownScope.current === scopeKey) return;
+    shownScope.current = scopeKey;
+    const raf = requestAnimationFrame(() => void flow.fitView({ padding: 0.15, maxZoom: 1.1 }));
+    return () => cancelAnimationFrame(raf);
+  }, [scopeKey, flow]);
 
   // The first view: readable node text (READABLE_ZOOM or closer) around the Scene Output, or the whole
   // graph where it fits at that zoom. Runs once the nodes have their measured sizes.
@@ -148,9 +164,9 @@ export function GraphCanvas() {
   const isValidConnection: IsValidConnection = useCallback(
     (c) => {
       const { from, to } = refs(c);
-      return connectionProblem(docs.getState().doc, CATALOG, from, to) === null;
+      return connectionProblem(docs.getState().graph, currentCatalog(editor), from, to) === null;
     },
-    [docs],
+    [docs, editor],
   );
 
   const onConnect = useCallback(
@@ -168,18 +184,18 @@ export function GraphCanvas() {
       const [a, b] =
         state.fromHandle.type === 'source' ? [state.fromHandle, state.toHandle] : [state.toHandle, state.fromHandle];
       const reason = connectionProblem(
-        docs.getState().doc,
-        CATALOG,
+        docs.getState().graph,
+        currentCatalog(editor),
         { node: a.nodeId, port: a.id ?? 'out' },
         { node: b.nodeId, port: b.id ?? '' },
       );
       if (reason) ui.getState().toast(`Connection refused: ${reason}`, 'error');
     },
-    [docs, ui],
+    [docs, ui, editor],
   );
 
   const onDragOver = useCallback((e: DragEvent) => {
-    if (e.dataTransfer.types.includes(KIND_DRAG_TYPE) || e.dataTransfer.types.includes(GROUP_DRAG_TYPE)) {
+    if (DROPPABLE.some((t) => e.dataTransfer.types.includes(t))) {
       e.preventDefault();
       e.dataTransfer.dropEffect = 'copy';
     }
@@ -187,9 +203,11 @@ export function GraphCanvas() {
 
   const onDrop = useCallback(
     (e: DragEvent) => {
-      const kind = e.dataTransfer.getData(KIND_DRAG_TYPE);
+      const defId = e.dataTransfer.getData(DEFINITION_DRAG_TYPE);
+      const kind = e.dataTransfer.getData(KIND_DRAG_TYPE) || (defId && definitionKind(defId));
       const groupId = e.dataTransfer.getData(GROUP_DRAG_TYPE);
-      if (!kind && !groupId) return;
+      const savedKey = e.dataTransfer.getData(SAVED_DEFINITION_DRAG_TYPE);
+      if (!kind && !groupId && !savedKey) return;
       e.preventDefault();
       e.stopPropagation();
       const at = flow.screenToFlowPosition({ x: e.clientX, y: e.clientY });
@@ -198,6 +216,8 @@ export function GraphCanvas() {
         if ('reason' in r) ui.getState().toast(r.reason, 'error');
         return;
       }
+      const saved = editor.library.state.getState().definitions.find((d) => d.key === savedKey);
+      if (saved) return addBundleInstance(editor, saved, at);
       const group = editor.library.state.getState().groups.find((g) => g.id === groupId);
       if (group) insertGroup(editor, group, at);
     },
@@ -220,6 +240,10 @@ export function GraphCanvas() {
         onSelectionDragStart={() => docs.getState().beginGesture()}
         onSelectionDragStop={() => docs.getState().endGesture()}
         onPaneClick={() => docs.getState().select([])}
+        onNodeDoubleClick={(_, n) => {
+          const id = definitionIdOf(n.data.node.kind);
+          if (id) docs.getState().openDefinition(id);
+        }}
         deleteKeyCode={null}
         selectionKeyCode={null}
         multiSelectionKeyCode={['Shift', 'Meta', 'Control']}
@@ -236,6 +260,7 @@ export function GraphCanvas() {
         <Controls showInteractive={false} position="bottom-left" />
       </ReactFlow>
       <CanvasToolbar />
+      <Breadcrumbs />
       <EmptySceneHint place="canvas" />
     </div>
   );

@@ -1,6 +1,6 @@
 import { memo } from 'react';
 import { Handle, Position, type NodeProps } from '@xyflow/react';
-import { paramPortType, type ParamSpec, type PortType } from '@sdfgraph/graph';
+import { definitionIdOf, nodeOutputType, paramPortType, type ParamSpec, type PortType } from '@sdfgraph/graph';
 import type { SdfFlowNode } from './flowModel';
 import { formatParam } from '../shared/format';
 import { linearToHex } from '../shared/color';
@@ -34,21 +34,25 @@ function SdfNodeView({ data, selected }: NodeProps<SdfFlowNode>) {
   ];
   const accent = CATEGORY_COLORS[sig.category] ?? '#666';
   const title = node.label ? node.label : sig.title;
+  // def.param nodes output the type of the param they name.
+  const output = nodeOutputType(sig, node.params);
+  const instance = definitionIdOf(node.kind) !== null;
   return (
     <div
       className={`sg-node${selected ? ' is-selected' : ''}${problems.length ? ' has-problem' : ''}${isOutput ? ' is-output' : ''}`}
       data-testid={`node-${node.id}`}
       aria-label={`${sig.title} node ${node.id}`}
+      title={instance ? 'Double-click to open the definition' : undefined}
     >
       <div className="sg-node-head" style={{ borderTopColor: accent }}>
         <span className="sg-node-title" title={node.label ? `${node.label} (${sig.title})` : sig.title}>
           {title}
         </span>
         <span className="sg-node-id">{node.label ? sig.title : node.id}</span>
-        {sig.output && (
+        {output && (
           <span className="sg-port-out">
-            <span className="sg-port-tag">{PORT_TAGS[sig.output]}</span>
-            <PortHandle name="out" type={sig.output} kind="source" />
+            <span className="sg-port-tag">{PORT_TAGS[output]}</span>
+            <PortHandle name="out" type={output} kind="source" />
           </span>
         )}
       </div>

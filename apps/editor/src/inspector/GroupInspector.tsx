@@ -2,6 +2,7 @@ import { CATALOG } from '@sdfgraph/compiler';
 import type { GraphNode } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { ParamField } from '../shared/fields/ParamField';
+import { useScope } from '../shared/useScope';
 
 /**
  * A multi-selection. When it is exactly one inserted group, the group's exposed params are edited
@@ -9,6 +10,7 @@ import { ParamField } from '../shared/fields/ParamField';
  */
 export function GroupInspector({ nodes }: { nodes: GraphNode[] }) {
   const { docs, library, ui } = useEditor();
+  const { catalog } = useScope();
   const instances = useSlice(library.state, (s) => s.instances);
   const ids = new Set(nodes.map((n) => n.id));
   const instance = [...instances]
@@ -46,12 +48,12 @@ export function GroupInspector({ nodes }: { nodes: GraphNode[] }) {
               <button type="button" className="sg-link" onClick={() => docs.getState().select([n.id])}>
                 {n.label || n.id}
               </button>{' '}
-              <span className="sg-muted">{CATALOG.get(n.kind)?.title}</span>
+              <span className="sg-muted">{catalog.get(n.kind)?.title}</span>
             </li>
           ))}
         </ul>
         <button type="button" onClick={() => ui.getState().openDialog('group')}>
-          Make group
+          Make definition
         </button>
       </section>
     </div>

@@ -1,6 +1,6 @@
-import { CATALOG } from '@sdfgraph/compiler';
 import type { GraphNode, InputSpec } from '@sdfgraph/graph';
-import { useEditor, useSlice } from '../useEditor';
+import { useEditor } from '../useEditor';
+import { useScope } from '../shared/useScope';
 import { connectionProblem } from '../shared/connection';
 import { PORT_COLORS } from '../shared/portStyle';
 
@@ -10,7 +10,7 @@ import { PORT_COLORS } from '../shared/portStyle';
  */
 export function InputsSection({ node, inputs }: { node: GraphNode; inputs: readonly InputSpec[] }) {
   const { docs, ui } = useEditor();
-  const doc = useSlice(docs, (s) => s.doc);
+  const { graph: doc, catalog } = useScope();
   if (inputs.length === 0) return null;
   return (
     <section className="sg-section">
@@ -19,7 +19,7 @@ export function InputsSection({ node, inputs }: { node: GraphNode; inputs: reado
         const edges = doc.edges.filter((e) => e.to.node === node.id && e.to.port === input.name);
         const candidates = doc.nodes.filter(
           (n) =>
-            connectionProblem(doc, CATALOG, { node: n.id, port: 'out' }, { node: node.id, port: input.name }) ===
+            connectionProblem(doc, catalog, { node: n.id, port: 'out' }, { node: node.id, port: input.name }) ===
               null && !edges.some((e) => e.from.node === n.id),
         );
         return (

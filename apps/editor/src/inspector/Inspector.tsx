@@ -1,5 +1,7 @@
-import { CATALOG, getKind } from '@sdfgraph/compiler';
+import { getKind } from '@sdfgraph/compiler';
 import { LIMITS, type GraphNode } from '@sdfgraph/graph';
+import { useScope } from '../shared/useScope';
+import { DefinitionInspector, InstanceSection } from './DefinitionInspector';
 import { useEditor, useSlice } from '../useEditor';
 import { AnimatedParamField } from '../timeline/AnimatedParamField';
 import { InputsSection } from './InputsSection';
@@ -10,10 +12,10 @@ import { useTextGesture } from '../shared/fields/useGesture';
 /** Edits the selected node: label, params (controls generated from the catalog) and inputs. */
 export function Inspector() {
   const { docs } = useEditor();
-  const doc = useSlice(docs, (s) => s.doc);
+  const { graph: doc, path } = useScope();
   const selection = useSlice(docs, (s) => s.selection);
   const nodes = selection.map((id) => doc.nodes.find((n) => n.id === id)).filter((n): n is GraphNode => !!n);
-  if (nodes.length === 0) return <SceneInspector />;
+  if (nodes.length === 0) return path.length > 0 ? <DefinitionInspector /> : <SceneInspector />;
   if (nodes.length > 1) return <GroupInspector nodes={nodes} />;
   return <NodeInspector node={nodes[0]} />;
 }
@@ -57,9 +59,9 @@ function SceneInspector() {
 function NodeInspector({ node }: { node: GraphNode }) {
   const { docs } = useEditor();
   const typing = useTextGesture();
-  const doc = useSlice(docs, (s) => s.doc);
+  const { graph: doc, catalog } = useScope();
   const problems = useProblems().filter((p) => p.nodeId === node.id);
-  const sig = CATALOG.get(node.kind);
+  const sig = catalog.get(node.kind);
   const kind = getKind(node.kind);
   if (!sig) return null;
   const driverOf = (param: string) => {
@@ -115,6 +117,7 @@ function NodeInspector({ node }: { node: GraphNode }) {
           })}
         </section>
       )}
+      <InstanceSection node={node} />
       <InputsSection node={node} inputs={sig.inputs} />
       {sig.output === null && doc.edges.every((e) => e.to.node !== node.id) && (
         <p className="sg-muted sg-pad">Connect a shape to this node's input to render it.</p>

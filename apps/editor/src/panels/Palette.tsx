@@ -1,8 +1,9 @@
 import { useMemo, useState, type DragEvent } from 'react';
 import { CATEGORIES, KINDS } from '@sdfgraph/compiler';
 import { useEditor, useSlice } from '../useEditor';
-import { addNodeAtCenter, insertGroup } from '../actions';
-import { GROUP_DRAG_TYPE, KIND_DRAG_TYPE } from '../shared/dragTypes';
+import { addNodeAtCenter } from '../actions';
+import { KIND_DRAG_TYPE } from '../shared/dragTypes';
+import { CustomSection } from './CustomSection';
 import { CATEGORY_COLORS } from '../shared/portStyle';
 
 const CATEGORY_TITLES: Record<string, string> = {
@@ -18,7 +19,7 @@ const CATEGORY_TITLES: Record<string, string> = {
 export function Palette() {
   const editor = useEditor();
   const groups = useSlice(editor.library.state, (s) => s.groups);
-  const libraryError = useSlice(editor.library.state, (s) => s.error);
+  const definitions = useSlice(editor.docs, (s) => s.doc.definitions);
   const [query, setQuery] = useState('');
   const q = query.trim().toLowerCase();
   const sections = useMemo(
@@ -36,7 +37,7 @@ export function Palette() {
       })),
     [q],
   );
-  const shownGroups = groups.filter((g) => !q || g.name.toLowerCase().includes(q));
+  const shownGroups = [...groups, ...(definitions ?? [])].filter((g) => !q || g.name.toLowerCase().includes(q));
   const drag = (type: string, value: string) => (e: DragEvent) => {
     e.dataTransfer.setData(type, value);
     e.dataTransfer.effectAllowed = 'copy';
@@ -83,40 +84,7 @@ export function Palette() {
               </section>
             ),
         )}
-        {(shownGroups.length > 0 || !q) && (
-          <section className="sg-palette-group">
-            <h3 style={{ borderLeftColor: '#d0d0d0' }}>My groups</h3>
-            {libraryError && <p className="sg-error-text">{libraryError}</p>}
-            {groups.length === 0 && (
-              <p className="sg-muted sg-pad">Select nodes and choose Make group to save them here.</p>
-            )}
-            {shownGroups.map((g) => (
-              <div key={g.id} className="sg-palette-row">
-                <button
-                  type="button"
-                  className="sg-palette-item"
-                  draggable
-                  onDragStart={drag(GROUP_DRAG_TYPE, g.id)}
-                  onClick={() => insertGroup(editor, g)}
-                  title={`${g.fragment.nodes.length} nodes${g.exposed.length ? `; exposes ${g.exposed.map((e) => e.label).join(', ')}` : ''}`}
-                >
-                  {g.name}
-                  <span className="sg-palette-meta">
-                    {g.exposed.length ? g.exposed.map((e) => e.label).join(', ') : `${g.fragment.nodes.length} nodes`}
-                  </span>
-                </button>
-                <button
-                  type="button"
-                  className="sg-small"
-                  aria-label={`Remove group ${g.name}`}
-                  onClick={() => void editor.library.remove(g.id)}
-                >
-                  ✕
-                </button>
-              </div>
-            ))}
-          </section>
-        )}
+        <CustomSection query={query} />
         {q && sections.every((s) => s.kinds.length === 0) && shownGroups.length === 0 && (
           <p className="sg-muted sg-pad">No node matches “{query}”.</p>
         )}

@@ -20,4 +20,5 @@ export const CATEGORY_COLORS: Record<string, string> = {
   material: '#c0456a',
   values: '#6c7788',
   output: '#b8a23a',
+  custom: '#b06ad8',
 };

@@ -49,6 +49,11 @@ export interface DocumentState extends TrackedState {
   openDefinition(id: string): void;
   /** Goes back up to `depth` open definitions (0 = the scene). */
   closeDefinition(depth: number): void;
+  /**
+   * Takes `doc`, made from the current document by a pure operation (definition edits), after the
+   * checks every edit gets (`touched`: the scene nodes it added or changed); returns null or why not.
+   */
+  applyDocument(doc: SceneDocument, touched?: readonly string[]): string | null;
 
   /** Adds a node of `kind` and selects it; returns its id, or the refusal reason. */
   addNode(kind: string, position: { x: number; y: number }): { id: string } | { reason: string };
@@ -242,6 +247,10 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
           const next = prunePath(doc, [...path, id]);
           if (next.length === path.length + 1)
             set({ path: next, graph: viewOf(doc, next), selection: [], selectedEdges: [] });
+        },
+        applyDocument(doc, touched = []) {
+          const problem = sizeProblem(doc);
+          return problem ?? accept(doc, touched);
         },
         closeDefinition(depth) {
           const { doc, path } = get();

@@ -1,4 +1,5 @@
 import {
+  DEFINITION_OUTPUT_KIND,
   LIMITS,
   OUTPUT_KIND,
   validateGraph,
@@ -17,10 +18,13 @@ export interface Fragment {
   edges: GraphEdge[];
 }
 
+/** A graph has exactly one output node (the scene's, or a definition's): copies never carry it. */
+const isOutputKind = (kind: string) => kind === OUTPUT_KIND || kind === DEFINITION_OUTPUT_KIND;
+
 /** Copies the given nodes (never the Scene Output) and the edges between them. */
 export function extractFragment(doc: SceneDocument, ids: readonly string[]): Fragment {
   const wanted = new Set(ids);
-  const nodes = doc.nodes.filter((n) => wanted.has(n.id) && n.kind !== OUTPUT_KIND);
+  const nodes = doc.nodes.filter((n) => wanted.has(n.id) && !isOutputKind(n.kind));
   const kept = new Set(nodes.map((n) => n.id));
   const edges = doc.edges.filter((e) => kept.has(e.from.node) && kept.has(e.to.node));
   return structuredClone({ format: 'sdfgraph-fragment', version: 1, nodes, edges });
@@ -42,7 +46,7 @@ export function parseFragment(text: string): Fragment | null {
   const obj = raw as Record<string, unknown>;
   if (obj.format !== 'sdfgraph-fragment' && obj.format !== 'sdfgraph') return null;
   if (!Array.isArray(obj.nodes) || !Array.isArray(obj.edges)) return null;
-  const nodes = (obj.nodes as GraphNode[]).filter((n) => n && typeof n === 'object' && n.kind !== OUTPUT_KIND);
+  const nodes = (obj.nodes as GraphNode[]).filter((n) => n && typeof n === 'object' && !isOutputKind(n.kind));
   const ids = new Set(nodes.map((n) => n?.id));
   const edges = (obj.edges as GraphEdge[]).filter(
     (e) => e && typeof e === 'object' && ids.has(e.from?.node) && ids.has(e.to?.node),

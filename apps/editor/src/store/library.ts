@@ -5,6 +5,7 @@ import type { AsyncStorage } from './autosave';
 import { describeStorageError } from './autosave';
 import { updateIn } from './drafts';
 import { extractFragment, parseFragment, type Fragment } from './fragment';
+import type { DefinitionBundle } from './definitionFiles';
 
 /** A param of a group that its user chose to show when the group is inserted. */
 export interface ExposedParam {
@@ -34,8 +35,18 @@ export interface GroupInstance {
   exposed: ExposedParam[];
 }
 
+/** A definition kept in the personal library (with the definitions it uses), for use in other scenes. */
+export interface SavedDefinition extends DefinitionBundle {
+  /** The library entry's key (the definition's id and the time it was saved). */
+  key: string;
+  name: string;
+  savedAt: number;
+}
+
 export interface LibraryState {
+  /** Groups saved before definitions existed: inserting one still pastes its nodes. */
   groups: Group[];
+  definitions: SavedDefinition[];
   instances: GroupInstance[];
   error: string | null;
 }
@@ -47,9 +58,31 @@ export interface Library {
   remove(id: string): Promise<void>;
   /** Records an inserted copy, mapping the group's node ids to the new ones. */
   recordInstance(group: Group, ids: ReadonlyMap<string, string>): void;
+  /** Keeps a definition; one saved before under the same title is replaced. */
+  addDefinition(bundle: DefinitionBundle): Promise<void>;
+  removeDefinition(key: string): Promise<void>;
 }
 
 export const LIBRARY_KEY = 'sdfgraph:library';
+/** Saved definitions live under their own key: tabs of older versions rewrite the group list and would drop them. */
+export const DEFINITIONS_KEY = 'sdfgraph:definitions';
+
+/**
+ * Reads the stored definitions, checking only the shape of an entry: the definitions themselves are
+ * checked when they are added to a scene, and an entry this version cannot use stays stored.
+ */
+function readDefinitions(raw: unknown): SavedDefinition[] {
+  if (!Array.isArray(raw)) return [];
+  return (raw as Partial<SavedDefinition>[]).filter(
+    (d): d is SavedDefinition =>
+      !!d &&
+      typeof d.key === 'string' &&
+      typeof d.name === 'string' &&
+      typeof d.main === 'string' &&
+      Array.isArray(d.definitions) &&
+      d.definitions.length > 0,
+  );
+}
 
 /** Builds a group from the selected nodes of `doc`. */
 export function makeGroup(
@@ -104,7 +137,7 @@ function readGroups(raw: unknown): Group[] {
  * IndexedDB transaction, which other tabs cannot interleave), and the tab then shows the merged list.
  */
 export function createLibrary(storage: AsyncStorage, key = LIBRARY_KEY): Library {
-  const state = createStore<LibraryState>()(() => ({ groups: [], instances: [], error: null }));
+  const state = createStore<LibraryState>()(() => ({ groups: [], definitions: [], instances: [], error: null }));
   /** Applies `op` to this tab's list at once, and to the stored list in one step. */
   const change = async (op: (groups: Group[]) => Group[]) => {
     // Shown at once; replaced by the merged list when the write is done.
@@ -117,15 +150,43 @@ export function createLibrary(storage: AsyncStorage, key = LIBRARY_KEY): Library
       state.setState({ error: describeStorageError(e).replace('Autosave failed', 'Saving the group library failed') });
     }
   };
+  const changeDefinitions = async (op: (list: SavedDefinition[]) => SavedDefinition[]) => {
+    state.setState({ definitions: op(state.getState().definitions) });
+    try {
+      let merged: SavedDefinition[] = [];
+      // An entry this version cannot read is kept as it was stored.
+      await updateIn(storage, DEFINITIONS_KEY, (old) => {
+        const kept = Array.isArray(old) ? old.filter((d) => !readDefinitions([d]).length) : [];
+        merged = op(readDefinitions(old));
+        return [...kept, ...merged];
+      });
+      state.setState({ definitions: merged, error: null });
+    } catch (e) {
+      state.setState({ error: describeStorageError(e).replace('Autosave failed', 'Saving the library failed') });
+    }
+  };
   return {
     state,
     async load() {
       try {
-        state.setState({ groups: readGroups(await storage.get(key)) });
+        const [groups, definitions] = await Promise.all([storage.get(key), storage.get(DEFINITIONS_KEY)]);
+        state.setState({ groups: readGroups(groups), definitions: readDefinitions(definitions) });
       } catch (e) {
         state.setState({ error: describeStorageError(e) });
       }
     },
+    addDefinition(bundle) {
+      const main = bundle.definitions.find((d) => d.id === bundle.main);
+      const name = main?.name ?? bundle.main;
+      const entry: SavedDefinition = {
+        ...structuredClone(bundle),
+        key: `${bundle.main}-${Date.now().toString(36)}`,
+        name,
+        savedAt: Date.now(),
+      };
+      return changeDefinitions((list) => [...list.filter((d) => d.name !== name), entry]);
+    },
+    removeDefinition: (k) => changeDefinitions((list) => list.filter((d) => d.key !== k)),
     add: (group) => change((groups) => [...groups.filter((g) => g.id !== group.id), group]),
     remove: (id) => change((groups) => groups.filter((g) => g.id !== id)),
     recordInstance(group, ids) {

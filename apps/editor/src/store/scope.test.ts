@@ -1,44 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { CATALOG } from '@sdfgraph/compiler';
-import type { GraphDefinition, SceneDocument } from '@sdfgraph/graph';
+import type { GraphDefinition } from '@sdfgraph/graph';
 import { createDocumentStore } from './documentStore';
 import { emptyScene } from '../defaultScene';
+import { blobScene } from './testScenes';
 import { prunePath, scopeTitles, viewOf, writeBack } from './scope';
-
-/** A scene with one definition "blob" (a sphere whose radius is the exposed param `size`) used twice. */
-export function blobScene(): SceneDocument {
-  const doc = emptyScene();
-  const blob: GraphDefinition = {
-    id: 'blob',
-    name: 'Blob',
-    params: [{ name: 'size', type: 'float', default: 0.5, min: 0, max: 2 }],
-    shapes: [],
-    graph: {
-      nodes: [
-        { id: 'size', kind: 'def.param', params: { name: 'size' }, position: { x: 0, y: 0 } },
-        { id: 'sphere1', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 200, y: 0 } },
-        { id: 'defOut', kind: 'def.output', params: {}, position: { x: 400, y: 0 } },
-      ],
-      edges: [
-        { from: { node: 'size', port: 'out' }, to: { node: 'sphere1', port: 'radius' } },
-        { from: { node: 'sphere1', port: 'out' }, to: { node: 'defOut', port: 'shape' } },
-      ],
-      output: 'defOut',
-    },
-  };
-  doc.definitions = [blob];
-  doc.nodes.push(
-    { id: 'blob1', kind: 'def.blob', params: { size: 0.5 }, position: { x: -200, y: 0 } },
-    { id: 'blob2', kind: 'def.blob', params: { size: 0.8 }, position: { x: -200, y: 100 } },
-    { id: 'union1', kind: 'op.union', params: {}, position: { x: 0, y: 0 } },
-  );
-  doc.edges.push(
-    { from: { node: 'blob1', port: 'out' }, to: { node: 'union1', port: 'a' } },
-    { from: { node: 'blob2', port: 'out' }, to: { node: 'union1', port: 'b' } },
-    { from: { node: 'union1', port: 'out' }, to: { node: doc.output, port: 'shape' } },
-  );
-  return doc;
-}
 
 describe('scope', () => {
   it('shows a definition graph as a document and writes an edited one back', () => {

@@ -41,7 +41,19 @@ export interface LiveView {
 
 /** What decides whether a document change needs a new shader: kinds, wiring and the output. */
 export function structureKey(doc: SceneDocument): string {
-  return JSON.stringify([doc.output, doc.nodes.map((n) => `${n.id}:${n.kind}`), doc.edges.map(edgeKey)]);
+  return JSON.stringify([
+    doc.output,
+    doc.nodes.map((n) => `${n.id}:${n.kind}`),
+    doc.edges.map(edgeKey),
+    // A definition's head, graph structure and code are structure too; values inside it are uniforms.
+    (doc.definitions ?? []).map((d) => [
+      d.id,
+      d.params.map((p) => `${p.name}:${p.type}`),
+      d.shapes,
+      d.graph && [d.graph.output, d.graph.nodes.map((n) => `${n.id}:${n.kind}`), d.graph.edges.map(edgeKey)],
+      d.glsl ?? null,
+    ]),
+  ]);
 }
 
 /**
