@@ -1,5 +1,5 @@
 import type { Page } from '@playwright/test';
-import { compileCount, currentDoc, expect, openEditor, test } from '../fixtures';
+import { compileCount, currentDoc, expect, openEditor, test, viewportHash } from '../fixtures';
 
 /** A sphere alone in view: small, so SwiftShader draws it quickly. */
 const SCENE = {
@@ -19,24 +19,16 @@ type Doc = { animation?: { duration: number; tracks: { target: unknown; keys: Ke
 type W = {
   __sdfgraph: {
     store: { getState(): { replaceDocument(d: unknown): void; select(ids: string[]): void } };
-    renderer: { getTime(): number; readPixels(): { data: Uint8Array } };
+    renderer: { getTime(): number; doc: { nodes: { params: { radius: number } }[] } };
     editor: { live: { compileNow(): void } };
   };
 };
 
 const tracks = async (page: Page) => ((await currentDoc(page)) as Doc).animation?.tracks ?? [];
 
-/** A hash of the viewport's pixels after two more animation frames. */
-const pixels = (page: Page) =>
-  page.evaluate(async () => {
-    const frame = () => new Promise((r) => requestAnimationFrame(r));
-    await frame();
-    await frame();
-    const px = (window as unknown as W).__sdfgraph.renderer.readPixels().data;
-    let h = 2166136261;
-    for (let i = 0; i < px.length; i++) h = Math.imul(h ^ px[i], 16777619);
-    return h >>> 0;
-  });
+/** The sphere's radius in the renderer's uniforms now. */
+const shownRadius = (page: Page) =>
+  page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.doc.nodes[0].params.radius);
 
 test('timeline: keys from the inspector and the camera, ease, move, delete, undo; playing changes pixels without compiling', async ({
   page,
@@ -88,22 +80,22 @@ test('timeline: keys from the inspector and the camera, ease, move, delete, undo
   await page.keyboard.press('Control+z');
   expect((await tracks(page)).length).toBe(4);
 
-  // Scrubbing sets the Time nodes' time and the animated values.
+  // Scrubbing sets the Time nodes' time and the animated values: 1.25 s is halfway through the smooth segment.
   await timeline.getByLabel('Scrub timeline').fill('1.25');
   await expect.poll(() => page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.getTime())).toBe(1.25);
-  const scrubbed = await pixels(page);
+  expect(await shownRadius(page)).toBeCloseTo(0.85, 9);
+  const scrubbed = await viewportHash(page);
   await timeline.getByLabel('Scrub timeline').fill('0.5');
-  expect(await pixels(page)).not.toBe(scrubbed);
+  expect(await shownRadius(page)).toBe(0.5);
+  expect(await viewportHash(page)).not.toBe(scrubbed);
 
-  // Playing: the picture changes, the shader does not.
+  // Playing: the uniforms change frame by frame and so does the picture; the shader does not.
   const compiles = await compileCount(page);
-  const before = await pixels(page);
+  const before = await viewportHash(page);
   await timeline.getByRole('button', { name: 'Play animation' }).click();
-  await expect.poll(() => pixels(page), { timeout: 20_000 }).not.toBe(before);
-  await expect
-    .poll(() => page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.getTime()))
-    .toBeGreaterThan(0.6);
+  await expect.poll(() => shownRadius(page), { timeout: 20_000 }).toBeGreaterThan(0.6);
   await timeline.getByRole('button', { name: 'Pause animation' }).click();
+  expect(await viewportHash(page)).not.toBe(before);
   expect(await compileCount(page)).toBe(compiles);
   await timeline.screenshot({ path: test.info().outputPath('timeline.png') });
 });

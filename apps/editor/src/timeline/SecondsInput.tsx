@@ -25,7 +25,8 @@ export function SecondsInput({ label, value, min = 0, max, disabled, onCommit }:
     const problem =
       text.trim() === '' || !Number.isFinite(n) ? 'Enter a number of seconds.' : n === value ? null : onCommit(n);
     setError(problem);
-    if (!problem) setText(show(value));
+    // Taken: the field shows what was typed, tidied (the value prop catches up on the next render).
+    if (!problem && Number.isFinite(n)) setText(show(n));
   };
   return (
     <label className="sg-seconds" title={error ?? undefined}>
