@@ -7,7 +7,8 @@ import { MATERIAL_HEAD } from './emit/material.js';
 import { envFrom } from './plan/env.js';
 import { findGround, groundPlaneOf } from './plan/ground.js';
 import { shapeBound } from './plan/shapeInfo.js';
-import { lowerGraph } from './ir/lower.js';
+import { UnsupportedInstance } from './emit/definitionGlsl.js';
+import { kindParams, lowerGraph } from './ir/lower.js';
 import { flattenUnions } from './ir/passes/flattenUnions.js';
 import { foldConstants } from './ir/passes/foldConstants.js';
 import { shareCommon } from './ir/passes/shareCommon.js';
@@ -67,6 +68,7 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
   try {
     emitted = emitGlsl(ir, { bake, culling, bakedBounds: () => packBounds(culling, env), ground });
   } catch (e) {
+    if (e instanceof UnsupportedInstance) return failed(target, [unsupportedInstance(doc, e)]);
     if (!(e instanceof SceneTooLarge)) throw e;
     return failed(target, [tooLarge(doc, e)]);
   }
@@ -108,6 +110,7 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
   const lines = sceneWith(banner, uniformInputs);
   const sceneCode = textOf(lines);
   const lineMap = lines.map((l) => l.node);
+  const lineDefinitions = lines.map((l) => l.definition ?? null);
   const shadertoySceneCode = (packed: PackedUniforms) =>
     textOf(sceneWith(banner, shadertoySceneInputs(paramVec4Count, boundVec4Count, packed.params, packed.bounds)));
   // With a ground split, bounded means the objects are: the plane is met by ray intersection.
@@ -120,10 +123,11 @@ export function compileProgram(input: unknown, options: CompileOptions = {}): Co
     code: '',
     sceneCode,
     lineMap,
-    slots: ir.slots.map(({ nodeId, param, index, component }) => {
-      const node = env.nodes.get(nodeId)!;
-      const spec = CATALOG.get(node.kind)!.params.find((p) => p.name === param)!;
-      return { nodeId, param, type: spec.type, index, component };
+    lineDefinitions,
+    slots: ir.slots.map(({ nodeId, param, index, component, definition }) => {
+      const node = definition ? env.defNodes.get(definition)!.get(nodeId)! : env.nodes.get(nodeId)!;
+      const spec = kindParams(doc, node.kind).find((p) => p.name === param)!;
+      return { nodeId, param, type: spec.type, index, component, ...(definition ? { definition } : {}) };
     }),
     paramVec4Count,
     boundVec4Count,
@@ -186,6 +190,21 @@ function tooLarge(doc: SceneDocument, e: SceneTooLarge): Diagnostic {
       `The scene is too large to compile: its shader would pass ${MAX_SCENE_LINES} lines, because node "${e.nodeId}` +
       `" is reached along many paths that move or repeat space differently (it was already emitted ${e.copies} ` +
       `times).`,
+  };
+}
+
+/** An instance of a GLSL definition fed, inside another definition, by that definition's params or inputs. */
+function unsupportedInstance(doc: SceneDocument, e: UnsupportedInstance): Diagnostic {
+  const index = (doc.definitions ?? []).findIndex((d) => d.graph?.nodes.some((n) => n.id === e.nodeId));
+  const nodeIndex = index >= 0 ? doc.definitions![index].graph!.nodes.findIndex((n) => n.id === e.nodeId) : -1;
+  return {
+    severity: 'error',
+    code: 'unsupported-instance',
+    path: index >= 0 ? `definitions[${index}].graph.nodes[${nodeIndex}]` : 'nodes',
+    nodeId: e.nodeId,
+    message:
+      `The shape input of "${e.nodeId}" (an instance of the GLSL definition "${e.definition}") depends on the ` +
+      `params or shape inputs of the definition it sits in; feed it from outside that definition instead.`,
   };
 }
 

@@ -4,7 +4,8 @@ import { findGround } from './plan/ground.js';
 import type { IrShape } from './ir/types.js';
 import type { MaterialValue, Sphere } from './kinds/types.js';
 import { DEFAULT_MATERIAL } from './eval/cpu.js';
-import { envFrom, resolveArgs, type Env } from './plan/env.js';
+import { enterCall, envFrom, namedArgs, resolveArgs, type Env } from './plan/env.js';
+import { childrenOf } from './ir/walk.js';
 import { mix } from './math/glslMath.js';
 import { shapeBound, shapeLipschitz } from './plan/shapeInfo.js';
 
@@ -94,10 +95,14 @@ function cachedLast<T>(f: (x: number, y: number, z: number) => T): (x: number, y
   };
 }
 
-/** Closures built so far, and the shapes that more than one parent refers to. */
+/**
+ * Closures built so far, and the shapes that more than one parent refers to. Inside an instance's body
+ * the closures are the instance's own (`outer`: those of where the instance sits, for its shape inputs).
+ */
 interface Made<F> {
   fns: Map<IrShape, F>;
   shared: ReadonlySet<IrShape>;
+  outer?: Made<F>;
 }
 
 function distanceOf(s: IrShape, env: Env, made: Made<Dist>): Dist {
@@ -141,6 +146,21 @@ function buildDistance(s: IrShape, env: Env, made: Made<Dist>): Dist {
       const cpu = s.def.cpu;
       return (x, y, z) => cpu(da(x, y, z), db(x, y, z), a);
     }
+    case 'call': {
+      const inner = enterCall(s, env);
+      const body = s.def.body;
+      if (body.kind === 'graph')
+        return distanceOf(body.root, inner, { fns: new Map(), shared: made.shared, outer: made });
+      const args = namedArgs(inner);
+      const inputs = s.inputs.map((input) => {
+        const d = distanceOf(input, env, made);
+        return (q: Vec3) => d(q[0], q[1], q[2]);
+      });
+      const cpu = body.shape.cpu;
+      return (x, y, z) => cpu([x, y, z], args, inputs);
+    }
+    case 'input':
+      return distanceOf(env.frame!.call.inputs[s.index], env.frame!.parent, made.outer!);
     case 'union': {
       const children = s.children.map((c) => distanceOf(c, env, made));
       return (x, y, z) => {
@@ -177,9 +197,8 @@ function sharedShapes(root: IrShape): ReadonlySet<IrShape> {
       continue;
     }
     seen.add(s);
-    if (s.op === 'domain' || s.op === 'material') stack.push(s.child);
-    else if (s.op === 'combine') stack.push(s.a, s.b);
-    else if (s.op === 'union') stack.push(...s.children);
+    stack.push(...childrenOf(s));
+    if (s.op === 'call' && s.def.body.kind === 'graph') stack.push(s.def.body.root);
   }
   return shared;
 }
@@ -206,9 +225,24 @@ function buildMaterial(s: IrShape, env: Env, made: Made<Mat>): Mat {
     }
     case 'material': {
       const m = s.def.cpu(resolveArgs(s.args, env));
+      // Inside an instance, the child may reach the instance's shape inputs, whose closures are materials here.
+      if (made.outer) {
+        const inner = materialOf(s.child, env, made);
+        return (x, y, z) => ({ d: inner(x, y, z).d, m });
+      }
       const child = distanceOf(s.child, env, { fns: new Map(), shared: sharedShapes(s.child) });
       return (x, y, z) => ({ d: child(x, y, z), m });
     }
+    case 'call': {
+      const inner = enterCall(s, env);
+      const body = s.def.body;
+      if (body.kind === 'graph')
+        return materialOf(body.root, inner, { fns: new Map(), shared: made.shared, outer: made });
+      const d = buildDistance(s, env, { fns: new Map(), shared: new Set() });
+      return (x, y, z) => ({ d: d(x, y, z), m: DEFAULT_MATERIAL });
+    }
+    case 'input':
+      return materialOf(env.frame!.call.inputs[s.index], env.frame!.parent, made.outer!);
     case 'combine': {
       const a = resolveArgs(s.args, env);
       const ma = materialOf(s.a, env, made);

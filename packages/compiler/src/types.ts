@@ -129,6 +129,8 @@ export interface UniformSlot {
   index: number;
   /** First component used (vec3 params start at 0 and take x, y, z). */
   component: number;
+  /** Set for a node inside a definition's graph: that definition's id (`nodeId` names a node of its graph). */
+  definition?: string;
 }
 
 /** Uniform values for one moment: the renderer uploads these; computing them never recompiles. */
@@ -172,6 +174,12 @@ export interface CompileResult {
   sceneCode: string;
   /** Node id (or null) for each line of `sceneCode` (index 0 = line 1). */
   lineMap: (string | null)[];
+  /**
+   * For each line of `sceneCode`: the definition whose function it belongs to (its `lineMap` entry is then a
+   * node of that definition's graph, or null in GLSL code), or null for the scene's own lines. Absent on
+   * hand-made results.
+   */
+  lineDefinitions?: (string | null)[];
   slots: UniformSlot[];
   /** Sizes of the uniform arrays (each at least 1). */
   paramVec4Count: number;

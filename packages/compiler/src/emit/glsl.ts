@@ -1,4 +1,6 @@
 import type { IrMaterial, IrScene, IrShape, IrUnion, IrValue, IrValueNode } from '../ir/types.js';
+import { openShapes } from '../ir/walk.js';
+import { callDefinition, type DefinitionFunctions } from './definitionGlsl.js';
 import { glslLiteral } from './format.js';
 import type { CullingPlan, CullSlot } from '../plan/cullPlan.js';
 import type { GroundSplit } from '../plan/ground.js';
@@ -49,7 +51,7 @@ const SWIZZLE = ['x', 'y', 'z', 'w'];
  * distance: sdScene; material: sceneMaterial; objects: sdObjects (sdScene without the ground);
  * plane: sdGroundPlane (the ground alone, the same expression as in sdScene); ground: sceneGround.
  */
-type Mode = 'distance' | 'material' | 'objects' | 'plane' | 'ground';
+export type Mode = 'distance' | 'material' | 'objects' | 'plane' | 'ground';
 const HEADERS: Record<Exclude<Mode, 'ground'>, string> = {
   distance: 'float sdScene(vec3 p) {',
   material: 'SgMaterial sceneMaterial(vec3 p) {',
@@ -58,13 +60,26 @@ const HEADERS: Record<Exclude<Mode, 'ground'>, string> = {
 };
 
 /** A shape's code at one point: its distance and material as GLSL expressions (mostly variables). */
-interface Result {
+export interface Result {
   d: string;
   m: string;
 }
 
+/**
+ * Where a definition's body is being written: the GLSL expression of each of its params (the function's
+ * parameter names, or for a body written inline the caller's argument expressions), and the shapes that
+ * feed its shape inputs, written at `parent` (null: the function's own level).
+ */
+export interface EmitFrame {
+  /** A number per frame, for cache keys: the same body node is other code in another frame. */
+  key: number;
+  params: readonly string[];
+  inputs: readonly IrShape[];
+  parent: EmitFrame | null;
+}
+
 /** What the functions of one scene share. */
-interface SceneContext {
+export interface SceneContext {
   ir: IrScene;
   options: EmitOptions;
   writer: SceneWriter;
@@ -76,15 +91,23 @@ interface SceneContext {
   /** With bake, the bounds inlined in place of `sg_B`. */
   baked: Float32Array | null;
   usesCullLoop: boolean;
+  /** The shapes whose value depends on the instance they are evaluated for (see openShapes). */
+  open: ReadonlySet<IrShape>;
+  /** The functions written for definitions, in the order they must appear (callees first). */
+  definitions: DefinitionFunctions;
+  /** Frames made so far (for EmitFrame.key) and numbers of value nodes (for cache keys). */
+  frames: number;
+  valueIds: Map<IrValueNode, number>;
 }
 
 /** One function being written: shapes at a point are remembered as Results, points as variable names. */
-interface FunctionContext {
+export interface FunctionContext {
   scene: SceneContext;
   mode: Mode;
   w: FunctionWriter<Result | string>;
-  values: Map<IrValueNode, string>;
-  materials: Map<IrShape, string>;
+  /** Value nodes and Material values declared at the function's top, by node and frame. */
+  values: Map<string, string>;
+  materials: Map<string, string>;
 }
 
 /**
@@ -110,6 +133,10 @@ export function emitGlsl(ir: IrScene, options: EmitOptions): EmittedScene {
     copies,
     baked,
     usesCullLoop: false,
+    open: openShapes(ir.root),
+    definitions: { byKey: new Map(), lines: [], names: new Set() },
+    frames: 0,
+    valueIds: new Map(),
   };
   const blank: Line = { text: '', node: null };
   const lines = [...writeFunction(scene, 'distance'), blank, ...writeFunction(scene, 'material')];
@@ -123,44 +150,57 @@ export function emitGlsl(ir: IrScene, options: EmitOptions): EmittedScene {
       ...writeGround(scene, options.ground),
     );
   }
+  // Definitions' functions come first: GLSL needs a function declared before it is called.
+  lines.unshift(...scene.definitions.lines);
   return { lines, cullSlots: slots, library: scene.library, usesCullLoop: scene.usesCullLoop };
 }
 
-function begin(scene: SceneContext, mode: Mode): FunctionContext {
+/** Starts writing a function of the scene in `mode`. */
+export function begin(scene: SceneContext, mode: Mode): FunctionContext {
   return { scene, mode, w: scene.writer.begin<Result | string>(), values: new Map(), materials: new Map() };
 }
 
 function writeFunction(scene: SceneContext, mode: Exclude<Mode, 'ground'>): Line[] {
   const f = begin(scene, mode);
   const root = mode === 'plane' ? scene.options.ground!.plane : scene.ir.root;
-  const result = shape(f, root, 'p');
+  const result = shape(f, root, 'p', null);
   return f.w.finish(HEADERS[mode], mode === 'material' ? result.m : result.d);
 }
 
 /** `sceneGround()`: the split-off plane as vec4(unit normal, offset), for the template's ray intersection. */
 function writeGround(scene: SceneContext, ground: GroundSplit): Line[] {
   const f = begin(scene, 'ground');
-  const a = argExprs(f, ground.plane.args);
+  const a = argExprs(f, ground.plane.args, null);
   return f.w.finish('vec4 sceneGround() {', `vec4(normalize(${a.normal}), ${a.offset})`, ground.plane.id);
 }
 
-/** A value argument as a GLSL expression; a value node is declared once per function, at its top. */
-function valueExpr(f: FunctionContext, v: IrValue): string {
+/** The cache key part of a frame: values and shapes inside a definition are other code in each frame. */
+const frameKey = (fr: EmitFrame | null): number => (fr ? fr.key : -1);
+
+/**
+ * A value argument as a GLSL expression; a value node is declared once per function (and frame), at its
+ * top. A definition's param is what the frame has for it.
+ */
+export function valueExpr(f: FunctionContext, v: IrValue, fr: EmitFrame | null): string {
   if (v.t === 'const') return glslLiteral(v.value);
   if (v.t === 'slot') return v.type === 'vec3' ? `sg_P[${v.index}].xyz` : `sg_P[${v.index}].${SWIZZLE[v.component]}`;
-  const known = f.values.get(v.node);
+  if (v.t === 'param') return fr!.params[v.index];
+  const { valueIds } = f.scene;
+  if (!valueIds.has(v.node)) valueIds.set(v.node, valueIds.size);
+  const key = `${valueIds.get(v.node)}#${frameKey(fr)}`;
+  const known = f.values.get(key);
   if (known) return known;
-  const args = argExprs(f, v.node.args);
+  const args = argExprs(f, v.node.args, fr);
   for (const lib of v.node.def.lib) f.scene.library.add(lib);
   const name = f.w.fresh('v');
   f.w.declare(`${v.node.def.output === 'float' ? 'float' : 'vec3'} ${name} = ${v.node.def.glsl(args)};`, v.node.id);
-  f.values.set(v.node, name);
+  f.values.set(key, name);
   return name;
 }
 
-function argExprs(f: FunctionContext, args: Record<string, IrValue>): Record<string, string> {
+function argExprs(f: FunctionContext, args: Record<string, IrValue>, fr: EmitFrame | null): Record<string, string> {
   const out: Record<string, string> = {};
-  for (const [k, v] of Object.entries(args)) out[k] = valueExpr(f, v);
+  for (const [k, v] of Object.entries(args)) out[k] = valueExpr(f, v, fr);
   return out;
 }
 
@@ -175,19 +215,19 @@ function point(f: FunctionContext, expr: string, node: string): string {
   return name;
 }
 
-/** A shape's code at point `p`, written once per scope. */
-function shape(f: FunctionContext, s: IrShape, p: string): Result {
+/** A shape's code at point `p` in frame `fr`, written once per scope. */
+export function shape(f: FunctionContext, s: IrShape, p: string, fr: EmitFrame | null): Result {
   const { ids } = f.scene;
   if (!ids.has(s)) ids.set(s, ids.size);
-  const key = `s:${ids.get(s)}@${p}`;
+  const key = `s:${ids.get(s)}@${p}#${frameKey(fr)}`;
   const hit = f.w.recall(key);
   if (hit && typeof hit !== 'string') return hit;
-  const r = shapeUncached(f, s, p);
+  const r = shapeUncached(f, s, p, fr);
   f.w.remember(key, r);
   return r;
 }
 
-function shapeUncached(f: FunctionContext, s: IrShape, p: string): Result {
+function shapeUncached(f: FunctionContext, s: IrShape, p: string, fr: EmitFrame | null): Result {
   const { copies, library } = f.scene;
   copies.set(s, (copies.get(s) ?? 0) + 1);
   switch (s.op) {
@@ -196,29 +236,29 @@ function shapeUncached(f: FunctionContext, s: IrShape, p: string): Result {
     case 'primitive': {
       s.def.lib.forEach((l) => library.add(l));
       const d = f.w.fresh('d');
-      f.w.line(`float ${d} = ${s.def.glsl(p, argExprs(f, s.args))};`, s.id);
+      f.w.line(`float ${d} = ${s.def.glsl(p, argExprs(f, s.args, fr))};`, s.id);
       return { d, m: 'sg_defaultMaterial' };
     }
     case 'domain': {
       s.def.lib.forEach((l) => library.add(l));
-      const args = argExprs(f, s.args);
+      const args = argExprs(f, s.args, fr);
       const q = s.def.point ? point(f, s.def.point.glsl(p, args), s.id) : p;
-      const child = shape(f, s.child, q);
+      const child = shape(f, s.child, q, fr);
       if (!s.def.distance) return child;
       const d = f.w.fresh('d');
       f.w.line(`float ${d} = ${s.def.distance.glsl(child.d, p, args)};`, s.id);
       return { d, m: child.m };
     }
     case 'material': {
-      const child = shape(f, s.child, p);
+      const child = shape(f, s.child, p, fr);
       if (f.mode !== 'material') return child;
-      return { d: child.d, m: materialVar(f, s) };
+      return { d: child.d, m: materialVar(f, s, fr) };
     }
     case 'combine': {
       s.def.lib.forEach((l) => library.add(l));
-      const a = shape(f, s.a, p);
-      const b = shape(f, s.b, p);
-      const args = argExprs(f, s.args);
+      const a = shape(f, s.a, p, fr);
+      const b = shape(f, s.b, p, fr);
+      const args = argExprs(f, s.args, fr);
       const d = f.w.fresh('d');
       f.w.line(`float ${d} = ${s.def.glsl(a.d, b.d, args)};`, s.id);
       if (f.mode !== 'material') return { d, m: 'sg_defaultMaterial' };
@@ -228,22 +268,29 @@ function shapeUncached(f: FunctionContext, s: IrShape, p: string): Result {
       return { d, m };
     }
     case 'union':
-      return union(f, s, p);
+      return union(f, s, p, fr);
+    case 'call':
+      return callDefinition(f, s, p, fr);
+    // A shape input is what feeds the instance, written where the instance sits.
+    case 'input':
+      return shape(f, fr!.inputs[s.index], p, fr!.parent);
   }
 }
 
 /** A Material node's SgMaterial, declared once per function at its top (it does not depend on the point). */
-function materialVar(f: FunctionContext, s: IrMaterial): string {
-  const known = f.materials.get(s);
+function materialVar(f: FunctionContext, s: IrMaterial, fr: EmitFrame | null): string {
+  const { ids } = f.scene;
+  const key = `${ids.get(s)}#${frameKey(fr)}`;
+  const known = f.materials.get(key);
   if (known) return known;
   const name = f.w.fresh('m');
-  f.w.declare(`SgMaterial ${name} = ${s.def.glsl(argExprs(f, s.args))};`, s.id);
-  f.materials.set(s, name);
+  f.w.declare(`SgMaterial ${name} = ${s.def.glsl(argExprs(f, s.args, fr))};`, s.id);
+  f.materials.set(key, name);
   return name;
 }
 
 /** A union: its plan's steps (emit/unionGlsl.ts), each child written by `shape` at the union's point. */
-function union(f: FunctionContext, u: IrUnion, p: string): Result {
+function union(f: FunctionContext, u: IrUnion, p: string, fr: EmitFrame | null): Result {
   const { options } = f.scene;
   const ground = options.ground;
   return writeUnion(
@@ -254,7 +301,7 @@ function union(f: FunctionContext, u: IrUnion, p: string): Result {
       material: f.mode === 'material',
       // sdObjects is sdScene without the ground plane.
       leaveOut: f.mode === 'objects' && u === ground?.union ? ground.child : null,
-      evaluate: (child) => shape(f, child, p),
+      evaluate: (child) => shape(f, child, p, fr),
     },
     u,
     p,

@@ -9,6 +9,8 @@
 export interface Line {
   text: string;
   node: string | null;
+  /** Set on the lines of a definition's function: the definition's id (`node` is then a node of its graph). */
+  definition?: string;
 }
 
 /** Two spaces a level, the style of the template's GLSL. */

@@ -2,8 +2,9 @@ import type { Vec3 } from '@sdfgraph/graph';
 import { boxDistance, length, mix, sub } from '../math/glslMath.js';
 import type { CullingPlan, CullSlot, CullStep, CullTest } from '../plan/cullPlan.js';
 import type { IrShape, IrValue } from '../ir/types.js';
+import { childrenOf } from '../ir/walk.js';
 import type { MaterialValue } from '../kinds/types.js';
-import { resolveArgs, type Env } from '../plan/env.js';
+import { enterCall, namedArgs, resolveArgs, type Env } from '../plan/env.js';
 
 /** The default material of shapes without a Material node (MaterialValue's order); matches sg_defaultMaterial. */
 export const DEFAULT_MATERIAL: MaterialValue = [0.8, 0.8, 0.8, 0, 0.5, 0, 0, 0, 0];
@@ -32,12 +33,16 @@ export function evaluateIr(
   p: Vec3,
   counter?: { primitives: number },
 ): CpuSample {
-  const argsMemo = new Map<IrShape, Record<string, number | Vec3>>();
-  const argsOf = (s: IrShape & { args: Record<string, IrValue> }) => {
-    let a = argsMemo.get(s);
+  // Arguments and shared results are remembered per environment: inside a definition's body the same
+  // IR node has other params in each instance (see enterCall).
+  const argsMemo = new Map<Env, Map<IrShape, Record<string, number | Vec3>>>();
+  const argsOf = (s: IrShape & { args: Record<string, IrValue> }, e: Env) => {
+    let atEnv = argsMemo.get(e);
+    if (!atEnv) argsMemo.set(e, (atEnv = new Map()));
+    let a = atEnv.get(s);
     if (!a) {
-      a = resolveArgs(s.args, env);
-      argsMemo.set(s, a);
+      a = resolveArgs(s.args, e);
+      atEnv.set(s, a);
     }
     return a;
   };
@@ -46,47 +51,63 @@ export function evaluateIr(
   // per point instead, as emitGlsl writes it once per point expression. A domain node makes one new
   // point per point it is given, so a point's identity stands for its value along every path.
   const shared = sharedShapes(root);
-  const done = new Map<IrShape, Map<Vec3, CpuSample>>();
-  const evalShape = (s: IrShape, q: Vec3): CpuSample => {
-    if (!shared.has(s)) return evalUncached(s, q);
-    let atShape = done.get(s);
-    if (!atShape) done.set(s, (atShape = new Map()));
+  const done = new Map<Env, Map<IrShape, Map<Vec3, CpuSample>>>();
+  const evalShape = (s: IrShape, q: Vec3, e: Env): CpuSample => {
+    if (!shared.has(s)) return evalUncached(s, q, e);
+    let atEnv = done.get(e);
+    if (!atEnv) done.set(e, (atEnv = new Map()));
+    let atShape = atEnv.get(s);
+    if (!atShape) atEnv.set(s, (atShape = new Map()));
     let r = atShape.get(q);
-    if (!r) atShape.set(q, (r = evalUncached(s, q)));
+    if (!r) atShape.set(q, (r = evalUncached(s, q, e)));
     return r;
   };
-  const evalUncached = (s: IrShape, q: Vec3): CpuSample => {
+  const evalUncached = (s: IrShape, q: Vec3, e: Env): CpuSample => {
     switch (s.op) {
       case 'empty':
         return nothing();
       case 'primitive':
         if (counter) counter.primitives++;
-        return { d: s.def.cpu(q, argsOf(s)), material: DEFAULT_MATERIAL, node: s.id };
+        // Inside an instance, a hit picks the instance node of the scene graph (Frame.pick).
+        return { d: s.def.cpu(q, argsOf(s, e)), material: DEFAULT_MATERIAL, node: e.frame ? e.frame.pick : s.id };
       case 'domain': {
-        const args = argsOf(s);
-        const child = evalShape(s.child, s.def.point ? s.def.point.cpu(q, args) : q);
+        const args = argsOf(s, e);
+        const child = evalShape(s.child, s.def.point ? s.def.point.cpu(q, args) : q, e);
         return s.def.distance ? { ...child, d: s.def.distance.cpu(child.d, q, args) } : child;
       }
       case 'material': {
-        const child = evalShape(s.child, q);
-        return { ...child, material: s.def.cpu(argsOf(s)) };
+        const child = evalShape(s.child, q, e);
+        return { ...child, material: s.def.cpu(argsOf(s, e)) };
       }
       case 'combine': {
-        const a = evalShape(s.a, q);
-        const b = evalShape(s.b, q);
-        const args = argsOf(s);
+        const a = evalShape(s.a, q, e);
+        const b = evalShape(s.b, q, e);
+        const args = argsOf(s, e);
         const t = s.def.blend.cpu(a.d, b.d, args);
         const material = a.material.map((c, i) => mix(c, b.material[i], t)) as CpuSample['material'];
         return { d: s.def.cpu(a.d, b.d, args), material, node: t > 0.5 ? b.node : a.node };
       }
       case 'union': {
         const best = { sample: nothing() };
-        runSteps(culling.plans.get(s)!.steps, q, bounds, best, (child) => evalShape(child, q));
+        runSteps(culling.plans.get(s)!.steps, q, bounds, best, (child) => evalShape(child, q, e));
         return best.sample;
+      }
+      case 'call': {
+        const inner = enterCall(s, e);
+        const body = s.def.body;
+        if (body.kind === 'graph') return evalShape(body.root, q, inner);
+        if (counter) counter.primitives++;
+        const inputs = s.inputs.map((input) => (x: Vec3) => evalShape(input, x, e).d);
+        return { d: body.shape.cpu(q, namedArgs(inner), inputs), material: DEFAULT_MATERIAL, node: inner.frame!.pick };
+      }
+      // A shape input is what feeds the instance, evaluated where the instance sits.
+      case 'input': {
+        const frame = e.frame!;
+        return evalShape(frame.call.inputs[s.index], q, frame.parent);
       }
     }
   };
-  return evalShape(root, p);
+  return evalShape(root, p, env);
 }
 
 /**
@@ -148,9 +169,9 @@ function sharedShapes(root: IrShape): ReadonlySet<IrShape> {
       continue;
     }
     seen.add(s);
-    if (s.op === 'domain' || s.op === 'material') stack.push(s.child);
-    else if (s.op === 'combine') stack.push(s.a, s.b);
-    else if (s.op === 'union') for (const c of s.children) stack.push(c);
+    stack.push(...childrenOf(s));
+    // A definition's body is reached once per instance: its nodes count as shared by then.
+    if (s.op === 'call' && s.def.body.kind === 'graph') stack.push(s.def.body.root);
   }
   sharedByRoot.set(root, shared);
   return shared;

@@ -1,4 +1,5 @@
 import type { IrShape, IrUnion } from '../ir/types.js';
+import { childrenOf, openShapes } from '../ir/walk.js';
 import { DEFAULT_CULL_STYLE, type CullStyle } from '../types.js';
 
 /*
@@ -76,6 +77,13 @@ export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): num
       break;
     case 'union':
       c = node.children.reduce((s, ch) => s + shapeCost(ch, memo), 0);
+      break;
+    // A custom shape's code is unknown: count it as costly, so that it gets a bound test of its own.
+    case 'call':
+      c = 0.5 + (node.def.body.kind === 'graph' ? shapeCost(node.def.body.root, memo) : 12);
+      break;
+    case 'input':
+      c = 1;
       break;
   }
   memo.set(node, c);
@@ -160,22 +168,25 @@ export function planCulling(
   const plans = new Map<IrUnion, UnionPlan>();
   const slots: CullSlot[] = [];
   const direct = directUnions(root);
+  const open = openShapes(root);
   const seen = new Set<IrShape>();
   const walk = (s: IrShape) => {
     if (seen.has(s)) return;
     seen.add(s);
-    if (s.op === 'union') {
-      plans.set(s, planUnion(s, isBounded, slots, style, direct.has(s)));
-      s.children.forEach(walk);
-    } else if (s.op === 'domain' || s.op === 'material') walk(s.child);
-    else if (s.op === 'combine') {
-      walk(s.a);
-      walk(s.b);
-    }
+    // A union that depends on the instance it is evaluated for (a definition's params or shape inputs)
+    // has other bounds in each instance, while its code is one function shared by all of them, and
+    // WebGL 1 cannot index sg_B by a function argument; so it is not culled (its children all taken,
+    // the same distance). The instance as a whole is culled by its own bound in the unions around it,
+    // and unions inside a definition that depend on nothing of the instance keep their bounds.
+    if (s.op === 'union') plans.set(s, planUnion(s, isBounded, slots, open.has(s) ? NO_CULLING : style, direct.has(s)));
+    childrenOf(s).forEach(walk);
+    if (s.op === 'call' && s.def.body.kind === 'graph') walk(s.def.body.root);
   };
   walk(root);
   return { plans, slots, style };
 }
+
+const NO_CULLING: CullStyle = { ...DEFAULT_CULL_STYLE, enabled: false, lazy: false };
 
 /** The unions whose value reaches the scene's distance unchanged: through unions and materials only. */
 function directUnions(root: IrShape): Set<IrUnion> {

@@ -1,7 +1,7 @@
 import { encloseAll } from '../math/bounds.js';
 import type { IrShape } from '../ir/types.js';
 import type { Bound } from '../kinds/types.js';
-import { resolveArgs, type Env } from './env.js';
+import { enterCall, namedArgs, resolveArgs, type Env } from './env.js';
 
 /** An empty input's bound: encloses nothing (negative radius), so unions ignore it. */
 export const EMPTY_BOUND: Bound = { center: [0, 0, 0], radius: -1 };
@@ -44,6 +44,19 @@ export function shapeBound(node: IrShape, env: Env, memo = new Map<IrShape, Boun
       b = children.length === 0 ? EMPTY_BOUND : encloseAll(children);
       break;
     }
+    // An instance is bounded as its definition's body with its own params (a memo of its own: the same
+    // body node has another bound in another instance); a shape input as what feeds it, where it sits.
+    case 'call': {
+      const inner = enterCall(node, env);
+      const body = node.def.body;
+      b = body.kind === 'graph' ? shapeBound(body.root, inner, new Map()) : body.shape.bounds(namedArgs(inner));
+      break;
+    }
+    case 'input': {
+      const frame = env.frame!;
+      b = shapeBound(frame.call.inputs[node.index], frame.parent);
+      break;
+    }
   }
   if (b && !(Number.isFinite(b.radius) && b.center.every(Number.isFinite))) b = null;
   memo.set(node, b);
@@ -76,6 +89,17 @@ export function shapeLipschitz(node: IrShape, env: Env, memo = new Map<IrShape, 
     case 'union':
       l = Math.max(1, ...node.children.map((c) => shapeLipschitz(c, env, memo)));
       break;
+    case 'call': {
+      const inner = enterCall(node, env);
+      const body = node.def.body;
+      l = body.kind === 'graph' ? shapeLipschitz(body.root, inner) : body.shape.lipschitz(namedArgs(inner));
+      break;
+    }
+    case 'input': {
+      const frame = env.frame!;
+      l = shapeLipschitz(frame.call.inputs[node.index], frame.parent);
+      break;
+    }
   }
   if (!Number.isFinite(l) || l < 1) l = Math.max(1, Number.isFinite(l) ? l : 20);
   memo.set(node, l);

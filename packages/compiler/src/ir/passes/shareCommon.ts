@@ -11,6 +11,8 @@ export function shareCommon(scene: IrScene): IrScene {
   const valueKey = (v: IrValue): string => {
     if (v.t === 'slot') return `s${v.index}.${v.component}`;
     if (v.t === 'const') return `c${JSON.stringify(v.value)}`;
+    // A param means the instance's value, so it is one key per definition and param, whichever instance.
+    if (v.t === 'param') return `p${JSON.stringify(v.def)}.${v.index}`;
     return `v${valueId(v.node)}`;
   };
   // Value nodes are numbered by structure too. Spelling a value's whole expression into its key doubled
@@ -48,6 +50,12 @@ export function shareCommon(scene: IrScene): IrScene {
         break;
       case 'union':
         key = `union[${node.children.map((c) => ids.get(c)).join(',')}]`;
+        break;
+      case 'call':
+        key = `call${JSON.stringify(node.def.id)}(${argsKey(node.args)})[${node.inputs.map((c) => ids.get(c)).join(',')}]`;
+        break;
+      case 'input':
+        key = `input${JSON.stringify(node.def)}.${node.index}`;
         break;
     }
     const hit = table.get(key);
