@@ -117,25 +117,24 @@ export const CYCLIC: readonly (readonly [number, number])[] = [
 export function loopsAround(g: Grid, cells: SurfaceCells, x: Crossings, n: number, out: Int32Array): void {
   const a = x.axis[n];
   const [u, v] = CYCLIC[a];
-  const p = [x.start[3 * n], x.start[3 * n + 1], x.start[3 * n + 2]];
-  const around = [
-    [-1, -1],
-    [0, -1],
-    [0, 0],
-    [-1, 0],
-  ];
+  // The edge's two other axes in cube.ts's order (ascending), which its id within a cell uses.
+  const o0 = a === 0 ? 1 : 0;
+  const o1 = a === 2 ? 1 : 2;
+  const p0 = x.start[3 * n];
+  const p1 = x.start[3 * n + 1];
+  const p2 = x.start[3 * n + 2];
+  const c = CELL;
   for (let q = 0; q < 4; q++) {
-    const c = [p[0], p[1], p[2]];
-    c[u] += around[q][0];
-    c[v] += around[q][1];
+    c[0] = p0;
+    c[1] = p1;
+    c[2] = p2;
+    c[u] += AROUND[2 * q];
+    c[v] += AROUND[2 * q + 1];
     const b = blockIndex(g, Math.floor(c[0] / BLOCK), Math.floor(c[1] / BLOCK), Math.floor(c[2] / BLOCK));
     const ci = cellIndex(c[0] % BLOCK, c[1] % BLOCK, c[2] % BLOCK);
-    // The edge inside that cell: its coordinates along the two other axes (in cube.ts's order).
-    const off = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
-    const [o0, o1] = [0, 1, 2].filter((axis) => axis !== a);
-    const edge = 4 * a + off[o0] + 2 * off[o1];
-    const t = cells.topology.get(b)![ci]!;
-    out[q] = cells.firstLoop.get(b)![ci] + t.loopOf[edge];
+    // The edge inside that cell: its offsets along the two other axes.
+    const edge = 4 * a + (x.start[3 * n + o0] - c[o0]) + 2 * (x.start[3 * n + o1] - c[o1]);
+    out[q] = cells.firstLoop.get(b)![ci] + cells.topology.get(b)![ci]!.loopOf[edge];
   }
   // Low end outside: the outward normal points down the axis.
   if (!x.lowInside[n]) {
@@ -144,3 +143,7 @@ export function loopsAround(g: Grid, cells: SurfaceCells, x: Crossings, n: numbe
     out[3] = t;
   }
 }
+
+/** The four cells around an edge, as offsets along its two other axes (CYCLIC order), counter-clockwise. */
+const AROUND = Int8Array.from([-1, -1, 0, -1, 0, 0, -1, 0]);
+const CELL = [0, 0, 0];

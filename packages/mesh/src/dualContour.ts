@@ -45,7 +45,18 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
   }
   const placed = placeVertices(g, cells.topology, cells.firstLoop, qefs);
   const cellLow = new Float64Array(placed.length);
-  forEachLoop(g, cells.topology, cells.firstLoop, (v, lo) => cellLow.set(lo, 3 * v));
+  // Cells numbered in the order forEachLoop visits them (it hands one corner array to a cell's loops).
+  const cellOfLoop = new Int32Array(qefs.size);
+  let cellCount = 0;
+  let lastLow: number[] | null = null;
+  forEachLoop(g, cells.topology, cells.firstLoop, (v, lo) => {
+    cellLow.set(lo, 3 * v);
+    if (lo !== lastLow) cellCount++;
+    lastLow = lo;
+    cellOfLoop[v] = cellCount - 1;
+  });
+  const cellsOf = new Int32Array(quads.length);
+  for (let i = 0; i < quads.length; i++) cellsOf[i] = cellOfLoop[quads[i]];
   await pullOntoSurface(g, placed, cellLow, field, quads, h);
   const { polygons, extra, faces, between } = splitMultiEdges(g, cells, x, quads, h.positions);
   let positions = placed;
@@ -57,11 +68,20 @@ export async function dualContour(g: Grid, blocks: BlockMap, field: PointField):
     positions.set(extra, placed.length);
     triangulate = () => triangulatePolygons(polygons, quads, positions, placed.length / 3, x);
   }
-  const loops = { count: qefs.size, qefs, cellLow, quads, hermite: h, between };
+  const loops = { count: qefs.size, qefs, cellLow, quads, hermite: h, between, cellsOf, cells: cellCount };
   const tangled = await untangle(g, positions, loops, field, triangulate);
   if (tangled.crossing === 0) return { positions, indices: tangled.indices };
   const plain = triangulateQuads(quads, positions, x).indices;
-  const polys = { quads, polygons, loopCount: placed.length / 3, crossingAt: h.positions, faceAt: extra, plain };
+  const polys = {
+    quads,
+    polygons,
+    loopCount: placed.length / 3,
+    crossingAt: h.positions,
+    faceAt: extra,
+    plain,
+    cellsOf,
+    cells: cellCount,
+  };
   const refined = await refine(g, cells, x, { positions, ...tangled }, polys, field);
   return { positions: refined.positions, indices: refined.indices };
 }
@@ -133,17 +153,26 @@ async function pullOntoSurface(
   h: Hermite,
 ): Promise<void> {
   const crossings = h.positions;
-  let far = Array.from({ length: positions.length / 3 }, (_, v) => v);
-  const gather = (vs: number[]) => {
+  let far: Int32Array = Int32Array.from({ length: positions.length / 3 }, (_, v) => v);
+  const gather = (vs: Int32Array) => {
     const pts = new Float64Array(3 * vs.length);
-    vs.forEach((v, i) => pts.set(positions.subarray(3 * v, 3 * v + 3), 3 * i));
+    for (let i = 0; i < vs.length; i++) {
+      pts[3 * i] = positions[3 * vs[i]];
+      pts[3 * i + 1] = positions[3 * vs[i] + 1];
+      pts[3 * i + 2] = positions[3 * vs[i] + 2];
+    }
     return pts;
   };
   for (let round = 0; round <= PULL_ROUNDS && far.length > 0; round++) {
     const d = await field(gather(far));
-    const off = far.filter((_, i) => Math.abs(d[i]) > 0.02 * g.step);
-    const dOff = far.flatMap((_, i) => (Math.abs(d[i]) > 0.02 * g.step ? [d[i]] : []));
-    far = off;
+    let kept = 0;
+    const dOff = new Float64Array(far.length);
+    for (let i = 0; i < far.length; i++)
+      if (Math.abs(d[i]) > 0.02 * g.step) {
+        dOff[kept] = d[i];
+        far[kept++] = far[i];
+      }
+    far = far.slice(0, kept);
     if (round === PULL_ROUNDS || far.length === 0) break;
     const { normals, lengths } = await gradientsWithLength(gather(far), g.step * 1e-3, field);
     // Kept a hair inside the cell: two cells' vertices pressed onto the face between them would lay

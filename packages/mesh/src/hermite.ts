@@ -43,8 +43,7 @@ const ROUNDS = 6;
  * modified regula falsi method") from the edge's end distances, one batch of distances a round for
  * the crossings not yet within 1e-4 cell: a field with a kink along the edge (a box's edge, a
  * union) is not linear there, and interpolating once puts the crossing off the surface. Normals are
- * the field's gradient by the tetrahedral difference (Quilez, "normals for an SDF"), four distances a
- * point, at a small fraction of a cell so that a point near a box edge sees only its own face.
+ * the field's gradient by forward differences from the crossing's last distance (forwardGradients).
  */
 export async function hermiteData(g: Grid, x: Crossings, field: PointField, withNormals = true): Promise<Hermite> {
   const n = x.count;
@@ -71,6 +70,9 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
   }
   const tolerance = 1e-4 * g.step;
   const residuals = new Float64Array(n);
+  // The signed distance where each crossing ends up, for the gradient's differences.
+  const at = new Float64Array(n);
+  const bestD = new Float64Array(n);
   for (let round = 0; round < ROUNDS && open.length > 0; round++) {
     const pts = new Float64Array(3 * open.length);
     open.forEach((i, k) => pts.set(positions.subarray(3 * i, 3 * i + 3), 3 * k));
@@ -81,10 +83,12 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
       residuals[i] = Math.abs(dm);
       if (Math.abs(dm) < bestF[i]) {
         bestF[i] = Math.abs(dm);
+        bestD[i] = dm;
         bestT[i] = t[i];
       }
       if (!(Math.abs(dm) > tolerance)) {
         residuals[i] = 0;
+        at[i] = dm;
         return;
       }
       if (dm < 0 === flo[i] < 0) {
@@ -109,12 +113,46 @@ export async function hermiteData(g: Grid, x: Crossings, field: PointField, with
   for (const i of open) {
     placeOnEdge(g, x, i, bestT[i], positions);
     residuals[i] = bestF[i];
+    at[i] = bestD[i];
   }
   return {
     positions,
-    normals: withNormals ? await gradients(positions, g.step * 1e-3, field) : new Float64Array(0),
+    normals: withNormals ? await forwardGradients(positions, at, g.step * 1e-3, field) : new Float64Array(0),
     residuals,
   };
+}
+
+/**
+ * Unit gradients at points whose distances `d` are known, by forward differences (three more
+ * distances a point, where the tetrahedral difference takes four: the crossings are most of a
+ * mesh's distances). The step h is a small fraction of a cell, so the O(h) error is far below the
+ * QEF's needs, and a point near a box edge still sees only its own face.
+ */
+async function forwardGradients(
+  points: Float64Array,
+  d: Float64Array,
+  h: number,
+  field: PointField,
+): Promise<Float64Array> {
+  const n = points.length / 3;
+  const probes = new Float64Array(9 * n);
+  for (let i = 0; i < n; i++)
+    for (let k = 0; k < 3; k++)
+      for (let c = 0; c < 3; c++) probes[9 * i + 3 * k + c] = points[3 * i + c] + (c === k ? h : 0);
+  const f = await field(probes);
+  const out = new Float64Array(3 * n);
+  for (let i = 0; i < n; i++) {
+    const gx = f[3 * i] - d[i];
+    const gy = f[3 * i + 1] - d[i];
+    const gz = f[3 * i + 2] - d[i];
+    const len = Math.hypot(gx, gy, gz);
+    if (len > 0) {
+      out[3 * i] = gx / len;
+      out[3 * i + 1] = gy / len;
+      out[3 * i + 2] = gz / len;
+    }
+  }
+  return out;
 }
 
 function placeOnEdge(g: Grid, x: Crossings, i: number, t: number, out: Float64Array): void {

@@ -25,6 +25,9 @@ export interface Polygons {
   crossingAt: Float64Array;
   /** splitMultiEdges' face vertices where they were made, on their faces (untangle may have moved them off). */
   faceAt: number[];
+  /** The four cells around each crossing (numbered 0..cells-1), for crossingTriangles. */
+  cellsOf: Int32Array;
+  cells: number;
   /** The plain quads' triangles (6 indices a crossing), whose diagonals untangle chose. */
   plain: Uint32Array;
 }
@@ -123,7 +126,8 @@ export async function refine(
     ({ indices, source } = triangulate(p, side, centre));
     const near = new Uint8Array(indices.length / 3);
     for (let t = 0; t < near.length; t++) near[t] = changed[source[t]];
-    flagged = crossingTriangles(Float32Array.from(positions), indices, g.step, near);
+    const places = { source, cellsOf: p.cellsOf, cells: p.cells };
+    flagged = crossingTriangles(Float32Array.from(positions), indices, places, g.step, near);
   }
   let crossing = 0;
   for (let t = 0; t < flagged.length; t++) crossing += flagged[t];

@@ -15,6 +15,9 @@ export interface LoopVertices {
   hermite: Hermite;
   /** For each face vertex, the two loop vertices it stands between. */
   between: number[];
+  /** The four cells around each crossing (numbered 0..cells-1), for crossingTriangles. */
+  cellsOf: Int32Array;
+  cells: number;
 }
 
 /** Triangles, and the crossing whose polygon each came from. */
@@ -46,7 +49,8 @@ export async function untangle(
 ): Promise<Triangles & { flagged: Uint8Array; crossing: number }> {
   let { indices, source } = triangulate();
   // Checked as written out: float32 rounding alone can push two nearly touching triangles through each other.
-  let flagged = crossingTriangles(Float32Array.from(positions), indices, g.step);
+  const places = (source: Int32Array) => ({ source, cellsOf: loops.cellsOf, cells: loops.cells });
+  let flagged = crossingTriangles(Float32Array.from(positions), indices, places(source), g.step);
   const level = new Uint8Array(positions.length / 3);
   let normals: Float64Array | null = null;
   for (let round = 0; round < ROUNDS; round++) {
@@ -89,7 +93,7 @@ export async function untangle(
     const near = new Uint8Array(indices.length / 3);
     for (let t = 0; t < near.length; t++)
       near[t] = moved[indices[3 * t]] | moved[indices[3 * t + 1]] | moved[indices[3 * t + 2]];
-    const again = crossingTriangles(Float32Array.from(positions), indices, g.step, near);
+    const again = crossingTriangles(Float32Array.from(positions), indices, places(source), g.step, near);
     // Triangles flagged before whose vertices could not move any more still cross.
     for (let t = 0; t < again.length; t++) if (flagged[t] && !near[t]) again[t] = 1;
     flagged = again;
