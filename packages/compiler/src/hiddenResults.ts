@@ -1,4 +1,4 @@
-import { OUTPUT_PORT, type SceneDocument, type Vec3 } from '@sdfgraph/graph';
+import { OUTPUT_PORT, tryExpandInstances, type SceneDocument, type Vec3 } from '@sdfgraph/graph';
 import { compileProgram } from './compile.js';
 import { packBounds } from './plan/pack.js';
 import { getKind } from './kinds/registry.js';
@@ -51,6 +51,13 @@ const MAX_DEPTH = 4;
  * for (const f of findHiddenResults(doc)) console.log(f.message);
  */
 export function findHiddenResults(doc: SceneDocument, options: HiddenResultOptions = {}): HiddenResult[] {
+  // Combinators inside instances are checked in the expanded twin (where each instance has its own
+  // values), and a finding there belongs to the instance it was copied from. GLSL definitions cannot be
+  // expanded: their instances are then opaque shapes, checked as operands only.
+  if (doc.definitions?.length) {
+    const twin = tryExpandInstances(doc);
+    if (twin.ok) return findHiddenResults(twin.doc, options).map((f) => ownedFinding(doc, f));
+  }
   if (doc.nodes.length > (options.maxNodes ?? 40)) return [];
   const budget = options.maxSamples ?? 30_000;
   const root = doc.edges.find((e) => e.to.node === doc.output);
@@ -102,6 +109,19 @@ export function findHiddenResults(doc: SceneDocument, options: HiddenResultOptio
   return found;
 }
 
+/**
+ * A finding of the expanded twin, told of the scene's node: copies are named `<instance>_<inner id>`
+ * (expandInstances), so a node missing from the scene belongs to the longest instance id it starts with.
+ */
+function ownedFinding(doc: SceneDocument, f: HiddenResult): HiddenResult {
+  if (doc.nodes.some((n) => n.id === f.node)) return f;
+  const owner = doc.nodes
+    .filter((n) => f.node.startsWith(`${n.id}_`))
+    .reduce<string | null>((best, n) => (best && best.length >= n.id.length ? best : n.id), null);
+  if (owner === null) return f;
+  return { ...f, node: owner, message: `Inside "${labelOf(doc, owner)}": ${f.message}` };
+}
+
 type Role = 'union' | 'subtraction' | 'intersection';
 
 /** The binary combinators by what they do (smooth, chamfer and round variants included). */
@@ -116,7 +136,8 @@ function roleOf(kind: string): Role | null {
 
 function labelOf(doc: SceneDocument, id: string): string {
   const n = doc.nodes.find((x) => x.id === id);
-  return n?.label || getKind(n?.kind ?? '')?.title || id;
+  const instanceOf = doc.definitions?.find((d) => `def.${d.id}` === n?.kind);
+  return n?.label || getKind(n?.kind ?? '')?.title || instanceOf?.name || id;
 }
 
 /** Nodes the output depends on (walking edges backwards from it). */

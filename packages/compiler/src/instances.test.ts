@@ -6,6 +6,7 @@ import { compileGraph, compileProgram } from './compile.js';
 import { CATALOG } from './kinds/registry.js';
 import { createEvaluator } from './evaluator.js';
 import { createSceneField } from './field.js';
+import { findHiddenResults } from './hiddenResults.js';
 
 /** The expanded twin of a scene: every instance replaced by a copy of its definition's nodes. */
 function twinOf(doc: SceneDocument): SceneDocument {
@@ -135,5 +136,67 @@ describe('instances of definitions', () => {
     const r = compileGraph(glsl, { target: 'webgl2' });
     expect(r.ok).toBe(false);
     expect(r.diagnostics[0].path).toBe('definitions[0].glsl.code');
+  });
+
+  it('find hidden results inside instances, each instance with its own values, as in the twin', () => {
+    const node = (id: string, kind: string, params: SceneDocument['nodes'][number]['params'] = {}) => ({
+      id,
+      kind,
+      params,
+      position: { x: 0, y: 0 },
+    });
+    const edge = (from: string, to: string, port: string) => ({
+      from: { node: from, port: 'out' },
+      to: { node: to, port },
+    });
+    const hollow: SceneDocument = {
+      format: 'sdfgraph',
+      version: 2,
+      nodes: [
+        node('small', 'def.hollow', { r: 0.3 }),
+        node('big', 'def.hollow', { r: 2 }),
+        node('at', 'domain.translate', { offset: [3, 0, 0] }),
+        node('u', 'op.unionN'),
+        node('out', 'scene.output'),
+      ],
+      edges: [
+        edge('small', 'u', 'shapes'),
+        edge('big', 'at', 'shape'),
+        edge('at', 'u', 'shapes'),
+        edge('u', 'out', 'shape'),
+      ],
+      output: 'out',
+      definitions: [
+        {
+          id: 'hollow',
+          name: 'Hollow box',
+          params: [{ name: 'r', type: 'float', default: 0.3, min: 0, max: 3 }],
+          shapes: [],
+          graph: {
+            nodes: [
+              node('r', 'def.param', { name: 'r' }),
+              node('box', 'sdf.box', { size: [0.5, 0.5, 0.5] }),
+              node('ball', 'sdf.sphere', { radius: 1 }),
+              node('cut', 'op.subtraction'),
+              node('o', 'def.output'),
+            ],
+            edges: [
+              edge('r', 'ball', 'radius'),
+              edge('box', 'cut', 'a'),
+              edge('ball', 'cut', 'b'),
+              edge('cut', 'o', 'shape'),
+            ],
+            output: 'o',
+          },
+        },
+      ],
+    };
+    const found = findHiddenResults(hollow);
+    expect(found.map((f) => [f.kind, f.node])).toEqual([
+      ['hiddenCut', 'small'],
+      ['removesAll', 'big'],
+    ]);
+    expect(found[0].message).toMatch(/^Inside "Hollow box": /);
+    expect(findHiddenResults(twinOf(hollow)).map((f) => f.kind)).toEqual(['hiddenCut', 'removesAll']);
   });
 });
