@@ -19,11 +19,13 @@ interface Props {
 export function AnimatedParamField({ nodeId, spec, value, driver, onChange, onDisconnect }: Props) {
   const editor = useEditor();
   const animation = useSlice(editor.docs, (s) => s.doc.animation);
+  // Tracks target the scene's own nodes: inside an open definition a param edits the definition as before.
+  const inScene = useSlice(editor.docs, (s) => s.path.length === 0);
   const target = { node: nodeId, param: spec.name };
   const track = findTrack(animation, target);
   // Only an animated param follows the playhead (and re-renders while playing).
   const time = useSlice(editor.playback, (s) => (track >= 0 ? s.time : 0));
-  if (!isAnimatable(spec))
+  if (!isAnimatable(spec) || !inScene)
     return <ParamField spec={spec} value={value} driver={driver} onChange={onChange} onDisconnect={onDisconnect} />;
   const shown = track >= 0 ? sampleTrack(animation!.tracks[track], time) : value;
   const state = keyState(animation, target, editor.playback.getState().time);
