@@ -5,50 +5,48 @@ type Doc = {
   edges: { from: { node: string }; to: { node: string } }[];
 };
 
-test('a selection becomes a reusable group with exposed params, kept across reloads', async ({ page }) => {
+test('groups saved before definitions existed stay in the library and still insert their nodes', async ({ page }) => {
   await openEditor(page);
   await page.getByRole('button', { name: 'New', exact: true }).click();
-  for (const t of ['Sphere', 'Twist']) await page.getByRole('button', { name: t, exact: true }).click();
-  // Wire the sphere into the twist through a file (wiring by drag is tested in buildScene.spec.ts; here the
-  // subject is the group).
-  const wired = (await currentDoc(page)) as Doc & { output: string };
-  wired.edges = [{ from: { node: 'sphere1', port: 'out' }, to: { node: 'twist1', port: 'shape' } }] as never;
-  await page.locator('input[type=file]').setInputFiles({
-    name: 'ball.sdfgraph.json',
-    mimeType: 'application/json',
-    buffer: Buffer.from(JSON.stringify(wired)),
+  // A group as the editor saved them before Make group made definitions: a fragment with exposed params.
+  await page.evaluate(async () => {
+    type Lib = { add(g: unknown): Promise<void> };
+    const lib = (window as unknown as { __sdfgraph: { editor: { library: Lib } } }).__sdfgraph.editor.library;
+    await lib.add({
+      id: 'gold',
+      name: 'Twisted ball',
+      createdAt: 1,
+      exposed: [{ node: 'sphere1', param: 'radius', label: 'sphere1 radius' }],
+      fragment: {
+        format: 'sdfgraph-fragment',
+        version: 1,
+        nodes: [
+          { id: 'sphere1', kind: 'sdf.sphere', params: { radius: 1 }, position: { x: 0, y: 0 } },
+          { id: 'twist1', kind: 'domain.twist', params: { k: 1, extent: 0 }, position: { x: 200, y: 0 } },
+        ],
+        edges: [{ from: { node: 'sphere1', port: 'out' }, to: { node: 'twist1', port: 'shape' } }],
+      },
+    });
   });
-  await expect.poll(async () => ((await currentDoc(page)) as Doc).edges.length).toBe(1);
-  await page.locator('.react-flow__pane').click({ position: { x: 5, y: 5 } });
-
-  await page.keyboard.press('ControlOrMeta+a');
-  await page.keyboard.press('ControlOrMeta+g');
-  const dialog = page.getByRole('dialog', { name: 'Make group' });
-  await dialog.getByRole('textbox').fill('Twisted ball');
-  await dialog.getByRole('checkbox', { name: 'sphere1 radius' }).check();
-  await dialog.getByRole('button', { name: 'Add to library' }).click();
-  await expect(dialog).toBeHidden();
 
   await page.reload();
   await openEditor(page);
-  const entry = page.getByRole('button', { name: /^Twisted ball/ });
+  const entry = page.getByRole('button', { name: /^Twisted ball\s*saved group/ });
   await expect(entry).toBeVisible();
   await entry.click();
-  // Real nodes were inserted (the document stays valid for the format) and stay wired.
+  // Real nodes are inserted, wired as saved.
   const doc = (await currentDoc(page)) as Doc;
   expect(
     doc.nodes
       .map((n) => n.kind)
       .filter((k) => k !== 'scene.output')
       .sort(),
-  ).toEqual(['domain.twist', 'domain.twist', 'sdf.sphere', 'sdf.sphere']);
-  expect(doc.edges.some((e) => e.from.node === 'sphere2' && e.to.node === 'twist2')).toBe(true);
+  ).toEqual(['domain.twist', 'sdf.sphere']);
+  expect(doc.edges.some((e) => e.from.node === 'sphere1' && e.to.node === 'twist1')).toBe(true);
   // The inserted copy is selected and its inspector offers the exposed param.
-  const radius = page.getByRole('slider', { name: 'sphere1 radius', exact: true });
-  await expect(radius).toBeVisible();
   await page.getByRole('textbox', { name: 'sphere1 radius value' }).fill('0.5');
   await page.getByRole('textbox', { name: 'sphere1 radius value' }).press('Enter');
-  expect(((await currentDoc(page)) as Doc).nodes.find((n) => n.id === 'sphere2')!.params.radius).toBe(0.5);
+  expect(((await currentDoc(page)) as Doc).nodes.find((n) => n.id === 'sphere1')!.params.radius).toBe(0.5);
 });
 
 test('a failed autosave write is shown, never silent, and offers a file download', async ({ page }) => {
