@@ -47,7 +47,7 @@ function useApply() {
 }
 
 /** A name field that commits on Enter or blur (a half-typed name is never applied), with its problem. */
-function NameField({
+export function NameField({
   label,
   value,
   taken,
@@ -86,7 +86,7 @@ function NameField({
 }
 
 /** One exposed param's declaration: name, type, default and range. */
-function ParamDeclaration({ def, param }: { def: Definition; param: DefinitionParam }) {
+export function ParamDeclaration({ def, param }: { def: Definition; param: DefinitionParam }) {
   const apply = useApply();
   const others = def.params.filter((p) => p !== param);
   const replace = (next: DefinitionParam, renamed: Record<string, string> = {}) =>

@@ -4,6 +4,7 @@ import { useEditor, useSlice } from '../useEditor';
 import { addNodeAtCenter } from '../actions';
 import { KIND_DRAG_TYPE } from '../shared/dragTypes';
 import { CustomSection } from './CustomSection';
+import { NewGlslNodeButton } from '../custom/NewGlslNodeButton';
 import { CATEGORY_COLORS } from '../shared/portStyle';
 
 const CATEGORY_TITLES: Record<string, string> = {
@@ -84,7 +85,7 @@ export function Palette() {
               </section>
             ),
         )}
-        <CustomSection query={query} />
+        <CustomSection query={query} actions={<NewGlslNodeButton />} />
         {q && sections.every((s) => s.kinds.length === 0) && shownGroups.length === 0 && (
           <p className="sg-muted sg-pad">No node matches “{query}”.</p>
         )}

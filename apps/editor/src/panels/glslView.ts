@@ -4,7 +4,8 @@ import { EditorState } from '@codemirror/state';
 import { EditorView, highlightActiveLine, lineNumbers } from '@codemirror/view';
 import { tags as t } from '@lezer/highlight';
 
-const theme = EditorView.theme(
+/** The dark theme of the app's GLSL views (the export panel and the custom node's code editor). */
+export const theme = EditorView.theme(
   {
     '&': { backgroundColor: '#15171b', color: '#c9d1d9', height: '100%', fontSize: '12px' },
     '.cm-scroller': { fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace', lineHeight: '1.45' },
@@ -18,7 +19,8 @@ const theme = EditorView.theme(
   { dark: true },
 );
 
-const highlight = HighlightStyle.define([
+/** GLSL token colours, shared with the custom node's code editor. */
+export const highlight = HighlightStyle.define([
   { tag: [t.keyword, t.controlKeyword, t.modifier], color: '#ff7b72' },
   { tag: [t.typeName, t.standard(t.typeName)], color: '#79c0ff' },
   { tag: [t.number, t.bool], color: '#f2cc60' },
