@@ -18,8 +18,8 @@ import { createThumbnailCache, type ThumbnailCache } from './viewport/thumbnailC
 import { createCrashGuard, type CrashGuard, type DrawingMarker, type MarkerStorage } from './viewport/crashGuard';
 import { createShaderFaults, type ShaderFaults } from './debug/shaderFaults';
 import type { Rect } from './canvas/placement';
-import { createPlayback, type Playback } from './timeline/playback';
-import { createAnimator, type Animator } from './timeline/animator';
+import { createPlayback, type Playback } from './store/playback';
+import { createAnimator, type Animator } from './viewport/animator';
 
 /**
  * Everything the editor's components share, created once per page: the document store (with undo),

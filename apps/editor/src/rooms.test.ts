@@ -16,7 +16,8 @@ const MAY_IMPORT: Record<string, readonly string[]> = {
   canvas: ['shared', 'store'],
   inspector: ['shared', 'store'],
   viewport: ['shared', 'store'],
-  panels: ['canvas', 'inspector', 'viewport', 'mesh', 'shared', 'store'],
+  timeline: ['shared', 'store'],
+  panels: ['canvas', 'inspector', 'viewport', 'mesh', 'timeline', 'shared', 'store'],
 };
 
 function sources(dir: string): string[] {

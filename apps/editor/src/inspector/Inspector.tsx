@@ -3,7 +3,7 @@ import { LIMITS, type GraphNode } from '@sdfgraph/graph';
 import { useScope } from '../shared/useScope';
 import { DefinitionInspector, InstanceSection } from './DefinitionInspector';
 import { useEditor, useSlice } from '../useEditor';
-import { AnimatedParamField } from '../timeline/AnimatedParamField';
+import { AnimatedParamField } from './AnimatedParamField';
 import { InputsSection } from './InputsSection';
 import { GroupInspector } from './GroupInspector';
 import { useProblems } from '../shared/useProblems';

@@ -1,7 +1,7 @@
 import { loopRange, setDuration, setLoop, type AnimationEase } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { deleteKey, easeKey, keyCamera, moveKeyTo } from './keyEdits';
-import { durationOf } from './playback';
+import { deleteKey, easeKey, keyCamera, moveKeyTo } from '../shared/keyEdits';
+import { durationOf } from '../store/playback';
 import { SecondsInput } from './SecondsInput';
 import { TrackLanes } from './TrackLanes';
 

@@ -1,8 +1,8 @@
 import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import { loopRange, type AnimationTrack, type SceneDocument } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { deleteKey, moveKeyTo } from './keyEdits';
-import { durationOf, type KeyRef } from './playback';
+import { deleteKey, moveKeyTo } from '../shared/keyEdits';
+import { durationOf, type KeyRef } from '../store/playback';
 
 /** A track's name in the timeline: `label.param` for a node, `camera.eye` for the camera. */
 export function trackLabel(doc: SceneDocument, track: AnimationTrack): string {

@@ -1,7 +1,7 @@
 import { findTrack, isAnimatable, sampleTrack, type ParamSpec, type ParamValue } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { ParamField } from '../shared/fields/ParamField';
-import { isKeyValue, keyAtPlayhead, keyState } from './keyEdits';
+import { isKeyValue, keyAtPlayhead, keyState } from '../shared/keyEdits';
 
 interface Props {
   nodeId: string;

@@ -13,7 +13,7 @@ import {
   type ParamValue,
 } from '@sdfgraph/graph';
 import type { Editor } from '../editor';
-import type { KeyRef } from './playback';
+import type { KeyRef } from '../store/playback';
 
 /**
  * The timeline's edits as editor actions: each builds the new `animation` block with the graph's pure

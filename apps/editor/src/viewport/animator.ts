@@ -1,7 +1,7 @@
 import { applyAnimation, type SceneDocument } from '@sdfgraph/graph';
 import type { StoreApi } from 'zustand/vanilla';
 import type { DocumentStore } from '../store/documentStore';
-import type { Playback } from './playback';
+import type { Playback } from '../store/playback';
 
 /** The part of the renderer the animator drives: uniforms, the view and the Time nodes' time. */
 export interface AnimationSink {

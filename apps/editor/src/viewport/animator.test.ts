@@ -3,9 +3,9 @@ import { createStore } from 'zustand/vanilla';
 import { CATALOG, compileGraph } from '@sdfgraph/compiler';
 import type { SceneDocument } from '@sdfgraph/graph';
 import { createDocumentStore } from '../store/documentStore';
-import { createLiveView } from '../viewport/liveView';
+import { createLiveView } from './liveView';
 import { createAnimator, type AnimationSink } from './animator';
-import { advanceTime, createPlayback } from './playback';
+import { advanceTime, createPlayback } from '../store/playback';
 
 const scene = (): SceneDocument => ({
   format: 'sdfgraph',
