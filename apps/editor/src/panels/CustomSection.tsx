@@ -1,6 +1,7 @@
 import { useRef, type DragEvent, type ReactNode } from 'react';
+import { PARAM_KIND, SHAPE_KIND } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
-import { insertGroup } from '../actions';
+import { addNodeAtCenter, insertGroup } from '../actions';
 import {
   addBundleInstance,
   addInstance,
@@ -11,6 +12,16 @@ import {
 } from '../definitionActions';
 import { DEFINITION_DRAG_TYPE, GROUP_DRAG_TYPE, SAVED_DEFINITION_DRAG_TYPE } from '../shared/dragTypes';
 import { CATEGORY_COLORS } from '../shared/portStyle';
+import { openDefinitionOf } from '../store/scope';
+import type { Editor } from '../editor';
+
+/** Adds a Param or Shape Input node that reads `name` to the open definition. */
+function addInner(editor: Editor, kind: string, name: string) {
+  addNodeAtCenter(editor, kind);
+  const { selection, graph } = editor.docs.getState();
+  const added = graph.nodes.find((n) => n.id === selection[0]);
+  if (added?.kind === kind) editor.docs.getState().setParam(added.id, 'name', name);
+}
 
 const drag = (type: string, value: string) => (e: DragEvent) => {
   e.dataTransfer.setData(type, value);
@@ -25,6 +36,8 @@ const drag = (type: string, value: string) => (e: DragEvent) => {
 export function CustomSection({ query, actions }: { query: string; actions?: ReactNode }) {
   const editor = useEditor();
   const doc = useSlice(editor.docs, (s) => s.doc);
+  const path = useSlice(editor.docs, (s) => s.path);
+  const open = openDefinitionOf(doc, path);
   const saved = useSlice(editor.library.state, (s) => s.definitions);
   const groups = useSlice(editor.library.state, (s) => s.groups);
   const error = useSlice(editor.library.state, (s) => s.error);
@@ -62,6 +75,32 @@ export function CustomSection({ query, actions }: { query: string; actions?: Rea
           }}
         />
       </div>
+      {open?.params.map((p) => (
+        <button
+          key={`param.${p.name}`}
+          type="button"
+          className="sg-palette-item"
+          onClick={() => addInner(editor, PARAM_KIND, p.name)}
+          title={`Reads the param “${p.name}” each instance sets`}
+        >
+          Param: {p.name}
+          <span className="sg-palette-meta">
+            inside {open.name} · {p.type}
+          </span>
+        </button>
+      ))}
+      {open?.shapes.map((name) => (
+        <button
+          key={`shape.${name}`}
+          type="button"
+          className="sg-palette-item"
+          onClick={() => addInner(editor, SHAPE_KIND, name)}
+          title={`The shape wired into each instance's “${name}” input`}
+        >
+          Shape input: {name}
+          <span className="sg-palette-meta">inside {open.name}</span>
+        </button>
+      ))}
       {defs.length === 0 && shownSaved.length === 0 && shownGroups.length === 0 && (
         <p className="sg-muted sg-pad">Select nodes and choose Make definition (Ctrl+G) to make your own node.</p>
       )}
