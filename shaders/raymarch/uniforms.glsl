@@ -32,8 +32,8 @@ uniform float sg_shininess; // 32 | option shininess
 // position, w 0 directional, 1 point; rgb colour times intensity, w shadow softness k (0: no shadow).
 uniform vec4 sg_lights[8]; // 0.5,0.8,0.33,0, 1,1,1,16, 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0 | lightUniforms
 uniform vec3 sg_background; // 0.1, 0.12, 0.15 | option background
-uniform vec3 sg_skyHorizon; // 0.72, 0.8, 0.9 | option skyHorizon
-uniform vec3 sg_skyZenith; // 0.26, 0.45, 0.78 | option skyZenith
+uniform vec3 sg_skyHorizon; // 0.5, 0.6, 0.75 | option skyHorizon
+uniform vec3 sg_skyZenith; // 0.12, 0.28, 0.62 | option skyZenith
 uniform float sg_fogDensity; // 0.05 | option fogDensity
 uniform vec3 sg_fogColor; // 0.1, 0.12, 0.15 | option fogColor
 uniform float sg_aoStrength; // 3 | option aoStrength

@@ -5,6 +5,7 @@ import {
   setParam,
   type Catalog,
   type ParamValue,
+  type RenderSettings,
   type SceneDocument,
 } from '@sdfgraph/graph';
 
@@ -37,6 +38,18 @@ const EDGES: [string, string, string][] = [
   ['union1', 'output', 'shape'],
 ];
 
+/**
+ * How a new scene looks: physically based lighting under a gradient sky, with ambient light and fog
+ * matched to it (files from before version 2 keep the paper's classic lighting: the v1 migration).
+ */
+export const NEW_SCENE_RENDER: RenderSettings = {
+  lighting: 'pbr',
+  sky: true,
+  ambient: 0.3,
+  fogDensity: 0.02,
+  fogColor: [0.5, 0.6, 0.75],
+};
+
 /** A scene with only the Scene Output node. */
 export function emptyScene(): SceneDocument {
   return {
@@ -46,6 +59,7 @@ export function emptyScene(): SceneDocument {
     nodes: [{ id: 'output', kind: OUTPUT_KIND, params: {}, position: { x: 400, y: 100 } }],
     edges: [],
     output: 'output',
+    render: { ...NEW_SCENE_RENDER },
   };
 }
 
@@ -62,6 +76,7 @@ export function defaultScene(catalog: Catalog): SceneDocument {
     edges: [],
     output: 'output',
     camera: { eye: [3.2, 2.2, 4.2], target: [0.3, 0, 0], fov: 45 },
+    render: { ...NEW_SCENE_RENDER },
   };
   for (const n of NODES) {
     const r = addNode(doc, catalog, n.kind, { x: n.x, y: n.y }, n.id);

@@ -58,5 +58,5 @@ export function newLight(type: Light['type'], index: number): Light {
   const shared = { color: [1, 0.95, 0.9] as [number, number, number], shadows: true, softness: 16 };
   return type === 'directional'
     ? { type, direction: [0.5 * side, 0.8, 0.33], intensity: 1, ...shared }
-    : { type, position: [2 * side, 3, 2], intensity: 8, ...shared };
+    : { type, position: [2 * side, 3, 2], intensity: 3, ...shared };
 }

@@ -49,3 +49,4 @@ export {
   type GpuFieldSampler,
   type GpuSamplerOptions,
 } from './mesh/index.js';
+export { sceneLights, lightFeatures, lightUniforms } from './lights.js';

@@ -1,13 +1,14 @@
 import { useEditor, useSlice } from '../useEditor';
 import { Inspector } from '../inspector/Inspector';
 import { RenderOptionsPanel } from '../viewport/RenderOptionsPanel';
+import { LightsPanel } from './LightsPanel';
 
-/** Inspector and Render options, as tabs under the viewport. */
+/** Inspector, Render options and Lights, as tabs under the viewport. */
 export function RightTabs() {
   const { ui } = useEditor();
   const tab = useSlice(ui, (s) => s.rightTab);
   return (
-    <section className="sg-right-tabs" aria-label="Inspector and render options">
+    <section className="sg-right-tabs" aria-label="Inspector, render options and lights">
       <div className="sg-tabs" role="tablist">
         <button
           type="button"
@@ -25,8 +26,18 @@ export function RightTabs() {
         >
           Render
         </button>
+        <button
+          type="button"
+          role="tab"
+          aria-selected={tab === 'lights'}
+          onClick={() => ui.getState().setRightTab('lights')}
+        >
+          Lights
+        </button>
       </div>
-      <div className="sg-tab-body sg-scroll">{tab === 'inspector' ? <Inspector /> : <RenderOptionsPanel />}</div>
+      <div className="sg-tab-body sg-scroll">
+        {tab === 'inspector' ? <Inspector /> : tab === 'render' ? <RenderOptionsPanel /> : <LightsPanel />}
+      </div>
     </section>
   );
 }

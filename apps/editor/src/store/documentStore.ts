@@ -15,6 +15,7 @@ import {
   setRenderOption,
   LIMITS,
   type Animation,
+  type Light,
   type CameraSettings,
   type Catalog,
   type GraphEdge,
@@ -77,6 +78,8 @@ export interface DocumentState extends TrackedState {
   clearRenderOptions(): void;
   /** Replaces the `animation` block (the timeline's edits, built with the graph's animation ops; undefined drops it). */
   setAnimation(animation: Animation | undefined): string | null;
+  /** Replaces the scene's `lights` (the Lights panel and the viewport's light handles; [] or undefined drops them). */
+  setLights(lights: Light[] | undefined): string | null;
   /** Inserts copied nodes with fresh ids, offset by `offset`, and selects them; returns the id map. */
   insertFragment(fragment: Fragment, offset: { x: number; y: number }): Map<string, string> | string;
   /** Replaces the whole document (open, preset, share link); undoable unless `undoable` is false. */
@@ -221,6 +224,10 @@ export function createDocumentStore(initial: SceneDocument, catalog: Catalog): D
         clearRenderOptions() {
           const doc = get().doc;
           if (doc.render) set({ doc: clearRenderOptions(doc) });
+        },
+        setLights(lights) {
+          const { lights: _old, ...rest } = get().doc;
+          return accept(lights && lights.length > 0 ? { ...rest, lights } : rest);
         },
         setAnimation(animation) {
           const { animation: _old, ...rest } = get().doc;

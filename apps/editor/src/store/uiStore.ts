@@ -10,7 +10,7 @@ export interface Layout {
 }
 
 export type BottomTab = 'code' | 'problems' | 'timeline';
-export type RightTab = 'inspector' | 'render';
+export type RightTab = 'inspector' | 'render' | 'lights';
 export type Dialog =
   null | 'presets' | 'group' | 'export' | 'video' | 'mesh' | 'share' | 'import-errors' | 'help' | 'drafts';
 
@@ -90,7 +90,8 @@ function readSaved(storage: KeyValueStorage | null): Partial<UiState> {
     const out: Partial<UiState> = { layout: clampLayout((saved.layout ?? {}) as Partial<Layout>) };
     if (saved.bottomTab === 'code' || saved.bottomTab === 'problems' || saved.bottomTab === 'timeline')
       out.bottomTab = saved.bottomTab;
-    if (saved.rightTab === 'inspector' || saved.rightTab === 'render') out.rightTab = saved.rightTab;
+    if (saved.rightTab === 'inspector' || saved.rightTab === 'render' || saved.rightTab === 'lights')
+      out.rightTab = saved.rightTab;
     if (['snippet', 'webgl2', 'webgl1', 'shadertoy'].includes(saved.codeTarget as string))
       out.codeTarget = saved.codeTarget as Target;
     if (typeof saved.codeBake === 'boolean') out.codeBake = saved.codeBake;

@@ -8,6 +8,7 @@ import { ModeLegend } from './ModeLegend';
 import { EmptySceneHint } from '../shared/EmptySceneHint';
 import { emptySceneHint } from '../shared/emptyScene';
 import { ViewportBar } from './ViewportBar';
+import { LightHandles } from './LightHandles';
 import { orbitByKey } from './keyboardOrbit';
 
 /**
@@ -117,6 +118,7 @@ export function Viewport() {
             renderer.setCamera(next);
           }}
         />
+        <LightHandles hostRef={hostRef} />
         <StatsOverlay />
         <ResultNotice suppressed={empty || !!error || !!failing} />
         <ModeLegend />

@@ -35,6 +35,8 @@ const VARIANTS: Partial<ShaderFeatures>[] = [
   { sss: true, glow: true, dof: true, coneEpsilon: true, reflectionBounces: 3, aaSamples: 9 },
   { shadows: false, ao: false, fog: false, reflectionBounces: 0 },
   { classic: true, shadows: false, ao: false, reflectionBounces: 2, bounds: 'off' },
+  { lighting: 'pbr', sky: true, lights: 4 },
+  { lighting: 'pbr', classic: true, lights: 2, sss: true },
 ];
 
 /** The template part of an assembled shader (after the scene). */
@@ -57,7 +59,7 @@ describe('shader variants', () => {
     for (const v of VARIANTS) {
       const code = scene.assemble('webgl2', v).code;
       for (const u of TEMPLATE_UNIFORMS) {
-        const declared = code.includes(`uniform ${u.type} ${u.name};`);
+        const declared = code.includes(`uniform ${u.type} ${u.name}${u.count === undefined ? '' : `[${u.count}]`};`);
         // Declared means read elsewhere; not declared means not read at all.
         expect(uses(code, u.name) > 1, `${u.name} in ${JSON.stringify(v)}`).toBe(declared);
         if (!declared) expect(uses(code, u.name), `${u.name} in ${JSON.stringify(v)}`).toBe(0);
