@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
+import { PNG } from 'pngjs';
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 import { decodeFrames, objectCentre, videoFacts } from '../support/video';
 
@@ -50,9 +51,11 @@ test('Export video writes a WebM of every frame at i / fps, frames following the
     addEventListener('keydown', () => w.keysSeen++, true);
   });
   const downloaded = page.waitForEvent('download', { timeout: 240_000 });
+  const t0 = Date.now();
   await dialog.getByRole('button', { name: 'Export video' }).click();
   const bar = dialog.getByRole('progressbar', { name: 'Export progress' });
   await expect.poll(async () => Number(await bar.getAttribute('value')), { timeout: 120_000 }).toBeGreaterThan(0);
+  const tFirst = Date.now();
   // While frames render, each key press reaches the page within a second.
   for (let k = 1; k <= 3; k++) {
     const t = Date.now();
@@ -61,6 +64,10 @@ test('Export video writes a WebM of every frame at i / fps, frames following the
     expect(Date.now() - t, `key press ${k} answered`).toBeLessThan(1000);
   }
   const download = await downloaded;
+  test.info().annotations.push({
+    type: 'export time (ms)',
+    description: `to the first frame's progress ${tFirst - t0}, to the download ${Date.now() - t0}`,
+  });
   expect(download.suggestedFilename()).toBe('sliding-sphere.webm');
   const bytes = await readFile((await download.path())!);
   const facts = await videoFacts(bytes);
@@ -117,4 +124,36 @@ test('Cancel stops a video export at once and nothing downloads', async ({ page 
   const files = unzipSync(await readFile((await zip.path())!));
   expect(Object.keys(files).sort()).toEqual(['frame-0000.png', 'frame-0001.png']);
   expect([...files['frame-0001.png'].subarray(1, 4)].map((c) => String.fromCharCode(c)).join('')).toBe('PNG');
+});
+
+test('Export PNG shows the view at the timeline playhead: keyframes and Time nodes at that time, at the chosen size', async ({
+  page,
+}) => {
+  const dialog = await openDialog(page);
+  await dialog.getByRole('button', { name: 'Cancel' }).click();
+  // The playhead to 1 s, halfway: keyframed x = 0, and the Time node lifts the sphere to y = 0.5.
+  await page.evaluate(() => {
+    type E = {
+      playback: { getState(): { seek(t: number, a: unknown): void } };
+      docs: { getState(): { doc: { animation?: unknown } } };
+    };
+    const editor = (window as unknown as { __sdfgraph: { editor: E } }).__sdfgraph.editor;
+    editor.playback.getState().seek(1, editor.docs.getState().doc.animation);
+  });
+  await page.getByRole('button', { name: 'Export PNG' }).click();
+  const png = page.getByRole('dialog', { name: 'Export PNG' });
+  await png.getByRole('spinbutton', { name: 'Image width' }).fill('96');
+  await png.getByRole('spinbutton', { name: 'Image height' }).fill('64');
+  await png.getByRole('spinbutton', { name: 'Samples per pixel' }).fill('2');
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 120_000 }),
+    png.getByRole('button', { name: 'Export image' }).click(),
+  ]);
+  const image = PNG.sync.read(await readFile((await download.path())!));
+  expect([image.width, image.height]).toEqual([96, 64]);
+  const at = objectCentre({ width: image.width, height: image.height, data: new Uint8Array(image.data) });
+  // At 0 s it would stand at x 0.3 of the width, y 0.44 of the height (the first video frame).
+  expect(at.x).toBeGreaterThan(0.45);
+  expect(at.x).toBeLessThan(0.55);
+  expect(at.y).toBeLessThan(0.38);
 });

@@ -79,6 +79,7 @@ test('bad --frames arguments stop with a message naming the flag, exit 1 and no 
     [['--frames', '0:4', '--fps', '0'], /--fps must be a whole number of frames per second in 1\.\.240 \(got "0"\)/],
     [['--frames', '0:4', '--size', '47x32'], /--size: A video's width and height must be even \(got 47×32\)/],
     [['--fps', '12'], /--fps needs --frames START:END/],
+    [['--frames', '0:4', '--webgl1'], /--webgl1 renders stills only; --frames renders with WebGL2/],
   ];
   for (const [args, message] of cases) {
     const out = join(dir, 'bad.webm');

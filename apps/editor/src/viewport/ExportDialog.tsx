@@ -31,9 +31,11 @@ export function ExportDialog() {
   const exporter = useRef<Exporter | null>(null);
   const jobFor = (w: number, h: number, n: number): OffscreenJob | null => {
     if (!renderer) return null;
-    const doc = editor.docs.getState().doc;
+    // What the view shows: the keyframes at the timeline's playhead, Time nodes at the view's time.
+    const doc = editor.animator.frameOf(editor.docs.getState().doc);
     return {
       doc,
+      time: renderer.getTime(),
       options: effectiveOptions(doc, editor.ui.getState().viewer),
       camera: renderer.getCamera(),
       width: w,

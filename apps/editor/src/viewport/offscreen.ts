@@ -12,6 +12,8 @@ export interface OffscreenJob {
   frames: number;
   /** `doc` compiled for webgl2, where the caller has it (the live view's): then nothing is compiled here. */
   compiled?: CompileResult | null;
+  /** What Time nodes read (sg_time), in seconds; default 0. */
+  time?: number;
 }
 
 /**
@@ -93,6 +95,7 @@ function prepare(renderer: RaymarchRenderer, canvas: HTMLCanvasElement, job: Off
   });
   renderer.setSize(job.width, job.height);
   renderer.setCamera(job.camera);
+  renderer.setTime(job.time ?? 0);
   const result = job.compiled ?? compileGraph(job.doc, { target: 'webgl2' });
   if (!result.ok || !renderer.setScene(result, job.doc))
     throw new Error(result.diagnostics[0]?.message ?? 'The scene shader did not compile.');

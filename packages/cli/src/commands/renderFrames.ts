@@ -64,6 +64,8 @@ export async function renderFramesCommand(
   opts: { frames: string; fps?: string; output: string },
   timeoutS: number,
 ): Promise<number> {
+  if (req.webgl1)
+    throw new UserError('--webgl1 renders stills only; --frames renders with WebGL2 (leave out --webgl1)');
   const range = parseFrames(opts.frames, opts.fps);
   const out = parseFramesOutput(opts.output);
   const [width, height] = req.size!;
