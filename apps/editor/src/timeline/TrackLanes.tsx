@@ -114,6 +114,12 @@ export function TrackLanes() {
               onPointerMove={scrubMove}
               onPointerUp={() => (scrubbing.current = false)}
             >
+              {animation?.loop && (
+                <div
+                  className="sg-lane-loop"
+                  style={{ left: percent(loopStart, duration), right: `calc(100% - ${percent(loopEnd, duration)})` }}
+                />
+              )}
               <div className="sg-playhead" style={{ left: percent(time, duration) }} />
               {track.keys.map((k, j) => {
                 const isSelected = selected?.track === i && selected.key === j;

@@ -79,6 +79,7 @@ describe('timeline animator', () => {
     expect(radii).toEqual([1.25, 1.5]);
     // fov at 1 s: 30 + 20 * smoothstep(0.5) = 40.
     expect(calls.slice(-2)).toEqual(['time 1', 'camera fov 40']);
+    expect(calls.filter((c) => c.startsWith('time'))).toEqual(['time 0.5', 'time 1']);
     step(3500); // 2.5 s wraps round the loop [0, 2] to 0.5 s
     expect(playback.getState().time).toBeCloseTo(0.5, 12);
     playback.getState().pause();
@@ -97,6 +98,14 @@ describe('timeline animator', () => {
     // A scrub past the loop's end shows the time itself, not the wrapped one (only playing wraps).
     playback.getState().seek(5, docs.getState().doc.animation);
     expect(playback.getState().time).toBe(2);
+  });
+
+  it('Time nodes follow the playhead in a scene without keys; no uniforms are uploaded for it', () => {
+    const { docs, playback, radii, calls } = rig();
+    docs.getState().setAnimation(undefined);
+    playback.getState().seek(3.25, undefined);
+    expect(calls).toEqual(['time 0', 'time 3.25']);
+    expect(radii).toEqual([]);
   });
 
   it('advanceTime wraps at the loop end and starts again at the loop start', () => {

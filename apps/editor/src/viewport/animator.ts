@@ -36,14 +36,15 @@ export function createAnimator(
 ): Animator {
   const frameOf = (doc: SceneDocument) => applyAnimation(doc, playback.getState().time, { wrap: false });
 
-  /** Shows the document at the playhead. */
+  /** Shows the document at the playhead; Time nodes follow it even in a scene without keys. */
   const push = (moveCamera: boolean) => {
     const r = sink.getState().renderer;
+    if (!r) return;
+    r.setTime(playback.getState().time);
     const doc = docs.getState().doc;
-    if (!r || !doc.animation) return;
+    if (!doc.animation) return;
     const frame = frameOf(doc);
     r.updateParams(frame);
-    r.setTime(playback.getState().time);
     if (moveCamera && hasCameraTracks(doc) && frame.camera) r.setCamera(frame.camera);
   };
 
