@@ -1,6 +1,8 @@
 import {
   defaultParams,
+  type Catalog,
   type CameraSettings,
+  type DefinitionGraph,
   type GraphEdge,
   type GraphNode,
   type ParamValue,
@@ -23,11 +25,19 @@ export class SceneBuilder {
   private edges: GraphEdge[] = [];
   private counters = new Map<string, number>();
 
-  constructor(private readonly name: string) {}
+  /**
+   * @param name the scene's (or definition's) name, for error messages
+   * @param catalog the kinds it may use: the built-ins, or with definitions `documentCatalog` (scene) or
+   *   `definitionCatalog` (inside a definition: `def.param`, `def.shape`, `def.output`)
+   */
+  constructor(
+    private readonly name: string,
+    private readonly catalog: Catalog = CATALOG,
+  ) {}
 
   /** Adds a node of `kind`; params not given take their defaults, unknown names are a mistake. */
   node(kind: string, given: Record<string, ParamValue> = {}, label?: string): Ref {
-    const sig = CATALOG.get(kind);
+    const sig = this.catalog.get(kind);
     if (!sig) throw new Error(`preset ${this.name}: unknown kind ${kind}`);
     for (const name of Object.keys(given))
       if (!sig.params.some((p) => p.name === name))
@@ -81,6 +91,14 @@ export class SceneBuilder {
       camera,
       ...(render ? { render } : {}),
     };
+  }
+
+  /** Finishes a definition's graph with `root` connected to its `def.output` node. */
+  graph(root: Ref): DefinitionGraph {
+    const out = this.node('def.output');
+    this.connect(root, out, 'shape');
+    this.layout(out.id);
+    return { nodes: this.nodes, edges: this.edges, output: out.id };
   }
 
   /** Columns by longest distance to the output; rows in insertion order. */

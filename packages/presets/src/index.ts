@@ -1,5 +1,7 @@
 import type { SceneDocument } from '@sdfgraph/graph';
+import { hangingChain } from './scenes/chain.js';
 import { csgShowcase } from './scenes/csgShowcase.js';
+import { gyroidBall } from './scenes/gyroid.js';
 import { mandelbox, mandelbulb, quaternionJulia, sierpinski } from './scenes/fractalScenes.js';
 import { mengerSponge, torusKnot, uShape } from './scenes/paperScenes.js';
 import { roundBoxField } from './scenes/roundBoxField.js';
@@ -51,6 +53,20 @@ export const PRESETS: readonly Preset[] = [
     'Smooth union, chamfered subtraction, round fillet, limited repetition and twist.',
     false,
     csgShowcase(),
+  ),
+  preset(
+    'hanging-chain',
+    'Hanging chain',
+    'Thirteen instances of one "Chain link" definition hanging between two posts: edit the link once, every link follows.',
+    false,
+    hangingChain(),
+  ),
+  preset(
+    'gyroid-ball',
+    'Gyroid ball',
+    'A gyroid sheet written as a custom GLSL node, intersected with a sphere.',
+    false,
+    gyroidBall(),
   ),
 ];
 
