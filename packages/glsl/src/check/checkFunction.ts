@@ -1,4 +1,5 @@
-import { parse } from '@shaderfrog/glsl-parser';
+// The package has no main or exports field: naming the file keeps Node from warning (DEP0151) on every run.
+import { parse } from '@shaderfrog/glsl-parser/index.js';
 import type { AstNode, FunctionNode, Program } from '@shaderfrog/glsl-parser/ast/index.js';
 import { nameProblem } from '../names.js';
 import type { CheckResult, CustomError, CustomSignature, Stmt } from '../types.js';

@@ -67,7 +67,7 @@ export const CORPUS: Record<string, string> = {
     'float x = atan(p.y, p.x) + atan(0.5) + pow(2.0, 3.0) + exp2(1.5) + log2(8.0) + inversesqrt(4.0);',
     'x += mod(-5.5, 2.0) + fract(-0.25) + sign(-3.0) + step(0.5, 0.25) + smoothstep(0.0, 2.0, 0.5);',
     'x += clamp(3.0, 0.0, 1.0) + mix(2.0, 4.0, 0.25) + degrees(radians(30.0)) + distance(p, n);',
-    'x += dot(reflect(p, n), refract(p, n, 0.5)) + faceforward(n, p, n).x;',
+    'x += dot(reflect(p, n), refract(p, n, 0.5)) + faceforward(n, p, p + n).x;',
     'return x;',
   ),
   clampedLoop: body(
