@@ -5,6 +5,7 @@ import { DefinitionInspector, InstanceSection } from './DefinitionInspector';
 import { useEditor, useSlice } from '../useEditor';
 import { AnimatedParamField } from './AnimatedParamField';
 import { InputsSection } from './InputsSection';
+import { GlslInstanceSection } from '../custom/GlslSection';
 import { GroupInspector } from './GroupInspector';
 import { useProblems } from '../shared/useProblems';
 import { useTextGesture } from '../shared/fields/useGesture';
@@ -118,6 +119,7 @@ function NodeInspector({ node }: { node: GraphNode }) {
         </section>
       )}
       <InstanceSection node={node} />
+      <GlslInstanceSection node={node} />
       <InputsSection node={node} inputs={sig.inputs} />
       {sig.output === null && doc.edges.every((e) => e.to.node !== node.id) && (
         <p className="sg-muted sg-pad">Connect a shape to this node's input to render it.</p>
