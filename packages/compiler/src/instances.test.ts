@@ -41,6 +41,8 @@ describe('instances of definitions', () => {
       for (let i = 0; i < sa.material.length; i++) expect(Math.abs(sa.material[i] - sb.material[i])).toBeLessThan(1e-6);
       expect(Math.abs(fa.value.distance(...p) - sb.d)).toBeLessThan(1e-6);
       expect(Math.abs(fb.value.distance(...p) - sb.d)).toBeLessThan(1e-6);
+      const m = fa.value.material(...p);
+      for (let i = 0; i < m.length; i++) expect(Math.abs(m[i] - sb.material[i])).toBeLessThan(1e-6);
       if (Math.abs(sa.d) < 0.2) near++;
     }
     // The grid passes close to the surfaces, not only far from them.
@@ -85,6 +87,10 @@ describe('instances of definitions', () => {
         const code = r.assemble(t).code;
         expect(glslangErrors(t === 'shadertoy' ? wrapShadertoy(code) : code), t).toBeNull();
       }
+    // Baked: the instances' values are literal arguments, the definitions' inner values literals in the function.
+    const baked = compileGraph(doc, { target: 'webgl1', bake: true });
+    expect(baked.code).toMatch(/sg_def_chainLink\(p, 0\.2, 0\.0, vec3\(/);
+    expect(glslangErrors(baked.code)).toBeNull();
   });
 
   it('keep instance params as uniforms: a slider changes packed values, never the code', () => {
@@ -198,5 +204,31 @@ describe('instances of definitions', () => {
     ]);
     expect(found[0].message).toMatch(/^Inside "Hollow box": /);
     expect(findHiddenResults(twinOf(hollow)).map((f) => f.kind)).toEqual(['hiddenCut', 'removesAll']);
+  });
+
+  it('refuse a GLSL definition fed, inside another definition, by what depends on that definition', () => {
+    const inner = structuredClone(doc);
+    inner.definitions!.push({
+      id: 'shell',
+      name: 'Shell',
+      params: [],
+      shapes: ['a'],
+      glsl: { code: 'float f(vec3 p) {\n  return abs(a(p)) - 0.02;\n}' },
+    });
+    const pair = inner.definitions!.find((d) => d.id === 'pair')!;
+    pair.graph!.nodes.push({ id: 'shell', kind: 'def.shell', params: {}, position: { x: 0, y: 0 } });
+    pair.graph!.edges.push(
+      { from: { node: 'l2', port: 'out' }, to: { node: 'shell', port: 'a' } },
+      { from: { node: 'shell', port: 'out' }, to: { node: 'u', port: 'shapes' } },
+    );
+    const r = compileGraph(inner, { target: 'snippet' });
+    expect(r.ok).toBe(false);
+    expect(r.diagnostics).toMatchObject([
+      {
+        code: 'unsupported-instance',
+        nodeId: 'shell',
+        path: `definitions[2].graph.nodes[${pair.graph!.nodes.length - 1}]`,
+      },
+    ]);
   });
 });

@@ -78,12 +78,22 @@ export function lowerGraph(doc: SceneDocument, options: LowerOptions): { scene: 
   };
 }
 
+/** Instance kinds' params per document, made once (the CPU side asks for them at every point). */
+const instanceParams = new WeakMap<SceneDocument, Map<string, readonly ParamSpec[]>>();
+
 /** The params a node's kind declares: a built-in's, or for an instance its definition's. */
 export function kindParams(doc: SceneDocument, kind: string): readonly ParamSpec[] {
   const builtin = getKind(kind);
   if (builtin) return builtin.params;
-  const id = definitionIdOf(kind);
-  return doc.definitions?.find((d) => d.id === id)?.params.map(definitionParamSpec) ?? [];
+  let known = instanceParams.get(doc);
+  if (!known) instanceParams.set(doc, (known = new Map()));
+  let params = known.get(kind);
+  if (!params) {
+    const id = definitionIdOf(kind);
+    params = doc.definitions?.find((d) => d.id === id)?.params.map(definitionParamSpec) ?? [];
+    known.set(kind, params);
+  }
+  return params;
 }
 
 /** Lowers one definition (once per compile); null when it is refused (its diagnostics are in ctx). */
