@@ -60,6 +60,14 @@ describe('sdfgraph mesh', () => {
     expect(readFileSync(out('k0.stl')).equals(readFileSync(out('k1.stl')))).toBe(false);
   });
 
+  it('--threads 3 shares the field out to worker threads: the same file, byte for byte, as --threads 1', () => {
+    const one = run(scene('paper-menger'), '-o', out('t1.ply'), '--resolution', '24', '--threads', '1');
+    const three = run(scene('paper-menger'), '-o', out('t3.ply'), '--resolution', '24', '--threads', '3');
+    expect([one.status, three.status]).toEqual([0, 0]);
+    expect(figure(three.stdout, 'triangles')).toBeGreaterThan(1000);
+    expect(readFileSync(out('t3.ply')).equals(readFileSync(out('t1.ply')))).toBe(true);
+  });
+
   const refusals: [string, string[], RegExp][] = [
     [
       'a scene that fails validation',
@@ -99,6 +107,11 @@ describe('sdfgraph mesh', () => {
     ['no -o', [scene('csg-showcase')], /mesh needs -o OUT\.stl/],
     ['a bad --time', [scene('csg-showcase'), '-o', out('x.stl'), '--time', 'soon'], /--time must be a finite number/],
     ['a bad --method', [scene('csg-showcase'), '-o', out('x.stl'), '--method', 'fast'], /--method must be dc .* or mc/],
+    [
+      '--threads 0',
+      [scene('csg-showcase'), '-o', out('x.stl'), '--threads', '0'],
+      /--threads must be a whole number from 1 to 64 \(got "0"\)/,
+    ],
   ];
   for (const [what, args, message] of refusals) {
     it(`${what}: a clear message, exit 1, no file`, () => {

@@ -16,6 +16,7 @@ import {
   type MeshStats,
 } from '@sdfgraph/mesh';
 import { guarded } from '../guard.js';
+import { defaultThreads, threadedSampler } from './meshThreads.js';
 import { readScene, UserError } from '../io.js';
 
 /** Options of `sdfgraph mesh`, as commander passes them. */
@@ -28,6 +29,7 @@ export interface MeshCommandOptions {
   colors?: boolean;
   method?: string;
   gpu?: boolean;
+  threads?: string;
 }
 
 const METHODS: Record<string, NonNullable<MeshOptions['method']>> = {
@@ -55,6 +57,7 @@ export function registerMesh(program: Command, done: (code: number) => void): vo
       '--gpu',
       'sample the field on the GPU in headless Chromium, as render draws (SwiftShader where Chromium has no GPU)',
     )
+    .option('--threads <n>', `threads that evaluate the field on the CPU path (default: the cores, at most 4)`)
     .description("export a closed triangle mesh of the scene's objects")
     .action(async (file: string, opts: MeshCommandOptions) => done(await meshCommand(file, opts)));
 }
@@ -74,7 +77,7 @@ export function parseBounds(text: string): Box {
 function meshRequest(
   file: string,
   opts: MeshCommandOptions,
-): { doc: SceneDocument; output: string; format: MeshFormat; options: MeshOptions } {
+): { doc: SceneDocument; output: string; format: MeshFormat; options: MeshOptions; threads: number } {
   if (!opts.output) throw new UserError('mesh needs -o OUT.stl (or .obj, .ply, .glb)');
   const format = extname(opts.output).slice(1).toLowerCase() as MeshFormat;
   if (!MESH_FORMATS.includes(format))
@@ -101,10 +104,13 @@ function meshRequest(
     if (!options.method)
       throw new UserError(`--method must be dc (dual contouring) or mc (marching cubes) (got "${opts.method}")`);
   }
+  const threads = opts.threads === undefined ? defaultThreads() : Number(opts.threads);
+  if (!Number.isInteger(threads) || threads < 1 || threads > 64)
+    throw new UserError(`--threads must be a whole number from 1 to 64 (got "${opts.threads}")`);
   // The scene as its keyframes have it at --time; Time nodes read the animation's (looped) time.
   const frame = animationFrame(readScene(file), options.time ?? 0);
   if (frame.doc.animation) options.time = frame.time;
-  return { doc: frame.doc, output: opts.output, format, options };
+  return { doc: frame.doc, output: opts.output, format, options, threads };
 }
 
 /**
@@ -147,13 +153,20 @@ async function meshOnCpu(file: string, req: Request): Promise<{ bytes: Uint8Arra
   const progress = process.stderr.isTTY
     ? (f: number) => process.stderr.write(`\rmeshing ${Math.round(f * 100)} %`)
     : undefined;
+  // Below resolution 64 a mesh takes well under a second: starting workers would cost more than it saves.
+  const threaded =
+    (req.options.resolution ?? DEFAULT_RESOLUTION) >= 64 || req.threads !== defaultThreads()
+      ? threadedSampler(req.doc, req.options.time ?? 0, req.threads)
+      : null;
   try {
-    const { mesh, stats } = await meshDocument(req.doc, { ...req.options, onProgress: progress });
+    const options = { ...req.options, onProgress: progress, ...(threaded ? { sampler: threaded.sampler } : {}) };
+    const { mesh, stats } = await meshDocument(req.doc, options);
     return { bytes: await writeMesh(mesh, req.format), stats };
   } catch (e) {
     if (e instanceof MeshError) throw new UserError(`cannot mesh ${file}: ${e.message}`);
     throw e;
   } finally {
+    await threaded?.close();
     if (progress) process.stderr.write('\r\x1b[K');
   }
 }
