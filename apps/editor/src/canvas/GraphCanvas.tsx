@@ -29,6 +29,7 @@ import { DEFINITION_DRAG_TYPE, GROUP_DRAG_TYPE, KIND_DRAG_TYPE, SAVED_DEFINITION
 import { addBundleInstance } from '../definitionActions';
 import { currentCatalog, useScope } from '../shared/useScope';
 import { Breadcrumbs } from './Breadcrumbs';
+import { problemsIn } from '../store/scope';
 
 const nodeTypes: NodeTypes = { sdf: SdfNode };
 /** What the palette drags onto the canvas: a kind, a definition of the scene or of the library, an older group. */
@@ -44,7 +45,9 @@ export function GraphCanvas() {
   const { graph: doc, catalog, path } = useScope();
   const selection = useSlice(docs, (s) => s.selection);
   const selectedEdges = useSlice(docs, (s) => s.selectedEdges);
-  const problems = useProblems();
+  const allProblems = useProblems();
+  const root = useSlice(docs, (s) => s.doc);
+  const problems = useMemo(() => problemsIn(allProblems, root, path), [allProblems, root, path]);
   const [measured, setMeasured] = useState<Map<string, Size>>(() => new Map());
   const flow = useReactFlow();
   const wrapper = useRef<HTMLDivElement>(null);

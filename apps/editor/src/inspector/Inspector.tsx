@@ -2,6 +2,7 @@ import { getKind } from '@sdfgraph/compiler';
 import { LIMITS, type GraphNode } from '@sdfgraph/graph';
 import { useScope } from '../shared/useScope';
 import { DefinitionInspector, InstanceSection } from './DefinitionInspector';
+import { problemsIn } from '../store/scope';
 import { useEditor, useSlice } from '../useEditor';
 import { AnimatedParamField } from './AnimatedParamField';
 import { InputsSection } from './InputsSection';
@@ -61,7 +62,9 @@ function NodeInspector({ node }: { node: GraphNode }) {
   const { docs } = useEditor();
   const typing = useTextGesture();
   const { graph: doc, catalog } = useScope();
-  const problems = useProblems().filter((p) => p.nodeId === node.id);
+  const root = useSlice(docs, (s) => s.doc);
+  const path = useSlice(docs, (s) => s.path);
+  const problems = problemsIn(useProblems(), root, path).filter((p) => p.nodeId === node.id);
   const sig = catalog.get(node.kind);
   const kind = getKind(node.kind);
   if (!sig) return null;

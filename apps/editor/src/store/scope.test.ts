@@ -4,7 +4,7 @@ import type { GraphDefinition } from '@sdfgraph/graph';
 import { createDocumentStore } from './documentStore';
 import { emptyScene } from '../defaultScene';
 import { blobScene } from './testScenes';
-import { prunePath, scopeTitles, viewOf, writeBack } from './scope';
+import { problemsIn, prunePath, scopeTitles, viewOf, writeBack } from './scope';
 
 describe('scope', () => {
   it('shows a definition graph as a document and writes an edited one back', () => {
@@ -19,6 +19,17 @@ describe('scope', () => {
     expect(back.nodes).toBe(doc.nodes);
     expect(prunePath(doc, ['blob', 'gone'])).toEqual(['blob']);
     expect(scopeTitles(doc, ['blob'])).toEqual(['Scene', 'Blob']);
+  });
+
+  it('keeps the problems of the graph shown: a definition may hold ids the scene has too', () => {
+    const doc = blobScene();
+    const problems = [
+      { path: 'nodes[1].params.size', nodeId: 'blob1', message: 'scene' },
+      { path: 'definitions[0].graph.nodes[1].params.radius', nodeId: 'sphere1', message: 'inside' },
+      { path: 'render.maxSteps', message: 'no node' },
+    ];
+    expect(problemsIn(problems, doc, []).map((p) => p.message)).toEqual(['scene', 'no node']);
+    expect(problemsIn(problems, doc, ['blob']).map((p) => p.message)).toEqual(['inside', 'no node']);
   });
 
   it('edits inside an open definition with the ordinary actions, undo and all', () => {

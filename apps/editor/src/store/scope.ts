@@ -84,3 +84,19 @@ export function scopeCatalog(base: Catalog, doc: SceneDocument, path: readonly s
 export function scopeTitles(doc: SceneDocument, path: readonly string[]): string[] {
   return ['Scene', ...path.map((id) => findDefinition(doc, id)?.name ?? id)];
 }
+
+/**
+ * The problems that belong to the graph `path` opens: a node id means a node of that graph only (a
+ * definition may hold ids the scene also has), told apart by the diagnostic's path
+ * (`definitions[2].graph.nodes[0]...` inside definition 2).
+ */
+export function problemsIn<T extends { path: string; nodeId?: string }>(
+  problems: readonly T[],
+  doc: SceneDocument,
+  path: readonly string[],
+): T[] {
+  const def = openDefinitionOf(doc, path);
+  const index = def ? (doc.definitions ?? []).indexOf(def) : -1;
+  const prefix = `definitions[${index}].graph.`;
+  return problems.filter((p) => !p.nodeId || (def ? p.path.startsWith(prefix) : !p.path.startsWith('definitions[')));
+}
