@@ -80,6 +80,23 @@ test('timeline: keys from the inspector and the camera, ease, move, delete, undo
   await page.keyboard.press('Control+z');
   expect((await tracks(page)).length).toBe(4);
 
+  // Drag the radius key at 2 s three quarters of the way along its lane (3 s of 4), with real pointer moves;
+  // a loop from 0.5 s.
+  const marker = timeline.getByRole('button', { name: 'Key at 2.00 s on ball.radius' });
+  const lane = (await marker.locator('..').boundingBox())!;
+  const from = (await marker.boundingBox())!;
+  await page.mouse.move(from.x + from.width / 2, from.y + from.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(lane.x + lane.width * 0.75, from.y + from.height / 2, { steps: 8 });
+  await page.mouse.up();
+  const dragged = (await tracks(page))[0].keys[1].t;
+  expect(Math.abs(dragged - 3)).toBeLessThan(0.05);
+  await timeline.getByLabel('Key time').fill('2');
+  await timeline.getByLabel('Key time').press('Enter');
+  await timeline.getByLabel('Loop start').fill('0.5');
+  await timeline.getByLabel('Loop start').press('Enter');
+  expect(((await currentDoc(page)) as { animation: { loop: number[] } }).animation.loop).toEqual([0.5, 4]);
+
   // Scrubbing sets the Time nodes' time and the animated values: 1.25 s is halfway through the smooth segment.
   await timeline.getByLabel('Scrub timeline').fill('1.25');
   await expect.poll(() => page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.getTime())).toBe(1.25);
