@@ -59,6 +59,27 @@ describe('instances of definitions', () => {
     expect(pa.stepFactor).toBe(pb.stepFactor);
     expect(pa.sceneBound).toEqual(pb.sceneBound);
     expect(a.bounded).toBe(b.bounded);
+    // An instance costs what its nodes cost, so the unions are grouped and bounded as the twin's are
+    // (without "pair", whose inner union the twin flattens into the scene's).
+    const noPair = structuredClone(doc);
+    noPair.nodes = noPair.nodes.filter((n) => n.id !== 'pair');
+    noPair.edges = noPair.edges.filter((e) => e.from.node !== 'pair');
+    const c = compileGraph(noPair, { target: 'snippet' });
+    const d = compileGraph(twinOf(noPair), { target: 'snippet' });
+    expect(c.boundVec4Count).toBe(d.boundVec4Count);
+    expect([...c.packUniforms(noPair, 0).bounds]).toEqual([...d.packUniforms(twinOf(noPair), 0).bounds]);
+    // A body that costs just under a bound test of its own (3.5 primitives): grouped, not tested alone, in both.
+    const heavier = structuredClone(noPair);
+    const link = heavier.definitions![0].graph!;
+    for (const id of ['spin', 'lean']) {
+      const into = link.edges.find((e) => e.to.node === 'o')!;
+      link.nodes.push({ id, kind: 'domain.rotate', params: { axis: [0, 1, 0], angle: 0 }, position: { x: 0, y: 0 } });
+      link.edges.push({ from: into.from, to: { node: id, port: 'shape' } });
+      into.from = { node: id, port: 'out' };
+    }
+    const e = compileGraph(heavier, { target: 'snippet' });
+    const f = compileGraph(twinOf(heavier), { target: 'snippet' });
+    expect(e.boundVec4Count).toBe(f.boundVec4Count);
     // Culling reaches into the chain: a point near one end evaluates few of the links.
     const ev = createEvaluator(doc);
     if (!ev.ok) throw new Error('compile failed');

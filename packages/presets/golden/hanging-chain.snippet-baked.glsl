@@ -69,24 +69,24 @@ float sdPlane(vec3 p, vec3 n, float h) {
   return dot(p, n / max(length(n), 1e-12)) + h;
 }
 
-float sg_def_link(vec3 p, float sg_a17, float sg_a18, vec3 sg_a19, vec3 sg_a20) {
-  vec3 sg_p21 = (p - sg_a19);
-  vec3 sg_p22 = opRotateAxis(sg_p21, vec3(0.0, 0.0, 1.0), sg_a18);
-  vec3 sg_p23 = opRotateAxis(sg_p22, vec3(0.0, 0.0, 1.0), 90.0);
-  vec3 sg_p24 = opRotateAxis(sg_p23, vec3(0.0, 1.0, 0.0), sg_a17);
-  float sg_d25 = sdLink(sg_p24, 0.14, 0.17, 0.045);
-  return sg_d25;
+float sg_def_link(vec3 p, float sg_a13, float sg_a14, vec3 sg_a15, vec3 sg_a16) {
+  vec3 sg_p17 = (p - sg_a15);
+  vec3 sg_p18 = opRotateAxis(sg_p17, vec3(0.0, 0.0, 1.0), sg_a14);
+  vec3 sg_p19 = opRotateAxis(sg_p18, vec3(0.0, 0.0, 1.0), 90.0);
+  vec3 sg_p20 = opRotateAxis(sg_p19, vec3(0.0, 1.0, 0.0), sg_a13);
+  float sg_d21 = sdLink(sg_p20, 0.14, 0.17, 0.045);
+  return sg_d21;
 }
 
-SgMaterial sg_def_link_m(vec3 p, float sg_a75, float sg_a76, vec3 sg_a77, vec3 sg_a78, out float sg_o85) {
-  SgMaterial sg_m84 = SgMaterial(sg_a78, 0.35, 0.3, 0.8, vec3(0.0, 0.0, 0.0) * 0.0);
-  vec3 sg_p79 = (p - sg_a77);
-  vec3 sg_p80 = opRotateAxis(sg_p79, vec3(0.0, 0.0, 1.0), sg_a76);
-  vec3 sg_p81 = opRotateAxis(sg_p80, vec3(0.0, 0.0, 1.0), 90.0);
-  vec3 sg_p82 = opRotateAxis(sg_p81, vec3(0.0, 1.0, 0.0), sg_a75);
-  float sg_d83 = sdLink(sg_p82, 0.14, 0.17, 0.045);
-  sg_o85 = sg_d83;
-  return sg_m84;
+SgMaterial sg_def_link_m(vec3 p, float sg_a50, float sg_a51, vec3 sg_a52, vec3 sg_a53, out float sg_o60) {
+  SgMaterial sg_m59 = SgMaterial(sg_a53, 0.35, 0.3, 0.8, vec3(0.0, 0.0, 0.0) * 0.0);
+  vec3 sg_p54 = (p - sg_a52);
+  vec3 sg_p55 = opRotateAxis(sg_p54, vec3(0.0, 0.0, 1.0), sg_a51);
+  vec3 sg_p56 = opRotateAxis(sg_p55, vec3(0.0, 0.0, 1.0), 90.0);
+  vec3 sg_p57 = opRotateAxis(sg_p56, vec3(0.0, 1.0, 0.0), sg_a50);
+  float sg_d58 = sdLink(sg_p57, 0.14, 0.17, 0.045);
+  sg_o60 = sg_d58;
+  return sg_m59;
 }
 
 float sdScene(vec3 p) {
@@ -109,129 +109,44 @@ float sdScene(vec3 p) {
         vec3 sg_p10 = (p - vec3(2.67835833, 0.8, 0.0));
         float sg_d11 = sdCappedCylinder(sg_p10, 0.8, 0.07);
         sg_d0 = min(sg_d0, sg_d11);
-        float sg_c12 = length(p - vec3((-2.47799993), 1.5, 0.0)) - 0.355013549;
-        float sg_c13 = length(p - vec3((-2.102), 1.27199996, 0.0)) - 0.355013549;
-        for (int sg_k14 = SG_ZERO; sg_k14 < 2; sg_k14++) {
-          float sg_n15 = min(sg_c12, sg_c13);
-          if (!(sg_n15 < sg_d0)) break;
-          if (sg_n15 == sg_c12) {
-            sg_c12 = 1e20;
-            if (sg_n15 > sg_lazyFloor && sg_n15 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n15); else {
-              float sg_d16 = sg_def_link(p, 0.0, (-33.425), vec3((-2.478), 1.5, 0.0), vec3(0.78, 0.7, 0.6));
-              sg_d0 = min(sg_d0, sg_d16);
-            }
-          } else {
-            sg_c13 = 1e20;
-            if (sg_n15 > sg_lazyFloor && sg_n15 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n15); else {
-              float sg_d26 = sg_def_link(p, 90.0, (-28.811), vec3((-2.102), 1.272, 0.0), vec3(0.76, 0.69, 0.61));
-              sg_d0 = min(sg_d0, sg_d26);
-            }
-          }
-        }
+        float sg_d12 = sg_def_link(p, 0.0, (-33.425), vec3((-2.478), 1.5, 0.0), vec3(0.78, 0.7, 0.6));
+        sg_d0 = min(sg_d0, sg_d12);
+        float sg_d22 = sg_def_link(p, 90.0, (-28.811), vec3((-2.102), 1.272, 0.0), vec3(0.76, 0.69, 0.61));
+        sg_d0 = min(sg_d0, sg_d22);
       }
     } else if (sg_n7 == sg_c3) {
       sg_c3 = 1e20;
       if (sg_n7 > sg_lazyFloor && sg_n7 > sg_lazy * 1.01266193) sg_d0 = min(sg_d0, sg_n7); else {
-        float sg_c27 = length(p - vec3((-1.70799994), 1.07700002, 0.0)) - 0.355013549;
-        float sg_c28 = length(p - vec3((-1.29700005), 0.920000017, 0.0)) - 0.355013549;
-        float sg_c29 = length(p - vec3((-0.873000026), 0.802999973, 0.0)) - 0.355013549;
-        float sg_c30 = length(p - vec3((-0.43900001), 0.731000006, 0.0)) - 0.355013549;
-        for (int sg_k31 = SG_ZERO; sg_k31 < 4; sg_k31++) {
-          float sg_n32 = min(min(min(sg_c27, sg_c28), sg_c29), sg_c30);
-          if (!(sg_n32 < sg_d0)) break;
-          if (sg_n32 == sg_c27) {
-            sg_c27 = 1e20;
-            if (sg_n32 > sg_lazyFloor && sg_n32 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n32); else {
-              float sg_d33 = sg_def_link(p, 0.0, (-23.749), vec3((-1.708), 1.077, 0.0), vec3(0.74, 0.68, 0.62));
-              sg_d0 = min(sg_d0, sg_d33);
-            }
-          } else if (sg_n32 == sg_c28) {
-            sg_c28 = 1e20;
-            if (sg_n32 > sg_lazyFloor && sg_n32 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n32); else {
-              float sg_d34 = sg_def_link(p, 90.0, (-18.263), vec3((-1.297), 0.92, 0.0), vec3(0.72, 0.67, 0.63));
-              sg_d0 = min(sg_d0, sg_d34);
-            }
-          } else if (sg_n32 == sg_c29) {
-            sg_c29 = 1e20;
-            if (sg_n32 > sg_lazyFloor && sg_n32 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n32); else {
-              float sg_d35 = sg_def_link(p, 0.0, (-12.407), vec3((-0.873), 0.803, 0.0), vec3(0.7, 0.66, 0.64));
-              sg_d0 = min(sg_d0, sg_d35);
-            }
-          } else {
-            sg_c30 = 1e20;
-            if (sg_n32 > sg_lazyFloor && sg_n32 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n32); else {
-              float sg_d36 = sg_def_link(p, 90.0, (-6.277), vec3((-0.439), 0.731, 0.0), vec3(0.68, 0.65, 0.65));
-              sg_d0 = min(sg_d0, sg_d36);
-            }
-          }
-        }
+        float sg_d23 = sg_def_link(p, 0.0, (-23.749), vec3((-1.708), 1.077, 0.0), vec3(0.74, 0.68, 0.62));
+        sg_d0 = min(sg_d0, sg_d23);
+        float sg_d24 = sg_def_link(p, 90.0, (-18.263), vec3((-1.297), 0.92, 0.0), vec3(0.72, 0.67, 0.63));
+        sg_d0 = min(sg_d0, sg_d24);
+        float sg_d25 = sg_def_link(p, 0.0, (-12.407), vec3((-0.873), 0.803, 0.0), vec3(0.7, 0.66, 0.64));
+        sg_d0 = min(sg_d0, sg_d25);
+        float sg_d26 = sg_def_link(p, 90.0, (-6.277), vec3((-0.439), 0.731, 0.0), vec3(0.68, 0.65, 0.65));
+        sg_d0 = min(sg_d0, sg_d26);
       }
     } else if (sg_n7 == sg_c4) {
       sg_c4 = 1e20;
       if (sg_n7 > sg_lazyFloor && sg_n7 > sg_lazy * 1.01218677) sg_d0 = min(sg_d0, sg_n7); else {
-        float sg_c37 = length(p - vec3(0.0, 0.707000017, 0.0)) - 0.355013549;
-        float sg_c38 = length(p - vec3(0.43900001, 0.731000006, 0.0)) - 0.355013549;
-        float sg_c39 = length(p - vec3(0.873000026, 0.802999973, 0.0)) - 0.355013549;
-        float sg_c40 = length(p - vec3(1.29700005, 0.920000017, 0.0)) - 0.355013549;
-        for (int sg_k41 = SG_ZERO; sg_k41 < 4; sg_k41++) {
-          float sg_n42 = min(min(min(sg_c37, sg_c38), sg_c39), sg_c40);
-          if (!(sg_n42 < sg_d0)) break;
-          if (sg_n42 == sg_c37) {
-            sg_c37 = 1e20;
-            if (sg_n42 > sg_lazyFloor && sg_n42 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n42); else {
-              float sg_d43 = sg_def_link(p, 0.0, 0.0, vec3(0.0, 0.707, 0.0), vec3(0.66, 0.64, 0.66));
-              sg_d0 = min(sg_d0, sg_d43);
-            }
-          } else if (sg_n42 == sg_c38) {
-            sg_c38 = 1e20;
-            if (sg_n42 > sg_lazyFloor && sg_n42 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n42); else {
-              float sg_d44 = sg_def_link(p, 90.0, 6.277, vec3(0.439, 0.731, 0.0), vec3(0.64, 0.63, 0.67));
-              sg_d0 = min(sg_d0, sg_d44);
-            }
-          } else if (sg_n42 == sg_c39) {
-            sg_c39 = 1e20;
-            if (sg_n42 > sg_lazyFloor && sg_n42 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n42); else {
-              float sg_d45 = sg_def_link(p, 0.0, 12.407, vec3(0.873, 0.803, 0.0), vec3(0.62, 0.62, 0.68));
-              sg_d0 = min(sg_d0, sg_d45);
-            }
-          } else {
-            sg_c40 = 1e20;
-            if (sg_n42 > sg_lazyFloor && sg_n42 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n42); else {
-              float sg_d46 = sg_def_link(p, 90.0, 18.263, vec3(1.297, 0.92, 0.0), vec3(0.6, 0.61, 0.69));
-              sg_d0 = min(sg_d0, sg_d46);
-            }
-          }
-        }
+        float sg_d27 = sg_def_link(p, 0.0, 0.0, vec3(0.0, 0.707, 0.0), vec3(0.66, 0.64, 0.66));
+        sg_d0 = min(sg_d0, sg_d27);
+        float sg_d28 = sg_def_link(p, 90.0, 6.277, vec3(0.439, 0.731, 0.0), vec3(0.64, 0.63, 0.67));
+        sg_d0 = min(sg_d0, sg_d28);
+        float sg_d29 = sg_def_link(p, 0.0, 12.407, vec3(0.873, 0.803, 0.0), vec3(0.62, 0.62, 0.68));
+        sg_d0 = min(sg_d0, sg_d29);
+        float sg_d30 = sg_def_link(p, 90.0, 18.263, vec3(1.297, 0.92, 0.0), vec3(0.6, 0.61, 0.69));
+        sg_d0 = min(sg_d0, sg_d30);
       }
     } else {
       sg_c5 = 1e20;
       if (sg_n7 > sg_lazyFloor && sg_n7 > sg_lazy * 0.794268966) sg_d0 = min(sg_d0, sg_n7); else {
-        float sg_c47 = length(p - vec3(1.70799994, 1.07700002, 0.0)) - 0.355013549;
-        float sg_c48 = length(p - vec3(2.102, 1.27199996, 0.0)) - 0.355013549;
-        float sg_c49 = length(p - vec3(2.47799993, 1.5, 0.0)) - 0.355013549;
-        for (int sg_k50 = SG_ZERO; sg_k50 < 3; sg_k50++) {
-          float sg_n51 = min(min(sg_c47, sg_c48), sg_c49);
-          if (!(sg_n51 < sg_d0)) break;
-          if (sg_n51 == sg_c47) {
-            sg_c47 = 1e20;
-            if (sg_n51 > sg_lazyFloor && sg_n51 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n51); else {
-              float sg_d52 = sg_def_link(p, 0.0, 23.749, vec3(1.708, 1.077, 0.0), vec3(0.58, 0.6, 0.7));
-              sg_d0 = min(sg_d0, sg_d52);
-            }
-          } else if (sg_n51 == sg_c48) {
-            sg_c48 = 1e20;
-            if (sg_n51 > sg_lazyFloor && sg_n51 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n51); else {
-              float sg_d53 = sg_def_link(p, 90.0, 28.811, vec3(2.102, 1.272, 0.0), vec3(0.56, 0.59, 0.71));
-              sg_d0 = min(sg_d0, sg_d53);
-            }
-          } else {
-            sg_c49 = 1e20;
-            if (sg_n51 > sg_lazyFloor && sg_n51 > sg_lazy * 0.355013549) sg_d0 = min(sg_d0, sg_n51); else {
-              float sg_d54 = sg_def_link(p, 0.0, 33.425, vec3(2.478, 1.5, 0.0), vec3(0.54, 0.58, 0.72));
-              sg_d0 = min(sg_d0, sg_d54);
-            }
-          }
-        }
+        float sg_d31 = sg_def_link(p, 0.0, 23.749, vec3(1.708, 1.077, 0.0), vec3(0.58, 0.6, 0.7));
+        sg_d0 = min(sg_d0, sg_d31);
+        float sg_d32 = sg_def_link(p, 90.0, 28.811, vec3(2.102, 1.272, 0.0), vec3(0.56, 0.59, 0.71));
+        sg_d0 = min(sg_d0, sg_d32);
+        float sg_d33 = sg_def_link(p, 0.0, 33.425, vec3(2.478, 1.5, 0.0), vec3(0.54, 0.58, 0.72));
+        sg_d0 = min(sg_d0, sg_d33);
       }
     }
   }
@@ -239,286 +154,142 @@ float sdScene(vec3 p) {
 }
 
 SgMaterial sceneMaterial(vec3 p) {
-  SgMaterial sg_m58 = SgMaterial(vec3(0.55, 0.55, 0.58), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
-  SgMaterial sg_m67 = SgMaterial(vec3(0.35, 0.22, 0.12), 0.0, 0.8, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
-  float sg_d55 = 1e10;
-  SgMaterial sg_m56 = sg_defaultMaterial;
-  float sg_d57 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
-  if (sg_d57 < sg_d55) { sg_d55 = sg_d57; sg_m56 = sg_m58; }
-  float sg_c59 = sdBox(p - vec3(0.0, 0.925971687, 0.0), vec3(3.12641501, 0.574028313, 0.448056668)) - 0.355041265;
-  float sg_c60 = sdBox(p - vec3((-1.07350004), 0.903999984, 0.0), vec3(0.634500027, 0.172999993, 0.0)) - 0.355016351;
-  float sg_c61 = sdBox(p - vec3(0.648500025, 0.813499987, 0.0), vec3(0.648500025, 0.1065, 0.0)) - 0.3550165;
-  float sg_c62 = sdBox(p - vec3(2.09299994, 1.28849995, 0.0), vec3(0.38499999, 0.211500004, 0.0)) - 0.355013847;
-  for (int sg_k63 = SG_ZERO; sg_k63 < 4; sg_k63++) {
-    float sg_n64 = min(min(min(sg_c59, sg_c60), sg_c61), sg_c62);
-    if (!(sg_n64 < sg_d55)) break;
-    if (sg_n64 == sg_c59) {
-      sg_c59 = 1e20;
-      vec3 sg_p65 = (p - vec3((-2.67835833), 0.8, 0.0));
-      float sg_d66 = sdCappedCylinder(sg_p65, 0.8, 0.07);
-      if (sg_d66 < sg_d55) { sg_d55 = sg_d66; sg_m56 = sg_m67; }
-      vec3 sg_p68 = (p - vec3(2.67835833, 0.8, 0.0));
-      float sg_d69 = sdCappedCylinder(sg_p68, 0.8, 0.07);
-      if (sg_d69 < sg_d55) { sg_d55 = sg_d69; sg_m56 = sg_m67; }
-      float sg_c70 = length(p - vec3((-2.47799993), 1.5, 0.0)) - 0.355013549;
-      float sg_c71 = length(p - vec3((-2.102), 1.27199996, 0.0)) - 0.355013549;
-      for (int sg_k72 = SG_ZERO; sg_k72 < 2; sg_k72++) {
-        float sg_n73 = min(sg_c70, sg_c71);
-        if (!(sg_n73 < sg_d55)) break;
-        if (sg_n73 == sg_c70) {
-          sg_c70 = 1e20;
-          float sg_d74;
-          SgMaterial sg_m86 = sg_def_link_m(p, 0.0, (-33.425), vec3((-2.478), 1.5, 0.0), vec3(0.78, 0.7, 0.6), sg_d74);
-          if (sg_d74 < sg_d55) { sg_d55 = sg_d74; sg_m56 = sg_m86; }
-        } else {
-          sg_c71 = 1e20;
-          float sg_d87;
-          SgMaterial sg_m88 = sg_def_link_m(p, 90.0, (-28.811), vec3((-2.102), 1.272, 0.0), vec3(0.76, 0.69, 0.61), sg_d87);
-          if (sg_d87 < sg_d55) { sg_d55 = sg_d87; sg_m56 = sg_m88; }
-        }
-      }
-    } else if (sg_n64 == sg_c60) {
-      sg_c60 = 1e20;
-      float sg_c89 = length(p - vec3((-1.70799994), 1.07700002, 0.0)) - 0.355013549;
-      float sg_c90 = length(p - vec3((-1.29700005), 0.920000017, 0.0)) - 0.355013549;
-      float sg_c91 = length(p - vec3((-0.873000026), 0.802999973, 0.0)) - 0.355013549;
-      float sg_c92 = length(p - vec3((-0.43900001), 0.731000006, 0.0)) - 0.355013549;
-      for (int sg_k93 = SG_ZERO; sg_k93 < 4; sg_k93++) {
-        float sg_n94 = min(min(min(sg_c89, sg_c90), sg_c91), sg_c92);
-        if (!(sg_n94 < sg_d55)) break;
-        if (sg_n94 == sg_c89) {
-          sg_c89 = 1e20;
-          float sg_d95;
-          SgMaterial sg_m96 = sg_def_link_m(p, 0.0, (-23.749), vec3((-1.708), 1.077, 0.0), vec3(0.74, 0.68, 0.62), sg_d95);
-          if (sg_d95 < sg_d55) { sg_d55 = sg_d95; sg_m56 = sg_m96; }
-        } else if (sg_n94 == sg_c90) {
-          sg_c90 = 1e20;
-          float sg_d97;
-          SgMaterial sg_m98 = sg_def_link_m(p, 90.0, (-18.263), vec3((-1.297), 0.92, 0.0), vec3(0.72, 0.67, 0.63), sg_d97);
-          if (sg_d97 < sg_d55) { sg_d55 = sg_d97; sg_m56 = sg_m98; }
-        } else if (sg_n94 == sg_c91) {
-          sg_c91 = 1e20;
-          float sg_d99;
-          SgMaterial sg_m100 = sg_def_link_m(p, 0.0, (-12.407), vec3((-0.873), 0.803, 0.0), vec3(0.7, 0.66, 0.64), sg_d99);
-          if (sg_d99 < sg_d55) { sg_d55 = sg_d99; sg_m56 = sg_m100; }
-        } else {
-          sg_c92 = 1e20;
-          float sg_d101;
-          SgMaterial sg_m102 = sg_def_link_m(p, 90.0, (-6.277), vec3((-0.439), 0.731, 0.0), vec3(0.68, 0.65, 0.65), sg_d101);
-          if (sg_d101 < sg_d55) { sg_d55 = sg_d101; sg_m56 = sg_m102; }
-        }
-      }
-    } else if (sg_n64 == sg_c61) {
-      sg_c61 = 1e20;
-      float sg_c103 = length(p - vec3(0.0, 0.707000017, 0.0)) - 0.355013549;
-      float sg_c104 = length(p - vec3(0.43900001, 0.731000006, 0.0)) - 0.355013549;
-      float sg_c105 = length(p - vec3(0.873000026, 0.802999973, 0.0)) - 0.355013549;
-      float sg_c106 = length(p - vec3(1.29700005, 0.920000017, 0.0)) - 0.355013549;
-      for (int sg_k107 = SG_ZERO; sg_k107 < 4; sg_k107++) {
-        float sg_n108 = min(min(min(sg_c103, sg_c104), sg_c105), sg_c106);
-        if (!(sg_n108 < sg_d55)) break;
-        if (sg_n108 == sg_c103) {
-          sg_c103 = 1e20;
-          float sg_d109;
-          SgMaterial sg_m110 = sg_def_link_m(p, 0.0, 0.0, vec3(0.0, 0.707, 0.0), vec3(0.66, 0.64, 0.66), sg_d109);
-          if (sg_d109 < sg_d55) { sg_d55 = sg_d109; sg_m56 = sg_m110; }
-        } else if (sg_n108 == sg_c104) {
-          sg_c104 = 1e20;
-          float sg_d111;
-          SgMaterial sg_m112 = sg_def_link_m(p, 90.0, 6.277, vec3(0.439, 0.731, 0.0), vec3(0.64, 0.63, 0.67), sg_d111);
-          if (sg_d111 < sg_d55) { sg_d55 = sg_d111; sg_m56 = sg_m112; }
-        } else if (sg_n108 == sg_c105) {
-          sg_c105 = 1e20;
-          float sg_d113;
-          SgMaterial sg_m114 = sg_def_link_m(p, 0.0, 12.407, vec3(0.873, 0.803, 0.0), vec3(0.62, 0.62, 0.68), sg_d113);
-          if (sg_d113 < sg_d55) { sg_d55 = sg_d113; sg_m56 = sg_m114; }
-        } else {
-          sg_c106 = 1e20;
-          float sg_d115;
-          SgMaterial sg_m116 = sg_def_link_m(p, 90.0, 18.263, vec3(1.297, 0.92, 0.0), vec3(0.6, 0.61, 0.69), sg_d115);
-          if (sg_d115 < sg_d55) { sg_d55 = sg_d115; sg_m56 = sg_m116; }
-        }
-      }
+  SgMaterial sg_m37 = SgMaterial(vec3(0.55, 0.55, 0.58), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  SgMaterial sg_m46 = SgMaterial(vec3(0.35, 0.22, 0.12), 0.0, 0.8, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  float sg_d34 = 1e10;
+  SgMaterial sg_m35 = sg_defaultMaterial;
+  float sg_d36 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
+  if (sg_d36 < sg_d34) { sg_d34 = sg_d36; sg_m35 = sg_m37; }
+  float sg_c38 = sdBox(p - vec3(0.0, 0.925971687, 0.0), vec3(3.12641501, 0.574028313, 0.448056668)) - 0.355041265;
+  float sg_c39 = sdBox(p - vec3((-1.07350004), 0.903999984, 0.0), vec3(0.634500027, 0.172999993, 0.0)) - 0.355016351;
+  float sg_c40 = sdBox(p - vec3(0.648500025, 0.813499987, 0.0), vec3(0.648500025, 0.1065, 0.0)) - 0.3550165;
+  float sg_c41 = sdBox(p - vec3(2.09299994, 1.28849995, 0.0), vec3(0.38499999, 0.211500004, 0.0)) - 0.355013847;
+  for (int sg_k42 = SG_ZERO; sg_k42 < 4; sg_k42++) {
+    float sg_n43 = min(min(min(sg_c38, sg_c39), sg_c40), sg_c41);
+    if (!(sg_n43 < sg_d34)) break;
+    if (sg_n43 == sg_c38) {
+      sg_c38 = 1e20;
+      vec3 sg_p44 = (p - vec3((-2.67835833), 0.8, 0.0));
+      float sg_d45 = sdCappedCylinder(sg_p44, 0.8, 0.07);
+      if (sg_d45 < sg_d34) { sg_d34 = sg_d45; sg_m35 = sg_m46; }
+      vec3 sg_p47 = (p - vec3(2.67835833, 0.8, 0.0));
+      float sg_d48 = sdCappedCylinder(sg_p47, 0.8, 0.07);
+      if (sg_d48 < sg_d34) { sg_d34 = sg_d48; sg_m35 = sg_m46; }
+      float sg_d49;
+      SgMaterial sg_m61 = sg_def_link_m(p, 0.0, (-33.425), vec3((-2.478), 1.5, 0.0), vec3(0.78, 0.7, 0.6), sg_d49);
+      if (sg_d49 < sg_d34) { sg_d34 = sg_d49; sg_m35 = sg_m61; }
+      float sg_d62;
+      SgMaterial sg_m63 = sg_def_link_m(p, 90.0, (-28.811), vec3((-2.102), 1.272, 0.0), vec3(0.76, 0.69, 0.61), sg_d62);
+      if (sg_d62 < sg_d34) { sg_d34 = sg_d62; sg_m35 = sg_m63; }
+    } else if (sg_n43 == sg_c39) {
+      sg_c39 = 1e20;
+      float sg_d64;
+      SgMaterial sg_m65 = sg_def_link_m(p, 0.0, (-23.749), vec3((-1.708), 1.077, 0.0), vec3(0.74, 0.68, 0.62), sg_d64);
+      if (sg_d64 < sg_d34) { sg_d34 = sg_d64; sg_m35 = sg_m65; }
+      float sg_d66;
+      SgMaterial sg_m67 = sg_def_link_m(p, 90.0, (-18.263), vec3((-1.297), 0.92, 0.0), vec3(0.72, 0.67, 0.63), sg_d66);
+      if (sg_d66 < sg_d34) { sg_d34 = sg_d66; sg_m35 = sg_m67; }
+      float sg_d68;
+      SgMaterial sg_m69 = sg_def_link_m(p, 0.0, (-12.407), vec3((-0.873), 0.803, 0.0), vec3(0.7, 0.66, 0.64), sg_d68);
+      if (sg_d68 < sg_d34) { sg_d34 = sg_d68; sg_m35 = sg_m69; }
+      float sg_d70;
+      SgMaterial sg_m71 = sg_def_link_m(p, 90.0, (-6.277), vec3((-0.439), 0.731, 0.0), vec3(0.68, 0.65, 0.65), sg_d70);
+      if (sg_d70 < sg_d34) { sg_d34 = sg_d70; sg_m35 = sg_m71; }
+    } else if (sg_n43 == sg_c40) {
+      sg_c40 = 1e20;
+      float sg_d72;
+      SgMaterial sg_m73 = sg_def_link_m(p, 0.0, 0.0, vec3(0.0, 0.707, 0.0), vec3(0.66, 0.64, 0.66), sg_d72);
+      if (sg_d72 < sg_d34) { sg_d34 = sg_d72; sg_m35 = sg_m73; }
+      float sg_d74;
+      SgMaterial sg_m75 = sg_def_link_m(p, 90.0, 6.277, vec3(0.439, 0.731, 0.0), vec3(0.64, 0.63, 0.67), sg_d74);
+      if (sg_d74 < sg_d34) { sg_d34 = sg_d74; sg_m35 = sg_m75; }
+      float sg_d76;
+      SgMaterial sg_m77 = sg_def_link_m(p, 0.0, 12.407, vec3(0.873, 0.803, 0.0), vec3(0.62, 0.62, 0.68), sg_d76);
+      if (sg_d76 < sg_d34) { sg_d34 = sg_d76; sg_m35 = sg_m77; }
+      float sg_d78;
+      SgMaterial sg_m79 = sg_def_link_m(p, 90.0, 18.263, vec3(1.297, 0.92, 0.0), vec3(0.6, 0.61, 0.69), sg_d78);
+      if (sg_d78 < sg_d34) { sg_d34 = sg_d78; sg_m35 = sg_m79; }
     } else {
-      sg_c62 = 1e20;
-      float sg_c117 = length(p - vec3(1.70799994, 1.07700002, 0.0)) - 0.355013549;
-      float sg_c118 = length(p - vec3(2.102, 1.27199996, 0.0)) - 0.355013549;
-      float sg_c119 = length(p - vec3(2.47799993, 1.5, 0.0)) - 0.355013549;
-      for (int sg_k120 = SG_ZERO; sg_k120 < 3; sg_k120++) {
-        float sg_n121 = min(min(sg_c117, sg_c118), sg_c119);
-        if (!(sg_n121 < sg_d55)) break;
-        if (sg_n121 == sg_c117) {
-          sg_c117 = 1e20;
-          float sg_d122;
-          SgMaterial sg_m123 = sg_def_link_m(p, 0.0, 23.749, vec3(1.708, 1.077, 0.0), vec3(0.58, 0.6, 0.7), sg_d122);
-          if (sg_d122 < sg_d55) { sg_d55 = sg_d122; sg_m56 = sg_m123; }
-        } else if (sg_n121 == sg_c118) {
-          sg_c118 = 1e20;
-          float sg_d124;
-          SgMaterial sg_m125 = sg_def_link_m(p, 90.0, 28.811, vec3(2.102, 1.272, 0.0), vec3(0.56, 0.59, 0.71), sg_d124);
-          if (sg_d124 < sg_d55) { sg_d55 = sg_d124; sg_m56 = sg_m125; }
-        } else {
-          sg_c119 = 1e20;
-          float sg_d126;
-          SgMaterial sg_m127 = sg_def_link_m(p, 0.0, 33.425, vec3(2.478, 1.5, 0.0), vec3(0.54, 0.58, 0.72), sg_d126);
-          if (sg_d126 < sg_d55) { sg_d55 = sg_d126; sg_m56 = sg_m127; }
-        }
-      }
+      sg_c41 = 1e20;
+      float sg_d80;
+      SgMaterial sg_m81 = sg_def_link_m(p, 0.0, 23.749, vec3(1.708, 1.077, 0.0), vec3(0.58, 0.6, 0.7), sg_d80);
+      if (sg_d80 < sg_d34) { sg_d34 = sg_d80; sg_m35 = sg_m81; }
+      float sg_d82;
+      SgMaterial sg_m83 = sg_def_link_m(p, 90.0, 28.811, vec3(2.102, 1.272, 0.0), vec3(0.56, 0.59, 0.71), sg_d82);
+      if (sg_d82 < sg_d34) { sg_d34 = sg_d82; sg_m35 = sg_m83; }
+      float sg_d84;
+      SgMaterial sg_m85 = sg_def_link_m(p, 0.0, 33.425, vec3(2.478, 1.5, 0.0), vec3(0.54, 0.58, 0.72), sg_d84);
+      if (sg_d84 < sg_d34) { sg_d34 = sg_d84; sg_m35 = sg_m85; }
     }
   }
-  return sg_m56;
+  return sg_m35;
 }
 
 float sdObjects(vec3 p) {
-  float sg_d128 = 1e10;
-  float sg_c129 = sdBox(p - vec3(0.0, 0.925971687, 0.0), vec3(3.12641501, 0.574028313, 0.448056668)) - 0.355041265;
-  float sg_c130 = sdBox(p - vec3((-1.07350004), 0.903999984, 0.0), vec3(0.634500027, 0.172999993, 0.0)) - 0.355016351;
-  float sg_c131 = sdBox(p - vec3(0.648500025, 0.813499987, 0.0), vec3(0.648500025, 0.1065, 0.0)) - 0.3550165;
-  float sg_c132 = sdBox(p - vec3(2.09299994, 1.28849995, 0.0), vec3(0.38499999, 0.211500004, 0.0)) - 0.355013847;
-  for (int sg_k133 = SG_ZERO; sg_k133 < 4; sg_k133++) {
-    float sg_n134 = min(min(min(sg_c129, sg_c130), sg_c131), sg_c132);
-    if (!(sg_n134 < sg_d128)) break;
-    if (sg_n134 == sg_c129) {
-      sg_c129 = 1e20;
-      if (sg_n134 > sg_lazyFloor && sg_n134 > sg_lazy * 3.56509876) sg_d128 = min(sg_d128, sg_n134); else {
-        vec3 sg_p135 = (p - vec3((-2.67835833), 0.8, 0.0));
-        float sg_d136 = sdCappedCylinder(sg_p135, 0.8, 0.07);
-        sg_d128 = min(sg_d128, sg_d136);
-        vec3 sg_p137 = (p - vec3(2.67835833, 0.8, 0.0));
-        float sg_d138 = sdCappedCylinder(sg_p137, 0.8, 0.07);
-        sg_d128 = min(sg_d128, sg_d138);
-        float sg_c139 = length(p - vec3((-2.47799993), 1.5, 0.0)) - 0.355013549;
-        float sg_c140 = length(p - vec3((-2.102), 1.27199996, 0.0)) - 0.355013549;
-        for (int sg_k141 = SG_ZERO; sg_k141 < 2; sg_k141++) {
-          float sg_n142 = min(sg_c139, sg_c140);
-          if (!(sg_n142 < sg_d128)) break;
-          if (sg_n142 == sg_c139) {
-            sg_c139 = 1e20;
-            if (sg_n142 > sg_lazyFloor && sg_n142 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n142); else {
-              float sg_d143 = sg_def_link(p, 0.0, (-33.425), vec3((-2.478), 1.5, 0.0), vec3(0.78, 0.7, 0.6));
-              sg_d128 = min(sg_d128, sg_d143);
-            }
-          } else {
-            sg_c140 = 1e20;
-            if (sg_n142 > sg_lazyFloor && sg_n142 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n142); else {
-              float sg_d144 = sg_def_link(p, 90.0, (-28.811), vec3((-2.102), 1.272, 0.0), vec3(0.76, 0.69, 0.61));
-              sg_d128 = min(sg_d128, sg_d144);
-            }
-          }
-        }
+  float sg_d86 = 1e10;
+  float sg_c87 = sdBox(p - vec3(0.0, 0.925971687, 0.0), vec3(3.12641501, 0.574028313, 0.448056668)) - 0.355041265;
+  float sg_c88 = sdBox(p - vec3((-1.07350004), 0.903999984, 0.0), vec3(0.634500027, 0.172999993, 0.0)) - 0.355016351;
+  float sg_c89 = sdBox(p - vec3(0.648500025, 0.813499987, 0.0), vec3(0.648500025, 0.1065, 0.0)) - 0.3550165;
+  float sg_c90 = sdBox(p - vec3(2.09299994, 1.28849995, 0.0), vec3(0.38499999, 0.211500004, 0.0)) - 0.355013847;
+  for (int sg_k91 = SG_ZERO; sg_k91 < 4; sg_k91++) {
+    float sg_n92 = min(min(min(sg_c87, sg_c88), sg_c89), sg_c90);
+    if (!(sg_n92 < sg_d86)) break;
+    if (sg_n92 == sg_c87) {
+      sg_c87 = 1e20;
+      if (sg_n92 > sg_lazyFloor && sg_n92 > sg_lazy * 3.56509876) sg_d86 = min(sg_d86, sg_n92); else {
+        vec3 sg_p93 = (p - vec3((-2.67835833), 0.8, 0.0));
+        float sg_d94 = sdCappedCylinder(sg_p93, 0.8, 0.07);
+        sg_d86 = min(sg_d86, sg_d94);
+        vec3 sg_p95 = (p - vec3(2.67835833, 0.8, 0.0));
+        float sg_d96 = sdCappedCylinder(sg_p95, 0.8, 0.07);
+        sg_d86 = min(sg_d86, sg_d96);
+        float sg_d97 = sg_def_link(p, 0.0, (-33.425), vec3((-2.478), 1.5, 0.0), vec3(0.78, 0.7, 0.6));
+        sg_d86 = min(sg_d86, sg_d97);
+        float sg_d98 = sg_def_link(p, 90.0, (-28.811), vec3((-2.102), 1.272, 0.0), vec3(0.76, 0.69, 0.61));
+        sg_d86 = min(sg_d86, sg_d98);
       }
-    } else if (sg_n134 == sg_c130) {
-      sg_c130 = 1e20;
-      if (sg_n134 > sg_lazyFloor && sg_n134 > sg_lazy * 1.01266193) sg_d128 = min(sg_d128, sg_n134); else {
-        float sg_c145 = length(p - vec3((-1.70799994), 1.07700002, 0.0)) - 0.355013549;
-        float sg_c146 = length(p - vec3((-1.29700005), 0.920000017, 0.0)) - 0.355013549;
-        float sg_c147 = length(p - vec3((-0.873000026), 0.802999973, 0.0)) - 0.355013549;
-        float sg_c148 = length(p - vec3((-0.43900001), 0.731000006, 0.0)) - 0.355013549;
-        for (int sg_k149 = SG_ZERO; sg_k149 < 4; sg_k149++) {
-          float sg_n150 = min(min(min(sg_c145, sg_c146), sg_c147), sg_c148);
-          if (!(sg_n150 < sg_d128)) break;
-          if (sg_n150 == sg_c145) {
-            sg_c145 = 1e20;
-            if (sg_n150 > sg_lazyFloor && sg_n150 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n150); else {
-              float sg_d151 = sg_def_link(p, 0.0, (-23.749), vec3((-1.708), 1.077, 0.0), vec3(0.74, 0.68, 0.62));
-              sg_d128 = min(sg_d128, sg_d151);
-            }
-          } else if (sg_n150 == sg_c146) {
-            sg_c146 = 1e20;
-            if (sg_n150 > sg_lazyFloor && sg_n150 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n150); else {
-              float sg_d152 = sg_def_link(p, 90.0, (-18.263), vec3((-1.297), 0.92, 0.0), vec3(0.72, 0.67, 0.63));
-              sg_d128 = min(sg_d128, sg_d152);
-            }
-          } else if (sg_n150 == sg_c147) {
-            sg_c147 = 1e20;
-            if (sg_n150 > sg_lazyFloor && sg_n150 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n150); else {
-              float sg_d153 = sg_def_link(p, 0.0, (-12.407), vec3((-0.873), 0.803, 0.0), vec3(0.7, 0.66, 0.64));
-              sg_d128 = min(sg_d128, sg_d153);
-            }
-          } else {
-            sg_c148 = 1e20;
-            if (sg_n150 > sg_lazyFloor && sg_n150 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n150); else {
-              float sg_d154 = sg_def_link(p, 90.0, (-6.277), vec3((-0.439), 0.731, 0.0), vec3(0.68, 0.65, 0.65));
-              sg_d128 = min(sg_d128, sg_d154);
-            }
-          }
-        }
+    } else if (sg_n92 == sg_c88) {
+      sg_c88 = 1e20;
+      if (sg_n92 > sg_lazyFloor && sg_n92 > sg_lazy * 1.01266193) sg_d86 = min(sg_d86, sg_n92); else {
+        float sg_d99 = sg_def_link(p, 0.0, (-23.749), vec3((-1.708), 1.077, 0.0), vec3(0.74, 0.68, 0.62));
+        sg_d86 = min(sg_d86, sg_d99);
+        float sg_d100 = sg_def_link(p, 90.0, (-18.263), vec3((-1.297), 0.92, 0.0), vec3(0.72, 0.67, 0.63));
+        sg_d86 = min(sg_d86, sg_d100);
+        float sg_d101 = sg_def_link(p, 0.0, (-12.407), vec3((-0.873), 0.803, 0.0), vec3(0.7, 0.66, 0.64));
+        sg_d86 = min(sg_d86, sg_d101);
+        float sg_d102 = sg_def_link(p, 90.0, (-6.277), vec3((-0.439), 0.731, 0.0), vec3(0.68, 0.65, 0.65));
+        sg_d86 = min(sg_d86, sg_d102);
       }
-    } else if (sg_n134 == sg_c131) {
-      sg_c131 = 1e20;
-      if (sg_n134 > sg_lazyFloor && sg_n134 > sg_lazy * 1.01218677) sg_d128 = min(sg_d128, sg_n134); else {
-        float sg_c155 = length(p - vec3(0.0, 0.707000017, 0.0)) - 0.355013549;
-        float sg_c156 = length(p - vec3(0.43900001, 0.731000006, 0.0)) - 0.355013549;
-        float sg_c157 = length(p - vec3(0.873000026, 0.802999973, 0.0)) - 0.355013549;
-        float sg_c158 = length(p - vec3(1.29700005, 0.920000017, 0.0)) - 0.355013549;
-        for (int sg_k159 = SG_ZERO; sg_k159 < 4; sg_k159++) {
-          float sg_n160 = min(min(min(sg_c155, sg_c156), sg_c157), sg_c158);
-          if (!(sg_n160 < sg_d128)) break;
-          if (sg_n160 == sg_c155) {
-            sg_c155 = 1e20;
-            if (sg_n160 > sg_lazyFloor && sg_n160 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n160); else {
-              float sg_d161 = sg_def_link(p, 0.0, 0.0, vec3(0.0, 0.707, 0.0), vec3(0.66, 0.64, 0.66));
-              sg_d128 = min(sg_d128, sg_d161);
-            }
-          } else if (sg_n160 == sg_c156) {
-            sg_c156 = 1e20;
-            if (sg_n160 > sg_lazyFloor && sg_n160 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n160); else {
-              float sg_d162 = sg_def_link(p, 90.0, 6.277, vec3(0.439, 0.731, 0.0), vec3(0.64, 0.63, 0.67));
-              sg_d128 = min(sg_d128, sg_d162);
-            }
-          } else if (sg_n160 == sg_c157) {
-            sg_c157 = 1e20;
-            if (sg_n160 > sg_lazyFloor && sg_n160 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n160); else {
-              float sg_d163 = sg_def_link(p, 0.0, 12.407, vec3(0.873, 0.803, 0.0), vec3(0.62, 0.62, 0.68));
-              sg_d128 = min(sg_d128, sg_d163);
-            }
-          } else {
-            sg_c158 = 1e20;
-            if (sg_n160 > sg_lazyFloor && sg_n160 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n160); else {
-              float sg_d164 = sg_def_link(p, 90.0, 18.263, vec3(1.297, 0.92, 0.0), vec3(0.6, 0.61, 0.69));
-              sg_d128 = min(sg_d128, sg_d164);
-            }
-          }
-        }
+    } else if (sg_n92 == sg_c89) {
+      sg_c89 = 1e20;
+      if (sg_n92 > sg_lazyFloor && sg_n92 > sg_lazy * 1.01218677) sg_d86 = min(sg_d86, sg_n92); else {
+        float sg_d103 = sg_def_link(p, 0.0, 0.0, vec3(0.0, 0.707, 0.0), vec3(0.66, 0.64, 0.66));
+        sg_d86 = min(sg_d86, sg_d103);
+        float sg_d104 = sg_def_link(p, 90.0, 6.277, vec3(0.439, 0.731, 0.0), vec3(0.64, 0.63, 0.67));
+        sg_d86 = min(sg_d86, sg_d104);
+        float sg_d105 = sg_def_link(p, 0.0, 12.407, vec3(0.873, 0.803, 0.0), vec3(0.62, 0.62, 0.68));
+        sg_d86 = min(sg_d86, sg_d105);
+        float sg_d106 = sg_def_link(p, 90.0, 18.263, vec3(1.297, 0.92, 0.0), vec3(0.6, 0.61, 0.69));
+        sg_d86 = min(sg_d86, sg_d106);
       }
     } else {
-      sg_c132 = 1e20;
-      if (sg_n134 > sg_lazyFloor && sg_n134 > sg_lazy * 0.794268966) sg_d128 = min(sg_d128, sg_n134); else {
-        float sg_c165 = length(p - vec3(1.70799994, 1.07700002, 0.0)) - 0.355013549;
-        float sg_c166 = length(p - vec3(2.102, 1.27199996, 0.0)) - 0.355013549;
-        float sg_c167 = length(p - vec3(2.47799993, 1.5, 0.0)) - 0.355013549;
-        for (int sg_k168 = SG_ZERO; sg_k168 < 3; sg_k168++) {
-          float sg_n169 = min(min(sg_c165, sg_c166), sg_c167);
-          if (!(sg_n169 < sg_d128)) break;
-          if (sg_n169 == sg_c165) {
-            sg_c165 = 1e20;
-            if (sg_n169 > sg_lazyFloor && sg_n169 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n169); else {
-              float sg_d170 = sg_def_link(p, 0.0, 23.749, vec3(1.708, 1.077, 0.0), vec3(0.58, 0.6, 0.7));
-              sg_d128 = min(sg_d128, sg_d170);
-            }
-          } else if (sg_n169 == sg_c166) {
-            sg_c166 = 1e20;
-            if (sg_n169 > sg_lazyFloor && sg_n169 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n169); else {
-              float sg_d171 = sg_def_link(p, 90.0, 28.811, vec3(2.102, 1.272, 0.0), vec3(0.56, 0.59, 0.71));
-              sg_d128 = min(sg_d128, sg_d171);
-            }
-          } else {
-            sg_c167 = 1e20;
-            if (sg_n169 > sg_lazyFloor && sg_n169 > sg_lazy * 0.355013549) sg_d128 = min(sg_d128, sg_n169); else {
-              float sg_d172 = sg_def_link(p, 0.0, 33.425, vec3(2.478, 1.5, 0.0), vec3(0.54, 0.58, 0.72));
-              sg_d128 = min(sg_d128, sg_d172);
-            }
-          }
-        }
+      sg_c90 = 1e20;
+      if (sg_n92 > sg_lazyFloor && sg_n92 > sg_lazy * 0.794268966) sg_d86 = min(sg_d86, sg_n92); else {
+        float sg_d107 = sg_def_link(p, 0.0, 23.749, vec3(1.708, 1.077, 0.0), vec3(0.58, 0.6, 0.7));
+        sg_d86 = min(sg_d86, sg_d107);
+        float sg_d108 = sg_def_link(p, 90.0, 28.811, vec3(2.102, 1.272, 0.0), vec3(0.56, 0.59, 0.71));
+        sg_d86 = min(sg_d86, sg_d108);
+        float sg_d109 = sg_def_link(p, 0.0, 33.425, vec3(2.478, 1.5, 0.0), vec3(0.54, 0.58, 0.72));
+        sg_d86 = min(sg_d86, sg_d109);
       }
     }
   }
-  return sg_d128;
+  return sg_d86;
 }
 
 float sdGroundPlane(vec3 p) {
-  float sg_d173 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
-  return sg_d173;
+  float sg_d110 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
+  return sg_d110;
 }
 
 vec4 sceneGround() {

@@ -78,9 +78,10 @@ export function shapeCost(node: IrShape, memo = new Map<IrShape, number>()): num
     case 'union':
       c = node.children.reduce((s, ch) => s + shapeCost(ch, memo), 0);
       break;
-    // A custom shape's code is unknown: count it as costly, so that it gets a bound test of its own.
+    // An instance costs what its expanded nodes cost, so that it is culled as they would be; a custom
+    // shape's code is unknown: it counts as enough for a bound test of its own.
     case 'call':
-      c = 0.5 + (node.def.body.kind === 'graph' ? shapeCost(node.def.body.root, memo) : 12);
+      c = node.def.body.kind === 'graph' ? shapeCost(node.def.body.root, memo) : DEFAULT_CULL_STYLE.leafCost;
       break;
     case 'input':
       c = 1;
