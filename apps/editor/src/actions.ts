@@ -13,6 +13,7 @@ import { parseSaved, serializeForSave, textBytes } from './store/savedText';
 import { openOver } from './keepWork';
 import { featuresOf } from '@sdfgraph/renderer';
 import { effectiveOptions } from './viewport/renderOptions';
+import { insertWithDefinitions, withDefinitions } from './definitionActions';
 
 /**
  * Editor actions shared by the toolbar, the keyboard shortcuts and the menus. Each takes the editor
@@ -26,7 +27,7 @@ export function copySelection(e: Editor): string | null {
   const { graph: doc, selection } = e.docs.getState();
   const frag = extractFragment(doc, selection);
   if (frag.nodes.length === 0) return null;
-  localClipboard = JSON.stringify(frag);
+  localClipboard = JSON.stringify(withDefinitions(e.docs.getState().doc, frag));
   return localClipboard;
 }
 
@@ -76,7 +77,7 @@ export function pasteText(e: Editor, text: string | null): void {
     e.ui.getState().toast('The clipboard holds no sdfgraph nodes.', 'error');
     return;
   }
-  const r = e.docs.getState().insertFragment(frag, { x: 40, y: 40 });
+  const r = insertWithDefinitions(e, frag, { x: 40, y: 40 });
   if (typeof r === 'string') e.ui.getState().toast(r, 'error');
 }
 

@@ -1,8 +1,10 @@
 import {
+  definitionIdOf,
   definitionKind,
   extractDefinition,
   inlineInstance,
   removeDefinition,
+  type Definition,
   type SceneDocument,
 } from '@sdfgraph/graph';
 import { CATALOG } from '@sdfgraph/compiler';
@@ -14,11 +16,13 @@ import {
   bundleOf,
   definitionFileText,
   freshDefinitionId,
+  loadDefinitions,
   mergeBundle,
   parseDefinitionFile,
   type DefinitionBundle,
 } from './store/definitionFiles';
 import { downloadText, fileNameFor } from './store/fileIo';
+import type { Fragment } from './store/fragment';
 
 /**
  * Editor actions on definitions (issue 16): make one from the selection, add an instance, inline one,
@@ -123,6 +127,49 @@ export function deleteDefinition(e: Editor, id: string): void {
   const reason = r.ok ? e.docs.getState().applyDocument(r.doc) : r.reason;
   if (reason) e.ui.getState().toast(reason, 'error');
   else e.ui.getState().toast(`Deleted the definition “${def.name}”. Undo brings it back.`);
+}
+
+/** `frag` with the definitions of `doc` that its instances use, so that it pastes into another scene too. */
+export function withDefinitions(doc: SceneDocument, frag: Fragment): Fragment {
+  const byId = new Map<string, Definition>();
+  for (const n of frag.nodes) {
+    const id = definitionIdOf(n.kind);
+    for (const d of (id && bundleOf(doc, id)?.definitions) || []) byId.set(d.id, d);
+  }
+  return byId.size ? { ...frag, definitions: [...byId.values()] } : frag;
+}
+
+/**
+ * Pastes `frag` into the open graph, first adding the definitions it carries that the scene lacks
+ * (a clash of ids renames the incoming one, and the pasted instances with it); one undo step.
+ */
+export function insertWithDefinitions(
+  e: Editor,
+  frag: Fragment,
+  offset: { x: number; y: number },
+): Map<string, string> | string {
+  const docs = e.docs.getState();
+  if (!frag.definitions?.length) return docs.insertFragment(frag, offset);
+  const checked = loadDefinitions(frag.definitions);
+  if (!checked.ok) return `The paste was refused: the definitions it carries have problems. ${checked.message}`;
+  const last = checked.definitions[checked.definitions.length - 1];
+  const merged = mergeBundle(docs.doc, { main: last.id, definitions: checked.definitions });
+  const rekind = (kind: string) => {
+    const id = definitionIdOf(kind);
+    const to = id ? merged.renamed.get(id) : undefined;
+    return to ? definitionKind(to) : kind;
+  };
+  const nodes = frag.nodes.map((n) => ({ ...n, kind: rekind(n.kind) }));
+  docs.beginGesture();
+  try {
+    const reason = docs.applyDocument(merged.doc);
+    const r = reason ?? e.docs.getState().insertFragment({ ...frag, nodes }, offset);
+    // A refused paste leaves no definitions behind (the document before it is valid, so this is accepted).
+    if (typeof r === 'string') e.docs.getState().applyDocument(docs.doc);
+    return r;
+  } finally {
+    e.docs.getState().endGesture();
+  }
 }
 
 /** Offers definition `id` (with the definitions it uses) as a file. */

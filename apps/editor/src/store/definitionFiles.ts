@@ -76,7 +76,10 @@ export function freshDefinitionId(name: string, taken: Iterable<string>): string
  * whose id is taken by a different definition comes in under a fresh id (its users' instance kinds
  * renamed with it). Returns the new document and the id `bundle.main` has in it.
  */
-export function mergeBundle(doc: SceneDocument, bundle: DefinitionBundle): { doc: SceneDocument; main: string } {
+export function mergeBundle(
+  doc: SceneDocument,
+  bundle: DefinitionBundle,
+): { doc: SceneDocument; main: string; renamed: ReadonlyMap<string, string> } {
   const existing = new Map((doc.definitions ?? []).map((d) => [d.id, d]));
   const renamed = new Map<string, string>();
   const added: Definition[] = [];
@@ -97,7 +100,7 @@ export function mergeBundle(doc: SceneDocument, bundle: DefinitionBundle): { doc
     }
   }
   const next = added.length ? { ...doc, definitions: [...(doc.definitions ?? []), ...added] } : doc;
-  return { doc: next, main: renamed.get(bundle.main) ?? bundle.main };
+  return { doc: next, main: renamed.get(bundle.main) ?? bundle.main, renamed };
 }
 
 function renameKinds(def: Definition, renamed: ReadonlyMap<string, string>): Definition {
@@ -137,17 +140,26 @@ export function parseDefinitionFile(
   if (obj.format !== DEFINITION_FILE_FORMAT && obj.format !== 'sdfgraph')
     return fail(`not a definition file: "format" must be "${DEFINITION_FILE_FORMAT}".`);
   if (!Array.isArray(obj.definitions) || obj.definitions.length === 0) return fail('the file holds no "definitions".');
-  // The format's checks, with a scene holding just these definitions.
-  const scene = {
-    ...emptyScene(),
-    version: typeof obj.version === 'number' ? obj.version : CURRENT_VERSION,
-    definitions: obj.definitions,
-  };
-  const r = loadDocument(scene, CATALOG);
-  if (!r.ok) return fail(formatDiagnostics(r.errors.slice(0, 3)));
-  const definitions = r.value.definitions ?? [];
+  const r = loadDefinitions(obj.definitions, obj.version);
+  if (!r.ok) return fail(r.message);
+  const definitions = r.definitions;
   const main = typeof obj.main === 'string' ? obj.main : definitions[definitions.length - 1].id;
-  const bundle = bundleOf(r.value, main);
+  const bundle = bundleOf({ definitions }, main);
   if (!bundle) return fail(`"main" names "${main}", which is not one of its definitions.`);
   return { ok: true, bundle };
+}
+
+/**
+ * Checks definitions from outside the editor (a file, the clipboard) with the scene format's own
+ * validator, as a scene holding just them; the message lists the first problems with their paths.
+ */
+export function loadDefinitions(
+  raw: unknown,
+  version: unknown = CURRENT_VERSION,
+): { ok: true; definitions: Definition[] } | { ok: false; message: string } {
+  const scene = { ...emptyScene(), version: typeof version === 'number' ? version : CURRENT_VERSION, definitions: raw };
+  const r = loadDocument(scene, CATALOG);
+  return r.ok
+    ? { ok: true, definitions: r.value.definitions ?? [] }
+    : { ok: false, message: formatDiagnostics(r.errors.slice(0, 3)) };
 }

@@ -4,6 +4,7 @@ import {
   OUTPUT_KIND,
   validateGraph,
   type Catalog,
+  type Definition,
   type GraphEdge,
   type GraphNode,
   type SceneDocument,
@@ -16,6 +17,8 @@ export interface Fragment {
   nodes: GraphNode[];
   /** Only edges whose two ends are both in `nodes`. */
   edges: GraphEdge[];
+  /** The definitions the nodes' instances use (so a paste into another scene brings them); checked on insertion. */
+  definitions?: Definition[];
 }
 
 /** A graph has exactly one output node (the scene's, or a definition's): copies never carry it. */
@@ -51,7 +54,8 @@ export function parseFragment(text: string): Fragment | null {
   const edges = (obj.edges as GraphEdge[]).filter(
     (e) => e && typeof e === 'object' && ids.has(e.from?.node) && ids.has(e.to?.node),
   );
-  return { format: 'sdfgraph-fragment', version: 1, nodes, edges };
+  const definitions = Array.isArray(obj.definitions) ? { definitions: obj.definitions as Definition[] } : {};
+  return { format: 'sdfgraph-fragment', version: 1, nodes, edges, ...definitions };
 }
 
 /**
