@@ -80,8 +80,9 @@ describe('the assembled ray-march shader', () => {
   });
 
   it('keeps the default fast colour shader small', () => {
-    // 40,240 bytes before variants (every option a uniform, every branch compiled in, comments and all).
+    // 40,240 bytes before variants (every option a uniform, every branch compiled in, comments and all);
+    // 16,639 with the material struct and the loop over lights (issue 18).
     const code = compileGraph(menger, { target: 'webgl2', features: DEFAULT_FEATURES }).code;
-    expect(code.length).toBeLessThan(16_500);
+    expect(code.length).toBeLessThan(17_000);
   });
 });
