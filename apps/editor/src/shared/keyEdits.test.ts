@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { SceneDocument } from '@sdfgraph/graph';
-import { createEditor } from '../editor';
-import type { ViewportRenderer } from '../viewport/rendererTypes';
+import { createEditor, type ViewHandles } from '../editor';
 import { deleteKey, easeKey, keyAtPlayhead, keyCamera, moveKeyTo } from './keyEdits';
 
 const scene = (): SceneDocument => ({
@@ -34,7 +33,7 @@ const fakeRenderer = (view: object) =>
     updateParams: () => {},
     setScene: () => true,
     pause: () => {},
-  }) as unknown as ViewportRenderer;
+  }) as unknown as ViewHandles['renderer'];
 
 const radius = { node: 'ball', param: 'radius' };
 
