@@ -1,5 +1,16 @@
-// sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for rgb + reflectivity.
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+// sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for its SgMaterial.
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -127,14 +138,14 @@ float sdScene(vec3 p) {
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m26 = vec4(vec3(0.55, 0.55, 0.58), 0.0);
-  vec4 sg_m31 = vec4(vec3(0.35, 0.8, 0.45), 0.0);
-  vec4 sg_m39 = vec4(vec3(0.9, 0.3, 0.25), 0.0);
-  vec4 sg_m42 = vec4(vec3(0.95, 0.8, 0.3), 0.0);
-  vec4 sg_m52 = vec4(vec3(0.3, 0.6, 0.9), 0.25);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m26 = SgMaterial(vec3(0.55, 0.55, 0.58), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  SgMaterial sg_m31 = SgMaterial(vec3(0.35, 0.8, 0.45), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  SgMaterial sg_m39 = SgMaterial(vec3(0.9, 0.3, 0.25), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  SgMaterial sg_m42 = SgMaterial(vec3(0.95, 0.8, 0.3), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  SgMaterial sg_m52 = SgMaterial(vec3(0.3, 0.6, 0.9), 0.25, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
   float sg_d23 = 1e10;
-  vec4 sg_m24 = sg_defaultMaterial;
+  SgMaterial sg_m24 = sg_defaultMaterial;
   float sg_d25 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
   if (sg_d25 < sg_d23) { sg_d23 = sg_d25; sg_m24 = sg_m26; }
   vec3 sg_p27 = (p - vec3(2.4, 0.7, 0.0));
@@ -155,7 +166,7 @@ vec4 sceneMaterial(vec3 p) {
       vec3 sg_p40 = (sg_p36 - vec3(0.3, (-0.15), 0.0));
       float sg_d41 = sdBox(sg_p40, vec3(0.45, 0.45, 0.45));
       float sg_d43 = opSmoothUnion(sg_d38, sg_d41, 0.35);
-      vec4 sg_m44 = mix(sg_m39, sg_m42, (1.0 - clamp(0.5 + 0.5 * (sg_d41 - sg_d38) / max(0.35, 1e-6), 0.0, 1.0)));
+      SgMaterial sg_m44 = sg_mixMaterial(sg_m39, sg_m42, (1.0 - clamp(0.5 + 0.5 * (sg_d41 - sg_d38) / max(0.35, 1e-6), 0.0, 1.0)));
       if (sg_d43 < sg_d23) { sg_d23 = sg_d43; sg_m24 = sg_m44; }
     } else {
       sg_c33 = 1e20;

@@ -1,8 +1,19 @@
-// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) rgb + reflectivity.
-uniform vec4 sg_P[21];
+// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) its SgMaterial.
+uniform vec4 sg_P[30];
 uniform vec4 sg_B[2];
 uniform float sg_time;
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -90,12 +101,12 @@ float sdSphere(vec3 p, float r) {
 
 float sdScene(vec3 p) {
   float sg_d0 = 1e10;
-  float sg_d1 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d1 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   sg_d0 = min(sg_d0, sg_d1);
-  vec3 sg_p2 = (p - sg_P[15].xyz);
-  vec3 sg_p3 = opRepLim(sg_p2, sg_P[18].xyz, sg_P[19].xyz);
-  vec3 sg_p4 = opTwist(sg_p3, sg_P[17].y);
-  float sg_d5 = sdBox(sg_p4, sg_P[20].xyz);
+  vec3 sg_p2 = (p - sg_P[22].xyz);
+  vec3 sg_p3 = opRepLim(sg_p2, sg_P[26].xyz, sg_P[27].xyz);
+  vec3 sg_p4 = opTwist(sg_p3, sg_P[28].x);
+  float sg_d5 = sdBox(sg_p4, sg_P[29].xyz);
   sg_d0 = min(sg_d0, sg_d5);
   float sg_c6 = length(p - sg_B[0].xyz) - sg_B[0].w;
   float sg_c7 = length(p - sg_B[1].xyz) - sg_B[1].w;
@@ -105,24 +116,24 @@ float sdScene(vec3 p) {
     if (sg_n9 == sg_c6) {
       sg_c6 = 1e20;
       if (sg_n9 > sg_lazyFloor && sg_n9 > sg_lazy * sg_B[0].w) sg_d0 = min(sg_d0, sg_n9); else {
-        vec3 sg_p10 = (p - sg_P[3].xyz);
-        vec3 sg_p11 = (sg_p10 - sg_P[5].xyz);
-        float sg_d12 = sdSphere(sg_p11, sg_P[6].x);
-        vec3 sg_p13 = (sg_p10 - sg_P[8].xyz);
-        float sg_d14 = sdBox(sg_p13, sg_P[9].xyz);
-        float sg_d15 = opSmoothUnion(sg_d12, sg_d14, sg_P[1].z);
+        vec3 sg_p10 = (p - sg_P[5].xyz);
+        vec3 sg_p11 = (sg_p10 - sg_P[9].xyz);
+        float sg_d12 = sdSphere(sg_p11, sg_P[7].z);
+        vec3 sg_p13 = (sg_p10 - sg_P[13].xyz);
+        float sg_d14 = sdBox(sg_p13, sg_P[14].xyz);
+        float sg_d15 = opSmoothUnion(sg_d12, sg_d14, sg_P[4].y);
         sg_d0 = min(sg_d0, sg_d15);
       }
     } else {
       sg_c7 = 1e20;
       if (sg_n9 > sg_lazyFloor && sg_n9 > sg_lazy * sg_B[1].w) sg_d0 = min(sg_d0, sg_n9); else {
-        vec3 sg_p16 = (p - sg_P[10].xyz);
-        float sg_d17 = sdBox(sg_p16, sg_P[13].xyz);
-        float sg_d18 = sdSphere(sg_p16, sg_P[12].y);
-        float sg_d19 = fOpDifferenceChamfer(sg_d17, sg_d18, sg_P[12].x);
-        vec3 sg_p20 = (sg_p16 - sg_P[14].xyz);
-        float sg_d21 = sdCappedCylinder(sg_p20, sg_P[12].z, sg_P[12].w);
-        float sg_d22 = fOpUnionRound(sg_d19, sg_d21, sg_P[6].w);
+        vec3 sg_p16 = (p - sg_P[15].xyz);
+        float sg_d17 = sdBox(sg_p16, sg_P[20].xyz);
+        float sg_d18 = sdSphere(sg_p16, sg_P[19].y);
+        float sg_d19 = fOpDifferenceChamfer(sg_d17, sg_d18, sg_P[19].x);
+        vec3 sg_p20 = (sg_p16 - sg_P[21].xyz);
+        float sg_d21 = sdCappedCylinder(sg_p20, sg_P[19].z, sg_P[19].w);
+        float sg_d22 = fOpUnionRound(sg_d19, sg_d21, sg_P[17].w);
         sg_d0 = min(sg_d0, sg_d22);
       }
     }
@@ -130,20 +141,20 @@ float sdScene(vec3 p) {
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m26 = vec4(sg_P[0].xyz, sg_P[1].x);
-  vec4 sg_m31 = vec4(sg_P[16].xyz, sg_P[17].x);
-  vec4 sg_m39 = vec4(sg_P[4].xyz, sg_P[1].w);
-  vec4 sg_m42 = vec4(sg_P[7].xyz, sg_P[6].y);
-  vec4 sg_m52 = vec4(sg_P[11].xyz, sg_P[6].z);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m26 = SgMaterial(sg_P[0].xyz, sg_P[1].x, sg_P[1].y, sg_P[1].z, sg_P[2].xyz * sg_P[1].w);
+  SgMaterial sg_m31 = SgMaterial(sg_P[23].xyz, sg_P[24].x, sg_P[24].y, sg_P[24].z, sg_P[25].xyz * sg_P[24].w);
+  SgMaterial sg_m39 = SgMaterial(sg_P[6].xyz, sg_P[4].z, sg_P[4].w, sg_P[7].x, sg_P[8].xyz * sg_P[7].y);
+  SgMaterial sg_m42 = SgMaterial(sg_P[10].xyz, sg_P[7].w, sg_P[11].x, sg_P[11].y, sg_P[12].xyz * sg_P[11].z);
+  SgMaterial sg_m52 = SgMaterial(sg_P[16].xyz, sg_P[11].w, sg_P[17].x, sg_P[17].y, sg_P[18].xyz * sg_P[17].z);
   float sg_d23 = 1e10;
-  vec4 sg_m24 = sg_defaultMaterial;
-  float sg_d25 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  SgMaterial sg_m24 = sg_defaultMaterial;
+  float sg_d25 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   if (sg_d25 < sg_d23) { sg_d23 = sg_d25; sg_m24 = sg_m26; }
-  vec3 sg_p27 = (p - sg_P[15].xyz);
-  vec3 sg_p28 = opRepLim(sg_p27, sg_P[18].xyz, sg_P[19].xyz);
-  vec3 sg_p29 = opTwist(sg_p28, sg_P[17].y);
-  float sg_d30 = sdBox(sg_p29, sg_P[20].xyz);
+  vec3 sg_p27 = (p - sg_P[22].xyz);
+  vec3 sg_p28 = opRepLim(sg_p27, sg_P[26].xyz, sg_P[27].xyz);
+  vec3 sg_p29 = opTwist(sg_p28, sg_P[28].x);
+  float sg_d30 = sdBox(sg_p29, sg_P[29].xyz);
   if (sg_d30 < sg_d23) { sg_d23 = sg_d30; sg_m24 = sg_m31; }
   float sg_c32 = length(p - sg_B[0].xyz) - sg_B[0].w;
   float sg_c33 = length(p - sg_B[1].xyz) - sg_B[1].w;
@@ -152,23 +163,23 @@ vec4 sceneMaterial(vec3 p) {
     if (!(sg_n35 < sg_d23)) break;
     if (sg_n35 == sg_c32) {
       sg_c32 = 1e20;
-      vec3 sg_p36 = (p - sg_P[3].xyz);
-      vec3 sg_p37 = (sg_p36 - sg_P[5].xyz);
-      float sg_d38 = sdSphere(sg_p37, sg_P[6].x);
-      vec3 sg_p40 = (sg_p36 - sg_P[8].xyz);
-      float sg_d41 = sdBox(sg_p40, sg_P[9].xyz);
-      float sg_d43 = opSmoothUnion(sg_d38, sg_d41, sg_P[1].z);
-      vec4 sg_m44 = mix(sg_m39, sg_m42, (1.0 - clamp(0.5 + 0.5 * (sg_d41 - sg_d38) / max(sg_P[1].z, 1e-6), 0.0, 1.0)));
+      vec3 sg_p36 = (p - sg_P[5].xyz);
+      vec3 sg_p37 = (sg_p36 - sg_P[9].xyz);
+      float sg_d38 = sdSphere(sg_p37, sg_P[7].z);
+      vec3 sg_p40 = (sg_p36 - sg_P[13].xyz);
+      float sg_d41 = sdBox(sg_p40, sg_P[14].xyz);
+      float sg_d43 = opSmoothUnion(sg_d38, sg_d41, sg_P[4].y);
+      SgMaterial sg_m44 = sg_mixMaterial(sg_m39, sg_m42, (1.0 - clamp(0.5 + 0.5 * (sg_d41 - sg_d38) / max(sg_P[4].y, 1e-6), 0.0, 1.0)));
       if (sg_d43 < sg_d23) { sg_d23 = sg_d43; sg_m24 = sg_m44; }
     } else {
       sg_c33 = 1e20;
-      vec3 sg_p45 = (p - sg_P[10].xyz);
-      float sg_d46 = sdBox(sg_p45, sg_P[13].xyz);
-      float sg_d47 = sdSphere(sg_p45, sg_P[12].y);
-      float sg_d48 = fOpDifferenceChamfer(sg_d46, sg_d47, sg_P[12].x);
-      vec3 sg_p49 = (sg_p45 - sg_P[14].xyz);
-      float sg_d50 = sdCappedCylinder(sg_p49, sg_P[12].z, sg_P[12].w);
-      float sg_d51 = fOpUnionRound(sg_d48, sg_d50, sg_P[6].w);
+      vec3 sg_p45 = (p - sg_P[15].xyz);
+      float sg_d46 = sdBox(sg_p45, sg_P[20].xyz);
+      float sg_d47 = sdSphere(sg_p45, sg_P[19].y);
+      float sg_d48 = fOpDifferenceChamfer(sg_d46, sg_d47, sg_P[19].x);
+      vec3 sg_p49 = (sg_p45 - sg_P[21].xyz);
+      float sg_d50 = sdCappedCylinder(sg_p49, sg_P[19].z, sg_P[19].w);
+      float sg_d51 = fOpUnionRound(sg_d48, sg_d50, sg_P[17].w);
       if (sg_d51 < sg_d23) { sg_d23 = sg_d51; sg_m24 = sg_m52; }
     }
   }
@@ -177,10 +188,10 @@ vec4 sceneMaterial(vec3 p) {
 
 float sdObjects(vec3 p) {
   float sg_d53 = 1e10;
-  vec3 sg_p54 = (p - sg_P[15].xyz);
-  vec3 sg_p55 = opRepLim(sg_p54, sg_P[18].xyz, sg_P[19].xyz);
-  vec3 sg_p56 = opTwist(sg_p55, sg_P[17].y);
-  float sg_d57 = sdBox(sg_p56, sg_P[20].xyz);
+  vec3 sg_p54 = (p - sg_P[22].xyz);
+  vec3 sg_p55 = opRepLim(sg_p54, sg_P[26].xyz, sg_P[27].xyz);
+  vec3 sg_p56 = opTwist(sg_p55, sg_P[28].x);
+  float sg_d57 = sdBox(sg_p56, sg_P[29].xyz);
   sg_d53 = min(sg_d53, sg_d57);
   float sg_c58 = length(p - sg_B[0].xyz) - sg_B[0].w;
   float sg_c59 = length(p - sg_B[1].xyz) - sg_B[1].w;
@@ -190,24 +201,24 @@ float sdObjects(vec3 p) {
     if (sg_n61 == sg_c58) {
       sg_c58 = 1e20;
       if (sg_n61 > sg_lazyFloor && sg_n61 > sg_lazy * sg_B[0].w) sg_d53 = min(sg_d53, sg_n61); else {
-        vec3 sg_p62 = (p - sg_P[3].xyz);
-        vec3 sg_p63 = (sg_p62 - sg_P[5].xyz);
-        float sg_d64 = sdSphere(sg_p63, sg_P[6].x);
-        vec3 sg_p65 = (sg_p62 - sg_P[8].xyz);
-        float sg_d66 = sdBox(sg_p65, sg_P[9].xyz);
-        float sg_d67 = opSmoothUnion(sg_d64, sg_d66, sg_P[1].z);
+        vec3 sg_p62 = (p - sg_P[5].xyz);
+        vec3 sg_p63 = (sg_p62 - sg_P[9].xyz);
+        float sg_d64 = sdSphere(sg_p63, sg_P[7].z);
+        vec3 sg_p65 = (sg_p62 - sg_P[13].xyz);
+        float sg_d66 = sdBox(sg_p65, sg_P[14].xyz);
+        float sg_d67 = opSmoothUnion(sg_d64, sg_d66, sg_P[4].y);
         sg_d53 = min(sg_d53, sg_d67);
       }
     } else {
       sg_c59 = 1e20;
       if (sg_n61 > sg_lazyFloor && sg_n61 > sg_lazy * sg_B[1].w) sg_d53 = min(sg_d53, sg_n61); else {
-        vec3 sg_p68 = (p - sg_P[10].xyz);
-        float sg_d69 = sdBox(sg_p68, sg_P[13].xyz);
-        float sg_d70 = sdSphere(sg_p68, sg_P[12].y);
-        float sg_d71 = fOpDifferenceChamfer(sg_d69, sg_d70, sg_P[12].x);
-        vec3 sg_p72 = (sg_p68 - sg_P[14].xyz);
-        float sg_d73 = sdCappedCylinder(sg_p72, sg_P[12].z, sg_P[12].w);
-        float sg_d74 = fOpUnionRound(sg_d71, sg_d73, sg_P[6].w);
+        vec3 sg_p68 = (p - sg_P[15].xyz);
+        float sg_d69 = sdBox(sg_p68, sg_P[20].xyz);
+        float sg_d70 = sdSphere(sg_p68, sg_P[19].y);
+        float sg_d71 = fOpDifferenceChamfer(sg_d69, sg_d70, sg_P[19].x);
+        vec3 sg_p72 = (sg_p68 - sg_P[21].xyz);
+        float sg_d73 = sdCappedCylinder(sg_p72, sg_P[19].z, sg_P[19].w);
+        float sg_d74 = fOpUnionRound(sg_d71, sg_d73, sg_P[17].w);
         sg_d53 = min(sg_d53, sg_d74);
       }
     }
@@ -216,10 +227,10 @@ float sdObjects(vec3 p) {
 }
 
 float sdGroundPlane(vec3 p) {
-  float sg_d75 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d75 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   return sg_d75;
 }
 
 vec4 sceneGround() {
-  return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
+  return vec4(normalize(sg_P[3].xyz), sg_P[4].x);
 }

@@ -1,8 +1,19 @@
-// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) rgb + reflectivity.
-uniform vec4 sg_P[6];
+// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) its SgMaterial.
+uniform vec4 sg_P[10];
 uniform vec4 sg_B[1];
 uniform float sg_time;
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -42,30 +53,30 @@ float sdPlane(vec3 p, vec3 n, float h) {
 
 float sdScene(vec3 p) {
   float sg_d0 = 1e10;
-  float sg_d1 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d1 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   sg_d0 = min(sg_d0, sg_d1);
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d0) {
-    vec3 sg_p2 = (p - sg_P[4].xyz);
-    vec3 sg_p3 = (sg_p2 / sg_P[1].w);
-    float sg_d4 = sdMandelbox(sg_p3, sg_P[5].x, sg_P[5].y, sg_P[5].z, sg_P[5].w);
-    float sg_d5 = (sg_d4 * abs(sg_P[1].w));
+    vec3 sg_p2 = (p - sg_P[8].xyz);
+    vec3 sg_p3 = (sg_p2 / sg_P[7].y);
+    float sg_d4 = sdMandelbox(sg_p3, sg_P[7].z, sg_P[7].w, sg_P[9].x, sg_P[9].y);
+    float sg_d5 = (sg_d4 * abs(sg_P[7].y));
     sg_d0 = min(sg_d0, sg_d5);
   }
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m9 = vec4(sg_P[0].xyz, sg_P[1].x);
-  vec4 sg_m14 = vec4(sg_P[3].xyz, sg_P[1].z);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m9 = SgMaterial(sg_P[0].xyz, sg_P[1].x, sg_P[1].y, sg_P[1].z, sg_P[2].xyz * sg_P[1].w);
+  SgMaterial sg_m14 = SgMaterial(sg_P[5].xyz, sg_P[4].y, sg_P[4].z, sg_P[4].w, sg_P[6].xyz * sg_P[7].x);
   float sg_d6 = 1e10;
-  vec4 sg_m7 = sg_defaultMaterial;
-  float sg_d8 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  SgMaterial sg_m7 = sg_defaultMaterial;
+  float sg_d8 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   if (sg_d8 < sg_d6) { sg_d6 = sg_d8; sg_m7 = sg_m9; }
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d6) {
-    vec3 sg_p10 = (p - sg_P[4].xyz);
-    vec3 sg_p11 = (sg_p10 / sg_P[1].w);
-    float sg_d12 = sdMandelbox(sg_p11, sg_P[5].x, sg_P[5].y, sg_P[5].z, sg_P[5].w);
-    float sg_d13 = (sg_d12 * abs(sg_P[1].w));
+    vec3 sg_p10 = (p - sg_P[8].xyz);
+    vec3 sg_p11 = (sg_p10 / sg_P[7].y);
+    float sg_d12 = sdMandelbox(sg_p11, sg_P[7].z, sg_P[7].w, sg_P[9].x, sg_P[9].y);
+    float sg_d13 = (sg_d12 * abs(sg_P[7].y));
     if (sg_d13 < sg_d6) { sg_d6 = sg_d13; sg_m7 = sg_m14; }
   }
   return sg_m7;
@@ -74,20 +85,20 @@ vec4 sceneMaterial(vec3 p) {
 float sdObjects(vec3 p) {
   float sg_d15 = 1e10;
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d15) {
-    vec3 sg_p16 = (p - sg_P[4].xyz);
-    vec3 sg_p17 = (sg_p16 / sg_P[1].w);
-    float sg_d18 = sdMandelbox(sg_p17, sg_P[5].x, sg_P[5].y, sg_P[5].z, sg_P[5].w);
-    float sg_d19 = (sg_d18 * abs(sg_P[1].w));
+    vec3 sg_p16 = (p - sg_P[8].xyz);
+    vec3 sg_p17 = (sg_p16 / sg_P[7].y);
+    float sg_d18 = sdMandelbox(sg_p17, sg_P[7].z, sg_P[7].w, sg_P[9].x, sg_P[9].y);
+    float sg_d19 = (sg_d18 * abs(sg_P[7].y));
     sg_d15 = min(sg_d15, sg_d19);
   }
   return sg_d15;
 }
 
 float sdGroundPlane(vec3 p) {
-  float sg_d20 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d20 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   return sg_d20;
 }
 
 vec4 sceneGround() {
-  return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
+  return vec4(normalize(sg_P[3].xyz), sg_P[4].x);
 }

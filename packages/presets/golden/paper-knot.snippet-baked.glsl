@@ -1,6 +1,17 @@
-// sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for rgb + reflectivity.
+// sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for its SgMaterial.
 uniform float sg_time;
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -116,13 +127,13 @@ float sdScene(vec3 p) {
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m11 = vec4(vec3(0.55, 0.55, 0.58), 0.0);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m11 = SgMaterial(vec3(0.55, 0.55, 0.58), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
   float sg_v14 = (sg_time * 1.0);
   float sg_v15 = (sg_v14 * 30.0);
-  vec4 sg_m18 = vec4(vec3(0.9, 0.35, 0.2), 0.2);
+  SgMaterial sg_m18 = SgMaterial(vec3(0.9, 0.35, 0.2), 0.2, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
   float sg_d8 = 1e10;
-  vec4 sg_m9 = sg_defaultMaterial;
+  SgMaterial sg_m9 = sg_defaultMaterial;
   float sg_d10 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
   if (sg_d10 < sg_d8) { sg_d8 = sg_d10; sg_m9 = sg_m11; }
   if (length(p - vec3(0.0, 1.75, 0.0)) - 1.62002623 < sg_d8) {

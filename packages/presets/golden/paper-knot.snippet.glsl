@@ -1,8 +1,19 @@
-// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) rgb + reflectivity.
-uniform vec4 sg_P[9];
+// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) its SgMaterial.
+uniform vec4 sg_P[13];
 uniform vec4 sg_B[1];
 uniform float sg_time;
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -103,59 +114,59 @@ float sdTorusKnot(vec3 pos, float p, float q, float R, float a, float r, float a
 }
 
 float sdScene(vec3 p) {
-  float sg_v4 = (sg_time * sg_P[1].w);
-  float sg_v5 = (sg_v4 * sg_P[7].x);
+  float sg_v4 = (sg_time * sg_P[7].y);
+  float sg_v5 = (sg_v4 * sg_P[7].z);
   float sg_d0 = 1e10;
-  float sg_d1 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d1 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   sg_d0 = min(sg_d0, sg_d1);
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d0) {
-    vec3 sg_p2 = (p - sg_P[4].xyz);
-    vec3 sg_p3 = opRotateEuler(sg_p2, sg_P[5].xyz);
-    vec3 sg_p6 = opRotateAxis(sg_p3, sg_P[6].xyz, sg_v5);
-    float sg_d7 = sdTorusKnot(sg_p6, sg_P[7].y, sg_P[7].z, sg_P[7].w, sg_P[8].x, sg_P[8].y, sg_P[8].z, sg_P[8].w);
+    vec3 sg_p2 = (p - sg_P[8].xyz);
+    vec3 sg_p3 = opRotateEuler(sg_p2, sg_P[9].xyz);
+    vec3 sg_p6 = opRotateAxis(sg_p3, sg_P[10].xyz, sg_v5);
+    float sg_d7 = sdTorusKnot(sg_p6, sg_P[7].w, sg_P[11].x, sg_P[11].y, sg_P[11].z, sg_P[11].w, sg_P[12].x, sg_P[12].y);
     sg_d0 = min(sg_d0, sg_d7);
   }
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m11 = vec4(sg_P[0].xyz, sg_P[1].x);
-  float sg_v14 = (sg_time * sg_P[1].w);
-  float sg_v15 = (sg_v14 * sg_P[7].x);
-  vec4 sg_m18 = vec4(sg_P[3].xyz, sg_P[1].z);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m11 = SgMaterial(sg_P[0].xyz, sg_P[1].x, sg_P[1].y, sg_P[1].z, sg_P[2].xyz * sg_P[1].w);
+  float sg_v14 = (sg_time * sg_P[7].y);
+  float sg_v15 = (sg_v14 * sg_P[7].z);
+  SgMaterial sg_m18 = SgMaterial(sg_P[5].xyz, sg_P[4].y, sg_P[4].z, sg_P[4].w, sg_P[6].xyz * sg_P[7].x);
   float sg_d8 = 1e10;
-  vec4 sg_m9 = sg_defaultMaterial;
-  float sg_d10 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  SgMaterial sg_m9 = sg_defaultMaterial;
+  float sg_d10 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   if (sg_d10 < sg_d8) { sg_d8 = sg_d10; sg_m9 = sg_m11; }
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d8) {
-    vec3 sg_p12 = (p - sg_P[4].xyz);
-    vec3 sg_p13 = opRotateEuler(sg_p12, sg_P[5].xyz);
-    vec3 sg_p16 = opRotateAxis(sg_p13, sg_P[6].xyz, sg_v15);
-    float sg_d17 = sdTorusKnot(sg_p16, sg_P[7].y, sg_P[7].z, sg_P[7].w, sg_P[8].x, sg_P[8].y, sg_P[8].z, sg_P[8].w);
+    vec3 sg_p12 = (p - sg_P[8].xyz);
+    vec3 sg_p13 = opRotateEuler(sg_p12, sg_P[9].xyz);
+    vec3 sg_p16 = opRotateAxis(sg_p13, sg_P[10].xyz, sg_v15);
+    float sg_d17 = sdTorusKnot(sg_p16, sg_P[7].w, sg_P[11].x, sg_P[11].y, sg_P[11].z, sg_P[11].w, sg_P[12].x, sg_P[12].y);
     if (sg_d17 < sg_d8) { sg_d8 = sg_d17; sg_m9 = sg_m18; }
   }
   return sg_m9;
 }
 
 float sdObjects(vec3 p) {
-  float sg_v22 = (sg_time * sg_P[1].w);
-  float sg_v23 = (sg_v22 * sg_P[7].x);
+  float sg_v22 = (sg_time * sg_P[7].y);
+  float sg_v23 = (sg_v22 * sg_P[7].z);
   float sg_d19 = 1e10;
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d19) {
-    vec3 sg_p20 = (p - sg_P[4].xyz);
-    vec3 sg_p21 = opRotateEuler(sg_p20, sg_P[5].xyz);
-    vec3 sg_p24 = opRotateAxis(sg_p21, sg_P[6].xyz, sg_v23);
-    float sg_d25 = sdTorusKnot(sg_p24, sg_P[7].y, sg_P[7].z, sg_P[7].w, sg_P[8].x, sg_P[8].y, sg_P[8].z, sg_P[8].w);
+    vec3 sg_p20 = (p - sg_P[8].xyz);
+    vec3 sg_p21 = opRotateEuler(sg_p20, sg_P[9].xyz);
+    vec3 sg_p24 = opRotateAxis(sg_p21, sg_P[10].xyz, sg_v23);
+    float sg_d25 = sdTorusKnot(sg_p24, sg_P[7].w, sg_P[11].x, sg_P[11].y, sg_P[11].z, sg_P[11].w, sg_P[12].x, sg_P[12].y);
     sg_d19 = min(sg_d19, sg_d25);
   }
   return sg_d19;
 }
 
 float sdGroundPlane(vec3 p) {
-  float sg_d26 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d26 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   return sg_d26;
 }
 
 vec4 sceneGround() {
-  return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
+  return vec4(normalize(sg_P[3].xyz), sg_P[4].x);
 }

@@ -1,8 +1,19 @@
-// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) rgb + reflectivity.
-uniform vec4 sg_P[7];
+// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) its SgMaterial.
+uniform vec4 sg_P[11];
 uniform vec4 sg_B[1];
 uniform float sg_time;
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -29,43 +40,43 @@ float sdRoundBox(vec3 p, vec3 b, float r) {
 
 float sdScene(vec3 p) {
   float sg_d0 = 1e10;
-  float sg_d1 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d1 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   sg_d0 = min(sg_d0, sg_d1);
-  vec3 sg_p2 = opRep(p, sg_P[4].xyz);
-  vec3 sg_p3 = (sg_p2 - sg_P[5].xyz);
-  float sg_d4 = sdRoundBox(sg_p3, sg_P[6].xyz, sg_P[1].w);
+  vec3 sg_p2 = opRep(p, sg_P[8].xyz);
+  vec3 sg_p3 = (sg_p2 - sg_P[9].xyz);
+  float sg_d4 = sdRoundBox(sg_p3, sg_P[10].xyz, sg_P[7].y);
   sg_d0 = min(sg_d0, sg_d4);
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m8 = vec4(sg_P[0].xyz, sg_P[1].x);
-  vec4 sg_m12 = vec4(sg_P[3].xyz, sg_P[1].z);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m8 = SgMaterial(sg_P[0].xyz, sg_P[1].x, sg_P[1].y, sg_P[1].z, sg_P[2].xyz * sg_P[1].w);
+  SgMaterial sg_m12 = SgMaterial(sg_P[5].xyz, sg_P[4].y, sg_P[4].z, sg_P[4].w, sg_P[6].xyz * sg_P[7].x);
   float sg_d5 = 1e10;
-  vec4 sg_m6 = sg_defaultMaterial;
-  float sg_d7 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  SgMaterial sg_m6 = sg_defaultMaterial;
+  float sg_d7 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   if (sg_d7 < sg_d5) { sg_d5 = sg_d7; sg_m6 = sg_m8; }
-  vec3 sg_p9 = opRep(p, sg_P[4].xyz);
-  vec3 sg_p10 = (sg_p9 - sg_P[5].xyz);
-  float sg_d11 = sdRoundBox(sg_p10, sg_P[6].xyz, sg_P[1].w);
+  vec3 sg_p9 = opRep(p, sg_P[8].xyz);
+  vec3 sg_p10 = (sg_p9 - sg_P[9].xyz);
+  float sg_d11 = sdRoundBox(sg_p10, sg_P[10].xyz, sg_P[7].y);
   if (sg_d11 < sg_d5) { sg_d5 = sg_d11; sg_m6 = sg_m12; }
   return sg_m6;
 }
 
 float sdObjects(vec3 p) {
   float sg_d13 = 1e10;
-  vec3 sg_p14 = opRep(p, sg_P[4].xyz);
-  vec3 sg_p15 = (sg_p14 - sg_P[5].xyz);
-  float sg_d16 = sdRoundBox(sg_p15, sg_P[6].xyz, sg_P[1].w);
+  vec3 sg_p14 = opRep(p, sg_P[8].xyz);
+  vec3 sg_p15 = (sg_p14 - sg_P[9].xyz);
+  float sg_d16 = sdRoundBox(sg_p15, sg_P[10].xyz, sg_P[7].y);
   sg_d13 = min(sg_d13, sg_d16);
   return sg_d13;
 }
 
 float sdGroundPlane(vec3 p) {
-  float sg_d17 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d17 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   return sg_d17;
 }
 
 vec4 sceneGround() {
-  return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
+  return vec4(normalize(sg_P[3].xyz), sg_P[4].x);
 }

@@ -1,8 +1,19 @@
-// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) rgb + reflectivity.
-uniform vec4 sg_P[6];
+// sdfgraph snippet: set sg_P / sg_B from packUniforms(); sdScene(p) is the distance, sceneMaterial(p) its SgMaterial.
+uniform vec4 sg_P[9];
 uniform vec4 sg_B[1];
 uniform float sg_time;
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -23,26 +34,26 @@ float sdUShape(vec3 p, float width, float height, float radius) {
 
 float sdScene(vec3 p) {
   float sg_d0 = 1e10;
-  float sg_d1 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d1 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   sg_d0 = min(sg_d0, sg_d1);
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d0) {
-    vec3 sg_p2 = (p - sg_P[4].xyz);
-    float sg_d3 = sdUShape(sg_p2, sg_P[1].w, sg_P[5].x, sg_P[5].y);
+    vec3 sg_p2 = (p - sg_P[8].xyz);
+    float sg_d3 = sdUShape(sg_p2, sg_P[7].y, sg_P[7].z, sg_P[7].w);
     sg_d0 = min(sg_d0, sg_d3);
   }
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m7 = vec4(sg_P[0].xyz, sg_P[1].x);
-  vec4 sg_m10 = vec4(sg_P[3].xyz, sg_P[1].z);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m7 = SgMaterial(sg_P[0].xyz, sg_P[1].x, sg_P[1].y, sg_P[1].z, sg_P[2].xyz * sg_P[1].w);
+  SgMaterial sg_m10 = SgMaterial(sg_P[5].xyz, sg_P[4].y, sg_P[4].z, sg_P[4].w, sg_P[6].xyz * sg_P[7].x);
   float sg_d4 = 1e10;
-  vec4 sg_m5 = sg_defaultMaterial;
-  float sg_d6 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  SgMaterial sg_m5 = sg_defaultMaterial;
+  float sg_d6 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   if (sg_d6 < sg_d4) { sg_d4 = sg_d6; sg_m5 = sg_m7; }
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d4) {
-    vec3 sg_p8 = (p - sg_P[4].xyz);
-    float sg_d9 = sdUShape(sg_p8, sg_P[1].w, sg_P[5].x, sg_P[5].y);
+    vec3 sg_p8 = (p - sg_P[8].xyz);
+    float sg_d9 = sdUShape(sg_p8, sg_P[7].y, sg_P[7].z, sg_P[7].w);
     if (sg_d9 < sg_d4) { sg_d4 = sg_d9; sg_m5 = sg_m10; }
   }
   return sg_m5;
@@ -51,18 +62,18 @@ vec4 sceneMaterial(vec3 p) {
 float sdObjects(vec3 p) {
   float sg_d11 = 1e10;
   if (length(p - sg_B[0].xyz) - sg_B[0].w < sg_d11) {
-    vec3 sg_p12 = (p - sg_P[4].xyz);
-    float sg_d13 = sdUShape(sg_p12, sg_P[1].w, sg_P[5].x, sg_P[5].y);
+    vec3 sg_p12 = (p - sg_P[8].xyz);
+    float sg_d13 = sdUShape(sg_p12, sg_P[7].y, sg_P[7].z, sg_P[7].w);
     sg_d11 = min(sg_d11, sg_d13);
   }
   return sg_d11;
 }
 
 float sdGroundPlane(vec3 p) {
-  float sg_d14 = sdPlane(p, sg_P[2].xyz, -(sg_P[1].y));
+  float sg_d14 = sdPlane(p, sg_P[3].xyz, -(sg_P[4].x));
   return sg_d14;
 }
 
 vec4 sceneGround() {
-  return vec4(normalize(sg_P[2].xyz), sg_P[1].y);
+  return vec4(normalize(sg_P[3].xyz), sg_P[4].x);
 }

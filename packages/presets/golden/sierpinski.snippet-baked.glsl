@@ -1,5 +1,16 @@
-// sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for rgb + reflectivity.
-const vec4 sg_defaultMaterial = vec4(0.8, 0.8, 0.8, 0.0);
+// sdfgraph snippet (baked): call sdScene(p) for the distance, sceneMaterial(p) for its SgMaterial.
+struct SgMaterial {
+  vec3 color;
+  float reflectivity;
+  float roughness;
+  float metalness;
+  vec3 emission;
+};
+const SgMaterial sg_defaultMaterial = SgMaterial(vec3(0.8, 0.8, 0.8), 0.0, 0.5, 0.0, vec3(0.0));
+SgMaterial sg_mixMaterial(SgMaterial a, SgMaterial b, float t) {
+  return SgMaterial(mix(a.color, b.color, t), mix(a.reflectivity, b.reflectivity, t), mix(a.roughness, b.roughness, t),
+    mix(a.metalness, b.metalness, t), mix(a.emission, b.emission, t));
+}
 #ifndef SG_LAZY
 #define SG_LAZY
 float sg_lazy = 1e20;
@@ -41,11 +52,11 @@ float sdScene(vec3 p) {
   return sg_d0;
 }
 
-vec4 sceneMaterial(vec3 p) {
-  vec4 sg_m7 = vec4(vec3(0.55, 0.55, 0.58), 0.0);
-  vec4 sg_m10 = vec4(vec3(0.9, 0.75, 0.3), 0.0);
+SgMaterial sceneMaterial(vec3 p) {
+  SgMaterial sg_m7 = SgMaterial(vec3(0.55, 0.55, 0.58), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
+  SgMaterial sg_m10 = SgMaterial(vec3(0.9, 0.75, 0.3), 0.0, 0.5, 0.0, vec3(0.0, 0.0, 0.0) * 0.0);
   float sg_d4 = 1e10;
-  vec4 sg_m5 = sg_defaultMaterial;
+  SgMaterial sg_m5 = sg_defaultMaterial;
   float sg_d6 = sdPlane(p, vec3(0.0, 1.0, 0.0), -(0.0));
   if (sg_d6 < sg_d4) { sg_d4 = sg_d6; sg_m5 = sg_m7; }
   if (length(p - vec3(0.0, 1.04999995, 0.0)) - 1.73207808 < sg_d4) {
