@@ -6,6 +6,8 @@ import { createCodeEditor, setCodeText, showProblems } from './codeEditor';
 
 /** How long typing may pause before the code goes into the document (one undo step, one recompile). */
 const COMMIT_DELAY_MS = 400;
+/** How long typing may pause before the code is checked: the parser takes about 0.4 ms a character. */
+const CHECK_DELAY_MS = 150;
 
 /** The signature the checker needs: colour params are vec3 to the body. */
 function signatureOf(def: GlslDefinition) {
@@ -26,7 +28,9 @@ function signatureOf(def: GlslDefinition) {
 export function GlslCodeField({ def, onCommit }: { def: GlslDefinition; onCommit(code: string): void }) {
   const host = useRef<HTMLDivElement>(null);
   const view = useRef<EditorView | null>(null);
+  // The text last checked: updated after a pause in typing, so keystrokes never wait for the parser.
   const [text, setText] = useState(def.glsl.code);
+  const checkTimer = useRef<number | null>(null);
   const pending = useRef<number | null>(null);
   const commit = useRef(onCommit);
   commit.current = onCommit;
@@ -38,7 +42,11 @@ export function GlslCodeField({ def, onCommit }: { def: GlslDefinition; onCommit
 
   useEffect(() => {
     const v = createCodeEditor(host.current!, def.glsl.code, (next) => {
-      setText(next);
+      if (checkTimer.current !== null) window.clearTimeout(checkTimer.current);
+      checkTimer.current = window.setTimeout(() => {
+        checkTimer.current = null;
+        setText(next);
+      }, CHECK_DELAY_MS);
       if (pending.current !== null) window.clearTimeout(pending.current);
       pending.current = window.setTimeout(() => {
         pending.current = null;
@@ -48,6 +56,7 @@ export function GlslCodeField({ def, onCommit }: { def: GlslDefinition; onCommit
     view.current = v;
     return () => {
       // Leaving the inspector while a change waits: it still goes into the document.
+      if (checkTimer.current !== null) window.clearTimeout(checkTimer.current);
       if (pending.current !== null) {
         window.clearTimeout(pending.current);
         commit.current(v.state.doc.toString());

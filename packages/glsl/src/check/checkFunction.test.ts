@@ -326,6 +326,20 @@ describe('checkCustomFunction refuses, with the message at its line', () => {
     ]);
   });
 
+  it('refuses a body longer than the parser can check quickly, before parsing it', () => {
+    const r = checkCustomFunction(body('return 1.0;') + '\n'.repeat(4000), SIG);
+    expect(r.ok ? [] : r.errors).toEqual([
+      { line: 1, column: 1, message: 'The code has 4033 characters; a node body may have at most 4000' },
+    ]);
+  });
+
+  it('answers a code and signature it has seen with the same result (compiles check every definition again)', () => {
+    const code = body('return length(p) - radius * 2.0;');
+    const first = checkCustomFunction(code, SIG);
+    expect(checkCustomFunction(code, { params: [...SIG.params], shapes: [...SIG.shapes] })).toBe(first);
+    expect(checkCustomFunction(code, { params: SIG.params, shapes: [] })).not.toBe(first);
+  });
+
   it('refuses params and shape inputs whose names cannot be GLSL names', () => {
     const r = checkCustomFunction(body('return 1.0;'), {
       params: [

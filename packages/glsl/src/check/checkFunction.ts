@@ -24,6 +24,21 @@ const WRITE_F = 'Write the function float f(vec3 p) { ... return distance; }';
  * if (r.ok) printCustomFunction(r.fn, { name: 'sg_custom0', shapeNames: [] });
  */
 export function checkCustomFunction(code: string, signature: CustomSignature): CheckResult {
+  const key = JSON.stringify([code, signature.params, signature.shapes]);
+  const known = RESULTS.get(key);
+  if (known) return known;
+  const result = checkGuarded(code, signature);
+  // Every compile checks every definition again, and the parser is slow: keep the last few answers.
+  if (RESULTS.size >= CACHE_SIZE) RESULTS.delete(RESULTS.keys().next().value!);
+  RESULTS.set(key, result);
+  return result;
+}
+
+const CACHE_SIZE = 64;
+/** Results by code and signature; results are never changed after they are made, so sharing them is safe. */
+const RESULTS = new Map<string, CheckResult>();
+
+function checkGuarded(code: string, signature: CustomSignature): CheckResult {
   try {
     return checkUnguarded(code, signature);
   } catch (e) {

@@ -1,7 +1,10 @@
 import type { CustomError } from '../types.js';
 
-/** The most characters a body may have (the scene format's limit on glsl code). */
-export const MAX_CODE_LENGTH = 20000;
+/**
+ * The most characters a body may have. The format allows 20000, but the parser takes about 0.4 ms a character
+ * (measured: 530 ms for 100 short statements), so a body is held to what it can check in about 2 seconds.
+ */
+export const MAX_CODE_LENGTH = 4000;
 
 /**
  * Problems found before parsing, in the characters themselves: preprocessor lines (GLSL ES 3.00 §3.4; the
@@ -10,7 +13,13 @@ export const MAX_CODE_LENGTH = 20000;
  */
 export function syntaxErrors(code: string): CustomError[] {
   if (code.length > MAX_CODE_LENGTH)
-    return [{ line: 1, column: 1, message: `The code has ${code.length} characters; at most ${MAX_CODE_LENGTH}` }];
+    return [
+      {
+        line: 1,
+        column: 1,
+        message: `The code has ${code.length} characters; a node body may have at most ${MAX_CODE_LENGTH}`,
+      },
+    ];
   const errors: CustomError[] = [];
   const lines = withoutComments(code).split('\n');
   lines.forEach((text, i) => {
