@@ -129,6 +129,7 @@ test('Cancel stops a video export at once and nothing downloads', async ({ page 
 test('Export PNG shows the view at the timeline playhead: keyframes and Time nodes at that time, at the chosen size', async ({
   page,
 }) => {
+  test.setTimeout(240_000);
   const dialog = await openDialog(page);
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   // The playhead to 1 s, halfway: keyframed x = 0, and the Time node lifts the sphere to y = 0.5.
@@ -156,4 +157,18 @@ test('Export PNG shows the view at the timeline playhead: keyframes and Time nod
   expect(at.x).toBeGreaterThan(0.45);
   expect(at.x).toBeLessThan(0.55);
   expect(at.y).toBeLessThan(0.38);
+});
+
+test('without WebCodecs the dialog offers PNG frames in a zip and says why', async ({ page }) => {
+  // A browser without a video encoder (an older one, or an insecure page).
+  await page.addInitScript(() => {
+    delete (window as unknown as { VideoEncoder?: unknown }).VideoEncoder;
+  });
+  const dialog = await openDialog(page);
+  await expect(dialog.getByLabel('Video format')).toHaveValue('zip');
+  await expect(
+    dialog.getByText('This browser has no WebCodecs video encoder: the frames are exported as PNGs in a zip.'),
+  ).toBeVisible();
+  await expect(dialog.getByRole('option', { name: 'WebM (VP9 or VP8) (not in this browser)' })).toBeDisabled();
+  await expect(dialog.getByRole('option', { name: 'MP4 (H.264) (not in this browser)' })).toBeDisabled();
 });

@@ -73,6 +73,21 @@ test('--frames 0:12 --fps 6 to out.webm writes a 2 s VP9/VP8 video of 12 frames 
   facts.timestamps.forEach((t, i) => expect(t).toBeCloseTo(i / 6, 3));
 });
 
+test('--frames 0:4 --fps 2 to out.mp4 writes a 2 s H.264 MP4 of 4 frames', async () => {
+  const out = join(dir, 'slide.mp4');
+  const r = await sdfgraph(['render', SCENE, '--frames', '0:4', '--fps', '2', '--size', '48x32', '-o', out]);
+  expect(r.stderr).toBe('');
+  expect(r.code).toBe(0);
+  expect(r.stdout).toMatch(
+    /^wrote .*slide\.mp4 \(4 frames 0\.\.3 at 2 fps \(2\.000 s\), avc, 48x32, 1 sample, \d+ ms\)\n$/,
+  );
+  const facts = await videoFacts(readFileSync(out));
+  expect(facts.mimeType).toMatch(/^video\/mp4; codecs="avc1\./);
+  expect([facts.width, facts.height, facts.frames]).toEqual([48, 32, 4]);
+  expect(facts.duration).toBeCloseTo(2, 3);
+  facts.timestamps.forEach((t, i) => expect(t).toBeCloseTo(i / 2, 3));
+});
+
 test('bad --frames arguments stop with a message naming the flag, exit 1 and no file', async () => {
   const cases: [string[], RegExp][] = [
     [['--frames', '6:2'], /--frames must be START:END, whole frame numbers with START < END .*\(got "6:2"\)/],

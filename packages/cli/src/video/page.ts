@@ -60,7 +60,7 @@ async function sdfVideo(req: VideoPageRequest): Promise<VideoPageReply> {
       return {
         ok: false,
         stage: 'codec',
-        error: `this Chromium cannot encode ${req.output} video (no WebCodecs encoder for it)`,
+        error: `this Chromium has no WebCodecs encoder for ${req.output} at ${width}x${height}; try -o OUT.webm, or DIR/ for PNG frames`,
       };
     const sink =
       req.output === 'png'
