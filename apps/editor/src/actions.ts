@@ -14,6 +14,7 @@ import { openOver } from './keepWork';
 import { featuresOf } from '@sdfgraph/renderer';
 import { effectiveOptions } from './viewport/renderOptions';
 import { insertWithDefinitions, withDefinitions } from './definitionActions';
+import { currentCatalog } from './shared/useScope';
 
 /**
  * Editor actions shared by the toolbar, the keyboard shortcuts and the menus. Each takes the editor
@@ -48,7 +49,7 @@ export function deleteSelection(e: Editor): void {
   const others = selection.filter((id) => id !== doc.output).length + selectedEdges.length;
   e.docs.getState().deleteSelection();
   if (!output || !selection.includes(output.id)) return;
-  const name = output.label || (CATALOG.get(output.kind)?.title ?? 'Scene Output');
+  const name = output.label || (currentCatalog(e).get(output.kind)?.title ?? 'Scene Output');
   const why = `${name} stays: every scene has one output, and it draws whatever is connected to it.`;
   e.ui
     .getState()

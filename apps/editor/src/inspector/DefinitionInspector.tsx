@@ -150,7 +150,8 @@ export function ParamDeclaration({ def, param }: { def: Definition; param: Defin
           <span className="sg-muted">range</span>
           {(['min', 'max'] as const).map((key) => (
             <input
-              key={key}
+              // Keyed by the value, so that undo or another tab's change shows (the field is uncontrolled).
+              key={`${key}:${param[key] ?? ''}`}
               type="number"
               aria-label={`param ${param.name} ${key}`}
               placeholder={key}
