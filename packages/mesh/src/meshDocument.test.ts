@@ -71,7 +71,7 @@ describe('meshDocument: topology and sharp features', () => {
       }
       errors[method] = worst / cellOf(stats, 32);
     }
-    // Measured: DC 3e-7 cell, MC 0.31 cell.
+    // Measured: DC 2.7e-7 cell, MC 0.85 cell.
     expect(errors['dual-contouring']).toBeLessThan(0.01);
     expect(errors['marching-cubes']).toBeGreaterThan(0.1);
   });

@@ -3,6 +3,7 @@ import { cpus, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { meshDocument, type MeshOptions } from '@sdfgraph/mesh';
 import { getPreset } from '@sdfgraph/presets';
+import { defaultThreads, threadedSampler } from '../commands/meshThreads.js';
 
 /** The scenes and resolution of the mesh set (issue 14): a CSG scene and a fractal with flat faces. */
 export const MESH_BENCH_PRESETS = ['csg-showcase', 'paper-menger'] as const;
@@ -12,6 +13,8 @@ export const MESH_BENCH_RESOLUTION = 256;
 export interface MeshBenchRow {
   preset: string;
   method: NonNullable<MeshOptions['method']>;
+  /** Threads evaluating the field (1: meshDocument's own CPU sampler; more: `sdfgraph mesh`'s threadedSampler). */
+  threads?: number;
   resolution: number;
   /** Wall-clock seconds and the process's CPU seconds over the same span (the machine may be loaded). */
   seconds: number;
@@ -28,7 +31,10 @@ export interface MeshBenchResults {
   rows: MeshBenchRow[];
 }
 
-/** Meshes each preset at the resolution with dual contouring and marching cubes, one after the other on this thread. */
+/**
+ * Meshes each preset at the resolution with dual contouring and marching cubes on this thread, then
+ * with dual contouring on all cores (at most 4) as `sdfgraph mesh` does, one after the other.
+ */
 export async function runMeshBench(
   log: (line: string) => void,
   resolution = MESH_BENCH_RESOLUTION,
@@ -38,28 +44,40 @@ export async function runMeshBench(
   const load = loadavg()[0];
   for (const id of presets) {
     const doc = getPreset(id)!.document;
-    for (const method of ['dual-contouring', 'marching-cubes'] as const) {
+    const runs: [NonNullable<MeshOptions['method']>, number][] = [
+      ['dual-contouring', 1],
+      ['marching-cubes', 1],
+    ];
+    if (defaultThreads() > 1) runs.push(['dual-contouring', defaultThreads()]);
+    for (const [method, threads] of runs) {
       const cpu0 = process.cpuUsage();
       const t0 = performance.now();
-      const { stats } = await meshDocument(doc, { resolution, method });
-      const seconds = (performance.now() - t0) / 1000;
-      const cpu = process.cpuUsage(cpu0);
-      const row = {
-        preset: id,
-        method,
-        resolution,
-        seconds,
-        cpuSeconds: (cpu.user + cpu.system) / 1e6,
-        triangles: stats.triangles,
-        vertices: stats.vertices,
-        closed: stats.closed,
-        distances: stats.cellsSampled,
-      };
-      rows.push(row);
-      log(
-        `mesh ${id} ${method} at ${resolution}: ${seconds.toFixed(2)} s (${row.cpuSeconds.toFixed(2)} s CPU), ` +
-          `${row.triangles} triangles, closed ${row.closed ? 'yes' : 'no'}`,
-      );
+      const threaded = threadedSampler(doc, 0, threads);
+      try {
+        const options = { resolution, method, ...(threaded ? { sampler: threaded.sampler } : {}) };
+        const { stats } = await meshDocument(doc, options);
+        const seconds = (performance.now() - t0) / 1000;
+        const cpu = process.cpuUsage(cpu0);
+        const row = {
+          preset: id,
+          method,
+          threads,
+          resolution,
+          seconds,
+          cpuSeconds: (cpu.user + cpu.system) / 1e6,
+          triangles: stats.triangles,
+          vertices: stats.vertices,
+          closed: stats.closed,
+          distances: stats.cellsSampled,
+        };
+        rows.push(row);
+        log(
+          `mesh ${id} ${method} at ${resolution}, ${threads} thread(s): ${seconds.toFixed(2)} s ` +
+            `(${row.cpuSeconds.toFixed(2)} s CPU), ${row.triangles} triangles, closed ${row.closed ? 'yes' : 'no'}`,
+        );
+      } finally {
+        await threaded?.close();
+      }
     }
   }
   const c = cpus();
@@ -81,16 +99,17 @@ export function meshMarkdown(r: MeshBenchResults): string {
     '## Mesh export, CPU path (bench/mesh.json)',
     '',
     `\`sdfgraph bench --only mesh\` (also part of a full run), ${r.date.slice(0, 10)}: \`meshDocument\` at ` +
-      `resolution ${r.rows[0]?.resolution ?? MESH_BENCH_RESOLUTION} with the default CPU sampler (the scene's ` +
-      `closures from \`createSceneField\`, one thread), ${r.machine.cpu}, ${r.machine.cores} cores, load average ` +
-      `${r.machine.load.toFixed(1)} at the start, Node ${r.machine.node}. Wall time and the process's CPU time ` +
-      `over the same span; writing the file is not included.`,
+      `resolution ${r.rows[0]?.resolution ?? MESH_BENCH_RESOLUTION} with the CPU field (the scene's closures ` +
+      `from \`createSceneField\`; 1 thread: meshDocument's own sampler, more: \`sdfgraph mesh\`'s worker ` +
+      `threads, which evaluate the field while the mesher itself stays on one), ${r.machine.cpu}, ` +
+      `${r.machine.cores} cores, load average ${r.machine.load.toFixed(1)} at the start, Node ${r.machine.node}. ` +
+      `Wall time and the process's CPU time (all threads) over the same span; writing the file is not included.`,
     '',
-    '| preset | method | wall s | CPU s | triangles | vertices | closed | grid points sampled |',
-    '|---|---|---:|---:|---:|---:|---|---:|',
+    '| preset | method | threads | wall s | CPU s | triangles | vertices | closed | grid points sampled |',
+    '|---|---|---:|---:|---:|---:|---:|---|---:|',
     ...r.rows.map(
       (x) =>
-        `| ${x.preset} | ${name(x.method)} | ${x.seconds.toFixed(2)} | ${x.cpuSeconds.toFixed(2)} | ` +
+        `| ${x.preset} | ${name(x.method)} | ${x.threads ?? 1} | ${x.seconds.toFixed(2)} | ${x.cpuSeconds.toFixed(2)} | ` +
         `${x.triangles} | ${x.vertices} | ${x.closed ? 'yes' : 'no'} | ${x.distances} |`,
     ),
     '',
@@ -103,7 +122,7 @@ export function meshMarkdown(r: MeshBenchResults): string {
 
 function dcVerdict(rows: readonly MeshBenchRow[]): string {
   return rows
-    .filter((x) => x.method === 'dual-contouring')
+    .filter((x) => x.method === 'dual-contouring' && (x.threads ?? 1) === 1)
     .map(
       (x) =>
         `${x.preset} ${x.cpuSeconds < 5 ? 'yes' : 'no'} by CPU time (${x.cpuSeconds.toFixed(1)} s), ` +
