@@ -95,7 +95,6 @@ test('a custom GLSL node: edited code redraws; a bad body shows its line and kee
   await expect(page.getByTestId('glsl-status')).toHaveText('The code is valid GLSL for a node.');
   const sphere = await shapePixels(page);
   expect(sphere).toBeGreaterThan(500);
-  await page.screenshot({ path: test.info().outputPath('sphere.png') });
 
   // A box of half size radius/2 (Quilez's sdBox): a smaller, square silhouette.
   await typeCode(page, [
@@ -109,7 +108,6 @@ test('a custom GLSL node: edited code redraws; a bad body shows its line and kee
   await expect.poll(() => shapePixels(page), { timeout: 30_000 }).toBeLessThan(sphere * 0.8);
   expect(await shapePixels(page)).toBeGreaterThan(100);
   const goodHash = await viewportHash(page);
-  await page.screenshot({ path: test.info().outputPath('box.png') });
 
   // A body that uses a name it never declared: the message at line 3, in the list and on the line.
   await typeCode(page, ['float f(vec3 p) {', 'vec3 d = abs(p) - vec3(radius);', 'return length(q) - 0.1;', '}']);
@@ -120,7 +118,7 @@ test('a custom GLSL node: edited code redraws; a bad body shows its line and kee
   await expect(page.locator('.sg-viewport')).toContainText('Showing the last good image');
   await expect(page.locator('.sg-viewport')).toContainText('line 3: Unknown name "q"');
   expect(await viewportHash(page)).toBe(goodHash);
-  await page.screenshot({ path: test.info().outputPath('bad.png') });
+  await page.screenshot({ path: 'tmp/glsl-shots/bad.png' });
 });
 
 test('New GLSL node adds a definition and a selected instance with valid code', async ({ page }) => {
@@ -131,5 +129,14 @@ test('New GLSL node adds a definition and a selected instance with valid code', 
   expect(doc.definitions?.map((d) => d.id)).toEqual(['glslNode']);
   expect(doc.nodes.map((n) => n.kind)).toContain('def.glslNode');
   await expect(page.getByTestId('glsl-status')).toHaveText('The code is valid GLSL for a node.');
-  await page.screenshot({ path: test.info().outputPath('new-node.png') });
+  // The bounding sphere is off until asked for; on, it is a unit sphere at the origin.
+  await page.getByRole('checkbox', { name: 'bounding sphere' }).check();
+  await expect
+    .poll(
+      async () =>
+        ((await currentDoc(page)) as { definitions: { glsl: { bound?: unknown } }[] }).definitions[0].glsl.bound,
+    )
+    .toEqual({ center: [0, 0, 0], radius: 1 });
+  await page.getByRole('region', { name: 'GLSL bounds' }).scrollIntoViewIfNeeded();
+  await page.screenshot({ path: 'tmp/glsl-shots/new-node.png' });
 });
