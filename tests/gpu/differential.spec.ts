@@ -2,7 +2,7 @@ import { expect, test } from '@playwright/test';
 import { compileGraph, createEvaluator, KINDS, sampleDocument } from '@sdfgraph/compiler';
 import type { SceneDocument, Vec3 } from '@sdfgraph/graph';
 import { PRESETS } from '@sdfgraph/presets';
-import { agrees, evaluateOnGpu, type GpuCase } from '../support/gpuEval';
+import { agrees, evaluateOnGpu, MATERIAL_CHANNELS, type GpuCase, type MaterialChannel } from '../support/gpuEval';
 
 /** Deterministic points: a jittered grid in a cube of half-size `r` around `c`, plus points near the origin. */
 function points(count: number, seed: number, r = 2.5, c: Vec3 = [0, 0, 0]): Vec3[] {
@@ -16,7 +16,9 @@ function caseFor(
   doc: SceneDocument,
   pts: Vec3[],
   time = 0.75,
+  channel: MaterialChannel = 'color',
 ): { gpu: GpuCase; cpu: [number, number, number, number][] } {
+  const fields = MATERIAL_CHANNELS[channel].cpu;
   const r = compileGraph(doc, { target: 'snippet' });
   if (!r.ok) throw new Error(`${name}: ${JSON.stringify(r.diagnostics)}`);
   const packed = r.packUniforms(doc, time);
@@ -24,7 +26,12 @@ function caseFor(
   if (!ev.ok) throw new Error(`${name}: evaluator failed`);
   const cpu = pts.map((p) => {
     const s = ev.value.sample(p);
-    return [s.d, s.material[0], s.material[1], s.material[2]] as [number, number, number, number];
+    return [s.d, s.material[fields[0]], s.material[fields[1]], s.material[fields[2]]] as [
+      number,
+      number,
+      number,
+      number,
+    ];
   });
   return {
     gpu: {
@@ -36,6 +43,7 @@ function caseFor(
       boundVec4Count: r.boundVec4Count,
       time,
       points: pts,
+      channel,
     },
     cpu,
   };
@@ -66,6 +74,18 @@ test.describe('CPU evaluator agrees with real GLSL (Chromium WebGL2, float32)', 
   test('every catalog kind, default and varied params', async ({ page }) => {
     const cases = KINDS.flatMap((k, i) =>
       [0, 1].map((v) => caseFor(`${k.id}#${v}`, sampleDocument(k.id, v as 0 | 1), points(48, 1000 + i * 7 + v))),
+    );
+    const problems = await compare(page, cases);
+    expect(problems.slice(0, 40)).toEqual([]);
+  });
+
+  test('material roughness, metalness, reflectivity and emission, blended by every combine', async ({ page }) => {
+    // sampleDocument puts a matte red and a glossy, metallic, glowing blue material on a combine's inputs.
+    const combines = KINDS.filter((k) => k.role === 'combine');
+    const cases = combines.flatMap((k, i) =>
+      (['surface', 'emission'] as const).map((channel) =>
+        caseFor(`${k.id} ${channel}`, sampleDocument(k.id, 0), points(48, 500 + i, 1.5), 0.75, channel),
+      ),
     );
     const problems = await compare(page, cases);
     expect(problems.slice(0, 40)).toEqual([]);

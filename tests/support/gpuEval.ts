@@ -10,7 +10,20 @@ export interface GpuCase {
   boundVec4Count: number;
   time: number;
   points: [number, number, number][];
+  /**
+   * Which material fields come back after the distance (MATERIAL_CHANNELS): the colour (default), the
+   * surface (roughness, metalness, reflectivity) or the emission.
+   */
+  channel?: MaterialChannel;
 }
+
+/** The material fields a case reads back, as GLSL on `sceneMaterial(p)` and as MaterialValue indices on the CPU. */
+export const MATERIAL_CHANNELS = {
+  color: { glsl: 'm.color', cpu: [0, 1, 2] },
+  surface: { glsl: 'vec3(m.roughness, m.metalness, m.reflectivity)', cpu: [4, 5, 3] },
+  emission: { glsl: 'm.emission', cpu: [6, 7, 8] },
+} as const;
+export type MaterialChannel = keyof typeof MATERIAL_CHANNELS;
 
 /** Per case: a compile error, or for each point [distance, r, g, b] as computed by real GLSL ES 3.00. */
 export type GpuResult = { name: string; error: string } | { name: string; values: [number, number, number, number][] };
@@ -20,6 +33,7 @@ export type GpuResult = { name: string; error: string } | { name: string; values
  * float32), one shader per case. Used by the CPU/GPU differential tests.
  */
 export async function evaluateOnGpu(page: Page, cases: GpuCase[]): Promise<GpuResult[]> {
+  const withGlsl = cases.map((c) => ({ ...c, fields: MATERIAL_CHANNELS[c.channel ?? 'color'].glsl }));
   return page.evaluate((cases) => {
     const canvas = document.createElement('canvas');
     const gl = canvas.getContext('webgl2');
@@ -41,7 +55,7 @@ export async function evaluateOnGpu(page: Page, cases: GpuCase[]): Promise<GpuRe
         const fs =
           `#version 300 es\nprecision highp float;\nprecision highp sampler2D;\nuniform sampler2D sg_points;\nout ` +
           `vec4 sg_out;\n${c.sceneCode}\nvoid main() {\n  vec3 p = texelFetch(sg_points, ` +
-          `ivec2(int(gl_FragCoord.x), 0), 0).xyz;\n  sg_out = vec4(sdScene(p), sceneMaterial(p).color);\n}\n`;
+          `ivec2(int(gl_FragCoord.x), 0), 0).xyz;\n  SgMaterial m = sceneMaterial(p);\n  sg_out = vec4(sdScene(p), ${c.fields});\n}\n`;
         const prog = gl.createProgram()!;
         gl.attachShader(prog, compile(gl.VERTEX_SHADER, vs));
         gl.attachShader(prog, compile(gl.FRAGMENT_SHADER, fs));
@@ -86,7 +100,7 @@ export async function evaluateOnGpu(page: Page, cases: GpuCase[]): Promise<GpuRe
       }
     }
     return out;
-  }, cases);
+  }, withGlsl);
 }
 
 /** True when GPU and CPU agree: 1e-4 relative, or absolute when |value| < 1. */
