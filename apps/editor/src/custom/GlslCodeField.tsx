@@ -6,7 +6,7 @@ import { createCodeEditor, setCodeText, showProblems } from './codeEditor';
 
 /** How long typing may pause before the code goes into the document (one undo step, one recompile). */
 const COMMIT_DELAY_MS = 400;
-/** How long typing may pause before the code is checked: the parser takes about 0.4 ms a character. */
+/** How long typing may pause before the code is checked: the parser takes up to a second or so (syntax.ts). */
 const CHECK_DELAY_MS = 150;
 
 /** The signature the checker needs: colour params are vec3 to the body. */

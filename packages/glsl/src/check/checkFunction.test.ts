@@ -327,9 +327,9 @@ describe('checkCustomFunction refuses, with the message at its line', () => {
   });
 
   it('refuses a body longer than the parser can check quickly, before parsing it', () => {
-    const r = checkCustomFunction(body('return 1.0;') + '\n'.repeat(4000), SIG);
+    const r = checkCustomFunction(body('return 1.0;') + '\n'.repeat(2000), SIG);
     expect(r.ok ? [] : r.errors).toEqual([
-      { line: 1, column: 1, message: 'The code has 4033 characters; a node body may have at most 4000' },
+      { line: 1, column: 1, message: 'The code has 2033 characters; a node body may have at most 2000' },
     ]);
   });
 

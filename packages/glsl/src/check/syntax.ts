@@ -1,10 +1,10 @@
 import type { CustomError } from '../types.js';
 
 /**
- * The most characters a body may have. The format allows 20000, but the parser takes about 0.4 ms a character
- * (measured: 530 ms for 100 short statements), so a body is held to what it can check in about 2 seconds.
+ * The most characters a body may have. The format allows 20000, but the parser's time grows faster than the
+ * length (measured in Node: 1200 characters 0.5 s, 2000 1.7 s, 4000 3.4 s), so a body is held to 2000.
  */
-export const MAX_CODE_LENGTH = 4000;
+export const MAX_CODE_LENGTH = 2000;
 
 /**
  * Problems found before parsing, in the characters themselves: preprocessor lines (GLSL ES 3.00 §3.4; the
