@@ -157,6 +157,21 @@ describe('checkAnimation (through validateGraph)', () => {
     );
   });
 
+  it('checks 20000 keys quickly and lists at most 200 problems for a broken track', () => {
+    const keys = Array.from({ length: 20000 }, (_, i) => ({ t: i / 10000, value: 1 + i / 20000 }));
+    const start = performance.now();
+    expect(problems(doc({ duration: 2, tracks: [track({ node: 's', param: 'radius' }, keys)] }))).toEqual([]);
+    const backwards = keys.map((k, i) => ({ ...k, t: 2 - i / 10000 }));
+    const listed = problems(doc({ duration: 2, tracks: [track({ node: 's', param: 'radius' }, backwards)] }));
+    expect(listed.length).toBe(200);
+    expect(listed[0]).toBe(
+      'animation.tracks[0].keys[1].t: Key 1 of param "radius" of node "s" (Sphere) is at 1.9999 s, not after key 0 at 2 s: ' +
+        'keys must be in increasing time.',
+    );
+    // A bound for an accidental quadratic walk, generous for a loaded machine.
+    expect(performance.now() - start).toBeLessThan(3000);
+  });
+
   it('survives a save and open', () => {
     const anim = {
       duration: 3,

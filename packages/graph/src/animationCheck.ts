@@ -152,6 +152,7 @@ function targetRule(
 function checkKeys(track: AnimationTrack, rule: ValueRule, duration: number, path: string, out: Diagnostic[]): void {
   let previous = -Infinity;
   track.keys.forEach((key, j) => {
+    if (out.length >= LIMITS.diagnostics) return;
     const at = `${path}.keys[${j}]`;
     if (key.t < 0 || key.t > duration)
       out.push(
