@@ -6,7 +6,7 @@ import { problemsIn } from '../store/scope';
 import { useEditor, useSlice } from '../useEditor';
 import { AnimatedParamField } from './AnimatedParamField';
 import { InputsSection } from './InputsSection';
-import { GlslInstanceSection } from '../custom/GlslSection';
+import { GlslInstanceSection } from './GlslSection';
 import { GroupInspector } from './GroupInspector';
 import { useProblems } from '../shared/useProblems';
 import { useTextGesture } from '../shared/fields/useGesture';

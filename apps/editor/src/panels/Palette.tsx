@@ -4,7 +4,7 @@ import { useEditor, useSlice } from '../useEditor';
 import { addNodeAtCenter } from '../actions';
 import { KIND_DRAG_TYPE } from '../shared/dragTypes';
 import { CustomSection } from './CustomSection';
-import { NewGlslNodeButton } from '../custom/NewGlslNodeButton';
+import { NewGlslNodeButton } from './NewGlslNodeButton';
 import { CATEGORY_COLORS } from '../shared/portStyle';
 
 const CATEGORY_TITLES: Record<string, string> = {

@@ -5,10 +5,10 @@ import { lintGutter, setDiagnostics, type Diagnostic } from '@codemirror/lint';
 import { EditorState } from '@codemirror/state';
 import { EditorView, highlightActiveLine, keymap, lineNumbers } from '@codemirror/view';
 import type { CustomError } from '@sdfgraph/glsl';
-import { highlight, theme } from '../panels/glslView';
+import { highlight, theme } from '../shared/glslTheme';
 
 /**
- * The custom GLSL node's code editor: CodeMirror 6 with the export panel's theme and colours (panels/glslView.ts),
+ * The custom GLSL node's code editor: CodeMirror 6 with the export panel's theme and colours (shared/glslTheme.ts),
  * editable, with the checker's problems as lint markers at their lines. CodeMirror keeps its own undo for
  * typing; the document's undo sees one step per committed change.
  */

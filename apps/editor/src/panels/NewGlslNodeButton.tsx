@@ -2,7 +2,7 @@ import { definitionKind } from '@sdfgraph/graph';
 import { useEditor } from '../useEditor';
 import { addNodeAtCenter } from '../actions';
 import type { Editor } from '../editor';
-import { addGlslDefinition } from './glslEdits';
+import { addGlslDefinition } from '../store/glslEdits';
 
 /** Adds a new GLSL definition to the scene and an instance of it where the user can see it, selected. */
 export function addGlslNode(e: Editor): void {

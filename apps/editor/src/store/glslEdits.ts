@@ -7,7 +7,7 @@ import {
   type OpResult,
   type SceneDocument,
 } from '@sdfgraph/graph';
-import { freshDefinitionId } from '../store/definitionFiles';
+import { freshDefinitionId } from './definitionFiles';
 
 /**
  * Pure edits of a custom GLSL definition's body (code, Lipschitz bound, bounding sphere), on top of the graph

@@ -10,10 +10,10 @@ import { useEditor, useSlice } from '../useEditor';
 import { findDefinition } from '../store/scope';
 import { NumberField } from '../shared/fields/NumberField';
 import { Vec3Field } from '../shared/fields/Vec3Field';
-import { NameField, ParamDeclaration } from '../inspector/DefinitionInspector';
+import { NameField, ParamDeclaration } from './DefinitionInspector';
 import { freshParamName, setDefinitionParams, setDefinitionShapes } from '../store/definitionEdits';
 import { GlslCodeField } from './GlslCodeField';
-import { setGlslBound, setGlslCode, setGlslLipschitz } from './glslEdits';
+import { setGlslBound, setGlslCode, setGlslLipschitz } from '../store/glslEdits';
 
 /** Applies a pure document edit through the store; the refusal, if any, becomes a toast. */
 function useApply() {
