@@ -1,5 +1,6 @@
 import { useEditor, useSlice } from '../useEditor';
 import { useProblems } from '../shared/useProblems';
+import { selectProblemNode } from '../store/scope';
 
 /** Every compile and shader problem; clicking one selects its node. */
 export function ProblemsPanel() {
@@ -22,7 +23,7 @@ export function ProblemsPanel() {
             <button
               type="button"
               className="sg-link sg-problem-where"
-              onClick={() => docs.getState().select([p.nodeId!])}
+              onClick={() => selectProblemNode(docs, p.path, p.nodeId!)}
               title="Select this node"
             >
               {p.nodeId}

@@ -4,7 +4,7 @@ import type { GraphDefinition } from '@sdfgraph/graph';
 import { createDocumentStore } from './documentStore';
 import { emptyScene } from '../defaultScene';
 import { blobScene } from './testScenes';
-import { problemsIn, prunePath, scopeTitles, viewOf, writeBack } from './scope';
+import { problemsIn, prunePath, scopeTitles, selectProblemNode, viewOf, writeBack } from './scope';
 
 describe('scope', () => {
   it('shows a definition graph as a document and writes an edited one back', () => {
@@ -57,6 +57,16 @@ describe('scope', () => {
     expect(s.getState().graph.nodes.map((n) => n.id)).toEqual(['size', 'sphere1', 'defOut']);
     s.getState().closeDefinition(0);
     expect(s.getState().graph).toBe(s.getState().doc);
+  });
+
+  it('opens the definition a problem is inside to select its node, and goes back for a scene problem', () => {
+    const s = createDocumentStore(blobScene(), CATALOG);
+    selectProblemNode(s, 'definitions[0].graph.nodes[1].params.radius', 'sphere1');
+    expect(s.getState().path).toEqual(['blob']);
+    expect(s.getState().selection).toEqual(['sphere1']);
+    selectProblemNode(s, 'nodes[1].params.size', 'blob1');
+    expect(s.getState().path).toEqual([]);
+    expect(s.getState().selection).toEqual(['blob1']);
   });
 
   it('closes a definition that undo takes away', () => {

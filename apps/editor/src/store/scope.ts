@@ -7,6 +7,7 @@ import {
   type GraphDefinition,
   type SceneDocument,
 } from '@sdfgraph/graph';
+import type { DocumentState } from './documentStore';
 
 /**
  * The canvas edits one graph at a time: the scene's own, or the graph inside an open definition. A
@@ -99,4 +100,24 @@ export function problemsIn<T extends { path: string; nodeId?: string }>(
   const index = def ? (doc.definitions ?? []).indexOf(def) : -1;
   const prefix = `definitions[${index}].graph.`;
   return problems.filter((p) => !p.nodeId || (def ? p.path.startsWith(prefix) : !p.path.startsWith('definitions[')));
+}
+
+/**
+ * Selects the node a problem names, first opening the definition its path is inside
+ * (`definitions[2].graph.nodes[0]...`), or going back to the scene for a problem of the scene's graph.
+ */
+export function selectProblemNode(
+  docs: { getState(): Pick<DocumentState, 'doc' | 'path' | 'openDefinition' | 'closeDefinition' | 'select'> },
+  problemPath: string,
+  nodeId: string,
+): void {
+  const m = /^definitions\[(\d+)\]\.graph\./.exec(problemPath);
+  const def = m ? docs.getState().doc.definitions?.[Number(m[1])] : undefined;
+  const target = def ? [def.id] : [];
+  const { path } = docs.getState();
+  if (path.join('/') !== target.join('/')) {
+    docs.getState().closeDefinition(0);
+    if (def) docs.getState().openDefinition(def.id);
+  }
+  docs.getState().select([nodeId]);
 }
