@@ -2,7 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { CATALOG } from '@sdfgraph/compiler';
 import { defaultScene } from '../defaultScene';
 import { createDocumentStore } from './documentStore';
-import { createLibrary, exposableParams, makeGroup } from './library';
+import { createLibrary, DEFINITIONS_KEY, exposableParams, makeGroup } from './library';
+import { blobScene } from './testScenes';
+import { bundleOf } from './definitionFiles';
 
 describe('group library', () => {
   it('saves a group, reloads it and inserts real nodes with exposed params mapped', async () => {
@@ -61,5 +63,36 @@ describe('group library', () => {
     const reloaded = createLibrary(storage);
     await reloaded.load();
     expect(reloaded.state.getState().groups.map((g) => g.name)).toEqual(['From B']);
+  });
+
+  it('keeps definitions beside the groups: saved from one tab, kept across a reload, unreadable entries untouched', async () => {
+    const data = new Map<string, unknown>([[DEFINITIONS_KEY, [{ key: 'future', kind: 'from a newer version' }]]]);
+    const storage = {
+      get: async (k: string) => structuredClone(data.get(k)),
+      set: async (k: string, v: unknown) => void data.set(k, structuredClone(v)),
+    };
+    const scene = blobScene();
+    const tabA = createLibrary(storage);
+    const tabB = createLibrary(storage);
+    await Promise.all([tabA.load(), tabB.load()]);
+    await tabA.addDefinition(bundleOf(scene, 'blob')!);
+    await tabB.addDefinition({
+      ...bundleOf(scene, 'blob')!,
+      definitions: [{ ...scene.definitions![0], name: 'Other' }],
+    });
+    const reloaded = createLibrary(storage);
+    await reloaded.load();
+    expect(reloaded.state.getState().definitions.map((d) => [d.name, d.main])).toEqual([
+      ['Blob', 'blob'],
+      ['Other', 'blob'],
+    ]);
+    expect(reloaded.state.getState().definitions[0].definitions).toEqual(scene.definitions);
+    await reloaded.removeDefinition(reloaded.state.getState().definitions[0].key);
+    expect((data.get(DEFINITIONS_KEY) as { key: string; name?: string }[]).map((d) => d.name ?? d.key)).toEqual([
+      'future',
+      'Other',
+    ]);
+    // The group list is untouched by definitions.
+    expect(data.has('sdfgraph:library')).toBe(false);
   });
 });

@@ -180,7 +180,7 @@ export function createLibrary(storage: AsyncStorage, key = LIBRARY_KEY): Library
       const name = main?.name ?? bundle.main;
       const entry: SavedDefinition = {
         ...structuredClone(bundle),
-        key: `${bundle.main}-${Date.now().toString(36)}`,
+        key: `${bundle.main}-${Date.now().toString(36)}-${Math.random().toString(36).slice(2, 8)}`,
         name,
         savedAt: Date.now(),
       };
