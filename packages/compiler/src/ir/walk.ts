@@ -1,4 +1,4 @@
-import type { IrDefinition, IrShape, IrValue } from './types.js';
+import type { IrDefinition, IrShape, IrValue, IrValueNode } from './types.js';
 
 /**
  * Rebuilds a shape DAG bottom-up with `fn`, visiting each distinct node once (sharing is preserved).
@@ -86,9 +86,19 @@ export function definitionsOf(root: IrShape): IrDefinition[] {
   return [...found];
 }
 
-/** Whether a value depends on the instance it is evaluated for (a definition's param). */
-function openValue(v: IrValue): boolean {
-  return v.t === 'param' || (v.t === 'value' && Object.values(v.node.args).some(openValue));
+/**
+ * Whether a value depends on the instance it is evaluated for (a definition's param). Remembered per value
+ * node: a value used twice per level of a chain would otherwise be visited 2^n times.
+ */
+function openValue(v: IrValue, memo: Map<IrValueNode, boolean>): boolean {
+  if (v.t === 'param') return true;
+  if (v.t !== 'value') return false;
+  let open = memo.get(v.node);
+  if (open === undefined) {
+    open = Object.values(v.node.args).some((a) => openValue(a, memo));
+    memo.set(v.node, open);
+  }
+  return open;
 }
 
 /**
@@ -98,12 +108,13 @@ function openValue(v: IrValue): boolean {
 export function openShapes(root: IrShape): Set<IrShape> {
   const open = new Set<IrShape>();
   const known = new Map<IrShape, boolean>();
+  const values = new Map<IrValueNode, boolean>();
   const visit = (s: IrShape): boolean => {
     const hit = known.get(s);
     if (hit !== undefined) return hit;
     known.set(s, false);
     let result = s.op === 'input';
-    if ('args' in s && Object.values(s.args).some(openValue)) result = true;
+    if ('args' in s && Object.values(s.args).some((v) => openValue(v, values))) result = true;
     for (const c of childrenOf(s)) if (visit(c)) result = true;
     if (s.op === 'call' && s.def.body.kind === 'graph') visit(s.def.body.root);
     known.set(s, result);
