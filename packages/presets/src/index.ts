@@ -57,7 +57,7 @@ export const PRESETS: readonly Preset[] = [
   preset(
     'hanging-chain',
     'Hanging chain',
-    'Thirteen instances of one "Chain link" definition hanging between two posts: edit the link once, every link follows.',
+    'Eleven instances of one "Chain link" definition hanging between two posts: edit the link once, every link follows.',
     false,
     hangingChain(),
   ),

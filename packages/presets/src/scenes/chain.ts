@@ -12,7 +12,7 @@ import { ground, SceneBuilder } from '../builder.js';
 const LINK = { halfLength: 0.14, majorRadius: 0.17, minorRadius: 0.045 };
 /** Distance between the centres of neighbouring links: the inside length less one wire's thickness. */
 const PITCH = 2 * (LINK.halfLength + LINK.majorRadius - LINK.minorRadius) - 2 * LINK.minorRadius;
-const LINKS = 13;
+const LINKS = 11;
 
 /**
  * The "link" definition: one chain link lying along x, turned by `twist` degrees about its own axis (0 or
@@ -36,13 +36,15 @@ function linkDefinition(): GraphDefinition {
   const b = new SceneBuilder('link', definitionCatalog(CATALOG, { definitions: [head] }, head));
   const param = (name: string) => b.node('def.param', { name }, name);
   const link = b.node('sdf.link', LINK);
-  // sdLink is long along y; a quarter turn about z lays it along x, twist turns it about that axis.
+  // sdLink is long along y; twist turns it about that axis, then a quarter turn about z more than the tilt
+  // lays it along the chain (one rotation for both).
   const twisted = b.wrap('domain.rotate', { axis: [0, 1, 0] }, link);
   b.connect(param('twist'), twisted, 'angle');
-  const alongX = b.wrap('domain.rotate', { axis: [0, 0, 1], angle: 90 }, twisted);
-  const tilted = b.wrap('domain.rotate', { axis: [0, 0, 1] }, alongX);
-  b.connect(param('tilt'), tilted, 'angle');
-  const coloured = b.wrap('mat.material', { reflectivity: 0.35, roughness: 0.3, metalness: 0.8 }, tilted);
+  const turn = b.node('value.add', { b: 90 });
+  b.connect(param('tilt'), turn, 'a');
+  const tilted = b.wrap('domain.rotate', { axis: [0, 0, 1] }, twisted);
+  b.connect(turn, tilted, 'angle');
+  const coloured = b.wrap('mat.material', { reflectivity: 0.2, roughness: 0.3, metalness: 0.8 }, tilted);
   b.connect(param('tint'), coloured, 'color');
   const placed = b.wrap('domain.translate', {}, coloured);
   b.connect(param('at'), placed, 'offset');
@@ -69,7 +71,7 @@ function chainPoints(): { at: Vec3; tilt: number }[] {
   });
 }
 
-/** A chain of link instances hanging between two posts: one definition, thirteen instances. */
+/** A chain of link instances hanging between two posts: one definition, eleven instances. */
 export function hangingChain(): SceneDocument {
   const def = linkDefinition();
   const b = new SceneBuilder('Hanging chain', documentCatalog(CATALOG, { definitions: [def] }));
@@ -93,6 +95,6 @@ export function hangingChain(): SceneDocument {
       ),
     );
   const root = b.union(ground(b), post(-span), post(span), ...links);
-  const doc = b.build(root, { eye: [0, 1.6, 4.6], target: [0, 0.9, 0], fov: 45 });
+  const doc = b.build(root, { eye: [0, 1.7, 5.1], target: [0, 0.9, 0], fov: 45 });
   return { ...doc, version: 2, definitions: [def] };
 }
