@@ -217,7 +217,7 @@ describe('checkCustomFunction refuses, with the message at its line', () => {
       ),
       2,
       3,
-      'f can run 2,002,002 statements per point (loops multiply); at most 100,000 are allowed, since it runs for every pixel at every march step',
+      'f can run 2,002,002 statements per point (loops multiply); at most 10,000 are allowed, since it runs for every pixel at every march step',
     ],
     [
       body('return 2 * length(p);'),

@@ -8,8 +8,11 @@ import { checkBlock, type StmtContext } from './checkStmt.js';
 import { positionOf, Scope } from './scope.js';
 import { syntaxErrors, withoutComments } from './syntax.js';
 
-/** The most statements one call of f may execute; the CPU interpreter stops there too. */
-export const MAX_STEPS = 100_000;
+/**
+ * The most statements one call of f may execute; the CPU interpreter stops there too. Enough for a 1000-step loop
+ * of 9 statements; the GPU runs it for every pixel at every march step, so more would stall the view.
+ */
+export const MAX_STEPS = 10_000;
 
 const WRITE_F = 'Write the function float f(vec3 p) { ... return distance; }';
 

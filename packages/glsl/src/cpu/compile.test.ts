@@ -85,7 +85,7 @@ describe('the step budget', () => {
       'float f(vec3 p) {',
       '  float d = 0.0;',
       '  for (int i = 0; i < 1000; i++) {',
-      ...Array(40).fill('    d += 0.001;'),
+      ...Array(8).fill('    d += 0.001;'),
       '  }',
       '  return d;',
       '}',
@@ -93,8 +93,8 @@ describe('the step budget', () => {
   );
 
   it('the checker counts the worst case, the interpreter runs exactly that many statements', () => {
-    expect(heavy.maxSteps).toBe(1 + 1 + 1000 * 41 + 1);
-    expect(compileCustomCpu(heavy, { budget: heavy.maxSteps })([0, 0, 0], params, [])).toBeCloseTo(40, 9);
+    expect(heavy.maxSteps).toBe(1 + 1 + 1000 * 9 + 1);
+    expect(compileCustomCpu(heavy, { budget: heavy.maxSteps })([0, 0, 0], params, [])).toBeCloseTo(8, 9);
     expect(compileCustomCpu(heavy, { budget: heavy.maxSteps - 1 })([0, 0, 0], params, [])).toBeNaN();
   });
 
