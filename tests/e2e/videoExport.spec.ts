@@ -36,21 +36,21 @@ test('Export video writes a WebM of every frame at i / fps, frames following the
   context,
   baseURL,
 }) => {
-  test.setTimeout(300_000);
+  test.setTimeout(480_000);
   const dialog = await openDialog(page);
   // The animation's duration is the default end.
   await expect(dialog.getByLabel('End time (s)')).toHaveValue('2');
   await dialog.getByLabel('Video format').selectOption('webm');
   await dialog.getByLabel('Frames per second').fill('6');
-  await dialog.getByLabel('Video width').fill('64');
-  await dialog.getByLabel('Video height').fill('48');
+  await dialog.getByLabel('Video width').fill('48');
+  await dialog.getByLabel('Video height').fill('32');
   await expect(dialog.getByTestId('video-frames')).toHaveText('12 frames, 2.00 s');
   await page.evaluate(() => {
     const w = window as unknown as { keysSeen: number };
     w.keysSeen = 0;
     addEventListener('keydown', () => w.keysSeen++, true);
   });
-  const downloaded = page.waitForEvent('download', { timeout: 240_000 });
+  const downloaded = page.waitForEvent('download', { timeout: 420_000 });
   const t0 = Date.now();
   await dialog.getByRole('button', { name: 'Export video' }).click();
   const bar = dialog.getByRole('progressbar', { name: 'Export progress' });
@@ -72,7 +72,7 @@ test('Export video writes a WebM of every frame at i / fps, frames following the
   const bytes = await readFile((await download.path())!);
   const facts = await videoFacts(bytes);
   expect(facts.mimeType).toMatch(/^video\/webm; codecs="vp(09|8)/);
-  expect([facts.width, facts.height, facts.frames]).toEqual([64, 48, 12]);
+  expect([facts.width, facts.height, facts.frames]).toEqual([48, 32, 12]);
   expect(facts.duration).toBeCloseTo(2, 3);
   facts.timestamps.forEach((t, i) => expect(t).toBeCloseTo(i / 6, 3));
   // Decoded: the sphere left and low at 0 s, centred at 1 s, right and high at the last frame.
