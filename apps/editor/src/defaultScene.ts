@@ -1,6 +1,7 @@
 import {
   addNode,
   connect,
+  CURRENT_VERSION,
   OUTPUT_KIND,
   setParam,
   type Catalog,
@@ -54,7 +55,7 @@ export const NEW_SCENE_RENDER: RenderSettings = {
 export function emptyScene(): SceneDocument {
   return {
     format: 'sdfgraph',
-    version: 1,
+    version: CURRENT_VERSION,
     name: 'Untitled',
     nodes: [{ id: 'output', kind: OUTPUT_KIND, params: {}, position: { x: 400, y: 100 } }],
     edges: [],
@@ -70,7 +71,7 @@ export function emptyScene(): SceneDocument {
 export function defaultScene(catalog: Catalog): SceneDocument {
   let doc: SceneDocument = {
     format: 'sdfgraph',
-    version: 1,
+    version: CURRENT_VERSION,
     name: 'Sphere and box',
     nodes: [],
     edges: [],
