@@ -1,6 +1,6 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
-import { currentDoc, expect, openEditor, test, viewportHash } from '../fixtures';
+import { compileCount, currentDoc, expect, openEditor, test, viewportHash } from '../fixtures';
 
 type Node = { id: string; kind: string; params: Record<string, unknown>; position: { x: number; y: number } };
 type Doc = {
@@ -133,19 +133,14 @@ test('a selection becomes a definition with one instance; its exposed param is a
   await expect(page.getByRole('button', { name: /^Lifted ball/ })).toBeVisible();
 
   // The instance is selected; its exposed param is edited like a built-in one, without a recompile.
-  const compiles = await page.evaluate(() =>
-    (window as never as { __sdfgraph: { compileCount(): number } }).__sdfgraph.compileCount(),
-  );
+  const compiles = await compileCount(page);
   await page.getByRole('textbox', { name: 'radius value' }).fill('0.4');
   await page.getByRole('textbox', { name: 'radius value' }).press('Enter');
   const after = (await currentDoc(page)) as Doc;
   expect(after.nodes.find((n) => n.id === instance.id)!.params.radius).toBe(0.4);
+  // Longer than the live view's compile debounce (150 ms): a structure change would have compiled by now.
   await page.waitForTimeout(400);
-  expect(
-    await page.evaluate(() =>
-      (window as never as { __sdfgraph: { compileCount(): number } }).__sdfgraph.compileCount(),
-    ),
-  ).toBe(compiles);
+  expect(await compileCount(page)).toBe(compiles);
   await viewportHash(page);
   await page.screenshot({ path: test.info().outputPath('made.png') });
 });
