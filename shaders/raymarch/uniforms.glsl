@@ -30,7 +30,7 @@ uniform float sg_specular; // 0.4 | option specular
 uniform float sg_shininess; // 32 | option shininess
 // The lights (packages/renderer/src/lights.ts), two vec4 each: xyz the direction towards the light or its
 // position, w 0 directional, 1 point; rgb colour times intensity, w shadow softness k (0: no shadow).
-uniform vec4 sg_lights[8]; // 0.5,0.8,0.33,0, 1,1,1,16, 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0 | lightUniforms
+uniform vec4 sg_lights[8]; // 0.5,0.8,0.33,0, 1,1,1,16, 0,1,0,0, 0,0,0,0, 0,1,0,0, 0,0,0,0, 0,1,0,0, 0,0,0,0 | lightUniforms
 uniform vec3 sg_background; // 0.1, 0.12, 0.15 | option background
 uniform vec3 sg_skyHorizon; // 0.5, 0.6, 0.75 | option skyHorizon
 uniform vec3 sg_skyZenith; // 0.12, 0.28, 0.62 | option skyZenith

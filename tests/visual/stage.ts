@@ -30,6 +30,9 @@ const edge = (from: string, to: string, port: string): GraphEdge => ({
   to: { node: to, port },
 });
 
+/** The Material params beyond colour and reflectivity (format version 2), at the values that change nothing. */
+const MATTE = { roughness: 0.5, metalness: 0, emission: [0, 0, 0] as Vec3, emissionStrength: 0 };
+
 /** The stage as a document; `ground: false` leaves the plane out, which makes the scene bounded. */
 export function stageDoc(opts: { ground?: boolean; sphereReflectivity?: number } = {}): SceneDocument {
   const ground = opts.ground ?? true;
@@ -37,13 +40,13 @@ export function stageDoc(opts: { ground?: boolean; sphereReflectivity?: number }
   const nodes: GraphNode[] = [
     node('box', 'sdf.box', { size: s.box.half }, 0, 0),
     node('boxMove', 'domain.translate', { offset: s.box.center }, 1, 0),
-    node('boxMat', 'mat.material', { color: s.box.color, reflectivity: 0 }, 2, 0),
+    node('boxMat', 'mat.material', { color: s.box.color, reflectivity: 0, ...MATTE }, 2, 0),
     node('sphere', 'sdf.sphere', { radius: s.sphere.radius }, 0, 1),
     node('sphereMove', 'domain.translate', { offset: s.sphere.center }, 1, 1),
     node(
       'sphereMat',
       'mat.material',
-      { color: s.sphere.color, reflectivity: opts.sphereReflectivity ?? s.sphere.reflectivity },
+      { color: s.sphere.color, reflectivity: opts.sphereReflectivity ?? s.sphere.reflectivity, ...MATTE },
       2,
       1,
     ),
@@ -62,7 +65,7 @@ export function stageDoc(opts: { ground?: boolean; sphereReflectivity?: number }
   if (ground) {
     nodes.push(
       node('ground', 'sdf.plane', { normal: [0, 1, 0], offset: 0 }, 0, 2),
-      node('groundMat', 'mat.material', { color: s.groundColor, reflectivity: 0 }, 2, 2),
+      node('groundMat', 'mat.material', { color: s.groundColor, reflectivity: 0, ...MATTE }, 2, 2),
     );
     edges.push(edge('ground', 'groundMat', 'shape'), edge('groundMat', 'all', 'shapes'));
   }

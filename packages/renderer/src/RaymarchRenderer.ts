@@ -303,7 +303,7 @@ export class RaymarchRenderer {
     if (next.controls !== prev.controls) this.view.setControls(next.controls);
     if (next.pixelRatio !== prev.pixelRatio) this.applySize();
     const scene = this.incoming ?? (this.result ? { result: this.result, doc: this.doc as SceneDocument } : null);
-    if (!scene || !featuresDiffer(prev, next, scene.doc?.lights)) return false;
+    if (!scene || !featuresDiffer(prev, next, scene.doc?.lights, scene.doc?.lights)) return false;
     const shader = scene.result.assemble(this.backend.target, featuresOf(next, scene.doc?.lights));
     if (this.lost || this.backend.isContextLost()) {
       // Compiled by restore(), like a scene set while the context is lost.

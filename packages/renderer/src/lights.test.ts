@@ -27,7 +27,8 @@ describe('scene lights as uniforms and variants', () => {
     expect(Array.from(u.subarray(0, 8))).toEqual(
       [...o.lightDirection, 0, ...o.lightColor, o.shadowSoftness].map((x) => Math.fround(x)),
     );
-    expect(Array.from(u.subarray(8)).every((x) => x === 0)).toBe(true);
+    // Unused lights: pointing up (no NaN from a zero direction), no colour, no shadow.
+    expect(Array.from(u.subarray(8, 16))).toEqual([0, 1, 0, 0, 0, 0, 0, 0]);
     expect(lightFeatures(o, undefined)).toEqual({ lights: 1, shadows: true });
     expect(lightFeatures(normalizeOptions({ shadows: false }), undefined)).toEqual({ lights: 1, shadows: false });
   });
@@ -52,8 +53,9 @@ describe('scene lights as uniforms and variants', () => {
     // A light more, or no light casting a shadow, is other code.
     expect(featuresDiffer(o, o, [sun, lamp], [sun, lamp, sun])).toBe(true);
     expect(featuresOf(o, [{ ...sun, shadows: false }, lamp]).shadows).toBe(false);
-    // Removing every light goes back to the options' light.
+    // Removing every light goes back to the options' light, which is other code than two lights.
     expect(featuresOf(o, []).lights).toBe(1);
+    expect(featuresDiffer(o, o, [sun, lamp], undefined)).toBe(true);
   });
 
   it('make the lighting model and the sky variant constants, the sky colours uniforms', () => {

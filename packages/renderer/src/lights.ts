@@ -38,6 +38,9 @@ export function lightFeatures(
 /** `sg_lights`: per light (direction or position, 0 or 1) and (colour times intensity, softness or 0). */
 export function lightUniforms(o: RenderOptions, lights: readonly Light[] | undefined): Float32Array {
   const out = new Float32Array(8 * MAX_LIGHTS);
+  // Unused slots point up with no colour: a shader still looping over more lights than the scene now
+  // has (its recompile under way) adds nothing there, where a zero direction would normalize to NaN.
+  for (let i = 0; i < MAX_LIGHTS; i++) out[8 * i + 1] = 1;
   sceneLights(o, lights).forEach((l, i) => {
     const at = l.type === 'point' ? l.position : l.direction;
     out.set([at[0], at[1], at[2], l.type === 'point' ? 1 : 0], 8 * i);

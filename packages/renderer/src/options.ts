@@ -692,12 +692,15 @@ export function featuresOf(o: RenderOptions, lights?: readonly Light[]): ShaderF
   });
 }
 
-/** True when two option sets (with their scenes' lights) need different shader code (different variants). */
+/**
+ * True when two option sets, each with its scene's lights (undefined: the options' single light), need
+ * different shader code (different variants).
+ */
 export function featuresDiffer(
   a: RenderOptions,
   b: RenderOptions,
   lightsA?: readonly Light[],
-  lightsB: readonly Light[] | undefined = lightsA,
+  lightsB?: readonly Light[],
 ): boolean {
   const fa = featuresOf(a, lightsA);
   const fb = featuresOf(b, lightsB);

@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { CATALOG } from '@sdfgraph/compiler';
 import { createDocumentStore } from './documentStore';
-import { emptyScene } from '../defaultScene';
+import { emptyScene, NEW_SCENE_RENDER } from '../defaultScene';
 import { extractFragment } from './fragment';
 import { LIMITS, parseDocument, serializeDocument } from '@sdfgraph/graph';
 import { largeScene } from './testScenes';
@@ -149,7 +149,7 @@ describe('document store', () => {
     s.getState().setCamera({ eye: [1, 2, 3], target: [0, 0, 0] });
     expect(s.getState().doc.camera?.eye).toEqual([1, 2, 3]);
     s.getState().setRenderOption('maxSteps', 64);
-    expect(s.getState().doc.render).toEqual({ maxSteps: 64 });
+    expect(s.getState().doc.render).toEqual({ ...NEW_SCENE_RENDER, maxSteps: 64 });
     s.getState().clearRenderOptions();
     expect('render' in s.getState().doc).toBe(false);
     s.getState().setName('');
@@ -186,7 +186,7 @@ describe('document store', () => {
       const before = s.getState().doc;
       expect(s.getState().setRenderOption('maxDistance', 5_000_000)).toMatch(/^render\.maxDistance must be /);
       expect(s.getState().doc).toBe(before);
-      expect(s.getState().doc.render).toEqual({ maxDistance: 100 });
+      expect(s.getState().doc.render).toEqual({ ...NEW_SCENE_RENDER, maxDistance: 100 });
       expect(opensAsFile(s)).toBe(true);
     });
 

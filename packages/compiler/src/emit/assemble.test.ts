@@ -183,7 +183,7 @@ describe('assembleShader', () => {
     expect(code.code).toContain('const float sg_shadowMaxDist = 8.0;');
     // The lights, an array: light 0 is the renderer's default light, the others are unused.
     expect(code.code).toContain(
-      'const vec4 sg_lights[8] = vec4[8](vec4(0.5, 0.8, 0.33, 0.0), vec4(1.0, 1.0, 1.0, 16.0), vec4(0.0',
+      'const vec4 sg_lights[8] = vec4[8](vec4(0.5, 0.8, 0.33, 0.0), vec4(1.0, 1.0, 1.0, 16.0), vec4(0.0, 1.0, 0.0, 0.0)',
     );
     expect(code.code).toContain('#define sg_time iTime');
     expect(code.code).toContain('#define sg_resolution iResolution.xy');
