@@ -1,5 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { FIRST_TILE_PIXELS, FrameCost, GUARD_SCALE, STILL_PASS_MS, TILE_MS } from './adaptive.js';
+import {
+  FIRST_TILE_PIXELS,
+  FrameCost,
+  GUARD_SCALE,
+  MIN_TILE_PIXELS,
+  STILL_PASS_MS,
+  TILE_LIMIT_MS,
+  TILE_MS,
+} from './adaptive.js';
 
 /** A cost model that has timed one tile at `msPerPixel` (after the untimed first tile). */
 function learnt(msPerPixel: number, pixels = 20_000): FrameCost {
@@ -23,8 +31,50 @@ describe('FrameCost', () => {
     c.observe(64, 1, false);
     // 1 ms for 64 pixels would allow 1536 pixels; growth caps it at 8 x 64.
     expect(c.tilePixels()).toBe(512);
+    // The quickest tile (1 ms) is the wait: 3 ms of drawing for 512 pixels allows 4096.
     c.observe(512, 4, false);
-    expect(c.tilePixels()).toBe(Math.round(TILE_MS / (4 / 512)));
+    expect(c.tilePixels()).toBe(Math.round(TILE_MS / (3 / 512)));
+  });
+  /**
+   * A fake clock: each tile takes `waitMs` (fence polled from later tasks, queued behind other
+   * contexts) plus `msPerPixel` a pixel of drawing. Returns each tile's size and drawing time.
+   */
+  function drawTiles(waitMs: number, msPerPixel: number, tiles: number) {
+    const c = new FrameCost();
+    const drawn: { pixels: number; drawMs: number }[] = [];
+    for (let i = 0; i < tiles; i++) {
+      const pixels = c.tilePixels();
+      drawn.push({ pixels, drawMs: pixels * msPerPixel });
+      c.observe(pixels, waitMs + pixels * msPerPixel, false);
+    }
+    return drawn;
+  }
+  it('does not count a wait that does not grow with the tile as drawing: tiles grow to TILE_MS of drawing', () => {
+    // SwiftShader in the editor while the live view draws: 30 ms of wait a tile, 1e-4 ms a pixel.
+    // Counting the wait as drawing kept every tile at MIN_TILE_PIXELS (a 64 x 48 frame: 192 tiles).
+    const drawn = drawTiles(30, 1e-4, 12);
+    expect(drawn[1]!.pixels).toBe(FIRST_TILE_PIXELS);
+    expect(drawn.slice(2, 6).map((d) => d.pixels)).toEqual([128, 256, 512, 1024]);
+    expect(drawn.at(-1)!.pixels).toBeGreaterThan(50 * MIN_TILE_PIXELS);
+    expect(drawn.every((d) => d.drawMs <= TILE_MS)).toBe(true);
+    // Without a wait: 8x a tile while a tile is cheap, then TILE_MS of drawing (24 / 1e-4 pixels).
+    const quick = drawTiles(0.5, 1e-4, 8).map((d) => d.pixels);
+    expect(quick.at(-1)).toBeGreaterThan(0.9 * (TILE_MS / 1e-4));
+    expect(quick.at(-1)).toBeLessThan(1.1 * (TILE_MS / 1e-4));
+  });
+  it("keeps a costly shader's draws near TILE_MS, and none past twice TILE_LIMIT_MS", () => {
+    // 2e-3 ms a pixel, no wait: 12 000 pixels make TILE_MS.
+    const drawn = drawTiles(0, 2e-3, 10);
+    expect(drawn.at(-1)!.pixels).toBeGreaterThan(0.9 * (TILE_MS / 2e-3));
+    expect(drawn.at(-1)!.drawMs).toBeLessThan(1.1 * TILE_MS);
+    expect(Math.max(...drawn.map((d) => d.drawMs))).toBeLessThanOrEqual(TILE_LIMIT_MS);
+    // A millisecond a pixel (worst-case settings): the first tile is already long, one probe doubles
+    // it, then no draw is past TILE_LIMIT_MS.
+    const slow = drawTiles(0, 1, 20).map((d) => d.drawMs);
+    expect(Math.max(...slow)).toBe(2 * FIRST_TILE_PIXELS);
+    expect(Math.max(...slow.slice(4))).toBeLessThanOrEqual(TILE_LIMIT_MS);
+    // A wait past TILE_LIMIT_MS (a loaded machine) still lets tiles grow.
+    expect(drawTiles(120, 1e-4, 12).at(-1)!.pixels).toBeGreaterThan(50 * MIN_TILE_PIXELS);
   });
   it('trusts an estimate only from two tiles worth of timed work, or a whole pass', () => {
     const c = new FrameCost();

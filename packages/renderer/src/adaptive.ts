@@ -15,9 +15,16 @@ export const GUARD_SCALE = 1 / 64;
  */
 export const TILE_MS = 24;
 
+/**
+ * What a grown tile may take even if all of the last one's time turns out to be drawing, so that a
+ * wrong split of a tile's time into wait and drawing (see FrameCost.observe) does not make a draw
+ * that holds the GPU past a long task's 50 ms.
+ */
+export const TILE_LIMIT_MS = 48;
+
 /** The first tiles after a cost change: this many pixels, then at most TILE_GROWTH times the last. */
 export const FIRST_TILE_PIXELS = 64;
-const MIN_TILE_PIXELS = 16;
+export const MIN_TILE_PIXELS = 16;
 const TILE_GROWTH = 8;
 
 /**
@@ -51,7 +58,8 @@ const WINDOW_MS = 2000;
  * What drawing costs, learnt from timed tiles (each one fenced: the time from its draw until the
  * GPU finished it, an upper bound of its GPU time). Tiles are sized from the last tile's cost a
  * pixel (about TILE_MS each; parts of a frame cost more than others, and the next tile is most like
- * the last); passes are scaled from the average over recent tiles (total time over total pixels,
+ * the last, counting as drawing only the time beyond the quickest tile's, see observe); passes are
+ * scaled from the average over recent tiles (total time over total pixels,
  * so that one tile slowed by a busy machine does not decide a whole accumulation). After `reset` (a
  * new shader) tiles start at FIRST_TILE_PIXELS and grow by at most TILE_GROWTH a tile, so no draw of
  * unknown cost keeps the GPU busy for long; the first tile after a reset is not timed, since
@@ -64,6 +72,11 @@ export class FrameCost {
   trusted = false;
   private tile = FIRST_TILE_PIXELS;
   private warm = false;
+  /** The quickest timed tile since the reset: what a tile costs whatever its size (see observe). */
+  private waitMs = Infinity;
+  /** A grown tile's time grew with it: tiles now grow only as far as TILE_LIMIT_MS allows. */
+  private drawBound = false;
+  private last: { n: number; t: number } | null = null;
   private sumMs = 0;
   private sumPixels = 0;
 
@@ -73,6 +86,9 @@ export class FrameCost {
     this.trusted = false;
     this.tile = FIRST_TILE_PIXELS;
     this.warm = false;
+    this.waitMs = Infinity;
+    this.drawBound = false;
+    this.last = null;
     this.sumMs = 0;
     this.sumPixels = 0;
   }
@@ -93,7 +109,20 @@ export class FrameCost {
     return this.tile;
   }
 
-  /** A tile of `pixels` took `ms` from draw to finish; `wholePass` when it was a whole pass. */
+  /**
+   * A tile of `pixels` took `ms` from draw to finish; `wholePass` when it was a whole pass.
+   *
+   * The time of a tile is a wait plus its drawing: the fence is polled from later tasks, the draw
+   * queues behind other contexts' work (the live view's tiles while an export runs, a read of the
+   * last frame), and none of that grows with the tile. Counted as drawing, a wait of TILE_MS or more
+   * would shrink every tile to MIN_TILE_PIXELS and a frame to hundreds of tiles, each paying the
+   * wait again. So the quickest tile since the reset stands for the wait (tiles start small, so it
+   * holds little drawing), only the time beyond it counts as drawing (an affine cost model, wait +
+   * pixels x cost), and a tile grows to what TILE_MS of drawing allows, by at most TILE_GROWTH, and
+   * to at most TILE_LIMIT_MS if all of its time were drawing after all. A wait past TILE_LIMIT_MS
+   * would forbid all growth, so a tile may still double (a probe) until one that grew took as much
+   * longer as it grew (drawBound): a wrong split then costs one draw of twice the last.
+   */
   observe(pixels: number, ms: number, wholePass: boolean): void {
     if (!this.warm) {
       this.warm = true;
@@ -101,7 +130,16 @@ export class FrameCost {
     }
     const t = Math.max(ms, 0.05);
     const n = Math.max(1, pixels);
-    this.tile = Math.round(Math.max(MIN_TILE_PIXELS, Math.min((TILE_MS * n) / t, this.tile * TILE_GROWTH)));
+    this.waitMs = Math.min(this.waitMs, t);
+    const drawMs = Math.max(t - this.waitMs, 0.05);
+    const fits = Math.max((TILE_MS * n) / drawMs, (TILE_MS * n) / t);
+    const last = this.last;
+    // A tile that doubled and took about twice as long: its time is drawing, not the wait.
+    this.drawBound ||= !!last && n >= 1.5 * last.n && t >= 0.75 * (n / last.n) * last.t;
+    const probe = this.drawBound ? 0 : 2;
+    const bound = this.tile * Math.min(TILE_GROWTH, Math.max(probe, TILE_LIMIT_MS / t));
+    this.tile = Math.round(Math.max(MIN_TILE_PIXELS, Math.min(fits, bound)));
+    this.last = { n, t };
     if (this.sumMs > WINDOW_MS) {
       this.sumMs /= 2;
       this.sumPixels /= 2;
