@@ -26,6 +26,19 @@ export const LIMITS = {
   expandedNodes: 100000,
   /** Most characters of GLSL code in one definition. */
   glslCodeLength: 20000,
+  /**
+   * Longest GLSL body the checker parses; longer ones are refused unparsed, at no cost. Must equal
+   * MAX_CODE_LENGTH of @sdfgraph/glsl (which cannot import this package).
+   */
+  glslParsedLength: 2000,
+  /**
+   * Most characters of parsed GLSL (bodies of at most `glslParsedLength`) in one document. Opening a file checks
+   * its bodies on the page's thread, and @shaderfrog/glsl-parser 7.0.1 takes about 40-90 µs of CPU per character,
+   * linear in the length (a 2000-character body: 80-190 ms of CPU, 0.2-0.9 s of wall time on the 2 loaded dev
+   * cores; its memo cache and the garbage it makes dominate the profile, no parse option avoids them), so 6000
+   * bounds a file at about half a second of parsing where 200 bodies of 2000 characters would take a minute.
+   */
+  glslTotalLength: 6000,
   /** Largest declared Lipschitz bound of GLSL code (the ray marcher divides its step by it). */
   maxLipschitz: 1000,
 } as const;

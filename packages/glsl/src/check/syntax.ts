@@ -1,8 +1,10 @@
 import type { CustomError } from '../types.js';
 
 /**
- * The most characters a body may have. The format allows 20000, but the parser's time grows faster than the
- * length (measured in Node: 1200 characters 0.5 s, 2000 1.7 s, 4000 3.4 s), so a body is held to 2000.
+ * The most characters a body may have. The format allows 20000, but the parser is slow: about 40-90 µs of CPU
+ * per character, linear (a 2000-character body 80-190 ms of CPU on the 2 loaded dev cores; earlier wall-clock
+ * figures of 1.7 s were the load), so a body is held to 2000. Must equal LIMITS.glslParsedLength of
+ * @sdfgraph/graph, whose LIMITS.glslTotalLength bounds the parsed code of a whole document.
  */
 export const MAX_CODE_LENGTH = 2000;
 

@@ -54,6 +54,7 @@ export function checkDefinitions(doc: SceneDocument, base: Catalog, report: Repo
   }
   // Dependencies first, so each graph's depth and size limits see the measures of the instances it holds.
   const order = ordered.ok ? ordered.order : [...firstIndex.keys()];
+  checkGlslTotal(defs, report);
   const withInstances = documentCatalog(base, doc);
   for (const id of order) {
     const i = firstIndex.get(id)!;
@@ -89,6 +90,32 @@ export function checkDefinitions(doc: SceneDocument, base: Catalog, report: Repo
       );
   }
   return measure;
+}
+
+/**
+ * Refuses a document whose GLSL bodies together exceed LIMITS.glslTotalLength characters, naming the first
+ * definition past it. Only bodies the checker parses count: longer ones are refused unparsed.
+ */
+function checkGlslTotal(defs: readonly Definition[], report: Report): void {
+  let total = 0;
+  for (const [i, def] of defs.entries()) {
+    const length = def.glsl?.code.length ?? 0;
+    if (length > LIMITS.glslParsedLength) continue;
+    total += length;
+    if (total <= LIMITS.glslTotalLength) continue;
+    report.add(
+      error(
+        'too-large',
+        `definitions[${i}].glsl.code`,
+        `Definition ${quote(def.id)}: the GLSL code of this document's definitions comes to more than ` +
+          `${LIMITS.glslTotalLength} characters with this one; at most ${LIMITS.glslTotalLength} are allowed in one ` +
+          `scene, since every body is checked when the file opens.`,
+        undefined,
+        def.id,
+      ),
+    );
+    return;
+  }
 }
 
 /** Nodes a graph stands for once every instance in it is replaced by its definition's nodes. */
