@@ -1,4 +1,5 @@
 import { readFile } from 'node:fs/promises';
+import { CURRENT_VERSION } from '@sdfgraph/graph';
 import { compileGraph } from '@sdfgraph/compiler';
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 
@@ -13,7 +14,7 @@ test('Save writes the scene file; Open and drag-and-drop read one back', async (
   ]);
   expect(download.suggestedFilename()).toMatch(/\.sdfgraph\.json$/);
   const text = await readFile((await download.path())!, 'utf8');
-  expect(JSON.parse(text)).toEqual({ ...doc, format: 'sdfgraph', version: 1 });
+  expect(JSON.parse(text)).toEqual({ ...doc, format: 'sdfgraph', version: CURRENT_VERSION });
 
   await page.getByRole('button', { name: 'New', exact: true }).click();
   expect(((await currentDoc(page)) as Doc).nodes).toHaveLength(1);

@@ -45,13 +45,11 @@ test('a file whose custom body loops 10^6 times neither freezes the page nor los
   const mine = ((await currentDoc(page)) as Doc).nodes.map((n) => n.id).sort();
   expect(mine).toContain('capsule1');
 
-  await page
-    .locator('.sg-toolbar input[type=file]')
-    .setInputFiles({
-      name: 'million.sdfgraph.json',
-      mimeType: 'application/json',
-      buffer: Buffer.from(JSON.stringify(hostile)),
-    });
+  await page.locator('.sg-toolbar input[type=file]').setInputFiles({
+    name: 'million.sdfgraph.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(hostile)),
+  });
   await expect.poll(async () => ((await currentDoc(page)) as Doc).definitions?.map((d) => d.id)).toEqual(['heavy']);
 
   // Refused at its costliest loop, before any shader or CPU evaluation could run it.

@@ -1,4 +1,5 @@
 import { readFile } from 'node:fs/promises';
+import { CURRENT_VERSION } from '@sdfgraph/graph';
 import { currentDoc, expect, openEditor, test } from '../fixtures';
 import { shot, waitSaved } from './support';
 
@@ -125,7 +126,7 @@ test('storage full: autosave failure is shown, the work stays in memory and can 
     banner.getByRole('button', { name: 'Download scene file' }).click(),
   ]);
   const text = await readFile((await download.path())!, 'utf8');
-  expect(JSON.parse(text)).toEqual({ ...doc, format: 'sdfgraph', version: 1 });
+  expect(JSON.parse(text)).toEqual({ ...doc, format: 'sdfgraph', version: CURRENT_VERSION });
 
   // Space comes back: the next change saves everything, and a reload has it.
   await cdp.send('Storage.overrideQuotaForOrigin', { origin });
