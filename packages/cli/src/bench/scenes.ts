@@ -1,4 +1,4 @@
-import type { GraphEdge, GraphNode, SceneDocument, Vec3 } from '@sdfgraph/graph';
+import { migrateDocument, type GraphEdge, type GraphNode, type SceneDocument, type Vec3 } from '@sdfgraph/graph';
 
 /**
  * Generated scenes for the benchmark: unions of many small shapes (to measure how the culling
@@ -49,7 +49,12 @@ class DocBuilder {
   doc(name: string, root: string, camera: SceneDocument['camera']): SceneDocument {
     const out = this.node('scene.output');
     this.wire(root, out, 'shape');
-    return { format: 'sdfgraph', version: 1, name, nodes: this.nodes, edges: this.edges, output: out, camera };
+    // Written as version 1 (the params these scenes were measured with), then migrated like a v1 file: the
+    // materials gain the version 2 defaults and the lighting stays classic, so the benchmark keeps its scenes.
+    const v1 = { format: 'sdfgraph', version: 1, name, nodes: this.nodes, edges: this.edges, output: out, camera };
+    const migrated = migrateDocument(v1);
+    if (!migrated.ok) throw new Error(migrated.error.message);
+    return migrated.doc as unknown as SceneDocument;
   }
 }
 
