@@ -1,5 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { PRESETS } from './index.js';
 import { outputHashes, presetOutputs } from './outputs.js';
 
 // The same GLSL for the same graph (issue 15): a refactor of the compiler must leave every output of
@@ -39,7 +40,8 @@ describe('compiler outputs of every preset', () => {
     const actual = outputHashes(presetOutputs());
     // One readable list naming each preset.target that differs, rather than hundreds of hash pairs.
     expect(compareHashes(readFileSync(HASH_FILE, 'utf8'), actual)).toEqual({ changed: [], added: [], missing: [] });
-    expect(actual.split('\n').filter(Boolean)).toHaveLength(396);
+    // 44 outputs a preset (targets x feature variants x modes), so a preset left out of the list fails too.
+    expect(actual.split('\n').filter(Boolean)).toHaveLength(44 * PRESETS.length);
   });
 
   it('name a changed, an added and a missing output', () => {
