@@ -45,7 +45,7 @@ export function checkFor(node: ForNode, ctx: StmtContext, checkBody: (body: AstN
       node,
       iterations === Infinity
         ? 'This loop never ends: its step moves the counter away from the limit'
-        : `This loop runs ${iterations > 10 * MAX_ITERATIONS ? 'more than ' + 10 * MAX_ITERATIONS : iterations} times; at most ${MAX_ITERATIONS} are allowed`,
+        : `This loop runs ${count(iterations)} times; one loop may run at most ${count(MAX_ITERATIONS)} times`,
     );
 
   const scope = ctx.scope.child();
@@ -53,6 +53,8 @@ export function checkFor(node: ForNode, ctx: StmtContext, checkBody: (body: AstN
   const body = checkBody(node.body, { ...ctx, scope, loops: ctx.loops + 1 });
   return { kind: 'for', counter: { name, slot: counter.slot }, from, compare, to, step, body, ...positionOf(node) };
 }
+
+const count = (n: number) => n.toLocaleString('en');
 
 function intConstant(node: AstNode | null, ctx: StmtContext, what: string): number {
   if (!node) throw new CheckError(null, SHAPE);
@@ -83,16 +85,17 @@ function stepOf(node: AstNode | null, name: string, ctx: StmtContext, loop: AstN
   );
 }
 
-/** How many times the body runs, counting up to 10x the limit (Infinity if it is still going there and never stops). */
+/**
+ * How many times the body runs (Infinity if the step moves the counter away from a limit it has not reached). A
+ * closed form, so a loop of 10^6 steps is reported with its own count: the counter takes from, from + step, ...
+ * while the comparison holds.
+ */
 export function countIterations(from: number, compare: Compare, to: number, step: number): number {
-  const holds = (i: number) =>
-    compare === '<' ? i < to : compare === '<=' ? i <= to : compare === '>' ? i > to : i >= to;
-  let n = 0;
-  for (let i = from; holds(i); i += step) {
-    if (++n > 10 * MAX_ITERATIONS) {
-      const approaching = compare === '<' || compare === '<=' ? step > 0 : step < 0;
-      return approaching ? n : Infinity;
-    }
-  }
-  return n;
+  const up = compare === '<' || compare === '<=';
+  const gap = up ? to - from : from - to; // how far the counter may still move towards the limit
+  const inclusive = compare === '<=' || compare === '>=';
+  if (gap < 0 || (gap === 0 && !inclusive)) return 0;
+  if (up ? step < 0 : step > 0) return Infinity;
+  const stride = Math.abs(step);
+  return inclusive ? Math.floor(gap / stride) + 1 : Math.ceil(gap / stride);
 }

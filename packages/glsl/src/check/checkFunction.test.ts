@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { checkCustomFunction } from '../index.js';
+import { countIterations } from './checkFor.js';
 import type { CustomSignature } from '../types.js';
 
 const SIG: CustomSignature = {
@@ -92,6 +93,16 @@ describe('checkCustomFunction accepts', () => {
     // declare 1 + for (1 + 10 iterations x (1 + assign 1 + if 1 + assign 1)) + return 1
     expect(r.ok && r.fn.maxSteps).toBe(1 + 1 + 10 * 4 + 1);
   });
+
+  it('counts a loop of any length exactly, so a refusal names its own count', () => {
+    expect(countIterations(0, '<', 10, 3)).toBe(4); // 0 3 6 9
+    expect(countIterations(0, '<=', 9, 3)).toBe(4); // 0 3 6 9
+    expect(countIterations(10, '>', 0, -4)).toBe(3); // 10 6 2
+    expect(countIterations(10, '>=', 2, -4)).toBe(3); // 10 6 2
+    expect(countIterations(5, '<', 5, 1)).toBe(0);
+    expect(countIterations(0, '<', 1_000_000, 1)).toBe(1_000_000);
+    expect(countIterations(0, '<', 10, -1)).toBe(Infinity);
+  });
 });
 
 describe('checkCustomFunction refuses, with the message at its line', () => {
@@ -180,13 +191,13 @@ describe('checkCustomFunction refuses, with the message at its line', () => {
       body('for (int i = 0; i < 2000; i++) {}', 'return 1.0;'),
       2,
       3,
-      'This loop runs 2000 times; at most 1000 are allowed',
+      'This loop runs 2,000 times; one loop may run at most 1,000 times',
     ],
     [
       body('for (int i = 0; i < 1000000; i++) { p += 1.0; }', 'return p.x;'),
       2,
       3,
-      'This loop runs more than 10000 times; at most 1000 are allowed',
+      'This loop runs 1,000,000 times; one loop may run at most 1,000 times',
     ],
     [
       body('for (int i = 0; i < 10; i--) {}', 'return 1.0;'),
