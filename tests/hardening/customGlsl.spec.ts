@@ -54,7 +54,7 @@ test('a file whose custom body loops 10^6 times neither freezes the page nor los
 
   // Refused at its costliest loop, before any shader or CPU evaluation could run it.
   const message = page.locator('.sg-viewport-message');
-  await expect(message).toContainText('Definition "heavy", line 3: f can run 2,002,003 statements per point');
+  await expect(message).toContainText('Definition "Heavy", line 3: f can run 2,002,003 statements per point');
   // The page answers at once: a round trip through the page and a click that edits the document.
   const start = Date.now();
   for (let i = 0; i < 5; i++) await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));

@@ -14,6 +14,7 @@ export function lowerCustom(
   try {
     return compileCustom({
       id: def.id,
+      name: def.name,
       params: def.params.map((p) => ({ name: p.name, type: p.type })),
       shapes: [...def.shapes],
       code: def.glsl.code,
@@ -30,7 +31,7 @@ export function lowerCustom(
           severity: 'error',
           code: 'custom-failed',
           path: `${path}.glsl.code`,
-          message: `The GLSL of definition "${def.id}" could not be compiled: ${reason}`,
+          message: `The GLSL of definition "${def.name}" could not be compiled: ${reason}`,
         },
       ],
     };

@@ -75,6 +75,7 @@ describe('the custom GLSL adapter', () => {
       ...gyroidDef().glsl,
       lipschitz: 1.5,
       id: 'gyroidBall',
+      name: 'Gyroid ball',
       params: gyroidDef().params,
       shapes: [],
       path: 'definitions[0]',
@@ -128,7 +129,7 @@ describe('the custom GLSL adapter', () => {
         path: 'definitions[0].glsl.code',
         definition: 'gyroidBall',
         message:
-          'Definition "gyroidBall", line 3: Built-in variables such as gl_FragCoord are not available in a node body',
+          'Definition "Gyroid ball", line 3: Built-in variables such as gl_FragCoord are not available in a node body',
       },
     ]);
   });

@@ -39,6 +39,6 @@ function codeDiagnostic(def: GlslDefinitionInput, e: CustomError): Diagnostic {
     code: 'custom-glsl',
     path: `${def.path}.glsl.code`,
     definition: def.id,
-    message: `Definition "${def.id}", line ${e.line}: ${e.message}`,
+    message: `Definition "${def.name}", line ${e.line}: ${e.message}`,
   };
 }

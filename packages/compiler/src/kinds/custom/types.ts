@@ -11,6 +11,8 @@ import type { Bound } from '../../math/bounds.js';
 export interface GlslDefinitionInput {
   /** The definition's id (instances have kind `def.<id>`). */
   id: string;
+  /** Its title as the palette and the inspector show it, which messages name it by. */
+  name: string;
   /** Its params in declaration order (colour is carried as vec3). */
   params: readonly { name: string; type: 'float' | 'vec3' | 'color' }[];
   /** Its shape input names in order; the body may call each as `float <name>(vec3 q)`. */
