@@ -101,9 +101,13 @@ test('timeline: keys from the inspector and the camera, ease, move, delete, undo
   await timeline.getByLabel('Scrub timeline').fill('1.25');
   await expect.poll(() => page.evaluate(() => (window as unknown as W).__sdfgraph.renderer.getTime())).toBe(1.25);
   expect(await shownRadius(page)).toBeCloseTo(0.85, 9);
+  // The node card shows the value at the playhead too, as the inspector does (its stored value is 0.5).
+  const cardRadius = page.getByTestId('node-ball').locator('.sg-row', { hasText: 'radius' }).locator('.sg-row-value');
+  await expect(cardRadius).toHaveText('0.85');
   const scrubbed = await viewportHash(page);
   await timeline.getByLabel('Scrub timeline').fill('0.5');
   expect(await shownRadius(page)).toBe(0.5);
+  await expect(cardRadius).toHaveText('0.50');
   expect(await viewportHash(page)).not.toBe(scrubbed);
 
   // Playing: the uniforms change frame by frame and so does the picture; the shader does not.

@@ -4,6 +4,8 @@ import { definitionIdOf, nodeOutputType, paramPortType, type ParamSpec, type Por
 import type { SdfFlowNode } from './flowModel';
 import { formatParam } from '../shared/format';
 import { linearToHex } from '../shared/color';
+import { useEditor, useSlice } from '../useEditor';
+import { animatedParams, hasNodeTracks } from './animatedParams';
 import { CATEGORY_COLORS, PORT_COLORS, PORT_TAGS } from '../shared/portStyle';
 
 interface Row {
@@ -37,6 +39,12 @@ function SdfNodeView({ data, selected }: NodeProps<SdfFlowNode>) {
   // def.param nodes output the type of the param they name.
   const output = nodeOutputType(sig, node.params);
   const instance = definitionIdOf(node.kind) !== null;
+  const editor = useEditor();
+  const animation = useSlice(editor.docs, (s) => s.doc.animation);
+  // Tracks target the scene's own nodes (as in the inspector); only keyed cards re-render as the playhead moves.
+  const keyed = useSlice(editor.docs, (s) => s.path.length === 0) && hasNodeTracks(animation, node.id);
+  const time = useSlice(editor.playback, (s) => (keyed ? s.time : 0));
+  const params = keyed ? animatedParams(animation, node.id, node.params, time) : node.params;
   return (
     <div
       className={`sg-node${selected ? ' is-selected' : ''}${problems.length ? ' has-problem' : ''}${isOutput ? ' is-output' : ''}`}
@@ -64,7 +72,7 @@ function SdfNodeView({ data, selected }: NodeProps<SdfFlowNode>) {
       <div className="sg-node-body">
         {rows.map((r) => {
           const driver = drivers[r.name];
-          const value = r.spec ? node.params[r.spec.name] : undefined;
+          const value = r.spec ? params[r.spec.name] : undefined;
           return (
             <div key={r.name} className={`sg-row${r.type ? ' is-port' : ''}${driver ? ' is-driven' : ''}`}>
               {r.type && <PortHandle name={r.name} type={r.type} kind="target" />}
