@@ -197,6 +197,9 @@ vec4 sg_pixel(vec2 fragCoord) {
   }
   vec3 c = sum / float(SG_AA_GRID * SG_AA_GRID);
 #if SG_MODE == 0
+#if SG_PBR
+  c = sg_toneMap(max(c, vec3(0.0)));
+#endif
   c = pow(max(c, vec3(0.0)), vec3(1.0 / max(sg_gamma, 0.1)));
 #endif
 #ifdef SG_COUNT_EVALS

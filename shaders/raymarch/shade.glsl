@@ -109,19 +109,55 @@ vec2 sg_envBrdf(float roughness, float nv) {
   return vec2(-1.04, 1.04) * a + r.zw;
 }
 
-// The lit surface: ambient (diffuse and the sky's specular reflection, both occluded by AO) plus the
-// lights' sums and the material's own emission.
+#if SG_SKY
+// The environment along d for reflections: the sky above the horizon; below it, where a real scene has
+// ground (not marched, to stay cheap), a neutral grey as bright as the horizon (Rec. 709 luminance),
+// so that a metal's lower half shows its own colour rather than the sky's blue.
+vec3 sg_envSky(vec3 d) {
+  if (d.y >= 0.0) return sg_sky(d);
+  return vec3(dot(sg_skyHorizon, vec3(0.2126, 0.7152, 0.0722)));
+}
+#endif
+
+// The environment a glossy surface reflects towards the eye, by the reflected direction d: the sky
+// (sg_envSky) or the background, at full strength as a mirror shows it, blurring with roughness r
+// towards the average around n (the split-sum idea of Karis 2013: a prefiltered environment, here the
+// average of the sky above n and the ground below it standing in for the blur).
+vec3 sg_environment(vec3 d, vec3 n, float r) {
+#if SG_SKY
+  vec3 sharp = sg_envSky(normalize(mix(d, n, r * r)));
+  vec3 blurred = mix(sg_envSky(vec3(0.0, -1.0, 0.0)), sg_sky(normalize(n + vec3(0.0, 1.0, 0.0))), 0.5 + 0.5 * n.y);
+  return mix(sharp, blurred, r);
+#else
+  return sg_background;
+#endif
+}
+
+// The lit surface: ambient diffuse and the environment's specular reflection (split sum: the
+// environment times Karis's fit, which is what gives a metal its colour when no light hits it), both
+// occluded by AO, plus the lights' sums and the material's own emission. The part of the reflection
+// that the traced mirror ray (sg_reflectance) takes over is left out here, so it is not counted twice.
 vec3 sg_surfaceColour(SgMaterial m, vec3 n, vec3 rd, vec3 diffSum, vec3 specSum, float ao) {
   float nv = max(dot(n, -rd), 1e-3);
   float r = clamp(m.roughness, 0.0, 1.0);
   vec3 f0 = sg_f0(m);
   vec2 ab = sg_envBrdf(r, nv);
-  // Rough surfaces see the ambient light around their normal, smooth ones the reflected direction's.
-  vec3 around = sg_ambientLight(n);
-  vec3 mirrored = sg_ambientLight(mix(reflect(rd, n), n, r * r));
   vec3 kd = (1.0 - sg_fresnel(f0, nv)) * (1.0 - clamp(m.metalness, 0.0, 1.0));
-  vec3 ambient = kd * m.color * around + (f0 * ab.x + ab.y) * mirrored;
+  float gloss = 1.0 - r;
+  float traced = clamp(m.reflectivity, 0.0, 1.0) * gloss * gloss;
+  vec3 glossy = (1.0 - traced) * (f0 * ab.x + ab.y) * sg_environment(reflect(rd, n), n, r);
+  vec3 ambient = kd * m.color * sg_ambientLight(n) + glossy;
   return ambient * ao + diffSum + specSum + m.emission;
+}
+
+// Tone mapping for the physically based model, where lights and emission can exceed 1: each channel
+// stays exactly as it is below a knee (the sky, most lit surfaces) and above it follows Reinhard's
+// x / (1 + x) (Reinhard et al. 2002, "Photographic tone reproduction") towards 1, so bright areas keep
+// their shading instead of clipping flat. Per channel, so that a red light changes only red.
+vec3 sg_toneMap(vec3 c) {
+  const float knee = 0.8;
+  vec3 x = max(c - knee, 0.0) / (1.0 - knee);
+  return min(c, vec3(knee)) + (1.0 - knee) * x / (1.0 + x);
 }
 
 // How much of the mirror reflection (paper 3.5.2) a surface shows: its reflectivity, fading as it

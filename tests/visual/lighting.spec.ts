@@ -74,3 +74,57 @@ test('lights: the single render light written as lights draws the same, a red po
     expect(redder / front.length, lighting).toBeGreaterThan(0.9);
   }
 });
+
+/** The stage with the sphere's material replaced (format version 2 Material params). */
+function withSphere(material: Record<string, unknown>): SceneDocument {
+  const doc = stageDoc();
+  const nodes = doc.nodes.map((n) => (n.id === 'sphereMat' ? { ...n, params: { ...n.params, ...material } } : n));
+  return { ...doc, nodes };
+}
+
+test('pbr: a gold metal takes its colour from the environment it reflects (F0 = colour), not dark grey', async ({
+  harness,
+}) => {
+  const gold = { color: [1, 0.78, 0.35], metalness: 1, roughness: 0.15, reflectivity: 0 };
+  const options = { ...QUIET, lighting: 'pbr', sky: true };
+  const img = await render(harness, { ...withSphere(gold), lights: [sun] }, options);
+  const sphere = interior(hits, W, H, 'sphere', 2, (h) => 'n' in h && h.n[1] < -0.1);
+  expect(sphere.length).toBeGreaterThan(100);
+  // Its lower half reflects the ground side of the environment: gold there, r > g > b in every pixel,
+  // and bright (the old diffuse-only ambient, which metalness 1 switched off, left it about 95 grey).
+  const mean = [0, 0, 0];
+  const notGold = sphere.filter(([x, y]) => {
+    const [r, g, b] = rgb(img, x, y);
+    [r, g, b].forEach((c, i) => (mean[i] += c / sphere.length));
+    return !(r > g + 10 && g > b + 20);
+  });
+  expect(notGold.slice(0, 5).map(([x, y]) => rgb(img, x, y))).toEqual([]);
+  expect(mean[0]).toBeGreaterThan(140);
+});
+
+test('pbr: a tone curve keeps a light brighter than white from clipping flat, with its hue and shading', async ({
+  harness,
+}) => {
+  const front = interior(hits, W, H, 'box', 2, (h) => 'n' in h && h.n[2] > 0.9);
+  expect(front.length).toBeGreaterThan(50);
+  const lit = async (intensity: number) => {
+    const img = await render(
+      harness,
+      { ...stageDoc(), lights: [{ ...sun, intensity }] },
+      { ...QUIET, lighting: 'pbr' },
+    );
+    const values = front.map(([x, y]) => rgb(img, x, y));
+    return {
+      red255: values.filter(([r]) => r >= 255).length,
+      hue: values.filter(([r, g, b]) => r > g && g > b).length,
+      red: values.reduce((sum, [r]) => sum + r, 0) / values.length,
+    };
+  };
+  // The orange box (0.9, 0.5, 0.2) under 6x light has linear red near 1.8 (the old code: 255 on the
+  // whole face); tone mapped no channel reaches 255, hue (r > g > b) is kept, and more light still
+  // reads brighter.
+  const strong = await lit(6);
+  const stronger = await lit(12);
+  expect({ red255: strong.red255, hue: strong.hue }).toEqual({ red255: 0, hue: front.length });
+  expect(stronger.red).toBeGreaterThan(strong.red + 1);
+});
