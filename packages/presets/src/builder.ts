@@ -1,4 +1,5 @@
 import {
+  CURRENT_VERSION,
   defaultParams,
   type Catalog,
   type CameraSettings,
@@ -83,7 +84,8 @@ export class SceneBuilder {
     this.layout(out.id);
     return {
       format: 'sdfgraph',
-      version: 1,
+      // Nodes get every param of the current catalog (defaultParams), so the document is of the current version.
+      version: CURRENT_VERSION,
       name: this.name,
       nodes: this.nodes,
       edges: this.edges,
