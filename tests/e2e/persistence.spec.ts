@@ -29,7 +29,7 @@ test('a bad file shows every problem and leaves the scene untouched', async ({ p
     edges: [{ from: { node: 'a', port: 'out' }, to: { node: 'missing', port: 'shape' } }],
     output: 'output',
   };
-  await page.locator('input[type=file]').setInputFiles({
+  await page.locator('.sg-toolbar input[type=file]').setInputFiles({
     name: 'bad.sdfgraph.json',
     mimeType: 'application/json',
     buffer: Buffer.from(JSON.stringify(bad)),
@@ -46,7 +46,7 @@ test('a bad file shows every problem and leaves the scene untouched', async ({ p
 
   // Not JSON at all.
   await page
-    .locator('input[type=file]')
+    .locator('.sg-toolbar input[type=file]')
     .setInputFiles({ name: 'junk.json', mimeType: 'application/json', buffer: Buffer.from('{not json') });
   await expect(page.getByRole('dialog', { name: 'Could not open the scene' })).toContainText('not valid JSON');
   expect(await currentDoc(page)).toEqual(before);

@@ -94,7 +94,7 @@ test('hostile names and labels from an opened file, a dropped file and a share l
   // 1. File > Open.
   await page.getByRole('button', { name: 'New', exact: true }).click();
   await page
-    .locator('input[type=file]')
+    .locator('.sg-toolbar input[type=file]')
     .setInputFiles({ name: 'hostile.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(text) });
   await expect.poll(async () => ((await currentDoc(page)) as Doc).name).toBe(NAME);
   await page.getByRole('button', { name: 'Frame all' }).click();
@@ -140,7 +140,7 @@ test('a refused file with markup in its name and kinds lists the problems as tex
   };
   const fileName = `<img src=x onerror="window.__pwned='file'">.json`;
   await page
-    .locator('input[type=file]')
+    .locator('.sg-toolbar input[type=file]')
     .setInputFiles({ name: fileName, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(bad)) });
   const dialog = page.getByRole('dialog', { name: 'Could not open the scene' });
   await expect(dialog.locator('strong').first()).toHaveText(fileName);

@@ -45,7 +45,7 @@ test('a tab killed in the middle of a slider drag reopens with the graph of at m
   // Wire it to the output (opened as a file: the drag under test is the slider's, not a wire's).
   const small = (await currentDoc(page)) as { output: string; edges: unknown[] };
   small.edges = [{ from: { node: 'sphere1', port: 'out' }, to: { node: small.output, port: 'shape' } }];
-  await page.locator('input[type=file]').setInputFiles({
+  await page.locator('.sg-toolbar input[type=file]').setInputFiles({
     name: 'small.sdfgraph.json',
     mimeType: 'application/json',
     buffer: Buffer.from(JSON.stringify(small)),

@@ -52,7 +52,7 @@ test('worst-case settings keep the page responsive: the render scale drops inste
   );
   await openEditor(page);
   await page
-    .locator('input[type=file]')
+    .locator('.sg-toolbar input[type=file]')
     .setInputFiles({ name: 'worst.sdfgraph.json', mimeType: 'application/json', buffer: Buffer.from(worstScene()) });
   // Compiling the 4096-step, 9-sample, 3-bounce shader is the one long wait (seconds on SwiftShader).
   await expect
