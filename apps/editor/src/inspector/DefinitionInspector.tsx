@@ -35,7 +35,8 @@ function nameProblem(name: string, taken: readonly string[]): string | null {
 }
 
 /** Applies a document edit (a pure op on the whole document) through the store, toasting the refusal reason. */
-function useApply() {
+/** Applies a pure document edit through the store; the refusal, if any, becomes a toast. */
+export function useApply() {
   const { docs, ui } = useEditor();
   return (make: (doc: SceneDocument) => SceneDocument | OpResult) => {
     const r = make(docs.getState().doc);
@@ -225,53 +226,64 @@ export function DefinitionInspector() {
           Add param
         </button>
       </section>
-      <section className="sg-section">
-        <h3>Shape inputs</h3>
-        {def.shapes.map((name) => (
-          <div className="sg-def-param-head" key={name}>
-            <NameField
-              label={`shape ${name} name`}
-              value={name}
-              taken={def.shapes.filter((s) => s !== name).concat(def.params.map((p) => p.name))}
-              onCommit={(next) =>
-                apply((d) =>
-                  setDefinitionShapes(
-                    d,
-                    def.id,
-                    def.shapes.map((s) => (s === name ? next : s)),
-                    { [name]: next },
-                  ),
-                )
-              }
-            />
-            <button
-              type="button"
-              className="sg-small"
-              aria-label={`Remove shape input ${name}`}
-              onClick={() =>
-                apply((d) =>
-                  setDefinitionShapes(
-                    d,
-                    def.id,
-                    def.shapes.filter((s) => s !== name),
-                  ),
-                )
-              }
-            >
-              ✕
-            </button>
-          </div>
-        ))}
-        <button
-          type="button"
-          onClick={() =>
-            apply((d) => setDefinitionShapes(d, def.id, [...def.shapes, freshParamName(def.shapes, 'shape')]))
-          }
-        >
-          Add shape input
-        </button>
-      </section>
+      <ShapeInputsSection def={def} />
     </div>
+  );
+}
+
+/**
+ * The shape inputs of a definition (graph or GLSL): rename, remove, add. Names are unique among the
+ * definition's params and shapes, since both become ports of every instance.
+ */
+export function ShapeInputsSection({ def, note, label }: { def: Definition; note?: string; label?: string }) {
+  const apply = useApply();
+  const names = [...def.params.map((p) => p.name), ...def.shapes];
+  return (
+    <section className="sg-section" aria-label={label}>
+      <h3>Shape inputs</h3>
+      {note && <p className="sg-muted">{note}</p>}
+      {def.shapes.map((name) => (
+        <div className="sg-def-param-head" key={name}>
+          <NameField
+            label={`shape ${name} name`}
+            value={name}
+            taken={names.filter((n) => n !== name)}
+            onCommit={(next) =>
+              apply((d) =>
+                setDefinitionShapes(
+                  d,
+                  def.id,
+                  def.shapes.map((s) => (s === name ? next : s)),
+                  { [name]: next },
+                ),
+              )
+            }
+          />
+          <button
+            type="button"
+            className="sg-small"
+            aria-label={`Remove shape input ${name}`}
+            onClick={() =>
+              apply((d) =>
+                setDefinitionShapes(
+                  d,
+                  def.id,
+                  def.shapes.filter((s) => s !== name),
+                ),
+              )
+            }
+          >
+            ✕
+          </button>
+        </div>
+      ))}
+      <button
+        type="button"
+        onClick={() => apply((d) => setDefinitionShapes(d, def.id, [...def.shapes, freshParamName(names, 'shape')]))}
+      >
+        Add shape input
+      </button>
+    </section>
   );
 }
 

@@ -1,30 +1,12 @@
-import {
-  definitionIdOf,
-  type GlslDefinition,
-  type GraphNode,
-  type OpResult,
-  type SceneDocument,
-  type Vec3,
-} from '@sdfgraph/graph';
+import { definitionIdOf, type GlslDefinition, type GraphNode, type Vec3 } from '@sdfgraph/graph';
 import { useEditor, useSlice } from '../useEditor';
 import { findDefinition } from '../store/scope';
 import { NumberField } from '../shared/fields/NumberField';
 import { Vec3Field } from '../shared/fields/Vec3Field';
-import { NameField, ParamDeclaration } from './DefinitionInspector';
-import { freshParamName, setDefinitionParams, setDefinitionShapes } from '../store/definitionEdits';
+import { ParamDeclaration, ShapeInputsSection, useApply } from './DefinitionInspector';
+import { freshParamName, setDefinitionParams } from '../store/definitionEdits';
 import { GlslCodeField } from './GlslCodeField';
 import { setGlslBound, setGlslCode, setGlslLipschitz } from '../store/glslEdits';
-
-/** Applies a pure document edit through the store; the refusal, if any, becomes a toast. */
-function useApply() {
-  const { docs, ui } = useEditor();
-  return (make: (doc: SceneDocument) => OpResult): string | null => {
-    const r = make(docs.getState().doc);
-    const reason = r.ok ? docs.getState().applyDocument(r.doc) : r.reason;
-    if (reason) ui.getState().toast(reason, 'error');
-    return reason;
-  };
-}
 
 /**
  * The inspector of a custom GLSL node's definition (shown with any of its instances): the code, its params
@@ -66,51 +48,11 @@ export function GlslSection({ def }: { def: GlslDefinition }) {
           Add param
         </button>
       </section>
-      <section className="sg-section" aria-label="GLSL shape inputs">
-        <h3>Shape inputs</h3>
-        <p className="sg-muted">Each is a wire into the node; the code calls it as float name(vec3 q).</p>
-        {def.shapes.map((name) => (
-          <div className="sg-def-param-head" key={name}>
-            <NameField
-              label={`shape ${name} name`}
-              value={name}
-              taken={names.filter((n) => n !== name)}
-              onCommit={(next) =>
-                apply((d) =>
-                  setDefinitionShapes(
-                    d,
-                    def.id,
-                    def.shapes.map((s) => (s === name ? next : s)),
-                    { [name]: next },
-                  ),
-                )
-              }
-            />
-            <button
-              type="button"
-              className="sg-small"
-              aria-label={`Remove shape input ${name}`}
-              onClick={() =>
-                apply((d) =>
-                  setDefinitionShapes(
-                    d,
-                    def.id,
-                    def.shapes.filter((s) => s !== name),
-                  ),
-                )
-              }
-            >
-              ✕
-            </button>
-          </div>
-        ))}
-        <button
-          type="button"
-          onClick={() => apply((d) => setDefinitionShapes(d, def.id, [...def.shapes, freshParamName(names, 'shape')]))}
-        >
-          Add shape input
-        </button>
-      </section>
+      <ShapeInputsSection
+        def={def}
+        label="GLSL shape inputs"
+        note="Each is a wire into the node; the code calls it as float name(vec3 q)."
+      />
       <section className="sg-section" aria-label="GLSL bounds">
         <h3>Marching</h3>
         <div className="sg-field">
