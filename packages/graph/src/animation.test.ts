@@ -8,7 +8,7 @@ import {
   type Animation,
   type AnimationTrack,
 } from './animation.js';
-import type { SceneDocument } from './types.js';
+import type { SceneDocument, Vec3 } from './types.js';
 
 const fov = (keys: AnimationTrack['keys']): AnimationTrack => ({ target: { camera: 'fov' }, keys });
 
@@ -116,6 +116,38 @@ describe('animationTime', () => {
   it('shows 0 for negative and NaN times', () => {
     expect(animationTime(anim(), -2)).toBe(0);
     expect(animationTime(anim(), NaN)).toBe(0);
+  });
+});
+
+describe('sampleTrack of a rounding (int) track', () => {
+  const keys = (ease?: 'smooth') => [
+    { t: 0, value: 2, ...(ease ? { ease } : {}) },
+    { t: 4, value: 6 },
+  ];
+  const iterations = { node: 'm', param: 'iterations' };
+
+  it('steps 2, 3, 4, 5, 6 at whole seconds over 4 s, and rounds between them', () => {
+    const track = { target: iterations, keys: keys(), round: true };
+    expect([0, 1, 2, 3, 4].map((t) => sampleTrack(track, t))).toEqual([2, 3, 4, 5, 6]);
+    // 2.4 at 0.4 s rounds down, 2.6 at 0.6 s up; without round the value is the fraction.
+    expect(sampleTrack(track, 0.4)).toBe(2);
+    expect(sampleTrack(track, 0.6)).toBe(3);
+    expect(sampleTrack({ target: iterations, keys: keys() }, 0.6)).toBeCloseTo(2.6, 12);
+  });
+
+  it('gives a whole number at every sampled time, linear and smooth, and rounds vec3 components', () => {
+    for (const ease of [undefined, 'smooth'] as const) {
+      const track = { target: iterations, keys: keys(ease), round: true };
+      for (let i = 0; i <= 400; i++) expect(Number.isInteger(sampleTrack(track, i / 100 - 0.5))).toBe(true);
+    }
+    const eye = {
+      target: { camera: 'eye' as const },
+      keys: [
+        { t: 0, value: [0, 0, 0] as Vec3 },
+        { t: 1, value: [2, 4, -4] as Vec3 },
+      ],
+    };
+    expect(sampleTrack({ ...eye, round: true }, 0.3)).toEqual([1, 1, -1]);
   });
 });
 

@@ -31,6 +31,11 @@ export type AnimationTarget = { node: string; param: string } | { camera: Camera
 export interface AnimationTrack {
   target: AnimationTarget;
   keys: AnimationKey[];
+  /**
+   * Sampled values are rounded to whole numbers (required on a track of an int param, so that every frame's
+   * value is valid for it; optional on others). Stored in the track, so sampling needs no catalog.
+   */
+  round?: boolean;
 }
 
 /** The `animation` block: length in seconds, the range playback repeats, the tracks. */
@@ -82,6 +87,7 @@ const trackSchema = z.strictObject({
     .array(keySchema)
     .min(1, 'must hold at least one key')
     .max(ANIMATION_LIMITS.keys, `may hold at most ${ANIMATION_LIMITS.keys} keys`),
+  round: z.boolean({ error: 'must be true or false' }).optional(),
 });
 
 /**
@@ -126,13 +132,21 @@ export function smoothEase(u: number): number {
 /**
  * A track's value at time `t` (no loop wrapping here: see `animationTime`). Before the first key it holds
  * the first value, after the last key the last; between two keys it interpolates per component, with the
- * earlier key's ease. Keys must be in increasing time (as `checkAnimation` requires).
+ * earlier key's ease. Keys must be in increasing time (as `checkAnimation` requires). A `round` track
+ * rounds the value (each component) to the nearest whole number.
  *
  * @example
  * sampleTrack({ target: { camera: 'fov' }, keys: [{ t: 0, value: 30 }, { t: 2, value: 50 }] }, 0.5); // 35
  */
 export function sampleTrack(track: AnimationTrack, t: number): AnimationValue {
-  const keys = track.keys;
+  const value = interpolate(track.keys, t);
+  if (!track.round) return value;
+  return typeof value === 'number'
+    ? Math.round(value)
+    : [Math.round(value[0]), Math.round(value[1]), Math.round(value[2])];
+}
+
+function interpolate(keys: AnimationKey[], t: number): AnimationValue {
   const first = keys[0];
   if (!(t > first.t)) return first.value;
   const last = keys[keys.length - 1];

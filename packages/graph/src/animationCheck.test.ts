@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { animationFrame } from './animation.js';
 import { parseDocument } from './format.js';
 import { testCatalog } from './testing.js';
 import type { Catalog } from './signature.js';
@@ -70,14 +71,44 @@ describe('checkAnimation (through validateGraph)', () => {
       tracks: [
         track({ node: 'ghost', param: 'radius' }, [{ t: 0, value: 1 }]),
         track({ node: 's', param: 'size' }, [{ t: 0, value: 1 }]),
-        track({ node: 'm', param: 'iterations' }, [{ t: 0, value: 3 }]),
+        track({ node: 'm', param: 'mode' }, [{ t: 0, value: 3 }]),
       ],
     };
     expect(problems(doc(anim))).toEqual([
       'animation.tracks[0].target.node: Track animates node "ghost", which does not exist.',
       'animation.tracks[1].target.param: Track animates param "size" of node "s" (Sphere), which has no such param.',
-      'animation.tracks[2].target.param: Track animates param "iterations" of node "m" (Menger Sponge), an int param; ' +
-        'only float, vec3 and colour params can be animated.',
+      'animation.tracks[2].target.param: Track animates param "mode" of node "m" (Menger Sponge), an enum param; ' +
+        'only float, int, vec3 and colour params can be animated.',
+    ]);
+  });
+
+  it('accepts a rounding int track of whole keys within min/max, and names a fractional, out-of-range or unrounded one', () => {
+    const keys = [
+      { t: 0, value: 2 },
+      { t: 4, value: 6 },
+    ];
+    const iterations = { node: 'm', param: 'iterations' };
+    expect(problems(doc({ duration: 4, tracks: [{ ...track(iterations, keys), round: true }] }))).toEqual([]);
+    const bad = [
+      { t: 0, value: 2.5 },
+      { t: 2, value: 9 },
+      { t: 4, value: [1, 2, 3] },
+    ];
+    expect(problems(doc({ duration: 4, tracks: [{ ...track(iterations, bad), round: true }] }))).toEqual([
+      'animation.tracks[0].keys[0].value: Key 0 of param "iterations" of node "m" (Menger Sponge): the value must be a whole number.',
+      'animation.tracks[0].keys[1].value: Key 1 of param "iterations" of node "m" (Menger Sponge): the value must be between 0 and 8 (got 9).',
+      'animation.tracks[0].keys[2].value: Key 2 of param "iterations" of node "m" (Menger Sponge): the value must be a number.',
+    ]);
+    // Every frame's document is valid: the int param holds a whole number at each sampled time.
+    const animated = doc({ duration: 4, tracks: [{ ...track(iterations, keys), round: true }] });
+    for (let i = 0; i <= 40; i++) {
+      const frame = animationFrame(animated, i / 10).doc;
+      expect(validateGraph(frame, catalog).ok).toBe(true);
+      expect(frame.nodes[1].params.iterations).toBe(Math.round(2 + i / 10));
+    }
+    expect(problems(doc({ duration: 4, tracks: [track(iterations, keys)] }))).toEqual([
+      'animation.tracks[0]: Track animates param "iterations" of node "m" (Menger Sponge), an int param: ' +
+        'give the track "round": true so that its values between keys are whole numbers.',
     ]);
   });
 

@@ -23,18 +23,21 @@ const error = (code: string, path: string, message: string, nodeId?: string): Di
 
 const quote = (text: string): string => JSON.stringify(text.length > 64 ? `${text.slice(0, 64)}…` : text);
 
-/** The param types a track may animate: those a uniform carries (ints and enums change shader code). */
-const ANIMATABLE = new Set<ParamSpec['type']>(['float', 'vec3', 'color']);
+/**
+ * The param types a track may animate: those a uniform carries (bools and enums change shader code). Ints
+ * are float uniform slots too (lower.ts); their tracks round, so every frame holds a whole number.
+ */
+const ANIMATABLE = new Set<ParamSpec['type']>(['float', 'int', 'vec3', 'color']);
 
-/** Whether a param can be keyframed (a float, vec3 or colour param: a uniform, so playing never recompiles). */
+/** Whether a param can be keyframed (a float, int, vec3 or colour param: a uniform, so playing never recompiles). */
 export function isAnimatable(spec: ParamSpec): boolean {
   return ANIMATABLE.has(spec.type);
 }
 
 /**
  * Checks a document's `animation` block (already structurally valid) against the document and the
- * catalog: the loop lies within the duration; each track targets an existing node's float, vec3 or
- * colour param, or the camera (which the document must then have), and no two tracks the same one;
+ * catalog: the loop lies within the duration; each track targets an existing node's float, int, vec3 or
+ * colour param (an int's track with `"round": true`), or the camera (which the document must then have), and no two tracks the same one;
  * keys are in increasing time within the duration, and each value has its target's type and range.
  * Every diagnostic has the JSON path of what is wrong, e.g. `animation.tracks[2].keys[1].t`.
  *
@@ -140,13 +143,26 @@ function targetRule(
       error(
         'not-animatable',
         `${path}.target.param`,
-        `Track animates ${what}, ${/^[aeiou]/.test(spec.type) ? 'an' : 'a'} ${spec.type} param; only float, vec3 and colour params can be animated.`,
+        `Track animates ${what}, ${/^[aeiou]/.test(spec.type) ? 'an' : 'a'} ${spec.type} param; only float, int, vec3 and colour params can be animated.`,
         node.id,
       ),
     );
     return null;
   }
-  return { shape: spec.type === 'float' ? 'number' : 'vec3', what, nodeId: node.id, check: (v) => checkParam(spec, v) };
+  if (spec.type === 'int' && track.round !== true) {
+    // Without rounding, the values between two keys would be fractions, which an int param refuses.
+    out.push(
+      error(
+        'int-track-not-rounded',
+        path,
+        `Track animates ${what}, an int param: give the track "round": true so that its values between keys are whole numbers.`,
+        node.id,
+      ),
+    );
+    return null;
+  }
+  const shape = spec.type === 'float' || spec.type === 'int' ? 'number' : 'vec3';
+  return { shape, what, nodeId: node.id, check: (v) => checkParam(spec, v) };
 }
 
 function checkKeys(track: AnimationTrack, rule: ValueRule, duration: number, path: string, out: Diagnostic[]): void {

@@ -37,6 +37,24 @@ describe('animation edits', () => {
     expect(ok(setKey(undefined, radius, 6.5, 1)).duration).toBe(7);
   });
 
+  it('setKey with round starts a rounding track, which later key edits keep', () => {
+    const iterations = { node: 'm', param: 'iterations' };
+    let a = ok(setKey(undefined, iterations, 0, 2, undefined, true));
+    a = ok(setKey(a, iterations, 4, 6));
+    expect(a.tracks).toEqual([
+      {
+        target: iterations,
+        keys: [
+          { t: 0, value: 2 },
+          { t: 4, value: 6 },
+        ],
+        round: true,
+      },
+    ]);
+    expect(ok(moveKey(a, 0, 1, 3)).tracks[0].round).toBe(true);
+    expect(setKeyEase(a, 0, 0, 'smooth').tracks[0].round).toBe(true);
+  });
+
   it('moveKey keeps the order, clamps to the duration and refuses a taken time', () => {
     let a = ok(setKey(undefined, radius, 1, 1));
     a = ok(setKey(a, radius, 2, 2));

@@ -31,6 +31,7 @@ export function emptyAnimation(duration = DEFAULT_DURATION): Animation {
  * Sets the value of `target` at time `t`: replaces the key at that time, or adds one (in time order),
  * starting the track (and the animation, when `animation` is undefined) if there is none.
  * A new key takes `ease` (default linear); a replaced key keeps its ease unless `ease` is given.
+ * `round` marks a track it starts as rounding its values (an int param's track must).
  */
 export function setKey(
   animation: Animation | undefined,
@@ -38,6 +39,7 @@ export function setKey(
   t: number,
   value: AnimationValue,
   ease?: AnimationEase,
+  round?: boolean,
 ): AnimationEdit {
   const base = animation ?? emptyAnimation(Math.max(DEFAULT_DURATION, Math.ceil(t)));
   if (!(t >= 0 && t <= base.duration))
@@ -59,7 +61,8 @@ export function setKey(
   if (index >= 0) return { ok: true, animation: withKeys(base, index, next) };
   if (base.tracks.length >= ANIMATION_LIMITS.tracks)
     return { ok: false, reason: `An animation holds at most ${ANIMATION_LIMITS.tracks} tracks.` };
-  return { ok: true, animation: { ...base, tracks: [...base.tracks, { target: { ...target }, keys: next }] } };
+  const track = { target: { ...target }, keys: next, ...(round ? { round } : {}) };
+  return { ok: true, animation: { ...base, tracks: [...base.tracks, track] } };
 }
 
 /** Removes key `key` of track `track`; a track left without keys goes too. */
@@ -146,7 +149,7 @@ export function findTrack(animation: Animation | undefined, target: AnimationTar
 function withKeys(animation: Animation, track: number, keys: AnimationKey[]): Animation {
   return {
     ...animation,
-    tracks: animation.tracks.map((tr, i) => (i === track ? { target: tr.target, keys } : tr)),
+    tracks: animation.tracks.map((tr, i) => (i === track ? { ...tr, keys } : tr)),
   };
 }
 

@@ -29,9 +29,11 @@ export function AnimatedParamField({ nodeId, spec, value, driver, onChange, onDi
     return <ParamField spec={spec} value={value} driver={driver} onChange={onChange} onDisconnect={onDisconnect} />;
   const shown = track >= 0 ? sampleTrack(animation!.tracks[track], time) : value;
   const state = keyState(animation, target, editor.playback.getState().time);
-  const edit = (v: ParamValue) => (track >= 0 && isKeyValue(v) ? keyAtPlayhead(editor, target, v) : onChange(v));
+  // An int param's track rounds, so that every frame's value is a whole number (checkAnimation requires it).
+  const round = spec.type === 'int';
+  const edit = (v: ParamValue) => (track >= 0 && isKeyValue(v) ? keyAtPlayhead(editor, target, v, round) : onChange(v));
   const addKey = () => {
-    const problem = isKeyValue(shown) ? keyAtPlayhead(editor, target, shown) : null;
+    const problem = isKeyValue(shown) ? keyAtPlayhead(editor, target, shown, round) : null;
     if (problem) editor.ui.getState().toast(problem, 'error');
   };
   const at = editor.playback.getState().time.toFixed(2);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import type { SceneDocument } from '@sdfgraph/graph';
+import { isAnimatable, sampleTrack, type SceneDocument } from '@sdfgraph/graph';
+import { CATALOG } from '@sdfgraph/compiler';
 import { createEditor, type ViewHandles } from '../editor';
 import { deleteKey, easeKey, keyAtPlayhead, keyCamera, moveKeyTo } from './keyEdits';
 
@@ -56,6 +57,33 @@ describe('timeline key edits', () => {
     expect(editor.playback.getState().selected).toBeNull();
     editor.docs.getState().undo();
     expect(keys()?.map((k) => k.t)).toEqual([0, 3]);
+  });
+
+  it('keys an int param (Menger iterations) as a rounding track, whose values stay whole between keys', () => {
+    const doc = scene();
+    doc.nodes[0] = { id: 'm', kind: 'fractal.menger', params: { iterations: 2, size: 1 }, position: { x: 0, y: 0 } };
+    doc.edges[0].from.node = 'm';
+    const editor = editorWith(doc);
+    const spec = CATALOG.get('fractal.menger')!.params[0];
+    // The inspector shows the key button on params isAnimatable accepts.
+    expect([spec.type, isAnimatable(spec)]).toEqual(['int', true]);
+    const iterations = { node: 'm', param: 'iterations' };
+    expect(keyAtPlayhead(editor, iterations, 2, true)).toBeNull();
+    editor.playback.getState().seek(4, editor.docs.getState().doc.animation);
+    expect(keyAtPlayhead(editor, iterations, 6, true)).toBeNull();
+    const track = editor.docs.getState().doc.animation!.tracks[0];
+    expect(track).toEqual({
+      target: iterations,
+      keys: [
+        { t: 0, value: 2 },
+        { t: 4, value: 6 },
+      ],
+      round: true,
+    });
+    expect(sampleTrack(track, 1.4)).toBe(3);
+    expect(keyAtPlayhead(editor, iterations, 2.5, true)).toBe(
+      'Key 1 of param "iterations" of node "m" (Menger Sponge): the value must be a whole number.',
+    );
   });
 
   it('refuses a value out of the param range with the validator message, changing nothing', () => {

@@ -32,10 +32,18 @@ function commit(editor: Editor, edit: AnimationEdit): boolean {
 export const isKeyValue = (v: ParamValue): v is AnimationValue =>
   typeof v === 'number' || (Array.isArray(v) && v.length === 3);
 
-/** Sets (adds or replaces) the key of `target` at the playhead; returns null or why it was refused. */
-export function keyAtPlayhead(editor: Editor, target: AnimationTarget, value: AnimationValue): string | null {
+/**
+ * Sets (adds or replaces) the key of `target` at the playhead; returns null or why it was refused.
+ * `round` (an int param) makes a new track round its values to whole numbers.
+ */
+export function keyAtPlayhead(
+  editor: Editor,
+  target: AnimationTarget,
+  value: AnimationValue,
+  round = false,
+): string | null {
   const { time } = editor.playback.getState();
-  const edit = setKey(editor.docs.getState().doc.animation, target, time, value);
+  const edit = setKey(editor.docs.getState().doc.animation, target, time, value, undefined, round);
   return edit.ok ? editor.docs.getState().setAnimation(edit.animation) : edit.reason;
 }
 
