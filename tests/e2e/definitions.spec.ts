@@ -133,6 +133,10 @@ test('a selection becomes a definition with one instance; its exposed param is a
   await expect(page.getByRole('button', { name: /^Lifted ball/ })).toBeVisible();
 
   // The instance is selected; its exposed param is edited like a built-in one, without a recompile.
+  // First let the compile that making the definition started finish (past the 150 ms debounce), so
+  // the count below is the one the slider edit must leave unchanged.
+  await page.waitForTimeout(400);
+  await viewportHash(page);
   const compiles = await compileCount(page);
   await page.getByRole('textbox', { name: 'radius value' }).fill('0.4');
   await page.getByRole('textbox', { name: 'radius value' }).press('Enter');
