@@ -75,8 +75,10 @@ test('a tab killed in the middle of a slider drag reopens with the graph of at m
   await page.mouse.down();
   // Eight seconds of dragging, never letting go: a debounced save would never have fired.
   const start = Date.now();
+  // Every position lies on the slider's track (beyond its end the value would stop changing, and a kill
+  // in such a stretch would find no change in the last interval): 100 steps across its width, repeated.
   for (let i = 1; Date.now() - start < 8_000 && i < 800; i++) {
-    await page.mouse.move(box.x + 4 + (i % 150) * 2, y);
+    await page.mouse.move(box.x + 4 + ((i % 100) / 100) * (box.width - 8), y);
     await page.waitForTimeout(30);
   }
   const { now, entries } = await docTimeline(page);
